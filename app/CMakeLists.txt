@@ -1,0 +1,20 @@
+# The balancelab executable: thin wiring of sim/, data/, protocols/ (and ui/).
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
+
+# Everything but main(), so tests can drive the subcommands in-process.
+add_library(balance_app STATIC
+  catalog.cpp
+  cli_util.cpp
+  cmd_simulate.cpp
+  trial_options.cpp
+)
+target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(balance_app PUBLIC balance_sim balance_data CLI11::CLI11 nlohmann_json::nlohmann_json)
+balance_warnings(balance_app)
+
+add_executable(balancelab main.cpp)
+target_link_libraries(balancelab PRIVATE balance_app)
+balance_warnings(balancelab)

@@ -1,0 +1,143 @@
+// balancelab simulate: one trial with the model subject, headless, as fast as possible.
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/catalog.h"
+#include "app/cli_util.h"
+#include "app/commands.h"
+#include "app/trial_options.h"
+#include "data/digest.h"
+#include "sim/gains.h"
+#include "sim/model_code.h"
+#include "sim/simulation.h"
+
+namespace balance::app {
+
+namespace {
+
+struct SimulateArgs {
+  TrialOptions trial;
+  std::string out;
+  bool json = false;
+};
+
+// Time series writer: one row per physics step, full precision (%.17g round-trips).
+class SeriesCsv {
+ public:
+  SeriesCsv(const std::string& path, const sim::Plant& p) : f_(std::fopen(path.c_str(), "w")) {
+    if (f_ == nullptr) throw UsageError("--out", "cannot write '" + path + "'");
+    std::fputs("t,input,mv_cmd,mv", f_);
+    for (int i = 0; i < p.stateSize(); ++i) std::fprintf(f_, ",%s", p.stateName(i).c_str());
+    for (int i = 0; i < p.stateSize(); ++i) {
+      std::fprintf(f_, ",perceived_%s", p.stateName(i).c_str());
+    }
+    std::fputc('\n', f_);
+  }
+  ~SeriesCsv() {
+    if (f_ != nullptr) std::fclose(f_);
+  }
+  SeriesCsv(const SeriesCsv&) = delete;
+  SeriesCsv& operator=(const SeriesCsv&) = delete;
+
+  void row(const sim::StepRecord& r) {
+    std::fprintf(f_, "%.17g,%.17g,%.17g,%.17g", r.t, r.input, r.mv_cmd, r.mv);
+    for (int i = 0; i < r.state.size(); ++i) std::fprintf(f_, ",%.17g", r.state[i]);
+    for (int i = 0; i < r.displayed.size(); ++i) std::fprintf(f_, ",%.17g", r.displayed[i]);
+    std::fputc('\n', f_);
+  }
+  bool close() {
+    const bool ok = std::ferror(f_) == 0;
+    return (std::fclose(std::exchange(f_, nullptr)) == 0) && ok;
+  }
+
+ private:
+  std::FILE* f_;
+};
+
+int runSimulate(const SimulateArgs& a) {
+  const sim::TrialConfig c = buildTrialConfig(a.trial);
+  const sim::ResolvedTrial r = sim::resolve(c);
+  sim::Simulation s(r.plant, r.spec);
+  const sim::Plant& p = s.plant();
+  std::unique_ptr<SeriesCsv> csv;
+  if (!a.out.empty()) csv = std::make_unique<SeriesCsv>(a.out, p);
+
+  // The state hash covers every state of the run, in order, as raw IEEE doubles.
+  data::Sha256 hash;
+  const int width = p.stateSize();
+  sim::State max_abs = sim::State::Zero(width);
+  const auto steps = static_cast<std::int64_t>(std::llround(c.duration / c.dt));
+  for (std::int64_t k = 0; k < steps && s.failure() == nullptr; ++k) {
+    const sim::StepRecord& rec = s.stepModel();
+    hash.update(rec.state.data(), sizeof(double) * width);
+    max_abs = max_abs.cwiseMax(rec.state.cwiseAbs());
+    if (csv) csv->row(rec);
+  }
+  const sim::State& fin = s.state();
+  hash.update(fin.data(), sizeof(double) * width);
+  max_abs = max_abs.cwiseMax(fin.cwiseAbs());
+  if (csv && !csv->close()) throw UsageError("--out", "writing '" + a.out + "' failed");
+
+  const bool fell = s.failure() != nullptr;
+  const double survived = fell ? s.failureTime() : s.time();
+  nlohmann::ordered_json j;
+  j["outcome"] = fell ? "fell" : "survived";
+  j["survived_s"] = survived;
+  j["steps"] = s.stepIndex();
+  j["reason"] = fell ? s.failure() : "";
+  j["plant"] = std::string(sim::plantName(c.plant));
+  j["actuation"] = std::string(sim::actuationName(c.plant, c.actuation));
+  if (!a.trial.model.empty()) j["model"] = a.trial.model;
+  j["delay_s"] = c.reaction_delay;
+  j["visual_delay_s"] = c.visual_delay;
+  j["kernel"] = sim::formatKernel(c.kernel);
+  j["seed"] = c.seed;
+  for (const auto& [name, value] : sim::listGains(p, c.actuation, r.spec.model->gains)) {
+    j["gains"][name] = value;
+  }
+  for (int i = 0; i < width; ++i) {
+    j["final_state"][p.stateName(i)] = fin[i];
+    j["max_abs"][p.stateName(i)] = max_abs[i];
+  }
+  j["state_hash"] = hash.hex();
+  if (a.json) {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << "simulated " << j["plant"].get<std::string>() << " under "
+              << j["actuation"].get<std::string>() << " control, delay " << c.reaction_delay
+              << " s (" << j["kernel"].get<std::string>() << "), seed " << c.seed << '\n';
+    if (fell) {
+      std::cout << "outcome: fell after " << survived << " s (" << s.failure() << ")\n";
+    } else {
+      std::cout << "outcome: survived " << survived << " s (" << s.stepIndex() << " steps)\n";
+    }
+    std::cout << "final state:";
+    for (int i = 0; i < width; ++i) std::cout << ' ' << p.stateName(i) << '=' << fin[i];
+    std::cout << "\nmax |state|:";
+    for (int i = 0; i < width; ++i) std::cout << ' ' << p.stateName(i) << '=' << max_abs[i];
+    std::cout << "\nstate hash: " << j["state_hash"].get<std::string>() << '\n';
+    if (!a.out.empty()) std::cout << "time series: " << a.out << '\n';
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addSimulateCommand(CLI::App& root, int& exit_code) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "simulate", "Run one trial with the model subject (delayed PD), headless, as fast as possible");
+  addTrialOptions(*cmd, args->trial);
+  cmd->add_option("--out", args->out,
+                  "write the time series CSV (t, input, mv_cmd, mv, state, perceived state)");
+  cmd->add_flag("--json", args->json, "print one JSON object instead of the summary");
+  cmd->footer("\n" + modelCatalog());
+  cmd->callback([args, &exit_code] { exit_code = runSimulate(*args); });
+}
+
+}  // namespace balance::app

@@ -1,0 +1,48 @@
+// balancelab: one binary, subcommands (see README.md, "Command line").
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/cli_util.h"
+#include "app/commands.h"
+#include "app/version.h"
+#include "sim/spec_error.h"
+
+int main(int argc, char** argv) {
+  using namespace balance::app;
+  CLI::App app{"balancelab " + std::string(kVersion) +
+               ": human balancing experiments (ball and pendulum-cart on a see-saw, stick on a "
+               "cart, reaction-wheel pendulum) with imposed feedback delays"};
+  app.set_version_flag("--version", std::string(kVersion) + " (" + kGitRevision + ")");
+  app.require_subcommand(0, 1);
+  int exit_code = 0;
+  addSimulateCommand(app, exit_code);
+
+  const auto command = [&] {
+    const auto subs = app.get_subcommands();
+    return subs.empty() ? std::string("balancelab") : "balancelab " + subs.front()->get_name();
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << command() << ": " << e.what() << " (see --help)\n";
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << command() << ": " << e.what() << '\n';
+    return kExitUsage;
+  } catch (const balance::sim::SpecError& e) {
+    std::cerr << command() << ": " << e.what() << '\n';
+    return kExitUsage;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cout << app.help();
+    return 0;
+  }
+  return exit_code;
+}

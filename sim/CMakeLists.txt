@@ -1,0 +1,30 @@
+# balance_sim: the physics and the control theory. Links Eigen only; never reads a clock,
+# never does I/O.
+add_library(balance_sim STATIC
+  actuation.cpp
+  ball_beam.cpp
+  delay_kernel.cpp
+  delay_line.cpp
+  gains.cpp
+  input_path.cpp
+  lag_chain.cpp
+  lagrangian.cpp
+  model_code.cpp
+  pendulum_cart_beam.cpp
+  plant.cpp
+  plant_registry.cpp
+  reaction_wheel_pendulum.cpp
+  simulation.cpp
+  stick_cart.cpp
+  subject_model.cpp
+  trial_config.cpp
+  analysis/characteristic.cpp
+  analysis/multiple_root.cpp
+  analysis/polynomial.cpp
+  analysis/root_count.cpp
+)
+target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(balance_sim PUBLIC Eigen3::Eigen)
+# Bit-identical replay: no fused multiply-add contraction, no fast-math.
+target_compile_options(balance_sim PRIVATE -ffp-contract=off)
+balance_warnings(balance_sim)

@@ -1,0 +1,116 @@
+#include "sim/pendulum_cart_beam.h"
+
+#include <array>
+#include <cmath>
+
+namespace balance::sim {
+
+namespace {
+constexpr std::array<CoordinateInfo, 3> kCoords{{
+    {"x", "m", "cart position along the beam from the pivot"},
+    {"psi", "rad", "see-saw angle from horizontal, counterclockwise"},
+    {"phi", "rad", "pendulum angle from the beam's normal (relative), counterclockwise"},
+}};
+}  // namespace
+
+PendulumCartBeam::PendulumCartBeam(const Params& p)
+    : p_(p), theta1_(p.m1 * p.l1 * p.l1 / 12.0) {}
+
+std::span<const CoordinateInfo> PendulumCartBeam::coordinates() const { return kCoords; }
+
+DofMat PendulumCartBeam::massMatrix(const DofVec& q) const {
+  const double x = q[0], phi = q[2];
+  const double Mt = p_.m2 + p_.m3, c = 0.5 * p_.m3 * p_.l3, J3 = p_.m3 * p_.l3 * p_.l3 / 3.0;
+  const double cphi = std::cos(phi), sphi = std::sin(phi);
+  DofMat M(3, 3);
+  M(0, 0) = Mt;
+  M(0, 1) = M(1, 0) = -c * cphi;
+  M(0, 2) = M(2, 0) = -c * cphi;
+  M(1, 1) = Mt * x * x + theta1_ + J3 - 2.0 * c * x * sphi;
+  M(1, 2) = M(2, 1) = J3 - c * x * sphi;
+  M(2, 2) = J3;
+  return M;
+}
+
+void PendulumCartBeam::massMatrixDerivatives(const DofVec& q, DofMat* dM) const {
+  const double x = q[0], phi = q[2];
+  const double Mt = p_.m2 + p_.m3, c = 0.5 * p_.m3 * p_.l3;
+  const double cphi = std::cos(phi), sphi = std::sin(phi);
+  // d/dx
+  dM[0] = DofMat::Zero(3, 3);
+  dM[0](1, 1) = 2.0 * Mt * x - 2.0 * c * sphi;
+  dM[0](1, 2) = dM[0](2, 1) = -c * sphi;
+  // d/dpsi: M does not depend on psi
+  dM[1] = DofMat::Zero(3, 3);
+  // d/dphi
+  dM[2] = DofMat::Zero(3, 3);
+  dM[2](0, 1) = dM[2](1, 0) = c * sphi;
+  dM[2](0, 2) = dM[2](2, 0) = c * sphi;
+  dM[2](1, 1) = -2.0 * c * x * cphi;
+  dM[2](1, 2) = dM[2](2, 1) = -c * x * cphi;
+}
+
+double PendulumCartBeam::potential(const DofVec& q) const {
+  const double Mt = p_.m2 + p_.m3, c = 0.5 * p_.m3 * p_.l3;
+  return Mt * p_.g * q[0] * std::sin(q[1]) + c * p_.g * std::cos(q[1] + q[2]);
+}
+
+DofVec PendulumCartBeam::potentialGradient(const DofVec& q) const {
+  const double Mt = p_.m2 + p_.m3, c = 0.5 * p_.m3 * p_.l3;
+  const double s_tilt = std::sin(q[1] + q[2]);
+  DofVec g(3);
+  g[0] = Mt * p_.g * std::sin(q[1]);
+  g[1] = Mt * p_.g * q[0] * std::cos(q[1]) - c * p_.g * s_tilt;
+  g[2] = -c * p_.g * s_tilt;
+  return g;
+}
+
+DofVec PendulumCartBeam::effortDirection() const {
+  DofVec b(3);
+  b << 0.0, -1.0, 0.0;  // paper 000 eq. 31: Q* = (0, -Q, 0)
+  return b;
+}
+
+// Paper 000 eq. 32 and 33.
+LinearPlant PendulumCartBeam::linearization() const {
+  const double m1 = p_.m1, m2 = p_.m2, m3 = p_.m3, l1 = p_.l1, l3 = p_.l3, g = p_.g;
+  LinearPlant lin;
+  lin.M0.resize(3, 3);
+  lin.M0 << m2 + m3, -l3 * m3 / 2, -l3 * m3 / 2,                          //
+      -l3 * m3 / 2, (l1 * l1 * m1 + 4 * l3 * l3 * m3) / 12, l3 * l3 * m3 / 3,  //
+      -l3 * m3 / 2, l3 * l3 * m3 / 3, l3 * l3 * m3 / 3;
+  lin.S0.resize(3, 3);
+  lin.S0 << 0, g * (m2 + m3), 0,                             //
+      g * (m2 + m3), -0.5 * g * l3 * m3, -0.5 * g * l3 * m3,  //
+      0, -0.5 * g * l3 * m3, -0.5 * g * l3 * m3;
+  lin.b = effortDirection();
+  return lin;
+}
+
+const char* PendulumCartBeam::failure(const State& s) const {
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(s[i])) return "state is not finite";
+  }
+  if (std::abs(s[1] + s[2]) > p_.phi_max) return "pendulum fell";
+  if (std::abs(s[0]) > p_.x_max) return "cart left the beam";
+  if (std::abs(s[1]) > p_.psi_max) return "see-saw hit its stop";
+  return nullptr;
+}
+
+std::vector<ParamInfo> PendulumCartBeam::params() const {
+  return {
+      {"m1", "kg", "see-saw mass (paper 000)", p_.m1},
+      {"l1", "m", "see-saw length, pivot at its centre (paper 000)", p_.l1},
+      {"m2", "kg", "cart mass (paper 000)", p_.m2},
+      {"m3", "kg", "pendulum (uniform rod) mass (paper 000 sec. 4.1)", p_.m3},
+      {"l3", "m", "pendulum length (paper 000 sec. 4.1)", p_.l3},
+      {"g", "m/s^2", "gravitational acceleration", p_.g},
+      {"x_max", "m", "failure when |x| exceeds it (default l1/2: the cart leaves the beam)",
+       p_.x_max},
+      {"psi_max", "rad", "see-saw stop: failure when |psi| exceeds it", p_.psi_max},
+      {"phi_max", "rad", "failure when the pendulum's tilt from vertical |psi + phi| exceeds it",
+       p_.phi_max},
+  };
+}
+
+}  // namespace balance::sim

@@ -1,0 +1,227 @@
+#include "sim/simulation.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sim/spec_error.h"
+
+namespace balance::sim {
+
+namespace {
+
+// History kept beyond the longest delay, so a renderer can read a little further back.
+constexpr double kExtraHistorySeconds = 0.5;
+
+void requireFinite(double v, double lo, const char* what, const char* unit) {
+  if (!std::isfinite(v) || v < lo) {
+    throw SpecError(std::string(what) + " must be a finite number >= " + std::to_string(lo) +
+                    " " + unit);
+  }
+}
+
+}  // namespace
+
+Simulation::Simulation(std::shared_ptr<const Plant> plant, const SimulationSpec& spec)
+    : plant_(std::move(plant)),
+      spec_(spec),
+      n_(plant_->dof()),
+      order_(kinematicOrder(spec.actuation)),
+      driven_(order_ >= 0 ? plant_->drivenCoordinate() : -1),
+      b_(plant_->effortDirection()),
+      actuator_(spec.actuator, spec.dt > 0 ? spec.dt : 1.0),
+      history_(1, 1),
+      visual_steps_(0),
+      reaction_steps_(0),
+      rng_(spec.model ? spec.model->seed : 0) {
+  if (!std::isfinite(spec_.dt) || spec_.dt <= 0.0 || spec_.dt > 0.1) {
+    throw SpecError("physics step dt must be in (0, 0.1] s");
+  }
+  const auto supported = supportedActuations(plant_->kind());
+  if (std::find(supported.begin(), supported.end(), spec_.actuation) == supported.end()) {
+    throw SpecError("this plant cannot be driven by " +
+                    std::string(actuationName(plant_->kind(), spec_.actuation)));
+  }
+  requireFinite(spec_.visual_delay, 0.0, "visual delay", "s");
+  if (!std::isfinite(spec_.mapping.gain)) throw SpecError("input gain must be finite");
+  if (!(spec_.mapping.dead_zone >= 0.0 && spec_.mapping.dead_zone < 1.0)) {
+    throw SpecError("dead zone must be in [0, 1) (a fraction of the input range)");
+  }
+  const int width = 2 * n_;
+  if (spec_.initial.size() == 0) spec_.initial = State::Zero(width);
+  if (spec_.initial.size() != width) {
+    throw SpecError("initial state has " + std::to_string(spec_.initial.size()) +
+                    " components; this plant has " + std::to_string(width));
+  }
+  for (int i = 0; i < width; ++i) {
+    if (!std::isfinite(spec_.initial[i])) throw SpecError("initial state is not finite");
+  }
+  visual_steps_ = spec_.visual_delay / spec_.dt;
+  bool gamma = false;
+
+  if (spec_.model) {
+    const auto& m = *spec_.model;
+    requireFinite(m.reaction_delay, 0.0, "reaction delay", "s");
+    requireFinite(m.motor_noise, 0.0, "motor noise", "(mv units)");
+    for (double th : m.threshold) requireFinite(th, 0.0, "perception threshold", "");
+    if (m.motor_noise > 0.0) {
+      const double steps = m.noise_period / spec_.dt;
+      if (!std::isfinite(steps) || steps < 0.5 || std::abs(steps - std::round(steps)) > 1e-6) {
+        throw SpecError("noise period must be a positive multiple of the physics step");
+      }
+      noise_steps_ = static_cast<int>(std::round(steps));
+    }
+    if (m.kernel.kind == DelayKernel::Kind::Gamma) {
+      if (m.kernel.n < 1) throw SpecError("gamma kernel order n must be >= 1 (gamma:n)");
+      if (m.reaction_delay <= 0.0) throw SpecError("a gamma kernel needs a delay > 0");
+      gamma = true;
+    } else {
+      reaction_steps_ = m.reaction_delay / spec_.dt;
+    }
+  }
+
+  const double longest = visual_steps_ + reaction_steps_;
+  const int capacity = static_cast<int>(std::ceil(longest)) + 3 +
+                       static_cast<int>(std::ceil(kExtraHistorySeconds / spec_.dt));
+  history_ = DelayLine(width, capacity);
+
+  if (gamma) {
+    chain_.emplace(spec_.model->kernel.n, spec_.model->reaction_delay, spec_.dt, width);
+    chain_->reset(spec_.initial);
+  }
+
+  x_ = spec_.initial;
+  history_.reset(x_);
+  history_.push(x_);
+  actuator_.reset();
+  failure_ = plant_->failure(x_);
+  if (failure_) failure_time_ = 0.0;
+}
+
+const StepRecord& Simulation::step(double u) {
+  if (spec_.model) throw SpecError("step(u) called on a simulation with a model subject");
+  return advance(u, mapInput(spec_.mapping, u));
+}
+
+const StepRecord& Simulation::stepModel() {
+  if (!spec_.model) throw SpecError("stepModel() called on a simulation without a model subject");
+  const double mv_cmd = modelCommand();
+  const double gain = spec_.mapping.gain;
+  return advance(gain != 0.0 ? mv_cmd / gain : mv_cmd, mv_cmd);
+}
+
+const StepRecord& Simulation::stepCommanded(double mv_cmd, double input) {
+  return advance(input, mv_cmd);
+}
+
+double Simulation::modelCommand() {
+  const auto& m = *spec_.model;
+  const int width = 2 * n_;
+  State y(width);
+  if (chain_) {
+    y = chain_->output();
+  } else {
+    y = history_.readStepsAgo(visual_steps_ + reaction_steps_, spec_.visual_interpolation);
+  }
+  double mv = pdLaw(m, y, n_);
+  if (m.motor_noise > 0.0) {
+    if (k_ % noise_steps_ == 0) noise_ = m.motor_noise * rng_.normal();
+    mv += noise_;
+  }
+  return mv;
+}
+
+State Simulation::displayedAt(double t) const {
+  return history_.readAt(t - spec_.visual_delay, spec_.dt, spec_.visual_interpolation);
+}
+
+const StepRecord& Simulation::advance(double input, double mv_cmd) {
+  rec_.step = k_;
+  rec_.t = time();
+  rec_.state = x_;
+  rec_.displayed = history_.readStepsAgo(visual_steps_, spec_.visual_interpolation);
+  rec_.input = input;
+  rec_.mv_cmd = mv_cmd;
+  rec_.mv = actuator_.apply(k_, mv_cmd);
+
+  integrate(rec_.mv);
+  ++k_;
+  history_.push(x_);
+  if (chain_) {
+    chain_->step(rec_.displayed, history_.readStepsAgo(visual_steps_, spec_.visual_interpolation));
+  }
+  if (failure_ == nullptr) {
+    failure_ = plant_->failure(x_);
+    if (failure_ != nullptr) failure_time_ = time();
+  }
+  return rec_;
+}
+
+State Simulation::derivative(const State& y, double mv, double driven_accel) const {
+  const DofVec q = y.head(n_);
+  const DofVec qd = y.tail(n_);
+  const DofVec F = plant_->freeForces(q, qd);
+  const DofMat M = plant_->massMatrix(q);
+  DofVec qdd(n_);
+  if (order_ < 0) {
+    qdd = Eigen::LLT<DofMat>(M).solve(F + b_ * mv);
+  } else {
+    int free_idx[kMaxDof];
+    int nf = 0;
+    for (int i = 0; i < n_; ++i) {
+      if (i != driven_) free_idx[nf++] = i;
+    }
+    DofMat Mff(nf, nf);
+    DofVec rhs(nf);
+    for (int a = 0; a < nf; ++a) {
+      rhs[a] = F[free_idx[a]] - M(free_idx[a], driven_) * driven_accel;
+      for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_idx[a], free_idx[b]);
+    }
+    const DofVec sol = Eigen::LLT<DofMat>(Mff).solve(rhs);
+    qdd[driven_] = driven_accel;
+    for (int a = 0; a < nf; ++a) qdd[free_idx[a]] = sol[a];
+  }
+  State dy(2 * n_);
+  dy.head(n_) = qd;
+  dy.tail(n_) = qdd;
+  return dy;
+}
+
+void Simulation::integrate(double mv) {
+  const double dt = spec_.dt;
+  double accel = 0.0;
+  if (order_ == 2) {
+    accel = mv;
+  } else if (order_ >= 0) {
+    const double v_new = order_ == 1 ? mv : (mv - x_[driven_]) / dt;
+    const double jump = v_new - x_[n_ + driven_];
+    if (jump != 0.0) {
+      // Impulsive response of the free coordinates: M_ff dqdot_f = -M_fc jump.
+      const DofMat M = plant_->massMatrix(x_.head(n_));
+      int free_idx[kMaxDof];
+      int nf = 0;
+      for (int i = 0; i < n_; ++i) {
+        if (i != driven_) free_idx[nf++] = i;
+      }
+      DofMat Mff(nf, nf);
+      DofVec rhs(nf);
+      for (int a = 0; a < nf; ++a) {
+        rhs[a] = -M(free_idx[a], driven_) * jump;
+        for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_idx[a], free_idx[b]);
+      }
+      const DofVec dqd = Eigen::LLT<DofMat>(Mff).solve(rhs);
+      for (int a = 0; a < nf; ++a) x_[n_ + free_idx[a]] += dqd[a];
+      x_[n_ + driven_] = v_new;
+    }
+  }
+  // Classical RK4 with the mv held over the step.
+  const State k1 = derivative(x_, mv, accel);
+  const State k2 = derivative(x_ + (0.5 * dt) * k1, mv, accel);
+  const State k3 = derivative(x_ + (0.5 * dt) * k2, mv, accel);
+  const State k4 = derivative(x_ + dt * k3, mv, accel);
+  x_ += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  if (order_ == 0) x_[driven_] = mv;  // the see-saw (or base) has reached the commanded value
+}
+
+}  // namespace balance::sim

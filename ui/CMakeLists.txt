@@ -1,0 +1,1 @@
+# balance_ui: renderer, window, input devices, ImGui console (issue 6).
