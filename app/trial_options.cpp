@@ -81,7 +81,13 @@ sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
     c.plant = named("--plant", [&] { return sim::parsePlantName(o.plant); });
     if (o.actuation.empty()) {
       const auto schemes = sim::supportedActuations(c.plant);
-      if (schemes.size() != 1) throw UsageError("--actuation", "required for this plant");
+      if (schemes.size() != 1) {
+        std::string accepted;
+        for (sim::Actuation a : schemes) {
+          accepted += (accepted.empty() ? "" : ", ") + std::string(sim::actuationName(c.plant, a));
+        }
+        throw UsageError("--actuation", "required for " + o.plant + "; accepted: " + accepted);
+      }
       c.actuation = schemes.front();
     } else {
       c.actuation = named("--actuation", [&] { return sim::parseActuation(c.plant, o.actuation); });

@@ -65,6 +65,42 @@ DofVec PendulumCartBeam::potentialGradient(const DofVec& q) const {
   return g;
 }
 
+// The same M, h and dV/dq as massMatrix, massMatrixDerivatives and potentialGradient, with
+// each sine and cosine computed once (this is the simulator's hot path).
+void PendulumCartBeam::dynamics(const DofVec& q, const DofVec& qd, DofMat& M, DofVec& F) const {
+  const double x = q[0];
+  const double Mt = p_.m2 + p_.m3, c = 0.5 * p_.m3 * p_.l3, J3 = p_.m3 * p_.l3 * p_.l3 / 3.0;
+  const double cphi = std::cos(q[2]), sphi = std::sin(q[2]);
+  const double cpsi = std::cos(q[1]), spsi = std::sin(q[1]);
+  const double s_tilt = spsi * cphi + cpsi * sphi;  // sin(psi + phi)
+  M.resize(3, 3);
+  M(0, 0) = Mt;
+  M(0, 1) = M(1, 0) = -c * cphi;
+  M(0, 2) = M(2, 0) = -c * cphi;
+  M(1, 1) = Mt * x * x + theta1_ + J3 - 2.0 * c * x * sphi;
+  M(1, 2) = M(2, 1) = J3 - c * x * sphi;
+  M(2, 2) = J3;
+  // h from the nonzero entries of dM/dx and dM/dphi (sim/lagrangian.h), expanded:
+  //   dM/dx:   (1,1) = 2 Mt x - 2 c sphi, (1,2) = (2,1) = -c sphi
+  //   dM/dphi: (0,1) = (0,2) = c sphi (and symmetric), (1,1) = -2 c x cphi, (1,2) = -c x cphi
+  const double xd = qd[0], psid = qd[1], phid = qd[2];
+  const double ax11 = 2.0 * Mt * x - 2.0 * c * sphi, ax12 = -c * sphi;
+  const double ap01 = c * sphi, ap11 = -2.0 * c * x * cphi, ap12 = -c * x * cphi;
+  // v_x = dM/dx qd, v_phi = dM/dphi qd
+  const double vx1 = ax11 * psid + ax12 * phid, vx2 = ax12 * psid;
+  const double vp0 = ap01 * (psid + phid), vp1 = ap01 * xd + ap11 * psid + ap12 * phid,
+               vp2 = ap01 * xd + ap12 * psid;
+  const double qvx = psid * vx1 + phid * vx2;
+  const double qvp = xd * vp0 + psid * vp1 + phid * vp2;
+  const double h0 = phid * vp0 - 0.5 * qvx;
+  const double h1 = xd * vx1 + phid * vp1;
+  const double h2 = xd * vx2 + phid * vp2 - 0.5 * qvp;
+  F.resize(3);
+  F[0] = -h0 - Mt * p_.g * spsi;
+  F[1] = -h1 - (Mt * p_.g * x * cpsi - c * p_.g * s_tilt);
+  F[2] = -h2 + c * p_.g * s_tilt;
+}
+
 DofVec PendulumCartBeam::effortDirection() const {
   DofVec b(3);
   b << 0.0, -1.0, 0.0;  // paper 000 eq. 31: Q* = (0, -Q, 0)

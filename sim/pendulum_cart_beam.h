@@ -43,6 +43,7 @@ class PendulumCartBeam final : public Plant {
   void massMatrixDerivatives(const DofVec& q, DofMat* dM) const override;
   double potential(const DofVec& q) const override;
   DofVec potentialGradient(const DofVec& q) const override;
+  void dynamics(const DofVec& q, const DofVec& qdot, DofMat& M, DofVec& F) const override;
   DofVec effortDirection() const override;
   int drivenCoordinate() const override { return 1; }  // psi
   LinearPlant linearization() const override;

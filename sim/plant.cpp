@@ -17,6 +17,11 @@ DofVec Plant::freeForces(const DofVec& q, const DofVec& qdot) const {
   return -velocityTerms(dM, dof(), qdot) - potentialGradient(q);
 }
 
+void Plant::dynamics(const DofVec& q, const DofVec& qdot, DofMat& M, DofVec& F) const {
+  M = massMatrix(q);
+  F = freeForces(q, qdot);
+}
+
 int Plant::coordinateIndex(std::string_view name) const {
   const auto c = coordinates();
   for (int i = 0; i < static_cast<int>(c.size()); ++i) {

@@ -72,6 +72,11 @@ class Plant {
 
   virtual std::vector<ParamInfo> params() const = 0;
 
+  // M(q) and the unforced generalized forces -h(q, qdot) - dV/dq together: what one
+  // evaluation of the equations of motion needs. The default assembles them from the pieces
+  // above; a plant may override it to share trigonometry (tested equal to the pieces).
+  virtual void dynamics(const DofVec& q, const DofVec& qdot, DofMat& M, DofVec& F) const;
+
   // Total mechanical energy T + V (J).
   double energy(const State& s) const;
   // Unforced generalized acceleration terms: -h(q, qdot) - dV/dq.

@@ -1,10 +1,10 @@
 #include "sim/simulation.h"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "sim/small_solve.h"
 #include "sim/spec_error.h"
 
 namespace balance::sim {
@@ -161,11 +161,12 @@ const StepRecord& Simulation::advance(double input, double mv_cmd) {
 State Simulation::derivative(const State& y, double mv, double driven_accel) const {
   const DofVec q = y.head(n_);
   const DofVec qd = y.tail(n_);
-  const DofVec F = plant_->freeForces(q, qd);
-  const DofMat M = plant_->massMatrix(q);
+  DofMat M;
+  DofVec F;
+  plant_->dynamics(q, qd, M, F);
   DofVec qdd(n_);
   if (order_ < 0) {
-    qdd = Eigen::LLT<DofMat>(M).solve(F + b_ * mv);
+    qdd = solveSpd(M, F + b_ * mv);
   } else {
     int free_idx[kMaxDof];
     int nf = 0;
@@ -178,7 +179,7 @@ State Simulation::derivative(const State& y, double mv, double driven_accel) con
       rhs[a] = F[free_idx[a]] - M(free_idx[a], driven_) * driven_accel;
       for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_idx[a], free_idx[b]);
     }
-    const DofVec sol = Eigen::LLT<DofMat>(Mff).solve(rhs);
+    const DofVec sol = solveSpd(Mff, rhs);
     qdd[driven_] = driven_accel;
     for (int a = 0; a < nf; ++a) qdd[free_idx[a]] = sol[a];
   }
@@ -210,7 +211,7 @@ void Simulation::integrate(double mv) {
         rhs[a] = -M(free_idx[a], driven_) * jump;
         for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_idx[a], free_idx[b]);
       }
-      const DofVec dqd = Eigen::LLT<DofMat>(Mff).solve(rhs);
+      const DofVec dqd = solveSpd(Mff, rhs);
       for (int a = 0; a < nf; ++a) x_[n_ + free_idx[a]] += dqd[a];
       x_[n_ + driven_] = v_new;
     }

@@ -15,3 +15,6 @@ endfunction()
 
 add_subdirectory(sim)
 add_subdirectory(app)
+if(BALANCE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -51,7 +51,7 @@ const Case kCases[] = {
     {PlantKind::BallBeam, Actuation::Position, 0.05,
      "a0fd752cc61dc0bfc2309e063deba40e4dd90d139ef7afd5843a78c2b0598a61"},
     {PlantKind::PendulumCartBeam, Actuation::Acceleration, 0.5,
-     "65960e421795a4ec5eaaa0d41053281aead028d488fcbfc745c02984297e4b63"},
+     "c7f7e9fce9fb095014db3cdbd9551a6504baacbbf7abc754db33787813232c09"},
     {PlantKind::StickCart, Actuation::Velocity, 0.2,
      "9b118141d754efee7f07d453c7fff0694a982925a382537c4ca77457d807096a"},
     {PlantKind::ReactionWheel, Actuation::Effort, 0.01,

@@ -125,3 +125,24 @@ TEST(PendulumCartBeam, FailurePredicate) {
 
 }  // namespace
 }  // namespace balance::sim
+
+namespace balance::sim {
+namespace {
+
+// The fused hot-path evaluation equals the Lagrangian pieces it was expanded from.
+TEST(PendulumCartBeam, FusedDynamicsEqualsThePieces) {
+  const PendulumCartBeam p{PendulumCartBeam::Params{}};
+  DofVec q(3), qd(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    q << 0.3 * std::sin(trial), 0.2 * std::cos(3.0 * trial), 1.7 * std::sin(0.7 * trial);
+    qd << 1.1 * std::cos(trial), -0.9 * std::sin(2.0 * trial), 2.3 * std::cos(1.3 * trial);
+    DofMat M;
+    DofVec F;
+    p.dynamics(q, qd, M, F);
+    EXPECT_LT((M - p.massMatrix(q)).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((F - p.freeForces(q, qd)).cwiseAbs().maxCoeff(), 1e-13);
+  }
+}
+
+}  // namespace
+}  // namespace balance::sim

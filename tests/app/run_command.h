@@ -1,0 +1,48 @@
+#pragma once
+// Runs the real balancelab binary (path from CMake) and captures stdout, stderr and the exit
+// code: the CLI is tested as a user meets it.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace balance::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// `args` is appended to the binary's path as shell words (quote as needed).
+inline CommandResult runBalancelab(const std::string& args) {
+  static int counter = 0;
+  const std::string err_path =
+      ::testing::TempDir() + "balancelab_stderr_" + std::to_string(::getpid()) + "_" +
+      std::to_string(counter++);
+  const std::string cmd = std::string(BALANCELAB_BIN) + " " + args + " 2>" + err_path;
+  CommandResult r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = readFile(err_path);
+  std::remove(err_path.c_str());
+  return r;
+}
+
+}  // namespace balance::testing

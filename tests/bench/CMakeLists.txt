@@ -1,0 +1,5 @@
+# Google Benchmark programs (not run by ctest): speed is measured here, not in unit tests.
+find_package(benchmark REQUIRED)
+add_executable(sim_step_bench sim_step_bench.cpp)
+target_link_libraries(sim_step_bench PRIVATE balance_sim benchmark::benchmark)
+balance_warnings(sim_step_bench)
