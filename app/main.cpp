@@ -6,6 +6,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/version.h"
+#include "data/database_error.h"
 #include "sim/spec_error.h"
 
 int main(int argc, char** argv) {
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
   } catch (const balance::sim::SpecError& e) {
     std::cerr << command() << ": " << e.what() << '\n';
     return kExitUsage;
+  } catch (const balance::data::DatabaseError& e) {
+    std::cerr << command() << ": " << e.what() << '\n';
+    return kExitData;
   }
   if (app.get_subcommands().empty()) {
     std::cout << app.help();

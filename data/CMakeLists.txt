@@ -1,8 +1,28 @@
-# balance_data: the trial database (SQLite) and its exports.
+# balance_data: the trial database (SQLite): schema, writer thread, reader, export, merge,
+# replay. Implements protocols::TrialSink.
 find_package(OpenSSL REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+# data/schema.sql is compiled in as a string (re-run CMake when it changes).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql BALANCE_SCHEMA_SQL)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS schema.sql)
+configure_file(schema_sql.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/data/schema_sql.h @ONLY)
+
 add_library(balance_data STATIC
+  database.cpp
   digest.cpp
+  recovery.cpp
+  sqlite_db.cpp
+  sqlite_sink.cpp
+  store_writer.cpp
+  trial_config_json.cpp
+  trial_row.cpp
+  trial_store.cpp
+  writer_lock.cpp
 )
-target_include_directories(balance_data PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(balance_data PUBLIC balance_sim PRIVATE OpenSSL::Crypto)
+target_include_directories(balance_data PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(balance_data PUBLIC balance_sim balance_protocols Threads::Threads
+                      PRIVATE OpenSSL::Crypto SQLite::SQLite3 nlohmann_json::nlohmann_json)
 balance_warnings(balance_data)

@@ -15,6 +15,7 @@ endfunction()
 
 add_subdirectory(sim)
 add_subdirectory(app)
+add_subdirectory(data)
 if(BALANCE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

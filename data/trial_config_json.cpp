@@ -1,0 +1,171 @@
+#include "data/trial_config_json.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "data/trial_row.h"
+#include "sim/spec_error.h"
+
+namespace balance::data {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+double toNumber(const Json& j, const std::string& key) {
+  if (j.is_number()) return j.get<double>();
+  if (j.is_string()) {
+    const auto s = j.get<std::string>();
+    if (s == "inf") return INFINITY;
+    if (s == "-inf") return -INFINITY;
+    if (s == "nan") return NAN;
+  }
+  throw ConfigJsonError("trial config: '" + key + "' must be a number (or \"inf\", \"-inf\", \"nan\")");
+}
+
+Json namedValues(const sim::NamedValues& v) {
+  Json a = Json::array();
+  for (const auto& [name, value] : v) a.push_back(Json::array({name, number(value)}));
+  return a;
+}
+
+sim::NamedValues toNamedValues(const Json& j, const std::string& key) {
+  if (!j.is_array()) throw ConfigJsonError("trial config: '" + key + "' must be a list of [name, value] pairs");
+  sim::NamedValues out;
+  for (const auto& p : j) {
+    if (!p.is_array() || p.size() != 2 || !p[0].is_string()) {
+      throw ConfigJsonError("trial config: '" + key + "' must be a list of [name, value] pairs");
+    }
+    out.emplace_back(p[0].get<std::string>(), toNumber(p[1], key));
+  }
+  return out;
+}
+
+std::string toText(const Json& j, const std::string& key) {
+  if (!j.is_string()) throw ConfigJsonError("trial config: '" + key + "' must be a string");
+  return j.get<std::string>();
+}
+
+bool toBool(const Json& j, const std::string& key) {
+  if (!j.is_boolean()) throw ConfigJsonError("trial config: '" + key + "' must be true or false");
+  return j.get<bool>();
+}
+
+// Calls f(key, value) for each member, rejecting keys not in `known`.
+template <typename F>
+void members(const Json& obj, const std::string& where, std::initializer_list<const char*> known,
+             F&& f) {
+  if (!obj.is_object()) throw ConfigJsonError("trial config: '" + where + "' must be an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || it.key() == k;
+    if (!ok) {
+      std::string accepted;
+      for (const char* k : known) accepted += (accepted.empty() ? "" : ", ") + std::string(k);
+      throw ConfigJsonError("trial config: unknown key '" + it.key() + "' in " + where +
+                            "; accepted: " + accepted);
+    }
+    f(it.key(), it.value());
+  }
+}
+
+}  // namespace
+
+std::string trialConfigToJson(const sim::TrialConfig& c) {
+  Json j;
+  j["plant"] = std::string(sim::plantName(c.plant));
+  j["params"] = namedValues(c.params);
+  j["actuation"] = std::string(sim::actuationName(c.plant, c.actuation));
+  j["dt"] = number(c.dt);
+  j["duration"] = number(c.duration);
+  j["visual_delay"] = number(c.visual_delay);
+  j["visual_interpolation"] = interpolationName(c.visual_interpolation);
+  j["mapping"] = {{"gain", number(c.mapping.gain)}, {"dead_zone", number(c.mapping.dead_zone)}};
+  j["actuator"] = {{"saturation", number(c.actuator.saturation)},
+                   {"quantum", number(c.actuator.quantum)},
+                   {"sampling_period", number(c.actuator.sampling_period)},
+                   {"motor_delay", number(c.actuator.motor_delay)}};
+  j["model_subject"] = c.model_subject;
+  j["gains"] = namedValues(c.gains);
+  j["reaction_delay"] = number(c.reaction_delay);
+  j["kernel"] = sim::formatKernel(c.kernel);
+  j["thresholds"] = namedValues(c.thresholds);
+  j["motor_noise"] = number(c.motor_noise);
+  j["noise_period"] = number(c.noise_period);
+  j["seed"] = c.seed;
+  j["initial"] = namedValues(c.initial);
+  return j.dump();
+}
+
+sim::TrialConfig trialConfigFromJson(const std::string& text) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw ConfigJsonError(std::string("trial config: not valid JSON (") + e.what() + ")");
+  }
+  sim::TrialConfig c;
+  // The plant first: actuation names depend on it.
+  if (j.is_object() && j.contains("plant")) {
+    try {
+      c.plant = sim::parsePlantName(toText(j["plant"], "plant"));
+    } catch (const sim::SpecError& e) {
+      throw ConfigJsonError(std::string("trial config: ") + e.what());
+    }
+  }
+  members(j, "the trial config",
+          {"plant", "params", "actuation", "dt", "duration", "visual_delay",
+           "visual_interpolation", "mapping", "actuator", "model_subject", "gains",
+           "reaction_delay", "kernel", "thresholds", "motor_noise", "noise_period", "seed",
+           "initial"},
+          [&](const std::string& k, const Json& v) {
+            try {
+              if (k == "params") c.params = toNamedValues(v, k);
+              if (k == "actuation") c.actuation = sim::parseActuation(c.plant, toText(v, k));
+              if (k == "dt") c.dt = toNumber(v, k);
+              if (k == "duration") c.duration = toNumber(v, k);
+              if (k == "visual_delay") c.visual_delay = toNumber(v, k);
+              if (k == "visual_interpolation") c.visual_interpolation = parseInterpolation(toText(v, k));
+              if (k == "model_subject") c.model_subject = toBool(v, k);
+              if (k == "gains") c.gains = toNamedValues(v, k);
+              if (k == "reaction_delay") c.reaction_delay = toNumber(v, k);
+              if (k == "kernel") c.kernel = sim::parseKernel(toText(v, k));
+              if (k == "thresholds") c.thresholds = toNamedValues(v, k);
+              if (k == "motor_noise") c.motor_noise = toNumber(v, k);
+              if (k == "noise_period") c.noise_period = toNumber(v, k);
+              if (k == "initial") c.initial = toNamedValues(v, k);
+              if (k == "seed") {
+                if (!v.is_number_unsigned()) {
+                  throw ConfigJsonError("trial config: 'seed' must be an integer from 0 to 2^64-1");
+                }
+                c.seed = v.get<std::uint64_t>();
+              }
+            } catch (const sim::SpecError& e) {
+              throw ConfigJsonError("trial config: '" + k + "': " + e.what());
+            }
+          });
+  if (j.contains("mapping")) {
+    members(j["mapping"], "mapping", {"gain", "dead_zone"}, [&](const std::string& k, const Json& v) {
+      (k == "gain" ? c.mapping.gain : c.mapping.dead_zone) = toNumber(v, "mapping." + k);
+    });
+  }
+  if (j.contains("actuator")) {
+    members(j["actuator"], "actuator", {"saturation", "quantum", "sampling_period", "motor_delay"},
+            [&](const std::string& k, const Json& v) {
+              const double x = toNumber(v, "actuator." + k);
+              if (k == "saturation") c.actuator.saturation = x;
+              if (k == "quantum") c.actuator.quantum = x;
+              if (k == "sampling_period") c.actuator.sampling_period = x;
+              if (k == "motor_delay") c.actuator.motor_delay = x;
+            });
+  }
+  return c;
+}
+
+}  // namespace balance::data

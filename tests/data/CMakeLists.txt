@@ -1,0 +1,3 @@
+find_package(SQLite3 REQUIRED)
+balance_test(data_trial_store_test SOURCES trial_store_test.cpp LIBS balance_data SQLite::SQLite3)
+balance_test(data_trial_config_json_test SOURCES trial_config_json_test.cpp LIBS balance_data)
