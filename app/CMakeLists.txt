@@ -9,6 +9,7 @@ add_library(balance_app STATIC
   catalog.cpp
   cli_util.cpp
   cmd_simulate.cpp
+  session_provenance.cpp
   trial_options.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

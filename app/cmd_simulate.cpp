@@ -11,7 +11,10 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/trial_options.h"
+#include "app/session_provenance.h"
 #include "data/digest.h"
+#include "data/trial_config_json.h"
+#include "data/trial_store.h"
 #include "sim/gains.h"
 #include "sim/model_code.h"
 #include "sim/simulation.h"
@@ -24,7 +27,32 @@ struct SimulateArgs {
   TrialOptions trial;
   std::string out;
   bool json = false;
+  std::string db;                 // record the run as a one-trial session
+  std::string subject = "model";  // its subject code
+  std::string session = "1";      // and session number
 };
+
+// The run as a one-trial session of study "simulate" (provenance: the command line).
+std::unique_ptr<data::TrialStore> openSession(const SimulateArgs& a, const sim::TrialConfig& c,
+                                              std::int64_t& session_id, std::int64_t& trial_id) {
+  auto store = data::openTrialStore(a.db);
+  protocols::SessionInfo info = cliSessionInfo();
+  info.study = "simulate";
+  info.subject = a.subject;
+  info.session_number = static_cast<int>(parseCount(a.session, "--session"));
+  info.protocol_text = commandLine();
+  info.seed = c.seed;
+  info.schedule_json = "[" + data::trialConfigToJson(c) + "]";
+  info.input_source = "model";
+  session_id = store->beginSession(info);
+  protocols::TrialInfo t;
+  t.index = 1;
+  t.block = 1;
+  t.block_name = "simulate";
+  t.config = c;
+  trial_id = store->beginTrial(t);
+  return store;
+}
 
 // Time series writer: one row per physics step, full precision (%.17g round-trips).
 class SeriesCsv {
@@ -66,6 +94,10 @@ int runSimulate(const SimulateArgs& a) {
   const sim::Plant& p = s.plant();
   std::unique_ptr<SeriesCsv> csv;
   if (!a.out.empty()) csv = std::make_unique<SeriesCsv>(a.out, p);
+  std::int64_t session_id = 0;
+  std::int64_t trial_id = 0;
+  std::unique_ptr<data::TrialStore> store;
+  if (!a.db.empty()) store = openSession(a, c, session_id, trial_id);
 
   // The state hash covers every state of the run, in order, as raw IEEE doubles.
   data::Sha256 hash;
@@ -77,6 +109,7 @@ int runSimulate(const SimulateArgs& a) {
     hash.update(rec.state.data(), sizeof(double) * width);
     max_abs = max_abs.cwiseMax(rec.state.cwiseAbs());
     if (csv) csv->row(rec);
+    if (store) store->sample(rec);
   }
   const sim::State& fin = s.state();
   hash.update(fin.data(), sizeof(double) * width);
@@ -85,6 +118,10 @@ int runSimulate(const SimulateArgs& a) {
 
   const bool fell = s.failure() != nullptr;
   const double survived = fell ? s.failureTime() : s.time();
+  if (store) {
+    store->endTrial({fell ? "fell" : "timed_out", survived, fell ? s.failure() : "", ""});
+    store->endSession("completed");
+  }
   nlohmann::ordered_json j;
   j["outcome"] = fell ? "fell" : "survived";
   j["survived_s"] = survived;
@@ -105,6 +142,11 @@ int runSimulate(const SimulateArgs& a) {
     j["max_abs"][p.stateName(i)] = max_abs[i];
   }
   j["state_hash"] = hash.hex();
+  if (store) {
+    j["db"] = a.db;
+    j["session_id"] = session_id;
+    j["trial_id"] = trial_id;
+  }
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
@@ -122,6 +164,10 @@ int runSimulate(const SimulateArgs& a) {
     for (int i = 0; i < width; ++i) std::cout << ' ' << p.stateName(i) << '=' << max_abs[i];
     std::cout << "\nstate hash: " << j["state_hash"].get<std::string>() << '\n';
     if (!a.out.empty()) std::cout << "time series: " << a.out << '\n';
+    if (store) {
+      std::cout << "database: " << a.db << " (session " << session_id << ", trial " << trial_id
+                << ")\n";
+    }
   }
   return 0;
 }
@@ -136,6 +182,12 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--out", args->out,
                   "write the time series CSV (t, input, mv_cmd, mv, state, perceived state)");
   cmd->add_flag("--json", args->json, "print one JSON object instead of the summary");
+  cmd->add_option("--db", args->db,
+                  "record the run in a balancelab database (created if missing) as a one-trial "
+                  "session of study 'simulate'");
+  cmd->add_option("--subject", args->subject, "subject code of that session")->capture_default_str();
+  cmd->add_option("--session", args->session, "session number of that session")
+      ->capture_default_str();
   cmd->footer("\n" + modelCatalog());
   cmd->callback([args, &exit_code] { exit_code = runSimulate(*args); });
 }
