@@ -8,6 +8,8 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 add_library(balance_app STATIC
   catalog.cpp
   cli_util.cpp
+  cmd_export.cpp
+  cmd_replay.cpp
   cmd_simulate.cpp
   session_provenance.cpp
   trial_options.cpp

@@ -9,5 +9,7 @@ class App;
 namespace balance::app {
 
 void addSimulateCommand(CLI::App& root, int& exit_code);
+void addExportCommand(CLI::App& root, int& exit_code);
+void addReplayCommand(CLI::App& root, int& exit_code);
 
 }  // namespace balance::app

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   addSimulateCommand(app, exit_code);
+  addExportCommand(app, exit_code);
+  addReplayCommand(app, exit_code);
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();

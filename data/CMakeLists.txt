@@ -10,13 +10,19 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS schema.sql)
 configure_file(schema_sql.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/data/schema_sql.h @ONLY)
 
 add_library(balance_data STATIC
+  check.cpp
   database.cpp
   digest.cpp
+  export.cpp
+  merge.cpp
   recovery.cpp
+  replay.cpp
   sqlite_db.cpp
   sqlite_sink.cpp
   store_writer.cpp
+  table_writer.cpp
   trial_config_json.cpp
+  trial_reader.cpp
   trial_row.cpp
   trial_store.cpp
   writer_lock.cpp
