@@ -11,10 +11,11 @@ namespace balance::data {
 
 namespace {
 
-// |a - b|, infinite when exactly one is NaN; `same` loses its truth unless the bits agree.
+// |a - b|, infinite when exactly one is NaN; `same` loses its truth unless the bits agree
+// (any two NaNs count as the same: SQLite keeps no NaN payload, it stores NULL).
 double difference(double logged, double replayed, bool& same) {
-  if (std::memcmp(&logged, &replayed, sizeof(double)) != 0) same = false;
   if (std::isnan(logged) && std::isnan(replayed)) return 0.0;
+  if (std::memcmp(&logged, &replayed, sizeof(double)) != 0) same = false;
   if (std::isnan(logged) || std::isnan(replayed)) return INFINITY;
   return std::abs(logged - replayed);
 }
@@ -88,17 +89,15 @@ ReplayReport replayTrial(TrialReader& reader, std::int64_t trial_id, ReplayDrive
     bool same = true;
     for (int i = 0; i < width; ++i) {
       const int col = column[i];
-      const double d = x.has_state[col] ? difference(x.state[col], rec.state[i], same) : INFINITY;
-      if (!x.has_state[col]) same = false;
+      const double logged = x.has_state[col] ? x.state[col] : std::nan("");
+      const double d = difference(logged, rec.state[i], same);
       if (d > r.max_state_diff) {
         r.max_state_diff = d;
         r.worst_state = p.stateName(i);
         r.worst_step = x.step;
       }
-      if (x.has_perceived[col]) {
-        r.max_perceived_diff =
-            std::max(r.max_perceived_diff, difference(x.perceived[col], rec.displayed[i], same));
-      }
+      const double shown = x.has_perceived[col] ? x.perceived[col] : std::nan("");
+      r.max_perceived_diff = std::max(r.max_perceived_diff, difference(shown, rec.displayed[i], same));
     }
     r.max_mv_cmd_diff = std::max(r.max_mv_cmd_diff, difference(x.mv_cmd, rec.mv_cmd, same));
     r.max_mv_diff = std::max(r.max_mv_diff, difference(x.mv, rec.mv, same));

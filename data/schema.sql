@@ -118,16 +118,20 @@ CREATE TABLE trial_params (
 
 -- One row per physics step; the state by name (a plant's coordinates are among x, psi, phi;
 -- absent ones are NULL). Clustered by (trial_id, step): export and replay read in that order.
+-- The value columns have no declared type on purpose: SQLite's REAL affinity stores a
+-- whole-number double as an integer, which turns -0.0 into 0; untyped columns keep every
+-- double's bits, so replay can compare bit for bit. SQLite stores NaN as NULL: a NULL in a
+-- column the plant has means NaN.
 CREATE TABLE samples (
   trial_id INTEGER NOT NULL REFERENCES trials (trial_id),
   step     INTEGER NOT NULL,                   -- k, t = k dt
-  t        REAL NOT NULL,                      -- s
-  input    REAL NOT NULL,                      -- normalized input u in [-1, 1] (model: mv_cmd / gain)
-  mv_cmd   REAL NOT NULL,                      -- commanded manipulated variable (mv_unit)
-  mv       REAL NOT NULL,                      -- applied over [t, t + dt) (mv_unit)
-  x REAL, psi REAL, phi REAL, x_dot REAL, psi_dot REAL, phi_dot REAL,
-  perceived_x REAL, perceived_psi REAL, perceived_phi REAL,
-  perceived_x_dot REAL, perceived_psi_dot REAL, perceived_phi_dot REAL,
+  t,                                           -- s
+  input,                                       -- normalized input u in [-1, 1] (model: mv_cmd / gain)
+  mv_cmd,                                      -- commanded manipulated variable (mv_unit)
+  mv,                                          -- applied over [t, t + dt) (mv_unit)
+  x, psi, phi, x_dot, psi_dot, phi_dot,        -- m or rad, m/s or rad/s
+  perceived_x, perceived_psi, perceived_phi,   -- the state displayed at t (t - visual_delay)
+  perceived_x_dot, perceived_psi_dot, perceived_phi_dot,
   PRIMARY KEY (trial_id, step)
 ) WITHOUT ROWID;
 

@@ -1,5 +1,7 @@
 #include "data/trial_reader.h"
 
+#include <cmath>
+
 namespace balance::data {
 
 namespace {
@@ -175,10 +177,12 @@ void TrialReader::forEachSample(std::int64_t trial_id,
   StoredSample s;
   while (q.step("reading samples")) {
     s.step = q.columnInt(0);
-    s.t = q.columnDouble(1);
-    s.input = q.columnDouble(2);
-    s.mv_cmd = q.columnDouble(3);
-    s.mv = q.columnDouble(4);
+    // SQLite stores NaN as NULL.
+    const auto value = [&](int i) { return q.isNull(i) ? std::nan("") : q.columnDouble(i); };
+    s.t = value(1);
+    s.input = value(2);
+    s.mv_cmd = value(3);
+    s.mv = value(4);
     for (int c = 0; c < 6; ++c) {
       s.has_state[c] = !q.isNull(5 + c);
       s.state[c] = s.has_state[c] ? q.columnDouble(5 + c) : 0.0;

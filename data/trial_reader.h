@@ -71,7 +71,8 @@ struct TrialRecord {
   std::vector<TrialParam> params;
 };
 
-// One stored sample; state columns in kStateColumns order, absent ones not `has`.
+// One stored sample; state columns in kStateColumns order, absent ones not `has` (a column
+// the plant has but that is NULL held a NaN: SQLite stores NaN as NULL).
 struct StoredSample {
   std::int64_t step = 0;
   double t = 0, input = 0, mv_cmd = 0, mv = 0;

@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <fstream>
 #include <thread>
 
 #include "data/digest.h"
+#include "data/trial_reader.h"
 #include "sim/spec_error.h"
 #include "tests/data/store_fixtures.h"
 
@@ -114,6 +117,37 @@ TEST(TrialStore, WritesASessionExactly) {
   ASSERT_EQ(fr.size(), 2u);
   EXPECT_EQ(fr[1][1], "1");
   EXPECT_EQ(fr[1][2], "0.034");
+}
+
+TEST(TrialStore, NegativeZeroAndNaNSurvive) {
+  // REAL affinity would store -0.0 as the integer 0; SQLite stores NaN as NULL.
+  const std::string path = testing::tempDb("signs");
+  {
+    auto store = openTrialStore(path);
+    store->beginSession(testing::sessionInfo());
+    store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
+    sim::StepRecord r;
+    r.state = sim::State::Zero(4);
+    r.displayed = sim::State::Zero(4);
+    r.state[1] = -0.0;
+    r.input = -0.0;
+    r.mv = std::nan("");
+    r.displayed[3] = -std::numeric_limits<double>::denorm_min();
+    store->sample(r);
+    store->endTrial({"aborted", 0, "", ""});
+    store->endSession("aborted");
+  }
+  TrialReader reader(path);
+  int n = 0;
+  reader.forEachSample(1, [&](const StoredSample& s) {
+    ++n;
+    EXPECT_TRUE(std::signbit(s.state[1]));      // psi
+    EXPECT_TRUE(std::signbit(s.input));
+    EXPECT_TRUE(std::isnan(s.mv));
+    EXPECT_EQ(s.perceived[4], -std::numeric_limits<double>::denorm_min());  // psi_dot
+    EXPECT_FALSE(s.has_state[2]);                // the ball-beam has no phi
+  });
+  EXPECT_EQ(n, 1);
 }
 
 TEST(TrialStore, TheTrialRowExistsWhileItRuns) {
