@@ -35,7 +35,9 @@ struct SimulateArgs {
 // The run as a one-trial session of study "simulate" (provenance: the command line).
 std::unique_ptr<data::TrialStore> openSession(const SimulateArgs& a, const sim::TrialConfig& c,
                                               std::int64_t& session_id, std::int64_t& trial_id) {
-  auto store = data::openTrialStore(a.db);
+  data::StoreOptions o;
+  o.block_when_full = true;  // not real-time: as fast as the disk, nothing dropped
+  auto store = data::openTrialStore(a.db, o);
   protocols::SessionInfo info = cliSessionInfo();
   info.study = "simulate";
   info.subject = a.subject;

@@ -66,6 +66,16 @@ void SqliteSink::noteDepth() {
   producer_stats_.max_queue_depth = std::max(producer_stats_.max_queue_depth, ring_.used());
 }
 
+bool SqliteSink::roomForData() {
+  while (ring_.freeSlots() <= reserve_) {
+    if (!options_.block_when_full) return false;
+    checkHealthy();
+    wake();
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
+}
+
 void SqliteSink::push(Record::Kind kind, std::unique_ptr<Control> c, bool wake_writer) {
   if (kind != Record::Kind::Overflow && (pending_.samples > 0 || pending_.frames > 0)) {
     pushOverflowNotice();
@@ -144,7 +154,7 @@ void SqliteSink::sample(const sim::StepRecord& r) {
                            std::to_string(last_step_) + " (steps must increase)");
   }
   last_step_ = r.step;
-  if (ring_.freeSlots() <= reserve_) {
+  if (!roomForData()) {
     // The disk is far behind: count the loss; a queue_overflow event will say so.
     if (pending_.samples == 0) {
       pending_.first_step = r.step;
@@ -168,7 +178,7 @@ void SqliteSink::frame(const protocols::FrameRecord& f) {
   std::lock_guard lk(producer_mutex_);
   checkHealthy();
   if (!in_session_) throw std::logic_error("frame: no session is open (call beginSession)");
-  if (ring_.freeSlots() <= reserve_) {
+  if (!roomForData()) {
     if (pending_.samples == 0 && pending_.frames == 0) pending_.first_t = f.sim_time_shown;
     ++pending_.frames;
     ++producer_stats_.frames_dropped;

@@ -43,6 +43,8 @@ class SqliteSink final : public TrialStore {
                            std::unique_ptr<Control> control);
   void pushOverflowNotice();
   void noteDepth();
+  // Whether a sample or frame fits (waiting for room if block_when_full).
+  bool roomForData();
   [[noreturn]] void throwFailed() const;
   void checkHealthy() const {
     if (failed_.load(std::memory_order_acquire)) throwFailed();

@@ -40,12 +40,23 @@ void appendJsonString(std::string& out, std::string_view s) {
 
 }  // namespace
 
+// Shortest round-trip text; below 1 in magnitude in scientific notation. Both read back
+// exactly with a correctly rounding parser, but pandas' default parsers (read_csv's xstrtod,
+// read_json's ujson) count a fraction's leading zeros against their digit budget: fixed
+// notation cost up to ~7000 units in the last place there (1e-12 relative), scientific
+// notation at most a few (tests/app/pandas_load.py).
+char* writeNumber(char* first, char* last, double v) {
+  if (v != 0.0 && std::abs(v) < 1.0) {
+    return std::to_chars(first, last, v, std::chars_format::scientific).ptr;
+  }
+  return std::to_chars(first, last, v).ptr;
+}
+
 std::string formatNumber(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, r.ptr);
+  return std::string(buf, writeNumber(buf, buf + sizeof(buf), v));
 }
 
 TableWriter::TableWriter(const std::string& path, TableFormat format, std::vector<std::string> columns)
@@ -89,8 +100,7 @@ void TableWriter::number(double v) {
   separator();
   if (std::isfinite(v)) {
     char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-    row_.append(buf, r.ptr);
+    row_.append(buf, writeNumber(buf, buf + sizeof(buf), v));
   } else if (format_ == TableFormat::Jsonl) {
     row_ += '"' + formatNumber(v) + '"';
   } else {

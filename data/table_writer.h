@@ -4,9 +4,10 @@
 // object per row, null = missing). Both load without options: pandas.read_csv /
 // pandas.read_json(lines=True), R read.csv, MATLAB readtable.
 //
-// Numbers are written as the shortest text that reads back to the same double (std::to_chars),
-// so an exported value equals the stored one bit for bit. Non-finite values are "inf", "-inf",
-// "nan" (strings in JSON, which has no such numbers).
+// Numbers are written as the shortest text that reads back to the same double (std::to_chars;
+// scientific notation below 1 in magnitude, which pandas' default parsers read far more
+// accurately), so an exported value equals the stored one bit for bit. Non-finite values are
+// "inf", "-inf", "nan" (strings in JSON, which has no such numbers).
 
 #include <cstdint>
 #include <cstdio>
@@ -72,7 +73,7 @@ class TableWriter {
   std::int64_t rows_ = 0;
 };
 
-// Shortest round-trip text of a double ("0.08", "1e-300", "inf").
+// Shortest round-trip text of a double ("8e-02", "2.5", "1e-300", "inf").
 std::string formatNumber(double v);
 
 }  // namespace balance::data

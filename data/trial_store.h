@@ -49,6 +49,9 @@ struct StoreOptions {
                                   // (NORMAL, the default, survives a crash of the process)
   std::chrono::milliseconds commit_interval{50};  // longest time a sample waits for its commit
   std::size_t queue_capacity = 1 << 16;           // records (65 s of 1 kHz samples)
+  // For producers that are not real-time (simulate --db runs far faster than any disk): wait
+  // for room in a full queue instead of dropping samples.
+  bool block_when_full = false;
   // Test and measurement aids:
   std::chrono::milliseconds extra_commit_delay{0};  // sleep after each commit (a slow disk)
   std::int64_t max_page_count = 0;  // PRAGMA max_page_count (a size limit; 0 = none): a real

@@ -120,7 +120,7 @@ TEST(Export, SamplesCsvGivesBackEveryLoggedValueExactly) {
   // The condition is repeated on every row, quoted where it must be.
   EXPECT_EQ(csv.at(0, "subject"), "S, \"quoted\"");
   EXPECT_EQ(csv.at(0, "plant"), "ball-beam");
-  EXPECT_EQ(csv.at(0, "reaction_delay"), "0.08");
+  EXPECT_EQ(csv.at(0, "reaction_delay"), "8e-02");
   EXPECT_EQ(csv.at(0, "Ppsi"), "16.3059");
   EXPECT_EQ(csv.at(0, "saturation"), "");  // none
   EXPECT_EQ(csv.at(0, "param_l1"), "2");
@@ -129,7 +129,7 @@ TEST(Export, SamplesCsvGivesBackEveryLoggedValueExactly) {
   EXPECT_EQ(csv.at(last, "plant"), "stick-cart");
   EXPECT_EQ(csv.at(last, "block"), "2");
   EXPECT_EQ(csv.at(last, "condition"), "long stick");
-  EXPECT_EQ(csv.at(last, "param_l"), "0.5");
+  EXPECT_EQ(csv.at(last, "param_l"), "5e-01");
   EXPECT_EQ(csv.at(last, "Pphi"), "3");  // paper 001's P is the phi gain
   EXPECT_EQ(csv.at(last, "saturation"), "2.5");
   EXPECT_EQ(csv.at(last, "seed"), "99");
@@ -217,7 +217,7 @@ TEST(Export, EventsAndFramesKeepTheirText) {
   EXPECT_EQ(ev.at(1, "payload_json"), "{\"text\":\"line one\\nline two\"}");
   const testing::Csv fr = testing::parseCsv(testing::readFile(dir + "/frames.csv"));
   ASSERT_EQ(fr.rows.size(), 1u);
-  EXPECT_EQ(fr.at(0, "present_s"), "0.0167");
+  EXPECT_EQ(fr.at(0, "present_s"), "1.67e-02");
 }
 
 TEST(Export, AnUnwritableDirectoryIsAnExportError) {
