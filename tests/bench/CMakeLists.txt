@@ -3,3 +3,8 @@ find_package(benchmark REQUIRED)
 add_executable(sim_step_bench sim_step_bench.cpp)
 target_link_libraries(sim_step_bench PRIVATE balance_sim benchmark::benchmark)
 balance_warnings(sim_step_bench)
+
+find_package(SQLite3 REQUIRED)
+add_executable(data_bench data_bench.cpp)
+target_link_libraries(data_bench PRIVATE balance_data SQLite::SQLite3 benchmark::benchmark)
+balance_warnings(data_bench)

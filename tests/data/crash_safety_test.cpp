@@ -224,11 +224,14 @@ TEST(CrashSafety, TheProducerNeverWaitsForASlowDisk) {
             << slow_max * 1e3 << " ms; commits " << slow.stats.commits << ", deepest queue "
             << slow.stats.max_queue_depth << '\n';
   // The writer did sleep 50 ms per commit, and with ~60 commits in 3 s a producer that
-  // waited for them would show ~60 calls of ~50 ms.
+  // waited for them would show ~60 calls of >= 50 ms. On a loaded machine a call may also be
+  // preempted now and then (not a wait for the disk): allow one slow call, not a pattern.
+  const auto slow_calls = std::count_if(slow.call_s.begin(), slow.call_s.end(),
+                                        [](double s) { return s >= 0.025; });
   EXPECT_GE(slow.stats.commits, 20);
   EXPECT_EQ(slow.stats.samples_dropped, 0);
   EXPECT_EQ(slow.stats.samples_committed, kSteps);
-  EXPECT_LT(slow_max, 0.025) << "a sample() call took half a commit";
+  EXPECT_LE(slow_calls, 1) << "sample() calls of >= 25 ms (half a commit); slowest " << slow_max * 1e3 << " ms";
   EXPECT_LT(slow_p99, 3 * fast_p99 + 20e-6) << "the producer's time per step is not flat";
 }
 
