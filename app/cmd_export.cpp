@@ -46,9 +46,11 @@ std::vector<std::pair<std::int64_t, std::int64_t>> parseTrialList(const std::str
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     start = comma == std::string::npos ? text.size() + 1 : comma + 1;
-    if (part.empty()) throw UsageError("--trials", "'" + text + "' has an empty item; write e.g. 3,5-9");
+    if (part.empty())
+      throw UsageError("--trials", "'" + text + "' has an empty item; write e.g. 3,5-9");
     const std::size_t dash = part.find('-');
     const auto a = static_cast<std::int64_t>(parseCount(part.substr(0, dash), "--trials"));
     const auto b = dash == std::string::npos
@@ -61,7 +63,8 @@ std::vector<std::pair<std::int64_t, std::int64_t>> parseTrialList(const std::str
 }
 
 int runExport(const ExportArgs& a) {
-  if (a.db.empty()) throw UsageError("DB", "give the database to export (or: export merge, export check)");
+  if (a.db.empty())
+    throw UsageError("DB", "give the database to export (or: export merge, export check)");
   if (a.out.empty()) throw UsageError("--out", "give the directory to write the files into");
   data::ExportOptions o;
   o.out_dir = a.out;
@@ -72,7 +75,8 @@ int runExport(const ExportArgs& a) {
   } else {
     throw UsageError("--format", "'" + a.format + "' is not one of csv, jsonl");
   }
-  if (!a.session.empty()) o.selection.session = static_cast<std::int64_t>(parseCount(a.session, "--session"));
+  if (!a.session.empty())
+    o.selection.session = static_cast<std::int64_t>(parseCount(a.session, "--session"));
   if (!a.trials.empty()) o.selection.trial_ranges = parseTrialList(a.trials);
 
   data::TrialReader reader(a.db);
@@ -113,7 +117,8 @@ int runExport(const ExportArgs& a) {
 }
 
 int runMerge(const MergeArgs& a) {
-  if (a.out.empty()) throw UsageError("--out", "give the database to merge into (created if missing)");
+  if (a.out.empty())
+    throw UsageError("--out", "give the database to merge into (created if missing)");
   data::MergeReport r;
   try {
     r = data::mergeDatabases(a.sources, a.out);
@@ -130,18 +135,23 @@ int runMerge(const MergeArgs& a) {
     j["samples_added"] = r.samples_added;
     j["conflicts"] = Json::array();
     for (const auto& c : r.conflicts) {
-      j["conflicts"].push_back({{"kind", c.kind}, {"source", c.source},
+      j["conflicts"].push_back({{"kind", c.kind},
+                                {"source", c.source},
                                 {"source_session_id", c.source_session_id},
-                                {"target_session_id", c.target_session_id}, {"uuid", c.uuid},
-                                {"study", c.study}, {"subject", c.subject},
-                                {"session_number", c.session_number}, {"detail", c.detail}});
+                                {"target_session_id", c.target_session_id},
+                                {"uuid", c.uuid},
+                                {"study", c.study},
+                                {"subject", c.subject},
+                                {"session_number", c.session_number},
+                                {"detail", c.detail}});
     }
     std::cout << j.dump(2) << '\n';
   } else {
     std::cout << "merged into " << r.target << ": " << r.sessions_added << " sessions added ("
-              << r.trials_added << " trials, " << r.samples_added << " samples), "
-              << r.duplicates << " already there\n";
-    for (const auto& c : r.conflicts) std::cout << "conflict (" << c.kind << "): " << c.detail << '\n';
+              << r.trials_added << " trials, " << r.samples_added << " samples), " << r.duplicates
+              << " already there\n";
+    for (const auto& c : r.conflicts)
+      std::cout << "conflict (" << c.kind << "): " << c.detail << '\n';
   }
   return 0;
 }
@@ -163,10 +173,13 @@ int runCheck(const CheckArgs& a) {
     j["dropped_frames"] = r.dropped_frames;
     j["unfinished_trials"] = Json::array();
     for (const auto& u : r.unfinished) {
-      j["unfinished_trials"].push_back({{"trial_id", u.trial_id}, {"session_id", u.session_id},
-                                        {"trial", u.trial_index}, {"status", u.status},
+      j["unfinished_trials"].push_back({{"trial_id", u.trial_id},
+                                        {"session_id", u.session_id},
+                                        {"trial", u.trial_index},
+                                        {"status", u.status},
                                         {"end_t", u.end_t ? Json(*u.end_t) : Json(nullptr)},
-                                        {"samples", u.samples}, {"reason", u.reason}});
+                                        {"samples", u.samples},
+                                        {"reason", u.reason}});
     }
     std::cout << j.dump(2) << '\n';
   } else {
@@ -188,8 +201,8 @@ int runCheck(const CheckArgs& a) {
     std::cout << "\n  dropped samples " << r.dropped_samples << ", dropped frames "
               << r.dropped_frames << '\n';
     for (const auto& u : r.unfinished) {
-      std::cout << "  trial " << u.trial_id << " (session " << u.session_id << ", #" << u.trial_index
-                << ") " << u.status << ", " << u.samples << " samples";
+      std::cout << "  trial " << u.trial_id << " (session " << u.session_id << ", #"
+                << u.trial_index << ") " << u.status << ", " << u.samples << " samples";
       if (u.end_t) std::cout << " up to t = " << *u.end_t << " s";
       std::cout << '\n';
     }
@@ -204,8 +217,9 @@ void addExportCommand(CLI::App& root, int& exit_code) {
   auto mg = std::make_shared<MergeArgs>();
   auto ck = std::make_shared<CheckArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "export", "Export a trial database for analysis (samples.csv, trials.csv, events.csv, "
-                "frames.csv, sessions.json); 'export merge' and 'export check' below");
+      "export",
+      "Export a trial database for analysis (samples.csv, trials.csv, events.csv, "
+      "frames.csv, sessions.json); 'export merge' and 'export check' below");
   cmd->require_subcommand(0, 1);
   cmd->add_option("DB", ex->db, "the database (.db written by balancelab)");
   cmd->add_option("--out", ex->out, "directory for the files (created if missing)");
@@ -215,15 +229,17 @@ void addExportCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", ex->json, "print a JSON summary");
 
   CLI::App* merge = cmd->add_subcommand(
-      "merge", "Merge databases from several machines into one; the same session is kept once, "
-               "clashing claims are reported");
+      "merge",
+      "Merge databases from several machines into one; the same session is kept once, "
+      "clashing claims are reported");
   merge->add_option("SOURCES", mg->sources, "databases to merge")->required();
   merge->add_option("--out", mg->out, "the merged database (created if missing)")->required();
   merge->add_flag("--json", mg->json, "print a JSON report");
 
   CLI::App* check = cmd->add_subcommand(
-      "check", "Check a database: integrity, schema version, counts, unfinished trials (exit 3 "
-               "if damaged)");
+      "check",
+      "Check a database: integrity, schema version, counts, unfinished trials (exit 3 "
+      "if damaged)");
   check->add_option("DB", ck->db, "the database")->required();
   check->add_flag("--json", ck->json, "print a JSON report");
 

@@ -71,17 +71,20 @@ int runReplay(const ReplayArgs& a) {
     j["max_mv_diff"] = r.max_mv_diff;
     j["max_input_diff"] = r.max_input_diff;
     j["outcome_logged"] = r.outcome_logged ? nlohmann::ordered_json(*r.outcome_logged) : nullptr;
-    j["survival_logged_s"] = r.survival_logged_s ? nlohmann::ordered_json(*r.survival_logged_s) : nullptr;
+    j["survival_logged_s"] =
+        r.survival_logged_s ? nlohmann::ordered_json(*r.survival_logged_s) : nullptr;
     j["fall_replayed_s"] = r.fall_replayed_s ? nlohmann::ordered_json(*r.fall_replayed_s) : nullptr;
     std::cout << j.dump(2) << '\n';
   } else {
     std::cout << "replayed trial " << r.trial_id << " of " << a.db << " (drive: " << r.drive
-              << "): " << r.steps_compared << " of " << r.steps_logged << " logged steps compared\n";
+              << "): " << r.steps_compared << " of " << r.steps_logged
+              << " logged steps compared\n";
     if (!r.note.empty()) std::cout << "note: " << r.note << '\n';
     std::cout << "largest state difference: " << g17(r.max_state_diff);
     if (r.worst_step >= 0) std::cout << " (" << r.worst_state << " at step " << r.worst_step << ")";
-    std::cout << "\nperceived " << g17(r.max_perceived_diff) << ", mv_cmd " << g17(r.max_mv_cmd_diff)
-              << ", mv " << g17(r.max_mv_diff) << ", input " << g17(r.max_input_diff) << '\n'
+    std::cout << "\nperceived " << g17(r.max_perceived_diff) << ", mv_cmd "
+              << g17(r.max_mv_cmd_diff) << ", mv " << g17(r.max_mv_diff) << ", input "
+              << g17(r.max_input_diff) << '\n'
               << (r.bit_identical ? "bit-identical to the log\n" : "DIFFERS from the log\n");
   }
   return r.bit_identical ? 0 : 1;
@@ -92,8 +95,9 @@ int runReplay(const ReplayArgs& a) {
 void addReplayCommand(CLI::App& root, int& exit_code) {
   auto args = std::make_shared<ReplayArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "replay", "Re-simulate a logged trial from its parameters, seed and inputs, and report the "
-                "largest difference from the logged states (expected: exactly 0)");
+      "replay",
+      "Re-simulate a logged trial from its parameters, seed and inputs, and report the "
+      "largest difference from the logged states (expected: exactly 0)");
   cmd->add_option("DB", args->db, "the database")->required();
   cmd->add_option("--trial", args->trial, "the trial id (trials.csv: trial_id)")->required();
   cmd->add_option("--drive", args->drive,

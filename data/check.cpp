@@ -23,13 +23,15 @@ CheckReport checkDatabase(const std::string& path) {
                             "frames", "events"}) {
     r.counts[table] = db.queryInt(std::string("SELECT count(*) FROM ") + table, "counting rows");
   }
-  for (auto [table, out] : {std::pair{"sessions", &r.sessions_by_status},
-                            std::pair{"trials", &r.trials_by_status}}) {
+  for (auto [table, out] :
+       {std::pair{"sessions", &r.sessions_by_status}, std::pair{"trials", &r.trials_by_status}}) {
     Statement q(db, std::string("SELECT status, count(*) FROM ") + table + " GROUP BY status");
     while (q.step("counting by status")) (*out)[q.columnText(0)] = q.columnInt(1);
   }
-  r.dropped_samples = db.queryInt("SELECT coalesce(sum(dropped_samples), 0) FROM sessions", "counting drops");
-  r.dropped_frames = db.queryInt("SELECT coalesce(sum(dropped_frames), 0) FROM sessions", "counting drops");
+  r.dropped_samples =
+      db.queryInt("SELECT coalesce(sum(dropped_samples), 0) FROM sessions", "counting drops");
+  r.dropped_frames =
+      db.queryInt("SELECT coalesce(sum(dropped_frames), 0) FROM sessions", "counting drops");
   Statement q(db,
               "SELECT trial_id, session_id, trial_index, status, coalesce(end_t, (SELECT max(t) "
               "FROM samples s WHERE s.trial_id = t.trial_id)), (SELECT count(*) FROM samples s "

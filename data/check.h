@@ -15,8 +15,8 @@ struct UnfinishedTrial {
   std::int64_t trial_id = 0;
   std::int64_t session_id = 0;
   int trial_index = 0;
-  std::string status;               // interrupted, running
-  std::optional<double> end_t;      // s, last logged sample
+  std::string status;           // interrupted, running
+  std::optional<double> end_t;  // s, last logged sample
   std::int64_t samples = 0;
   std::string reason;
 };
@@ -26,13 +26,15 @@ struct CheckReport {
   std::vector<std::string> integrity;  // "ok", or SQLite's messages
   std::int64_t foreign_key_violations = 0;
   int schema_version = 0;
-  bool live_writer = false;            // a balancelab process is writing it now
+  bool live_writer = false;                    // a balancelab process is writing it now
   std::map<std::string, std::int64_t> counts;  // table -> rows
   std::map<std::string, std::int64_t> sessions_by_status, trials_by_status;
   std::int64_t dropped_samples = 0, dropped_frames = 0;
   std::vector<UnfinishedTrial> unfinished;  // interrupted, and running ones
 
-  bool ok() const { return integrity.size() == 1 && integrity[0] == "ok" && foreign_key_violations == 0; }
+  bool ok() const {
+    return integrity.size() == 1 && integrity[0] == "ok" && foreign_key_violations == 0;
+  }
 };
 
 // Throws DatabaseError when the file is not a balancelab database or cannot be read.

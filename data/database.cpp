@@ -56,8 +56,9 @@ void recognise(Db& db, bool may_create) {
   }
   if (app_id == 0 && objects == 0) {
     if (!may_create) {
-      throw DatabaseError(path + ": an empty file, not a balancelab database: give a .db written "
-                                 "by balancelab");
+      throw DatabaseError(path +
+                          ": an empty file, not a balancelab database: give a .db written "
+                          "by balancelab");
     }
     createSchema(db);
     return;
@@ -112,8 +113,8 @@ std::string randomUuid() {
 std::string utcNow() {
   const auto now = std::chrono::system_clock::now();
   const std::time_t secs = std::chrono::system_clock::to_time_t(now);
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) %
-                  1000;
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) % 1000;
   std::tm tm{};
   gmtime_r(&secs, &tm);
   char buf[40];
@@ -131,8 +132,9 @@ Database openDatabase(const std::string& path, OpenMode mode, const OpenOptions&
     throw DatabaseError(path + ": is a directory: give the path of a database file");
   }
   if (!exists && mode != OpenMode::Write) {
-    throw DatabaseError(path + ": no such database file: give the path of a .db written by "
-                               "balancelab");
+    throw DatabaseError(path +
+                        ": no such database file: give the path of a .db written by "
+                        "balancelab");
   }
 
   bool read_only = mode == OpenMode::Inspect;
@@ -162,8 +164,9 @@ Database openDatabase(const std::string& path, OpenMode mode, const OpenOptions&
   d.db = std::make_unique<Db>(path, mode == OpenMode::Write, read_only);
   Db& db = *d.db;
   if (mode == OpenMode::Write && db.isReadOnly()) {
-    throw DatabaseError(path + ": the database is read-only (no write permission for this user): "
-                               "make it writable, or give another file name");
+    throw DatabaseError(path +
+                        ": the database is read-only (no write permission for this user): "
+                        "make it writable, or give another file name");
   }
   db.exec("PRAGMA busy_timeout = 5000", "setting the busy timeout");
   recognise(db, mode == OpenMode::Write);

@@ -37,7 +37,7 @@ struct OpenOptions {
 struct Database {
   std::unique_ptr<WriterLock> lock;  // held in Write mode (and in Read mode while recovering)
   std::unique_ptr<Db> db;
-  bool live_writer = false;          // Read/Inspect: another process is writing it now
+  bool live_writer = false;  // Read/Inspect: another process is writing it now
 };
 
 // Throws DatabaseError (one line: the file, what is wrong, what to do).

@@ -19,18 +19,18 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // Columns that identify the sample's trial (repeated on every sample row).
-const std::vector<std::string> kIdentity = {"study",   "subject",   "session_id", "session_number",
-                                            "block",   "block_name", "trial_id",  "trial",
-                                            "practice", "repetition", "condition"};
+const std::vector<std::string> kIdentity = {
+    "study",    "subject", "session_id", "session_number", "block",    "block_name",
+    "trial_id", "trial",   "practice",   "repetition",     "condition"};
 // The trial's condition as typed columns (then Px..Dphi, then param_<name>).
 const std::vector<std::string> kCondition = {
-    "plant",          "actuation",  "mv_unit",   "model_subject", "dt",
-    "duration",       "reaction_delay", "kernel", "visual_delay", "visual_interpolation",
-    "input_gain",     "dead_zone",  "sampling_period", "quantum", "saturation",
-    "motor_delay",    "motor_noise", "noise_period", "seed"};
-const std::vector<std::string> kOutcome = {"status", "outcome", "survival_s", "reason", "end_t",
-                                           "n_samples", "dropped_samples", "started_utc",
-                                           "ended_utc"};
+    "plant",       "actuation",      "mv_unit",         "model_subject", "dt",
+    "duration",    "reaction_delay", "kernel",          "visual_delay",  "visual_interpolation",
+    "input_gain",  "dead_zone",      "sampling_period", "quantum",       "saturation",
+    "motor_delay", "motor_noise",    "noise_period",    "seed"};
+const std::vector<std::string> kOutcome = {"status",          "outcome",     "survival_s",
+                                           "reason",          "end_t",       "n_samples",
+                                           "dropped_samples", "started_utc", "ended_utc"};
 
 std::vector<std::string> conditionColumns(const std::vector<std::string>& params) {
   std::vector<std::string> c = kCondition;
@@ -102,7 +102,9 @@ void writeCondition(TableWriter& w, const TrialRecord& t, const std::vector<std:
   }
 }
 
-std::string ext(TableFormat f) { return f == TableFormat::Csv ? ".csv" : ".jsonl"; }
+std::string ext(TableFormat f) {
+  return f == TableFormat::Csv ? ".csv" : ".jsonl";
+}
 
 Json parsedOr(const std::string& text, Json fallback) {
   try {
@@ -131,14 +133,15 @@ Json sessionJson(const SessionRecord& s, const std::vector<TrialRecord>& trials)
   j["seed"] = s.seed;
   j["host"] = s.host;
   j["mode"] = s.mode;
-  j["display"] = {{"width_px", s.display_width}, {"height_px", s.display_height},
-                  {"refresh_hz", s.refresh_hz}};
-  j["input"] = {{"source", s.input_source}, {"device_name", s.input_device_name},
+  j["display"] = {
+      {"width_px", s.display_width}, {"height_px", s.display_height}, {"refresh_hz", s.refresh_hz}};
+  j["input"] = {{"source", s.input_source},
+                {"device_name", s.input_device_name},
                 {"device_id", s.input_device_id}};
   j["dropped_samples"] = s.dropped_samples;
   j["dropped_frames"] = s.dropped_frames;
-  j["protocol"] = {{"path", s.protocol_path}, {"sha256", s.protocol_sha256},
-                   {"text", s.protocol_text}};
+  j["protocol"] = {
+      {"path", s.protocol_path}, {"sha256", s.protocol_sha256}, {"text", s.protocol_text}};
   j["schedule"] = parsedOr(s.schedule_json, Json(s.schedule_json));
   Json ids = Json::array();
   for (const TrialRecord& t : trials) {

@@ -18,7 +18,7 @@
 namespace balance::data {
 
 struct ExportOptions {
-  std::string out_dir;                 // created if missing
+  std::string out_dir;  // created if missing
   TableFormat format = TableFormat::Csv;
   TrialSelection selection;
 };

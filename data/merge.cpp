@@ -87,15 +87,16 @@ class Merger {
       q.bind(1, s.uuid);
       if (q.step("looking for the session")) {
         const std::int64_t existing = q.columnInt(0);
-        if (q.columnText(1) == s.status && q.columnInt(2) == s.trials && q.columnInt(3) == s.samples) {
+        if (q.columnText(1) == s.status && q.columnInt(2) == s.trials &&
+            q.columnInt(3) == s.samples) {
           ++report_.duplicates;
         } else {
-          report_.conflicts.push_back(conflict(
-              "same_uuid_different_content", s, existing,
-              "session " + s.uuid + " is already merged (as " + std::to_string(existing) + ", " +
-                  q.columnText(1) + ", " + std::to_string(q.columnInt(3)) + " samples) and " +
-                  source_ + " holds a different copy (" + s.status + ", " +
-                  std::to_string(s.samples) + " samples): kept the first"));
+          report_.conflicts.push_back(
+              conflict("same_uuid_different_content", s, existing,
+                       "session " + s.uuid + " is already merged (as " + std::to_string(existing) +
+                           ", " + q.columnText(1) + ", " + std::to_string(q.columnInt(3)) +
+                           " samples) and " + source_ + " holds a different copy (" + s.status +
+                           ", " + std::to_string(s.samples) + " samples): kept the first"));
         }
         return;
       }
@@ -121,8 +122,9 @@ class Merger {
     Transaction tx(db_);
     Statement study(db_, "INSERT OR IGNORE INTO main.studies (name, version) VALUES (?1, ?2)");
     study.bind(1, s.study).bind(2, s.study_version).run("merging a study");
-    const std::int64_t study_id = lookup("SELECT study_id FROM main.studies WHERE name = ?1 AND version = ?2",
-                                         s.study, s.study_version);
+    const std::int64_t study_id =
+        lookup("SELECT study_id FROM main.studies WHERE name = ?1 AND version = ?2", s.study,
+               s.study_version);
     Statement subject(db_,
                       "INSERT OR IGNORE INTO main.subjects (study_id, code, fields_json) VALUES "
                       "(?1, ?2, ?3)");
@@ -133,22 +135,24 @@ class Merger {
     const std::int64_t subject_id = sq.columnInt(0);
 
     const std::string cols = columnsOf(db_, "sessions", {"session_id", "study_id", "subject_id"});
-    Statement ins(db_, "INSERT INTO main.sessions (study_id, subject_id, " + cols + ") SELECT ?1, ?2, " +
-                           cols + " FROM src.sessions WHERE session_id = ?3");
+    Statement ins(db_, "INSERT INTO main.sessions (study_id, subject_id, " + cols +
+                           ") SELECT ?1, ?2, " + cols + " FROM src.sessions WHERE session_id = ?3");
     ins.bind(1, study_id).bind(2, subject_id).bind(3, s.id).run("merging a session");
     const std::int64_t session_id = db_.lastInsertId();
 
-    db_.exec("CREATE TEMP TABLE IF NOT EXISTS merge_trial_map (old INTEGER PRIMARY KEY, new "
-             "INTEGER NOT NULL); DELETE FROM temp.merge_trial_map",
-             "merging trials");
+    db_.exec(
+        "CREATE TEMP TABLE IF NOT EXISTS merge_trial_map (old INTEGER PRIMARY KEY, new "
+        "INTEGER NOT NULL); DELETE FROM temp.merge_trial_map",
+        "merging trials");
     const std::string tcols = columnsOf(db_, "trials", {"trial_id", "session_id"});
     const std::string pcols = columnsOf(db_, "trial_params", {"trial_id"});
     const std::string xcols = columnsOf(db_, "samples", {"trial_id"});
-    Statement trials(db_, "SELECT trial_id FROM src.trials WHERE session_id = ?1 ORDER BY trial_id");
+    Statement trials(db_,
+                     "SELECT trial_id FROM src.trials WHERE session_id = ?1 ORDER BY trial_id");
     Statement tins(db_, "INSERT INTO main.trials (session_id, " + tcols + ") SELECT ?1, " + tcols +
                             " FROM src.trials WHERE trial_id = ?2");
-    Statement pins(db_, "INSERT INTO main.trial_params (trial_id, " + pcols + ") SELECT ?1, " + pcols +
-                            " FROM src.trial_params WHERE trial_id = ?2");
+    Statement pins(db_, "INSERT INTO main.trial_params (trial_id, " + pcols + ") SELECT ?1, " +
+                            pcols + " FROM src.trial_params WHERE trial_id = ?2");
     Statement xins(db_, "INSERT INTO main.samples (trial_id, " + xcols + ") SELECT ?1, " + xcols +
                             " FROM src.samples WHERE trial_id = ?2 ORDER BY step");
     Statement map(db_, "INSERT INTO temp.merge_trial_map (old, new) VALUES (?1, ?2)");
@@ -167,11 +171,13 @@ class Merger {
     for (const char* table : {"events", "frames"}) {
       const std::string id_col = std::string(table) == "events" ? "event_id" : "frame_id";
       const std::string c = columnsOf(db_, table, {id_col.c_str(), "session_id", "trial_id"});
-      const std::string ce = columnsOf(db_, table, {id_col.c_str(), "session_id", "trial_id"}, "e.");
+      const std::string ce =
+          columnsOf(db_, table, {id_col.c_str(), "session_id", "trial_id"}, "e.");
       Statement q(db_, "INSERT INTO main." + std::string(table) + " (session_id, trial_id, " + c +
                            ") SELECT ?1, m.new, " + ce + " FROM src." + table +
                            " e LEFT JOIN temp.merge_trial_map m ON m.old = e.trial_id WHERE "
-                           "e.session_id = ?2 ORDER BY e." + id_col);
+                           "e.session_id = ?2 ORDER BY e." +
+                           id_col);
       q.bind(1, session_id).bind(2, s.id).run(std::string("merging ") + table);
     }
     tx.commit("committing the merged session");

@@ -20,8 +20,7 @@ class RecordRing {
  public:
   // Capacity is rounded up to a power of two (at least 2).
   explicit RecordRing(std::size_t capacity)
-      : slots_(std::bit_ceil(capacity < 2 ? std::size_t{2} : capacity)),
-        mask_(slots_.size() - 1) {}
+      : slots_(std::bit_ceil(capacity < 2 ? std::size_t{2} : capacity)), mask_(slots_.size() - 1) {}
 
   std::size_t capacity() const { return slots_.size(); }
 
@@ -33,7 +32,9 @@ class RecordRing {
   std::size_t freeSlots() const { return capacity() - used(); }
   // The slot to fill next; only when freeSlots() > 0.
   T& next() { return slots_[head_.load(std::memory_order_relaxed) & mask_]; }
-  void publish() { head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
+  void publish() {
+    head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+  }
 
   // Writer side.
   std::size_t available() const {
@@ -42,7 +43,9 @@ class RecordRing {
   }
   // The oldest record not yet released; only when available() > 0.
   T& front() { return slots_[tail_.load(std::memory_order_relaxed) & mask_]; }
-  void release() { tail_.store(tail_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
+  void release() {
+    tail_.store(tail_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+  }
 
  private:
   std::vector<T> slots_;

@@ -25,9 +25,11 @@ struct Interrupted {
 
 RecoveryReport recoverInterrupted(Db& db) {
   RecoveryReport r;
-  if (db.queryInt("SELECT count(*) FROM sessions WHERE status = 'running'", "looking for "
+  if (db.queryInt("SELECT count(*) FROM sessions WHERE status = 'running'",
+                  "looking for "
                   "interrupted sessions") == 0 &&
-      db.queryInt("SELECT count(*) FROM trials WHERE status = 'running'", "looking for "
+      db.queryInt("SELECT count(*) FROM trials WHERE status = 'running'",
+                  "looking for "
                   "interrupted trials") == 0) {
     return r;
   }

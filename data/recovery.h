@@ -13,10 +13,10 @@
 namespace balance::data {
 
 struct RecoveryReport {
-  int sessions = 0;            // sessions marked interrupted
-  int trials = 0;              // trials marked interrupted
-  std::int64_t samples = 0;    // samples those trials keep
-  std::string summary;         // one line for stderr; empty when nothing was recovered
+  int sessions = 0;          // sessions marked interrupted
+  int trials = 0;            // trials marked interrupted
+  std::int64_t samples = 0;  // samples those trials keep
+  std::string summary;       // one line for stderr; empty when nothing was recovered
 };
 
 // The caller holds the writer lock. Runs in one transaction. Throws DatabaseError.

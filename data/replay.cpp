@@ -1,7 +1,8 @@
 #include "data/replay.h"
 
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <stdexcept>
 
 #include "data/trial_config_json.h"
@@ -15,17 +16,21 @@ namespace {
 // (any two NaNs count as the same: SQLite keeps no NaN payload, it stores NULL).
 double difference(double logged, double replayed, bool& same) {
   if (std::isnan(logged) && std::isnan(replayed)) return 0.0;
-  if (std::memcmp(&logged, &replayed, sizeof(double)) != 0) same = false;
+  if (std::bit_cast<std::uint64_t>(logged) != std::bit_cast<std::uint64_t>(replayed)) same = false;
   if (std::isnan(logged) || std::isnan(replayed)) return INFINITY;
   return std::abs(logged - replayed);
 }
 
 std::string driveName(ReplayDrive d) {
   switch (d) {
-    case ReplayDrive::Model: return "model";
-    case ReplayDrive::Input: return "input";
-    case ReplayDrive::Command: return "command";
-    case ReplayDrive::Auto: break;
+    case ReplayDrive::Model:
+      return "model";
+    case ReplayDrive::Input:
+      return "input";
+    case ReplayDrive::Command:
+      return "command";
+    case ReplayDrive::Auto:
+      break;
   }
   return "auto";
 }
@@ -97,7 +102,8 @@ ReplayReport replayTrial(TrialReader& reader, std::int64_t trial_id, ReplayDrive
         r.worst_step = x.step;
       }
       const double shown = x.has_perceived[col] ? x.perceived[col] : std::nan("");
-      r.max_perceived_diff = std::max(r.max_perceived_diff, difference(shown, rec.displayed[i], same));
+      r.max_perceived_diff =
+          std::max(r.max_perceived_diff, difference(shown, rec.displayed[i], same));
     }
     r.max_mv_cmd_diff = std::max(r.max_mv_cmd_diff, difference(x.mv_cmd, rec.mv_cmd, same));
     r.max_mv_diff = std::max(r.max_mv_diff, difference(x.mv, rec.mv, same));

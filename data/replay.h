@@ -24,14 +24,14 @@ enum class ReplayDrive { Auto, Model, Input, Command };
 
 struct ReplayReport {
   std::int64_t trial_id = 0;
-  std::string drive;                 // model, input, command
+  std::string drive;  // model, input, command
   std::int64_t steps_logged = 0;
   std::int64_t steps_compared = 0;
-  bool complete = true;              // every logged sample was compared
-  std::string note;                  // why not, when not
-  bool bit_identical = true;         // every compared value has the same bits
-  double max_state_diff = 0;         // max |logged - replayed| over state components (state units)
-  std::string worst_state;           // the component and step where it occurred
+  bool complete = true;       // every logged sample was compared
+  std::string note;           // why not, when not
+  bool bit_identical = true;  // every compared value has the same bits
+  double max_state_diff = 0;  // max |logged - replayed| over state components (state units)
+  std::string worst_state;    // the component and step where it occurred
   std::int64_t worst_step = -1;
   double max_perceived_diff = 0;
   double max_mv_cmd_diff = 0;

@@ -18,8 +18,9 @@ std::string describeSqliteError(const std::string& path, int rc, std::string_vie
       return path + ": the database is read-only" + what +
              ": give write permission to the file and its directory, or copy it elsewhere";
     case SQLITE_NOTADB:
-      return path + ": not a balancelab database (not an SQLite file): give a .db file written "
-                    "by balancelab, or a new file name";
+      return path +
+             ": not a balancelab database (not an SQLite file): give a .db file written "
+             "by balancelab, or a new file name";
     case SQLITE_CORRUPT:
       return path + ": the database is corrupt" + what + detail +
              ": run 'balancelab export check' on it and restore a copy";
@@ -56,7 +57,9 @@ Db::Db(const std::string& path, bool create, bool read_only) : path_(path) {
   sqlite3_extended_result_codes(db_, 1);
 }
 
-Db::~Db() { sqlite3_close(db_); }
+Db::~Db() {
+  sqlite3_close(db_);
+}
 
 void Db::fail(int rc, std::string_view doing) const {
   throw DatabaseError(describeSqliteError(path_, rc, doing, sqlite3_errmsg(db_)));
@@ -77,11 +80,17 @@ std::string Db::queryText(const std::string& sql, std::string_view doing) {
   return s.step(doing) ? s.columnText(0) : std::string();
 }
 
-std::int64_t Db::lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
+std::int64_t Db::lastInsertId() const {
+  return sqlite3_last_insert_rowid(db_);
+}
 
-std::int64_t Db::changes() const { return sqlite3_changes64(db_); }
+std::int64_t Db::changes() const {
+  return sqlite3_changes64(db_);
+}
 
-bool Db::isReadOnly() const { return sqlite3_db_readonly(db_, "main") == 1; }
+bool Db::isReadOnly() const {
+  return sqlite3_db_readonly(db_, "main") == 1;
+}
 
 Statement::Statement(Db& db, const std::string& sql) : db_(&db) {
   const int rc = sqlite3_prepare_v3(db.handle(), sql.c_str(), static_cast<int>(sql.size()),
@@ -89,10 +98,11 @@ Statement::Statement(Db& db, const std::string& sql) : db_(&db) {
   if (rc != SQLITE_OK) db.fail(rc, "preparing a statement");
 }
 
-Statement::~Statement() { sqlite3_finalize(stmt_); }
+Statement::~Statement() {
+  sqlite3_finalize(stmt_);
+}
 
-Statement::Statement(Statement&& o) noexcept
-    : db_(o.db_), stmt_(std::exchange(o.stmt_, nullptr)) {}
+Statement::Statement(Statement&& o) noexcept : db_(o.db_), stmt_(std::exchange(o.stmt_, nullptr)) {}
 
 namespace {
 void check(Db& db, int rc) {
@@ -111,8 +121,8 @@ Statement& Statement::bind(int i, std::int64_t v) {
 }
 
 Statement& Statement::bind(int i, std::string_view text) {
-  check(*db_, sqlite3_bind_text64(stmt_, i, text.data(), text.size(), SQLITE_TRANSIENT,
-                                  SQLITE_UTF8));
+  check(*db_,
+        sqlite3_bind_text64(stmt_, i, text.data(), text.size(), SQLITE_TRANSIENT, SQLITE_UTF8));
   return *this;
 }
 
@@ -141,18 +151,26 @@ void Statement::run(std::string_view doing) {
   reset();
 }
 
-void Statement::reset() { sqlite3_reset(stmt_); }
+void Statement::reset() {
+  sqlite3_reset(stmt_);
+}
 
-bool Statement::isNull(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+bool Statement::isNull(int i) const {
+  return sqlite3_column_type(stmt_, i) == SQLITE_NULL;
+}
 
-double Statement::columnDouble(int i) const { return sqlite3_column_double(stmt_, i); }
+double Statement::columnDouble(int i) const {
+  return sqlite3_column_double(stmt_, i);
+}
 
 std::optional<double> Statement::columnOptDouble(int i) const {
   if (isNull(i)) return std::nullopt;
   return columnDouble(i);
 }
 
-std::int64_t Statement::columnInt(int i) const { return sqlite3_column_int64(stmt_, i); }
+std::int64_t Statement::columnInt(int i) const {
+  return sqlite3_column_int64(stmt_, i);
+}
 
 std::string Statement::columnText(int i) const {
   const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, i));
@@ -160,7 +178,9 @@ std::string Statement::columnText(int i) const {
                       : std::string();
 }
 
-Transaction::Transaction(Db& db) : db_(db) { db_.exec("BEGIN IMMEDIATE", "starting a transaction"); }
+Transaction::Transaction(Db& db) : db_(db) {
+  db_.exec("BEGIN IMMEDIATE", "starting a transaction");
+}
 
 Transaction::~Transaction() {
   if (open_) sqlite3_exec(db_.handle(), "ROLLBACK", nullptr, nullptr, nullptr);

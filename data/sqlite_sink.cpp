@@ -24,15 +24,17 @@ OpenOptions openOptions(const StoreOptions& o) {
   return r;
 }
 
-std::unique_ptr<Control> control() { return std::make_unique<Control>(); }
+std::unique_ptr<Control> control() {
+  return std::make_unique<Control>();
+}
 
 }  // namespace
 
 SqliteSink::SqliteSink(const std::string& path, const StoreOptions& options)
     : path_(path),
       options_(options),
-      writer_(std::make_unique<StoreWriter>(openDatabase(path, OpenMode::Write, openOptions(options)),
-                                            options)),
+      writer_(std::make_unique<StoreWriter>(
+          openDatabase(path, OpenMode::Write, openOptions(options)), options)),
       ring_(std::max<std::size_t>(options.queue_capacity, 2 * kControlReserve)),
       reserve_(std::min(kControlReserve, ring_.capacity() / 4)) {
   thread_ = std::thread([this] { run(); });
@@ -115,7 +117,8 @@ std::int64_t SqliteSink::pushAndWait(std::unique_lock<std::mutex>& lock, Record:
 std::int64_t SqliteSink::beginSession(const protocols::SessionInfo& s) {
   std::unique_lock lk(producer_mutex_);
   checkHealthy();
-  if (in_session_) throw std::logic_error("beginSession: a session is already open (call endSession)");
+  if (in_session_)
+    throw std::logic_error("beginSession: a session is already open (call endSession)");
   auto c = control();
   c->session = s;
   if (c->session.started_utc.empty()) c->session.started_utc = utcNow();
@@ -123,7 +126,8 @@ std::int64_t SqliteSink::beginSession(const protocols::SessionInfo& s) {
   if (c->session.protocol_sha256.empty() && !s.protocol_text.empty()) {
     c->session.protocol_sha256 = digest;
   } else if (!s.protocol_text.empty() && c->session.protocol_sha256 != digest) {
-    throw std::invalid_argument("beginSession: protocol_sha256 is not the SHA-256 of protocol_text");
+    throw std::invalid_argument(
+        "beginSession: protocol_sha256 is not the SHA-256 of protocol_text");
   }
   c->session_uuid = randomUuid();
   const std::int64_t id = pushAndWait(lk, Record::Kind::BeginSession, std::move(c));
@@ -295,8 +299,8 @@ void SqliteSink::drain() {
         writer_->apply(r);
         if (++since_clock == kClockEvery) {
           since_clock = 0;
-          if (writer_->inBatch() &&
-              std::chrono::steady_clock::now() - writer_->batchStart() >= options_.commit_interval) {
+          if (writer_->inBatch() && std::chrono::steady_clock::now() - writer_->batchStart() >=
+                                        options_.commit_interval) {
             writer_->commit();
           }
         }

@@ -52,10 +52,10 @@ struct Record {
     BeginSession,  // replies the session id
     BeginTrial,    // replies the trial id
     EndTrial,
-    EndSession,    // replies 0 once committed
+    EndSession,  // replies 0 once committed
     Overflow,
-    Flush,         // replies 0 once everything before it is committed
-    Abandon,       // the store closes inside a session: mark what is open interrupted
+    Flush,    // replies 0 once everything before it is committed
+    Abandon,  // the store closes inside a session: mark what is open interrupted
   };
   Kind kind = Kind::Sample;
   SampleRow sample;

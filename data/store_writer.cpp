@@ -31,7 +31,9 @@ constexpr const char* kInsertTrial =
     "?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27, ?28, ?29, "
     "?30, ?31, ?32, ?33, ?34, ?35)";
 
-std::string orEmptyObject(const std::string& json) { return json.empty() ? "{}" : json; }
+std::string orEmptyObject(const std::string& json) {
+  return json.empty() ? "{}" : json;
+}
 
 }  // namespace
 
@@ -77,12 +79,14 @@ void StoreWriter::commit() {
   }
   const auto t0 = std::chrono::steady_clock::now();
   db_.exec("COMMIT", "committing samples");
-  const double commit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double commit_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   batch_open_ = false;
   stats_.samples_committed += batch_samples_;
   stats_.commits += 1;
   if (commit_s > stats_.max_commit_s) stats_.max_commit_s = commit_s;
-  if (options_.extra_commit_delay.count() > 0) std::this_thread::sleep_for(options_.extra_commit_delay);
+  if (options_.extra_commit_delay.count() > 0)
+    std::this_thread::sleep_for(options_.extra_commit_delay);
   if (options_.on_commit) {
     CommitInfo info;
     info.trial_id = trial_id_;
@@ -98,16 +102,35 @@ void StoreWriter::commit() {
 void StoreWriter::apply(Record& r) {
   begin();
   switch (r.kind) {
-    case Record::Kind::Sample: writeSample(r.sample); return;
-    case Record::Kind::Frame: writeFrame(r.frame); return;
-    case Record::Kind::Event: writeEvent(r.control->event); return;
-    case Record::Kind::Overflow: writeOverflow(r.control->overflow); return;
-    case Record::Kind::EndTrial: endTrial(r.control->result); return;
-    case Record::Kind::BeginSession: beginSession(*r.control); break;
-    case Record::Kind::BeginTrial: beginTrial(*r.control); break;
-    case Record::Kind::EndSession: endSession(r.control->status); break;
-    case Record::Kind::Abandon: abandon(r.control->status); break;
-    case Record::Kind::Flush: break;
+    case Record::Kind::Sample:
+      writeSample(r.sample);
+      return;
+    case Record::Kind::Frame:
+      writeFrame(r.frame);
+      return;
+    case Record::Kind::Event:
+      writeEvent(r.control->event);
+      return;
+    case Record::Kind::Overflow:
+      writeOverflow(r.control->overflow);
+      return;
+    case Record::Kind::EndTrial:
+      endTrial(r.control->result);
+      return;
+    case Record::Kind::BeginSession:
+      beginSession(*r.control);
+      break;
+    case Record::Kind::BeginTrial:
+      beginTrial(*r.control);
+      break;
+    case Record::Kind::EndSession:
+      endSession(r.control->status);
+      break;
+    case Record::Kind::Abandon:
+      abandon(r.control->status);
+      break;
+    case Record::Kind::Flush:
+      break;
   }
   // The rest are durable before their caller hears back.
   commit();
@@ -179,7 +202,8 @@ void StoreWriter::beginTrial(Control& c) {
   ins.bind(35, i.started_utc).run("recording the trial");
   trial_id_ = db_.lastInsertId();
 
-  Statement param(db_, "INSERT INTO trial_params (trial_id, name, value, unit) VALUES (?1, ?2, ?3, ?4)");
+  Statement param(db_,
+                  "INSERT INTO trial_params (trial_id, name, value, unit) VALUES (?1, ?2, ?3, ?4)");
   for (const TrialParam& p : t.params) {
     param.bind(1, trial_id_).bind(2, p.name).bind(3, p.value).bind(4, p.unit);
     param.run("recording the trial's parameters");
@@ -240,7 +264,8 @@ void StoreWriter::writeOverflow(const OverflowNotice& n) {
   }
   writeEvent({n.first_t, "queue_overflow", p.dump()});
   if (trial_id_ != 0) {
-    Statement t(db_, "UPDATE trials SET dropped_samples = dropped_samples + ?1 WHERE trial_id = ?2");
+    Statement t(db_,
+                "UPDATE trials SET dropped_samples = dropped_samples + ?1 WHERE trial_id = ?2");
     t.bind(1, n.samples).bind(2, trial_id_).run("counting dropped samples");
   }
   Statement s(db_,

@@ -20,11 +20,21 @@ void appendJsonString(std::string& out, std::string_view s) {
   out += '"';
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -59,7 +69,8 @@ std::string formatNumber(double v) {
   return std::string(buf, writeNumber(buf, buf + sizeof(buf), v));
 }
 
-TableWriter::TableWriter(const std::string& path, TableFormat format, std::vector<std::string> columns)
+TableWriter::TableWriter(const std::string& path, TableFormat format,
+                         std::vector<std::string> columns)
     : path_(path), format_(format), columns_(std::move(columns)) {
   f_ = std::fopen(path.c_str(), "wb");
   if (f_ == nullptr) throw ExportError("cannot write '" + path + "': " + std::strerror(errno));

@@ -26,7 +26,8 @@ double toNumber(const Json& j, const std::string& key) {
     if (s == "-inf") return -INFINITY;
     if (s == "nan") return NAN;
   }
-  throw ConfigJsonError("trial config: '" + key + "' must be a number (or \"inf\", \"-inf\", \"nan\")");
+  throw ConfigJsonError("trial config: '" + key +
+                        "' must be a number (or \"inf\", \"-inf\", \"nan\")");
 }
 
 Json namedValues(const sim::NamedValues& v) {
@@ -36,7 +37,8 @@ Json namedValues(const sim::NamedValues& v) {
 }
 
 sim::NamedValues toNamedValues(const Json& j, const std::string& key) {
-  if (!j.is_array()) throw ConfigJsonError("trial config: '" + key + "' must be a list of [name, value] pairs");
+  if (!j.is_array())
+    throw ConfigJsonError("trial config: '" + key + "' must be a list of [name, value] pairs");
   sim::NamedValues out;
   for (const auto& p : j) {
     if (!p.is_array() || p.size() != 2 || !p[0].is_string()) {
@@ -120,10 +122,9 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
     }
   }
   members(j, "the trial config",
-          {"plant", "params", "actuation", "dt", "duration", "visual_delay",
-           "visual_interpolation", "mapping", "actuator", "model_subject", "gains",
-           "reaction_delay", "kernel", "thresholds", "motor_noise", "noise_period", "seed",
-           "initial"},
+          {"plant", "params", "actuation", "dt", "duration", "visual_delay", "visual_interpolation",
+           "mapping", "actuator", "model_subject", "gains", "reaction_delay", "kernel",
+           "thresholds", "motor_noise", "noise_period", "seed", "initial"},
           [&](const std::string& k, const Json& v) {
             try {
               if (k == "params") c.params = toNamedValues(v, k);
@@ -131,7 +132,8 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
               if (k == "dt") c.dt = toNumber(v, k);
               if (k == "duration") c.duration = toNumber(v, k);
               if (k == "visual_delay") c.visual_delay = toNumber(v, k);
-              if (k == "visual_interpolation") c.visual_interpolation = parseInterpolation(toText(v, k));
+              if (k == "visual_interpolation")
+                c.visual_interpolation = parseInterpolation(toText(v, k));
               if (k == "model_subject") c.model_subject = toBool(v, k);
               if (k == "gains") c.gains = toNamedValues(v, k);
               if (k == "reaction_delay") c.reaction_delay = toNumber(v, k);
@@ -151,9 +153,10 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
             }
           });
   if (j.contains("mapping")) {
-    members(j["mapping"], "mapping", {"gain", "dead_zone"}, [&](const std::string& k, const Json& v) {
-      (k == "gain" ? c.mapping.gain : c.mapping.dead_zone) = toNumber(v, "mapping." + k);
-    });
+    members(j["mapping"], "mapping", {"gain", "dead_zone"},
+            [&](const std::string& k, const Json& v) {
+              (k == "gain" ? c.mapping.gain : c.mapping.dead_zone) = toNumber(v, "mapping." + k);
+            });
   }
   if (j.contains("actuator")) {
     members(j["actuator"], "actuator", {"saturation", "quantum", "sampling_period", "motor_delay"},

@@ -233,8 +233,12 @@ std::vector<FrameRow> TrialReader::frames(std::int64_t session_id) {
   return out;
 }
 
-void TrialReader::beginSnapshot() { db().exec("BEGIN", "starting a read"); }
+void TrialReader::beginSnapshot() {
+  db().exec("BEGIN", "starting a read");
+}
 
-void TrialReader::endSnapshot() { db().exec("COMMIT", "ending a read"); }
+void TrialReader::endSnapshot() {
+  db().exec("COMMIT", "ending a read");
+}
 
 }  // namespace balance::data

@@ -19,7 +19,8 @@ namespace balance::data {
 inline constexpr std::array<const char*, 6> kStateColumns = {"x",     "psi",     "phi",
                                                              "x_dot", "psi_dot", "phi_dot"};
 // The trials table's gain columns: "P"/"D" + coordinate, physical units.
-inline constexpr std::array<const char*, 6> kGainColumns = {"Px", "Dx", "Ppsi", "Dpsi", "Pphi", "Dphi"};
+inline constexpr std::array<const char*, 6> kGainColumns = {"Px",   "Dx",   "Ppsi",
+                                                            "Dpsi", "Pphi", "Dphi"};
 
 struct TrialParam {
   std::string name;
@@ -35,9 +36,9 @@ struct TrialRow {
   std::string mv_unit;
   std::string kernel;
   std::string interpolation;
-  std::string seed;                                  // decimal
-  std::optional<double> saturation;                  // none when infinite
-  std::array<std::optional<double>, 6> gains;        // kGainColumns order
+  std::string seed;                            // decimal
+  std::optional<double> saturation;            // none when infinite
+  std::array<std::optional<double>, 6> gains;  // kGainColumns order
   std::vector<TrialParam> params;
   // column_of_state[i]: the kStateColumns index of state component i.
   std::array<int, sim::kMaxState> column_of_state{};

@@ -37,11 +37,11 @@ namespace balance::data {
 
 // After each commit, on the writer thread (monitoring, tests). Must be quick.
 struct CommitInfo {
-  std::int64_t trial_id = 0;          // the trial being written, 0 between trials
-  std::int64_t last_step = -1;        // its last committed step, -1 if none yet
-  std::int64_t samples = 0;           // samples in this commit
-  std::int64_t samples_total = 0;     // samples committed since the store opened
-  double commit_s = 0.0;              // s, duration of the COMMIT itself
+  std::int64_t trial_id = 0;       // the trial being written, 0 between trials
+  std::int64_t last_step = -1;     // its last committed step, -1 if none yet
+  std::int64_t samples = 0;        // samples in this commit
+  std::int64_t samples_total = 0;  // samples committed since the store opened
+  double commit_s = 0.0;           // s, duration of the COMMIT itself
 };
 
 struct StoreOptions {
@@ -66,8 +66,8 @@ struct StoreStats {
   std::int64_t samples_dropped = 0;  // queue full
   std::int64_t frames_dropped = 0;
   std::int64_t commits = 0;
-  double max_commit_s = 0.0;         // longest COMMIT (s)
-  std::size_t max_queue_depth = 0;   // most records waiting at once
+  double max_commit_s = 0.0;        // longest COMMIT (s)
+  std::size_t max_queue_depth = 0;  // most records waiting at once
 };
 
 class TrialStore : public protocols::TrialSink {

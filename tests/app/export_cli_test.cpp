@@ -23,7 +23,8 @@ using testing::runBalancelab;
 
 // A shell command line (for setpriv, ulimit), captured like runBalancelab.
 testing::CommandResult runShell(const std::string& cmd) {
-  const std::string err_path = ::testing::TempDir() + "balancelab_shell_stderr_" + std::to_string(::getpid());
+  const std::string err_path =
+      ::testing::TempDir() + "balancelab_shell_stderr_" + std::to_string(::getpid());
   testing::CommandResult r;
   FILE* p = ::popen((cmd + " 2>" + err_path).c_str(), "r");
   if (p == nullptr) return r;
@@ -42,7 +43,8 @@ const std::string kBall =
     "--init x=0.1 --noise 0.05 --seed 11";
 
 std::string temp(const std::string& name) {
-  const std::string p = ::testing::TempDir() + "balancelab_cli_" + name + "_" + std::to_string(::getpid());
+  const std::string p =
+      ::testing::TempDir() + "balancelab_cli_" + name + "_" + std::to_string(::getpid());
   std::filesystem::remove_all(p);
   for (const char* s : {"-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
   return p;
@@ -59,7 +61,8 @@ TEST(ExportCli, SimulateExportRereadGivesTheLoggedValues) {
   const std::string db = temp("roundtrip.db");
   const std::string series = temp("series.csv");
   const std::string dir = temp("roundtrip_out");
-  const auto sim = runBalancelab(kBall + " --duration 3 --db " + db + " --out " + series + " --json");
+  const auto sim =
+      runBalancelab(kBall + " --duration 3 --db " + db + " --out " + series + " --json");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const auto j = nlohmann::json::parse(sim.out);
   EXPECT_EQ(j["db"], db);
@@ -83,8 +86,9 @@ TEST(ExportCli, SimulateExportRereadGivesTheLoggedValues) {
   EXPECT_EQ(trials.at(0, "outcome"), "timed_out");
   EXPECT_EQ(trials.number(0, "survival_s"), j["survived_s"].get<double>());
   const auto meta = nlohmann::json::parse(testing::readFile(dir + "/sessions.json"));
-  EXPECT_NE(meta["sessions"][0]["protocol"]["text"].get<std::string>().find("simulate --model 1.4.2"),
-            std::string::npos);
+  EXPECT_NE(
+      meta["sessions"][0]["protocol"]["text"].get<std::string>().find("simulate --model 1.4.2"),
+      std::string::npos);
   EXPECT_EQ(meta["sessions"][0]["git_revision"].get<std::string>().empty(), false);
 }
 
@@ -95,8 +99,8 @@ TEST(ExportCli, PandasLoadsTheExportWithoutOptions) {
   ASSERT_EQ(runBalancelab(kBall + " --duration 2 --db " + db + " --out " + series).exit_code, 0);
   ASSERT_EQ(runBalancelab("export " + db + " --out " + dir).exit_code, 0);
   ASSERT_EQ(runBalancelab("export " + db + " --out " + dir + " --format jsonl").exit_code, 0);
-  const std::string cmd = std::string(BALANCE_PYTHON3) + " " + PANDAS_SCRIPT + " " + dir + " " +
-                          series + " 2>&1";
+  const std::string cmd =
+      std::string(BALANCE_PYTHON3) + " " + PANDAS_SCRIPT + " " + dir + " " + series + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   std::string out;
@@ -127,7 +131,8 @@ TEST(ExportCli, MergeKeepsASessionOnceAndReportsClashingClaims) {
   const std::string out = temp("merge_all.db");
   ASSERT_EQ(runBalancelab(kBall + " --duration 0.5 --db " + a + " --subject S01").exit_code, 0);
   ASSERT_EQ(runBalancelab(kBall + " --duration 0.5 --db " + b + " --subject S01").exit_code, 0);
-  const auto r = runBalancelab("export merge " + a + " " + b + " " + a + " --out " + out + " --json");
+  const auto r =
+      runBalancelab("export merge " + a + " " + b + " " + a + " --out " + out + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["sessions_added"], 2);
@@ -141,7 +146,8 @@ TEST(ExportCli, AKilledSimulationIsRecoveredOnceWhenNextOpened) {
   const std::string db = temp("killed.db");
   // Long enough to be killed mid-trial (hours of simulated time).
   const std::string cmd = std::string(BALANCELAB_BIN) + " " + kBall + " --duration 100000 --db " +
-                          db + " >/dev/null 2>&1 & pid=$!; sleep 1; kill -9 $pid; wait $pid 2>/dev/null";
+                          db +
+                          " >/dev/null 2>&1 & pid=$!; sleep 1; kill -9 $pid; wait $pid 2>/dev/null";
   ASSERT_NE(std::system(cmd.c_str()), -1);
   const auto check = runBalancelab("export check " + db + " --json");
   ASSERT_EQ(check.exit_code, 0) << check.err;
@@ -160,7 +166,8 @@ TEST(ExportCli, AKilledSimulationIsRecoveredOnceWhenNextOpened) {
   EXPECT_EQ(second.err, "");  // said once
   const auto trials = testing::parseCsv(testing::readFile(dir + "/trials.csv"));
   EXPECT_EQ(trials.at(0, "status"), "interrupted");
-  EXPECT_EQ(trials.at(0, "n_samples"), std::to_string(j["unfinished_trials"][0]["samples"].get<long>()));
+  EXPECT_EQ(trials.at(0, "n_samples"),
+            std::to_string(j["unfinished_trials"][0]["samples"].get<long>()));
 }
 
 // ---- unusable databases: exit code 3 ----
@@ -169,7 +176,8 @@ TEST(ExportCli, NotABalancelabDatabase) {
   const std::string f = temp("notes.txt");
   std::ofstream(f) << "hello\n";
   expectOneLine(runBalancelab(kBall + " --duration 0.1 --db " + f), 3, "not a balancelab database");
-  expectOneLine(runBalancelab("export " + f + " --out " + temp("x")), 3, "not a balancelab database");
+  expectOneLine(runBalancelab("export " + f + " --out " + temp("x")), 3,
+                "not a balancelab database");
   expectOneLine(runBalancelab("export check " + f), 3, "not a balancelab database");
   expectOneLine(runBalancelab("replay " + f + " --trial 1"), 3, "not a balancelab database");
   EXPECT_EQ(testing::readFile(f), "hello\n");
@@ -179,7 +187,9 @@ TEST(ExportCli, ANewerSchema) {
   const std::string db = temp("newer.db");
   ASSERT_EQ(runBalancelab(kBall + " --duration 0.1 --db " + db).exit_code, 0);
   ASSERT_EQ(std::system((std::string(BALANCE_PYTHON3) + " -c \"import sqlite3; sqlite3.connect('" +
-                         db + "').execute('PRAGMA user_version = 2')\"").c_str()), 0);
+                         db + "').execute('PRAGMA user_version = 2')\"")
+                            .c_str()),
+            0);
   expectOneLine(runBalancelab("export " + db + " --out " + temp("y")), 3,
                 "written by a newer balancelab (schema version 2");
   expectOneLine(runBalancelab(kBall + " --duration 0.1 --db " + db), 3, "upgrade balancelab");
@@ -190,7 +200,8 @@ TEST(ExportCli, AReadOnlyDatabase) {
   ASSERT_EQ(runBalancelab(kBall + " --duration 0.1 --db " + db).exit_code, 0);
   ASSERT_EQ(::chmod(db.c_str(), 0444), 0);
   // Root writes read-only files anyway: run as nobody then.
-  const std::string as = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  const std::string as =
+      ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
   const auto r = runShell(as + BALANCELAB_BIN + " " + kBall + " --duration 0.1 --db " + db);
   ::chmod(db.c_str(), 0644);
   expectOneLine(r, 3, "read-only");
@@ -201,8 +212,9 @@ TEST(ExportCli, ADiskThatFillsUpMidSession) {
   // with SIGXFSZ ignored, so write() fails with EFBIG as on a full disk. 600 s of samples
   // need ~90 MB.
   const std::string db = temp("full.db");
-  const std::string cmd = "sh -c 'trap \"\" XFSZ; ulimit -f 20000; exec " + std::string(BALANCELAB_BIN) +
-                          " " + kBall + " --duration 600 --db " + db + "'";
+  const std::string cmd = "sh -c 'trap \"\" XFSZ; ulimit -f 20000; exec " +
+                          std::string(BALANCELAB_BIN) + " " + kBall + " --duration 600 --db " + db +
+                          "'";
   const auto r = runShell(cmd);
   expectOneLine(r, 3, db + ": disk I/O error while");
   EXPECT_NE(r.err.find("everything committed before is kept"), std::string::npos);

@@ -15,7 +15,8 @@ namespace {
 using testing::runBalancelab;
 
 std::string temp(const std::string& name) {
-  const std::string p = ::testing::TempDir() + "balancelab_replaycli_" + name + "_" + std::to_string(::getpid());
+  const std::string p =
+      ::testing::TempDir() + "balancelab_replaycli_" + name + "_" + std::to_string(::getpid());
   for (const char* s : {"", "-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
   return p;
 }
@@ -34,7 +35,8 @@ TEST(ReplayCli, ASimulatedTrialReplaysWithDifferenceZero) {
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   ASSERT_EQ(nlohmann::json::parse(sim.out)["outcome"], "survived");
   for (const char* drive : {"auto", "command"}) {
-    const auto r = runBalancelab("replay " + db + " --trial 1 --json --drive " + std::string(drive));
+    const auto r =
+        runBalancelab("replay " + db + " --trial 1 --json --drive " + std::string(drive));
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["steps_compared"], 3000);
@@ -53,8 +55,11 @@ TEST(ReplayCli, AChangedLogIsReportedWithExitCode1) {
   const std::string db = temp("changed.db");
   ASSERT_EQ(runBalancelab(kStick + " --db " + db).exit_code, 0);
   const std::string sql = "UPDATE samples SET x = x + 1e-6 WHERE step = 2000";
-  ASSERT_EQ(std::system((std::string(BALANCE_PYTHON3) + " -c \"import sqlite3; c = sqlite3.connect('" +
-                         db + "'); c.execute('" + sql + "'); c.commit()\"").c_str()), 0);
+  ASSERT_EQ(
+      std::system((std::string(BALANCE_PYTHON3) + " -c \"import sqlite3; c = sqlite3.connect('" +
+                   db + "'); c.execute('" + sql + "'); c.commit()\"")
+                      .c_str()),
+      0);
   const auto r = runBalancelab("replay " + db + " --trial 1 --json");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -26,7 +26,8 @@ namespace {
 
 std::string benchPath(const std::string& name) {
   const char* dir = std::getenv("BALANCE_BENCH_DIR");
-  const std::string p = std::string(dir != nullptr ? dir : ".") + "/balancelab_bench_" + name + ".db";
+  const std::string p =
+      std::string(dir != nullptr ? dir : ".") + "/balancelab_bench_" + name + ".db";
   for (const char* s : {"", "-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
   return p;
 }
@@ -84,11 +85,15 @@ void writerThroughput(benchmark::State& st, bool synchronous_full) {
     st.ResumeTiming();
   }
   st.SetItemsProcessed(st.iterations() * kSamples);
-  st.counters["x_1kHz"] = benchmark::Counter(static_cast<double>(st.iterations() * kSamples) / 1000.0,
-                                             benchmark::Counter::kIsRate);
+  st.counters["x_1kHz"] = benchmark::Counter(
+      static_cast<double>(st.iterations() * kSamples) / 1000.0, benchmark::Counter::kIsRate);
 }
-void BM_WriterThroughput(benchmark::State& st) { writerThroughput(st, false); }
-void BM_WriterThroughputSyncFull(benchmark::State& st) { writerThroughput(st, true); }
+void BM_WriterThroughput(benchmark::State& st) {
+  writerThroughput(st, false);
+}
+void BM_WriterThroughputSyncFull(benchmark::State& st) {
+  writerThroughput(st, true);
+}
 BENCHMARK(BM_WriterThroughput)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(BM_WriterThroughputSyncFull)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
@@ -105,7 +110,8 @@ void BM_RawSqliteInsert(benchmark::State& st) {
                  "KEY (trial, step)) WITHOUT ROWID",
                  nullptr, nullptr, nullptr);
     sqlite3_stmt* q = nullptr;
-    sqlite3_prepare_v2(db, "INSERT INTO s VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", -1, &q, nullptr);
+    sqlite3_prepare_v2(db, "INSERT INTO s VALUES (1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", -1,
+                       &q, nullptr);
     st.ResumeTiming();
     sqlite3_exec(db, "BEGIN", nullptr, nullptr, nullptr);
     long n = 0;

@@ -36,7 +36,8 @@ void writeLine(int fd, const std::string& line) {
   StoreOptions o;
   o.notice = [](const std::string&) {};
   o.on_commit = [fd](const CommitInfo& c) {
-    if (c.trial_id != 0 && c.last_step >= 0) writeLine(fd, "C " + std::to_string(c.last_step) + "\n");
+    if (c.trial_id != 0 && c.last_step >= 0)
+      writeLine(fd, "C " + std::to_string(c.last_step) + "\n");
   };
   try {
     auto store = openTrialStore(path, o);
@@ -144,12 +145,15 @@ TEST(CrashSafety, KilledAtRandomMomentsLosesOnlyTheLastBatch) {
     ++recovered_trials;
     ASSERT_EQ(notices.size(), 1u);
     EXPECT_NE(notices[0].find("trial " + std::to_string(rep.trial) + " marked interrupted"),
-              std::string::npos) << notices[0];
+              std::string::npos)
+        << notices[0];
 
     const std::string where = " WHERE trial_id = " + std::to_string(rep.trial);
-    const auto t = db.rows("SELECT status, outcome, n_samples, end_t, (SELECT count(*) FROM "
-                           "samples" + where + "), (SELECT max(step) FROM samples" + where +
-                           "), (SELECT max(t) FROM samples" + where + ") FROM trials" + where)[0];
+    const auto t = db.rows(
+        "SELECT status, outcome, n_samples, end_t, (SELECT count(*) FROM "
+        "samples" +
+        where + "), (SELECT max(step) FROM samples" + where + "), (SELECT max(t) FROM samples" +
+        where + ") FROM trials" + where)[0];
     EXPECT_EQ(t[0], "interrupted");
     EXPECT_EQ(t[1], "interrupted");
     const long long count = std::stoll(t[4]);
@@ -213,8 +217,10 @@ double quantile(std::vector<double> v, double q) {
 
 TEST(CrashSafety, TheProducerNeverWaitsForASlowDisk) {
   constexpr long kSteps = 3000;
-  const Timing fast = timeProducer(testing::tempDb("fastdisk"), std::chrono::milliseconds(0), kSteps);
-  const Timing slow = timeProducer(testing::tempDb("slowdisk"), std::chrono::milliseconds(50), kSteps);
+  const Timing fast =
+      timeProducer(testing::tempDb("fastdisk"), std::chrono::milliseconds(0), kSteps);
+  const Timing slow =
+      timeProducer(testing::tempDb("slowdisk"), std::chrono::milliseconds(50), kSteps);
   const double fast_p99 = quantile(fast.call_s, 0.99);
   const double slow_p99 = quantile(slow.call_s, 0.99);
   const double slow_max = *std::max_element(slow.call_s.begin(), slow.call_s.end());
@@ -226,19 +232,20 @@ TEST(CrashSafety, TheProducerNeverWaitsForASlowDisk) {
   // The writer did sleep 50 ms per commit, and with ~60 commits in 3 s a producer that
   // waited for them would show ~60 calls of >= 50 ms. On a loaded machine a call may also be
   // preempted now and then (not a wait for the disk): allow one slow call, not a pattern.
-  const auto slow_calls = std::count_if(slow.call_s.begin(), slow.call_s.end(),
-                                        [](double s) { return s >= 0.025; });
+  const auto slow_calls =
+      std::count_if(slow.call_s.begin(), slow.call_s.end(), [](double s) { return s >= 0.025; });
   EXPECT_GE(slow.stats.commits, 20);
   EXPECT_EQ(slow.stats.samples_dropped, 0);
   EXPECT_EQ(slow.stats.samples_committed, kSteps);
-  EXPECT_LE(slow_calls, 1) << "sample() calls of >= 25 ms (half a commit); slowest " << slow_max * 1e3 << " ms";
+  EXPECT_LE(slow_calls, 1) << "sample() calls of >= 25 ms (half a commit); slowest "
+                           << slow_max * 1e3 << " ms";
   EXPECT_LT(slow_p99, 3 * fast_p99 + 20e-6) << "the producer's time per step is not flat";
 }
 
 TEST(CrashSafety, AFullQueueDropsSamplesAndSaysSo) {
   const std::string path = testing::tempDb("overflow");
   StoreOptions o;
-  o.queue_capacity = 1024;                       // 768 slots for data, 256 kept for control
+  o.queue_capacity = 1024;  // 768 slots for data, 256 kept for control
   o.extra_commit_delay = std::chrono::milliseconds(200);
   constexpr long kSteps = 6000;
   StoreStats stats;
@@ -267,12 +274,14 @@ TEST(CrashSafety, AFullQueueDropsSamplesAndSaysSo) {
   EXPECT_EQ(db.integer("SELECT count(*) FROM events WHERE kind = 'note'"), kSteps / 1000);
   // Each queue_overflow event names exactly the steps missing from the file.
   long long named = 0;
-  for (const auto& row : db.rows("SELECT payload_json, t FROM events WHERE kind = 'queue_overflow'")) {
+  for (const auto& row :
+       db.rows("SELECT payload_json, t FROM events WHERE kind = 'queue_overflow'")) {
     const auto p = nlohmann::json::parse(row[0]);
     const long long first = p["first_step"], last = p["last_step"], n = p["dropped_samples"];
     named += n;
-    EXPECT_EQ(db.integer("SELECT count(*) FROM samples WHERE step BETWEEN " + std::to_string(first) +
-                         " AND " + std::to_string(last)), 0);
+    EXPECT_EQ(db.integer("SELECT count(*) FROM samples WHERE step BETWEEN " +
+                         std::to_string(first) + " AND " + std::to_string(last)),
+              0);
     EXPECT_EQ(n, last - first + 1);
     EXPECT_DOUBLE_EQ(std::stod(row[1]), first * 1e-3);
   }

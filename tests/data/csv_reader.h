@@ -19,7 +19,9 @@ struct Csv {
     }
     throw std::out_of_range("no column " + name);
   }
-  const std::string& at(std::size_t row, const std::string& name) const { return rows.at(row).at(column(name)); }
+  const std::string& at(std::size_t row, const std::string& name) const {
+    return rows.at(row).at(column(name));
+  }
   double number(std::size_t row, const std::string& name) const { return std::stod(at(row, name)); }
 };
 

@@ -61,9 +61,12 @@ Logged writeSession(const std::string& name) {
   return l;
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
 
-std::string exportTo(const Logged& l, const std::string& dir, TableFormat f, TrialSelection sel = {}) {
+std::string exportTo(const Logged& l, const std::string& dir, TableFormat f,
+                     TrialSelection sel = {}) {
   TrialReader reader(l.path);
   ExportOptions o;
   o.out_dir = ::testing::TempDir() + dir;
@@ -99,8 +102,9 @@ TEST(Export, SamplesCsvGivesBackEveryLoggedValueExactly) {
   std::size_t row = 0;
   for (std::size_t trial = 0; trial < 2; ++trial) {
     const bool ball = trial == 0;
-    const std::vector<std::string> names = ball ? std::vector<std::string>{"x", "psi", "x_dot", "psi_dot"}
-                                                : std::vector<std::string>{"x", "phi", "x_dot", "phi_dot"};
+    const std::vector<std::string> names =
+        ball ? std::vector<std::string>{"x", "psi", "x_dot", "psi_dot"}
+             : std::vector<std::string>{"x", "phi", "x_dot", "phi_dot"};
     for (const sim::StepRecord& r : l.trials[trial]) {
       ASSERT_EQ(csv.at(row, "trial_id"), std::to_string(trial + 1));
       ASSERT_EQ(csv.at(row, "step"), std::to_string(r.step));
@@ -109,8 +113,10 @@ TEST(Export, SamplesCsvGivesBackEveryLoggedValueExactly) {
       ASSERT_TRUE(sameBits(csv.number(row, "mv_cmd"), r.mv_cmd));
       ASSERT_TRUE(sameBits(csv.number(row, "mv"), r.mv));
       for (std::size_t i = 0; i < names.size(); ++i) {
-        ASSERT_TRUE(sameBits(csv.number(row, names[i]), r.state[static_cast<int>(i)])) << names[i] << " row " << row;
-        ASSERT_TRUE(sameBits(csv.number(row, "perceived_" + names[i]), r.displayed[static_cast<int>(i)]));
+        ASSERT_TRUE(sameBits(csv.number(row, names[i]), r.state[static_cast<int>(i)]))
+            << names[i] << " row " << row;
+        ASSERT_TRUE(
+            sameBits(csv.number(row, "perceived_" + names[i]), r.displayed[static_cast<int>(i)]));
       }
       // The coordinate this plant lacks is missing, not zero.
       ASSERT_EQ(csv.at(row, ball ? "phi" : "psi"), "");
@@ -124,7 +130,7 @@ TEST(Export, SamplesCsvGivesBackEveryLoggedValueExactly) {
   EXPECT_EQ(csv.at(0, "Ppsi"), "16.3059");
   EXPECT_EQ(csv.at(0, "saturation"), "");  // none
   EXPECT_EQ(csv.at(0, "param_l1"), "2");
-  EXPECT_EQ(csv.at(0, "param_l"), "");     // a stick parameter
+  EXPECT_EQ(csv.at(0, "param_l"), "");  // a stick parameter
   const std::size_t last = csv.rows.size() - 1;
   EXPECT_EQ(csv.at(last, "plant"), "stick-cart");
   EXPECT_EQ(csv.at(last, "block"), "2");
@@ -154,8 +160,9 @@ TEST(Export, TrialsCsvStatisticsEqualATwoPassComputation) {
     EXPECT_NEAR(t.number(trial, "input_mean"), mean(input), tol * (1 + std::abs(mean(input))));
     EXPECT_NEAR(t.number(trial, "input_sd"), sd(input), tol * sd(input));
     EXPECT_NEAR(t.number(trial, "mv_sd"), sd(mv), tol * sd(mv));
-    const std::vector<std::string> names = trial == 0 ? std::vector<std::string>{"x", "psi", "x_dot", "psi_dot"}
-                                                      : std::vector<std::string>{"x", "phi", "x_dot", "phi_dot"};
+    const std::vector<std::string> names =
+        trial == 0 ? std::vector<std::string>{"x", "psi", "x_dot", "psi_dot"}
+                   : std::vector<std::string>{"x", "phi", "x_dot", "phi_dot"};
     for (std::size_t i = 0; i < names.size(); ++i) {
       std::vector<double> v;
       for (const auto& r : fed) v.push_back(r.state[static_cast<int>(i)]);

@@ -59,7 +59,8 @@ TEST(Merge, SessionsFromTwoMachinesArriveWhole) {
             "countdown:- note:1 countdown:- note:2 countdown:- note:3");
   // Same uuids and provenance as in the sources.
   RawDb src(b);
-  EXPECT_EQ(m.text("SELECT uuid FROM sessions WHERE session_id = 3"), src.text("SELECT uuid FROM sessions"));
+  EXPECT_EQ(m.text("SELECT uuid FROM sessions WHERE session_id = 3"),
+            src.text("SELECT uuid FROM sessions"));
   EXPECT_EQ(m.text("SELECT protocol_sha256 FROM sessions WHERE session_id = 3"),
             src.text("SELECT protocol_sha256 FROM sessions"));
   // Samples are the same numbers: the merged trial replays bit for bit.
@@ -95,7 +96,8 @@ TEST(Merge, TwoSessionsClaimingTheSameSubjectAndNumberAreReportedAndBothKept) {
   EXPECT_EQ(r.conflicts[0].kind, "same_claim");
   EXPECT_EQ(r.conflicts[0].source, b);
   EXPECT_EQ(r.conflicts[0].target_session_id, 1);
-  EXPECT_NE(r.conflicts[0].detail.find("subject S07 session 1"), std::string::npos) << r.conflicts[0].detail;
+  EXPECT_NE(r.conflicts[0].detail.find("subject S07 session 1"), std::string::npos)
+      << r.conflicts[0].detail;
   RawDb m(out);
   EXPECT_EQ(m.integer("SELECT count(*) FROM samples"), 250);
 }
@@ -107,8 +109,9 @@ TEST(Merge, ACopyTakenMidSessionIsReportedAndTheFirstKept) {
   {
     sqlite3* db = nullptr;
     sqlite3_open(partial.c_str(), &db);
-    sqlite3_exec(db, "DELETE FROM samples WHERE step >= 200; UPDATE sessions SET status = 'interrupted'",
-                 nullptr, nullptr, nullptr);
+    sqlite3_exec(
+        db, "DELETE FROM samples WHERE step >= 200; UPDATE sessions SET status = 'interrupted'",
+        nullptr, nullptr, nullptr);
     sqlite3_close(db);
   }
   const std::string out = testing::tempDb("merge_partial_out");

@@ -72,7 +72,8 @@ std::string logTrial(const std::string& name, const sim::TrialConfig& c, long st
 void tamper(const std::string& path, const std::string& sql) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
+      << sqlite3_errmsg(db);
   sqlite3_close(db);
 }
 
@@ -133,7 +134,9 @@ TEST(Replay, AChangedSampleIsFoundAtItsStep) {
 TEST(Replay, ChangedParametersAreFound) {
   // The typed columns are copies; replay reads the config JSON, which is what matters.
   const std::string path = logTrial("replay_params", everythingModel(), 1000, false);
-  tamper(path, "UPDATE trials SET config_json = replace(config_json, '\"seed\":12345', '\"seed\":12346')");
+  tamper(
+      path,
+      "UPDATE trials SET config_json = replace(config_json, '\"seed\":12345', '\"seed\":12346')");
   TrialReader reader(path);
   const ReplayReport r = replayTrial(reader, 1);
   EXPECT_FALSE(r.bit_identical);  // another noise sequence

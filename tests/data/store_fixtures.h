@@ -25,8 +25,8 @@ namespace balance::testing {
 
 // A fresh path under the test temp dir (the file and its -wal/-shm/.lock removed).
 inline std::string tempDb(const std::string& name) {
-  const std::string p = ::testing::TempDir() + "balancelab_" + name + "_" +
-                        std::to_string(::getpid()) + ".db";
+  const std::string p =
+      ::testing::TempDir() + "balancelab_" + name + "_" + std::to_string(::getpid()) + ".db";
   for (const char* suffix : {"", "-wal", "-shm", "-journal", ".lock"}) {
     std::remove((p + suffix).c_str());
   }

@@ -13,7 +13,9 @@
 namespace balance::data {
 namespace {
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
 
 void expectSame(const sim::NamedValues& a, const sim::NamedValues& b, const char* what) {
   ASSERT_EQ(a.size(), b.size()) << what;

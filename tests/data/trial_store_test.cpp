@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <thread>
 
 #include "data/digest.h"
@@ -48,9 +48,10 @@ TEST(TrialStore, WritesASessionExactly) {
   EXPECT_EQ(db.text("PRAGMA integrity_check"), "ok");
   EXPECT_EQ(db.integer("PRAGMA user_version"), 1);
   EXPECT_EQ(db.integer("PRAGMA application_id"), 0x424C6162);
-  const auto s = db.rows("SELECT status, seed, protocol_sha256, subject_fields_json, app_version, "
-                         "ended_utc IS NOT NULL, length(uuid) FROM sessions WHERE session_id = " +
-                         std::to_string(session))[0];
+  const auto s = db.rows(
+      "SELECT status, seed, protocol_sha256, subject_fields_json, app_version, "
+      "ended_utc IS NOT NULL, length(uuid) FROM sessions WHERE session_id = " +
+      std::to_string(session))[0];
   EXPECT_EQ(s[0], "completed");
   EXPECT_EQ(s[1], "18446744073709551615");
   EXPECT_EQ(s[2], sha256Hex(testing::sessionInfo().protocol_text));
@@ -60,9 +61,11 @@ TEST(TrialStore, WritesASessionExactly) {
   EXPECT_EQ(s[6], "36");
   EXPECT_EQ(db.text("SELECT code FROM subjects"), "S01");
 
-  const auto t = db.rows("SELECT status, outcome, plant, actuation, mv_unit, reaction_delay, "
-                         "kernel, seed, Px, Ppsi, Pphi, saturation, n_samples, end_t, "
-                         "condition_name FROM trials WHERE trial_id = " + std::to_string(trial))[0];
+  const auto t = db.rows(
+      "SELECT status, outcome, plant, actuation, mv_unit, reaction_delay, "
+      "kernel, seed, Px, Ppsi, Pphi, saturation, n_samples, end_t, "
+      "condition_name FROM trials WHERE trial_id = " +
+      std::to_string(trial))[0];
   EXPECT_EQ(t[0], "ended");
   EXPECT_EQ(t[1], "timed_out");
   EXPECT_EQ(t[2], "ball-beam");
@@ -82,7 +85,8 @@ TEST(TrialStore, WritesASessionExactly) {
   EXPECT_EQ(db.text("SELECT value FROM trial_params WHERE name = 'l1'"), "2.0");
 
   // Every sample, bit for bit.
-  const char* columns[] = {"t", "input", "mv_cmd", "mv", "x", "psi", "x_dot", "psi_dot",
+  const char* columns[] = {"t",           "input",         "mv_cmd",          "mv",
+                           "x",           "psi",           "x_dot",           "psi_dot",
                            "perceived_x", "perceived_psi", "perceived_x_dot", "perceived_psi_dot"};
   for (const char* col : columns) {
     const auto v = db.doubles(std::string("SELECT ") + col + " FROM samples ORDER BY step");
@@ -104,7 +108,8 @@ TEST(TrialStore, WritesASessionExactly) {
     }
   }
   EXPECT_EQ(db.integer("SELECT count(*) FROM samples WHERE phi IS NOT NULL OR perceived_phi IS "
-                       "NOT NULL"), 0);
+                       "NOT NULL"),
+            0);
   // Events in order, the countdown before the trial at session level.
   const auto ev = db.rows("SELECT kind, trial_id, payload_json FROM events ORDER BY event_id");
   ASSERT_EQ(ev.size(), 2u);
@@ -141,11 +146,11 @@ TEST(TrialStore, NegativeZeroAndNaNSurvive) {
   int n = 0;
   reader.forEachSample(1, [&](const StoredSample& s) {
     ++n;
-    EXPECT_TRUE(std::signbit(s.state[1]));      // psi
+    EXPECT_TRUE(std::signbit(s.state[1]));  // psi
     EXPECT_TRUE(std::signbit(s.input));
     EXPECT_TRUE(std::isnan(s.mv));
     EXPECT_EQ(s.perceived[4], -std::numeric_limits<double>::denorm_min());  // psi_dot
-    EXPECT_FALSE(s.has_state[2]);                // the ball-beam has no phi
+    EXPECT_FALSE(s.has_state[2]);  // the ball-beam has no phi
   });
   EXPECT_EQ(n, 1);
 }
@@ -215,13 +220,14 @@ TEST(TrialStore, CallsOutOfOrderAreRefused) {
   sim::StepRecord r;
   r.state = sim::State::Zero(4);
   EXPECT_THROW(store->sample(r), std::logic_error);
-  EXPECT_THROW(store->beginTrial(testing::trialInfo(testing::ballTorqueConfig())), std::logic_error);
+  EXPECT_THROW(store->beginTrial(testing::trialInfo(testing::ballTorqueConfig())),
+               std::logic_error);
   store->beginSession(testing::sessionInfo());
   EXPECT_THROW(store->beginSession(testing::sessionInfo()), std::logic_error);
   store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
   r.step = 5;
   store->sample(r);
-  EXPECT_THROW(store->sample(r), std::logic_error);  // the same step twice
+  EXPECT_THROW(store->sample(r), std::logic_error);                // the same step twice
   EXPECT_THROW(store->endSession("completed"), std::logic_error);  // trial still open
   store->endTrial({"aborted", 0.005, "test", ""});
   EXPECT_THROW(store->endSession("finished"), std::invalid_argument);
@@ -283,7 +289,8 @@ TEST(TrialStoreErrors, ANewerSchemaVersion) {
   sqlite3_close(db);
   const std::string e = openError(path);
   EXPECT_NE(e.find("newer balancelab (schema version 7; this balancelab reads up to 1)"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
 }
 
 TEST(TrialStoreErrors, InUseByAnotherWriter) {
@@ -291,7 +298,8 @@ TEST(TrialStoreErrors, InUseByAnotherWriter) {
   auto first = openTrialStore(path);
   const std::string e = openError(path);
   EXPECT_NE(e.find("in use by another balancelab process (pid " + std::to_string(::getpid())),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
 }
 
 TEST(TrialStoreErrors, AReadOnlyFile) {
