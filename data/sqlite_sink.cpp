@@ -294,9 +294,10 @@ void SqliteSink::drain() {
   int since_clock = 0;
   while (ring_.available() > 0) {
     Record& r = ring_.front();
+    std::optional<std::int64_t> answer;
     if (!failed_.load(std::memory_order_relaxed)) {
       try {
-        writer_->apply(r);
+        answer = writer_->apply(r);
         if (++since_clock == kClockEvery) {
           since_clock = 0;
           if (writer_->inBatch() && std::chrono::steady_clock::now() - writer_->batchStart() >=
@@ -309,9 +310,13 @@ void SqliteSink::drain() {
       }
     }
     if (r.control && r.control->wants_reply) {
-      // Only reached when the writer has failed: the record was not applied.
-      std::lock_guard lk(error_mutex_);
-      r.control->reply.set_exception(std::make_exception_ptr(DatabaseError(error_)));
+      if (answer && !failed_.load(std::memory_order_relaxed)) {
+        publishStats();  // what the caller reads next includes this commit
+        r.control->reply.set_value(*answer);
+      } else {
+        std::lock_guard lk(error_mutex_);
+        r.control->reply.set_exception(std::make_exception_ptr(DatabaseError(error_)));
+      }
     }
     r.control.reset();
     ring_.release();
@@ -323,6 +328,10 @@ void SqliteSink::drain() {
       fail(e.what());
     }
   }
+  publishStats();
+}
+
+void SqliteSink::publishStats() {
   std::lock_guard lk(stats_mutex_);
   writer_stats_ = writer_->stats();
 }

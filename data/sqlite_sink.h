@@ -54,6 +54,7 @@ class SqliteSink final : public TrialStore {
   void run();
   void drain();
   void fail(const std::string& message);
+  void publishStats();
   void wake();
 
   std::string path_;

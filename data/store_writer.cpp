@@ -99,24 +99,24 @@ void StoreWriter::commit() {
   batch_samples_ = 0;
 }
 
-void StoreWriter::apply(Record& r) {
+std::optional<std::int64_t> StoreWriter::apply(Record& r) {
   begin();
   switch (r.kind) {
     case Record::Kind::Sample:
       writeSample(r.sample);
-      return;
+      return std::nullopt;
     case Record::Kind::Frame:
       writeFrame(r.frame);
-      return;
+      return std::nullopt;
     case Record::Kind::Event:
       writeEvent(r.control->event);
-      return;
+      return std::nullopt;
     case Record::Kind::Overflow:
       writeOverflow(r.control->overflow);
-      return;
+      return std::nullopt;
     case Record::Kind::EndTrial:
       endTrial(r.control->result);
-      return;
+      return std::nullopt;
     case Record::Kind::BeginSession:
       beginSession(*r.control);
       break;
@@ -134,13 +134,9 @@ void StoreWriter::apply(Record& r) {
   }
   // The rest are durable before their caller hears back.
   commit();
-  if (r.control && r.control->wants_reply) {
-    const std::int64_t id = r.kind == Record::Kind::BeginSession ? session_id_
-                            : r.kind == Record::Kind::BeginTrial ? trial_id_
-                                                                 : 0;
-    r.control->wants_reply = false;
-    r.control->reply.set_value(id);
-  }
+  return r.kind == Record::Kind::BeginSession ? session_id_
+         : r.kind == Record::Kind::BeginTrial ? trial_id_
+                                              : 0;
 }
 
 std::int64_t StoreWriter::studyId(const protocols::SessionInfo& s) {

@@ -22,9 +22,10 @@ class StoreWriter {
   ~StoreWriter();
 
   // Applies one record inside the open batch (begun on demand). Records that must be durable
-  // before the caller learns their result (session and trial starts, session end, flush)
-  // commit the batch and answer the caller's promise. Throws DatabaseError.
-  void apply(Record& r);
+  // before their caller hears back (session and trial starts, session end, flush, abandon)
+  // commit the batch and return the caller's answer (the new id, or 0); the others return
+  // nothing. Throws DatabaseError.
+  std::optional<std::int64_t> apply(Record& r);
   // Commits the open batch, if any. Throws DatabaseError.
   void commit();
   bool inBatch() const { return batch_open_; }

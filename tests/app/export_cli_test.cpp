@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_command.h"
@@ -144,11 +147,32 @@ TEST(ExportCli, MergeKeepsASessionOnceAndReportsClashingClaims) {
 
 TEST(ExportCli, AKilledSimulationIsRecoveredOnceWhenNextOpened) {
   const std::string db = temp("killed.db");
-  // Long enough to be killed mid-trial (hours of simulated time).
-  const std::string cmd = std::string(BALANCELAB_BIN) + " " + kBall + " --duration 100000 --db " +
-                          db +
-                          " >/dev/null 2>&1 & pid=$!; sleep 1; kill -9 $pid; wait $pid 2>/dev/null";
-  ASSERT_NE(std::system(cmd.c_str()), -1);
+  // Long enough to be killed mid-trial (hours of simulated time), started directly so it can
+  // be killed once its first samples are in the file (startup under sanitizers is slow).
+  std::vector<std::string> words = {BALANCELAB_BIN};
+  std::istringstream in(kBall + " --duration 100000 --db " + db);
+  for (std::string w; in >> w;) words.push_back(w);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    ::freopen("/dev/null", "w", stdout);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  long logged = 0;
+  for (int attempt = 0; attempt < 300 && logged == 0; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const auto c = runBalancelab("export check " + db + " --json");
+    if (c.exit_code == 0) logged = nlohmann::json::parse(c.out)["counts"]["samples"].get<long>();
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_GT(logged, 0) << "the simulation never logged a sample";
+  ASSERT_TRUE(WIFSIGNALED(status));
   const auto check = runBalancelab("export check " + db + " --json");
   ASSERT_EQ(check.exit_code, 0) << check.err;
   const auto j = nlohmann::json::parse(check.out);
