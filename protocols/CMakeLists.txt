@@ -1,5 +1,25 @@
-# balance_protocols: protocol files, schedules, the trial state machine, session runners
-# (issue 5). For now the TrialSink interface that data/ implements.
-add_library(balance_protocols INTERFACE)
-target_include_directories(balance_protocols INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(balance_protocols INTERFACE balance_sim)
+# balance_protocols: protocol files (TOML) -> validated protocol -> trial schedule; adaptive
+# staircases; the trial state machine and the session driver shared by the GUI and the
+# headless runner (issue 5). Talks to the database only through protocols/trial_sink.h.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+add_library(balance_protocols STATIC
+  diagnostics.cpp
+  headless_runner.cpp
+  latin_square.cpp
+  protocol_parser.cpp
+  schedule.cpp
+  script_input.cpp
+  session.cpp
+  staircase.cpp
+  toml_json.cpp
+  trial_criteria.cpp
+  trial_keys.cpp
+  trial_machine.cpp
+  trial_spec.cpp
+)
+target_include_directories(balance_protocols PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(balance_protocols PUBLIC balance_sim
+                      PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+balance_warnings(balance_protocols)

@@ -1,0 +1,41 @@
+#include "protocols/diagnostics.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace balance::protocols {
+
+std::string formatDiagnostic(const std::string& file, const Diagnostic& d) {
+  if (d.pos.line <= 0) return file + ": " + d.message;
+  return file + ":" + std::to_string(d.pos.line) + ":" + std::to_string(d.pos.column) + ": " +
+         d.message;
+}
+
+std::vector<Diagnostic> sortedUnique(std::vector<Diagnostic> ds) {
+  const auto key = [](const Diagnostic& d) {
+    return std::tie(d.pos.line, d.pos.column, d.message);
+  };
+  std::stable_sort(ds.begin(), ds.end(),
+                   [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
+  ds.erase(std::unique(ds.begin(), ds.end(),
+                       [&](const Diagnostic& a, const Diagnostic& b) { return key(a) == key(b); }),
+           ds.end());
+  return ds;
+}
+
+namespace {
+
+std::string joinAll(const std::string& file, const std::vector<Diagnostic>& ds) {
+  std::string s;
+  for (const auto& d : ds) s += (s.empty() ? "" : "\n") + formatDiagnostic(file, d);
+  return s;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(joinAll(file, diagnostics)),
+      file_(std::move(file)),
+      diagnostics_(std::move(diagnostics)) {}
+
+}  // namespace balance::protocols
