@@ -33,8 +33,20 @@ struct Origin {
   SourcePos key;
   SourcePos value;
   bool in_condition = false;  // set by the condition or its block, not by [defaults]
+  bool bad = false;           // its value was refused (already reported)
 };
 using Origins = std::map<std::string, Origin>;
+
+// A problem of the merged trial that only repeats a refused value: the key itself, or the
+// success criterion when one of its keys was refused (its mode then lacks what was refused).
+bool followsFromRefusedValue(const std::string& path, const Origins& origins) {
+  for (const auto& [p, o] : origins) {
+    if (!o.bad) continue;
+    if (p == path) return true;
+    if (p.rfind("success.", 0) == 0 && path.rfind("success.", 0) == 0) return true;
+  }
+  return false;
+}
 
 std::size_t editDistance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -215,6 +227,7 @@ class Parser {
             const std::string problem = setTrialKey(spec, entry, *value);
             if (!problem.empty()) {
               error(ev, problem);
+              origins[entry] = Origin{posOf(ek.source()), posOf(ev.source()), local, true};
               continue;
             }
             origins[entry] = Origin{posOf(ek.source()), posOf(ev.source()), local};
@@ -225,6 +238,7 @@ class Parser {
           const auto value = numberOf(v);
           if (!value) {
             error(v, path + " must be a number" + unitSuffix(key->unit) + ", not " + typeName(v));
+            markBad(origins, path, origin);
             break;
           }
           setOrReport(spec, path, *value, v, origins, origin);
@@ -235,6 +249,7 @@ class Parser {
           const auto* s = v.as_string();
           if (s == nullptr) {
             error(v, path + " must be a string, not " + typeName(v));
+            markBad(origins, path, origin);
             break;
           }
           setOrReport(spec, path, s->get(), v, origins, origin);
@@ -249,6 +264,7 @@ class Parser {
                       SourcePos fallback, const std::string& context,
                       std::set<std::pair<std::pair<int, int>, std::string>>& reported_defaults) {
     for (const auto& p : problems) {
+      if (followsFromRefusedValue(p.path, origins)) continue;
       // The nearest key that was set: the entry, its table, its group.
       const Origin* o = nullptr;
       std::string path = p.path;
@@ -275,6 +291,11 @@ class Parser {
   }
 
  private:
+  static void markBad(Origins& origins, const std::string& path, Origin o) {
+    o.bad = true;
+    origins[path] = o;
+  }
+
   static std::optional<double> numberOf(const toml::node& v) {
     if (const auto* i = v.as_integer()) return static_cast<double>(i->get());
     if (const auto* f = v.as_floating_point()) return f->get();
@@ -297,6 +318,9 @@ class Parser {
     const std::string problem = setTrialKey(spec, path, value);
     if (!problem.empty()) {
       error(v, problem);
+      Origin bad = origin;
+      bad.bad = true;
+      origins[path] = bad;
       return;
     }
     origins[path] = origin;

@@ -378,7 +378,7 @@ void Session::requestPause(double now) {
     return;
   }
   pause_pending_ = true;
-  event(now, "pause_requested", "{}");
+  event(eventTime(now), "pause_requested", "{}");
 }
 
 bool Session::resume(double now) {
@@ -386,7 +386,7 @@ bool Session::resume(double now) {
   if (phase_ != SessionPhase::Paused) {
     const bool was = pause_pending_;
     pause_pending_ = false;  // a pending pause is withdrawn
-    if (was) event(now, "pause_withdrawn", "{}");
+    if (was) event(eventTime(now), "pause_withdrawn", "{}");
     return was;
   }
   event(now, "resume", "{}");
@@ -432,9 +432,13 @@ void Session::abortSession(double now, const std::string& reason) {
 }
 
 void Session::note(double now, const std::string& text) {
+  event(eventTime(now), "note", json({{"text", text}}));
+}
+
+double Session::eventTime(double now) const {
   const bool in_trial = active_ && active_->sink_open;
-  const double t = in_trial ? (active_->sim ? active_->sim->time() : 0.0) : std::max(now, last_now_);
-  event(t, "note", json({{"text", text}}));
+  if (in_trial) return active_->sim ? active_->sim->time() : 0.0;
+  return std::max(now, last_now_);
 }
 
 SessionWait Session::waitingFor() const {

@@ -163,6 +163,9 @@ class Session {
 
   std::string stamp() const;
   void event(double t, const std::string& kind, const std::string& payload = "{}");
+  // The time an event at session time `now` carries: the trial's sim time while a trial is
+  // recorded, else session time.
+  double eventTime(double now) const;
   void enterBlock(std::size_t b, double now);
   void endBlock(double now);
   void nextTrial(double now);

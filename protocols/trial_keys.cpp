@@ -364,12 +364,13 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
 
   // Plant parameters one by one (each problem named), then together.
   const auto nominal = sim::makePlant(kind);
+  const std::vector<sim::ParamInfo> param_infos = nominal->params();
   bool params_ok = true;
   for (const auto& entry : c.params) {
     try {
       sim::makePlant(kind, {entry});
     } catch (const sim::SpecError& e) {
-      const bool known = std::any_of(nominal->params().begin(), nominal->params().end(),
+      const bool known = std::any_of(param_infos.begin(), param_infos.end(),
                                      [&](const sim::ParamInfo& p) { return p.name == entry.first; });
       out.push_back({"params." + entry.first,
                      known ? std::string(e.what())

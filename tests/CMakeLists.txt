@@ -14,6 +14,7 @@ function(balance_test name)
 endfunction()
 
 add_subdirectory(sim)
+add_subdirectory(protocols)
 add_subdirectory(app)
 if(BALANCE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,65 @@
+// The bundled protocols (protocols/library/*.toml) are valid, cite their paper, and every
+// key a protocol may contain is documented in protocols/README.md.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "protocols/protocol_parser.h"
+#include "protocols/trial_keys.h"
+
+namespace balance::protocols {
+namespace {
+
+const std::string kLibrary = std::string(BALANCE_SOURCE_DIR) + "/protocols/library";
+
+std::string readText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(ProtocolLibrary, EveryBundledProtocolIsValidAndCitesItsPaper) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kLibrary)) {
+    if (e.path().extension() != ".toml") continue;
+    ++n;
+    const auto r = loadProtocolFile(e.path().string());
+    std::string errors;
+    for (const auto& d : r.diagnostics) errors += formatDiagnostic(e.path().string(), d) + "\n";
+    ASSERT_TRUE(r.protocol.has_value()) << errors;
+    EXPECT_FALSE(r.protocol->study.citation.empty()) << e.path();
+    EXPECT_EQ(r.protocol->study.name, e.path().stem().string()) << "name the file after its study";
+    for (const auto& b : r.protocol->blocks) {
+      for (const auto& c : b.conditions) {
+        EXPECT_TRUE(c.spec.model_declared) << e.path() << ": every bundled condition can be run "
+                                                        "by the model subject (CI does)";
+      }
+    }
+  }
+  EXPECT_EQ(n, 6);  // the six of issue 5
+}
+
+TEST(ProtocolLibrary, EveryKeyIsDocumented) {
+  const std::string doc = readText(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
+  ASSERT_FALSE(doc.empty());
+  for (const auto& k : trialKeys()) {
+    EXPECT_NE(doc.find("`" + std::string(k.path) + "`"), std::string::npos) << k.path;
+  }
+  for (const char* k : {"study.name", "study.version", "study.description", "study.citation",
+                        "subject.fields", "blocks.name", "blocks.practice", "blocks.repetitions",
+                        "blocks.order", "blocks.instructions", "blocks.break", "blocks.repeat_aborted",
+                        "blocks.defaults", "blocks.conditions", "blocks.staircase",
+                        "staircase.parameter", "staircase.start", "staircase.steps",
+                        "staircase.rule", "staircase.harder", "staircase.min", "staircase.max",
+                        "staircase.stop_reversals", "staircase.max_trials",
+                        "staircase.estimate_last"}) {
+    EXPECT_NE(doc.find(std::string("`") + k + "`"), std::string::npos) << k;
+  }
+}
+
+}  // namespace
+}  // namespace balance::protocols
