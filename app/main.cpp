@@ -6,6 +6,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/version.h"
+#include "data/database_error.h"
 #include "sim/spec_error.h"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   addSimulateCommand(app, exit_code);
+  addExportCommand(app, exit_code);
+  addReplayCommand(app, exit_code);
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();
@@ -39,6 +42,9 @@ int main(int argc, char** argv) {
   } catch (const balance::sim::SpecError& e) {
     std::cerr << command() << ": " << e.what() << '\n';
     return kExitUsage;
+  } catch (const balance::data::DatabaseError& e) {
+    std::cerr << command() << ": " << e.what() << '\n';
+    return kExitData;
   }
   if (app.get_subcommands().empty()) {
     std::cout << app.help();
