@@ -8,14 +8,17 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 add_library(balance_app STATIC
   catalog.cpp
   cli_util.cpp
+  cmd_check.cpp
   cmd_export.cpp
   cmd_replay.cpp
+  cmd_run.cpp
   cmd_simulate.cpp
   session_provenance.cpp
   trial_options.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(balance_app PUBLIC balance_sim balance_data CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 balance_warnings(balance_app)
 
 add_executable(balancelab main.cpp)

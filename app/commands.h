@@ -11,5 +11,7 @@ namespace balance::app {
 void addSimulateCommand(CLI::App& root, int& exit_code);
 void addExportCommand(CLI::App& root, int& exit_code);
 void addReplayCommand(CLI::App& root, int& exit_code);
+void addRunCommand(CLI::App& root, int& exit_code);
+void addCheckCommand(CLI::App& root, int& exit_code);
 
 }  // namespace balance::app

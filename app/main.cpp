@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   addSimulateCommand(app, exit_code);
   addExportCommand(app, exit_code);
   addReplayCommand(app, exit_code);
+  addRunCommand(app, exit_code);
+  addCheckCommand(app, exit_code);
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();

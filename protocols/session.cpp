@@ -52,13 +52,14 @@ struct Session::Active {
 
 Session::Session(const Protocol& protocol, SessionInfo info, TrialSink& sink, SessionOptions options)
     : protocol_(protocol), info_(std::move(info)), sink_(sink), options_(std::move(options)) {
-  if (protocol_.blocks.empty()) throw SessionError("the protocol has no blocks");
+  if (protocol_.blocks.empty()) throw SessionError(SessionError::Cause::Protocol, "the protocol has no blocks");
   if (options_.model_subject) {
     for (const auto& b : protocol_.blocks) {
       for (const auto& c : b.conditions) {
         if (!c.spec.model_declared) {
-          throw SessionError("the model subject cannot play condition '" + c.name + "' of block '" +
-                             b.name + "': the protocol gives no model.gains for it");
+          throw SessionError(SessionError::Cause::ModelSubject,
+                             "the model subject cannot play condition '" + c.name + "' of block '" +
+                                 b.name + "': the protocol gives no model.gains for it");
         }
       }
     }
@@ -71,18 +72,20 @@ Session::Session(const Protocol& protocol, SessionInfo info, TrialSink& sink, Se
     if (!given) missing += (missing.empty() ? "" : ", ") + f;
   }
   if (!missing.empty()) {
-    throw SessionError("the protocol asks for subject field(s) " + missing + "; give each value");
+    throw SessionError(SessionError::Cause::SubjectFields,
+                       "the protocol asks for subject field(s) " + missing + "; give each value");
   }
   for (const auto& [k, v] : info_.subject_fields) {
     if (std::find(protocol_.subject_fields.begin(), protocol_.subject_fields.end(), k) ==
         protocol_.subject_fields.end()) {
-      throw SessionError("subject field '" + k + "' is not declared by the protocol ([subject] fields)");
+      throw SessionError(SessionError::Cause::SubjectFields,
+                         "subject field '" + k + "' is not declared by the protocol ([subject] fields)");
     }
   }
   try {
     schedule_ = makeSchedule(protocol_, info_.subject, info_.seed, options_.counterbalance);
   } catch (const ScheduleError& e) {
-    throw SessionError(e.what());
+    throw SessionError(SessionError::Cause::Counterbalance, e.what());
   }
   info_.study = protocol_.study.name;
   info_.study_version = protocol_.study.version;

@@ -58,7 +58,12 @@ namespace balance::protocols {
 // missing, a latin square without a subject number). The message says how to fix it.
 class SessionError : public std::invalid_argument {
  public:
-  using std::invalid_argument::invalid_argument;
+  enum class Cause { Protocol, ModelSubject, SubjectFields, Counterbalance };
+  SessionError(Cause cause, const std::string& what) : std::invalid_argument(what), cause_(cause) {}
+  Cause cause() const { return cause_; }
+
+ private:
+  Cause cause_;
 };
 
 struct TrialSummary {

@@ -17,3 +17,4 @@ balance_test(protocols_session_test SOURCES session_test.cpp
              LIBS balance_protocols nlohmann_json::nlohmann_json)
 balance_test(protocols_convergence_test SOURCES staircase_convergence_test.cpp LIBS balance_protocols)
 target_compile_definitions(protocols_convergence_test PRIVATE ${protocol_test_defs})
+balance_test(protocols_session_db_test SOURCES session_db_test.cpp LIBS balance_protocols balance_data)

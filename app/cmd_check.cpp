@@ -1,0 +1,117 @@
+// balancelab check FILE...: validate protocol files before a subject sits down. Every
+// problem of every file is printed as file:line:column: message (stderr); exit code 2 if any
+// file has one.
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli_util.h"
+#include "app/commands.h"
+#include "protocols/protocol_parser.h"
+
+namespace balance::app {
+
+namespace {
+
+struct CheckArgs {
+  std::vector<std::string> files;
+  bool json = false;
+};
+
+// What a valid protocol amounts to: trials scheduled, and the longest a session can take
+// (every trial to its full duration; a staircase to its max_trials, if it has one).
+struct Extent {
+  int trials = 0;
+  int staircase_blocks = 0;
+  bool bounded = true;  // false when a staircase stops on reversals only
+  double longest_s = 0.0;
+};
+
+Extent extentOf(const protocols::Protocol& p) {
+  Extent e;
+  for (std::size_t i = 0; i < p.blocks.size(); ++i) {
+    const auto& b = p.blocks[i];
+    const auto trialLength = [](const protocols::TrialSpec& s) {
+      return s.timing.countdown + s.config.duration + s.timing.feedback + s.timing.rest;
+    };
+    if (b.staircase) {
+      ++e.staircase_blocks;
+      if (b.staircase->max_trials > 0) {
+        e.longest_s += b.staircase->max_trials * trialLength(b.conditions.front().spec);
+      } else {
+        e.bounded = false;
+      }
+    } else {
+      for (const auto& c : b.conditions) e.longest_s += b.repetitions * trialLength(c.spec);
+      e.trials += b.repetitions * static_cast<int>(b.conditions.size());
+    }
+    if (i + 1 < p.blocks.size()) e.longest_s += b.break_s;
+  }
+  return e;
+}
+
+std::string minutes(double s) {
+  std::ostringstream o;
+  o.precision(3);
+  o << s / 60.0 << " min";
+  return o.str();
+}
+
+int runCheck(const CheckArgs& a) {
+  if (a.files.empty()) throw UsageError("FILE", "give at least one protocol file");
+  bool all_ok = true;
+  nlohmann::ordered_json report = nlohmann::ordered_json::array();
+  for (const auto& file : a.files) {
+    const protocols::ProtocolLoad r = protocols::loadProtocolFile(file);
+    nlohmann::ordered_json j;
+    j["file"] = file;
+    j["ok"] = r.protocol.has_value();
+    j["errors"] = nlohmann::ordered_json::array();
+    for (const auto& d : r.diagnostics) {
+      std::cerr << protocols::formatDiagnostic(file, d) << '\n';
+      j["errors"].push_back({{"line", d.pos.line}, {"column", d.pos.column}, {"message", d.message}});
+    }
+    if (r.protocol) {
+      const Extent e = extentOf(*r.protocol);
+      j["study"] = r.protocol->study.name;
+      j["version"] = r.protocol->study.version;
+      j["blocks"] = r.protocol->blocks.size();
+      j["scheduled_trials"] = e.trials;
+      j["staircase_blocks"] = e.staircase_blocks;
+      if (e.bounded) j["longest_s"] = e.longest_s;
+      if (!a.json) {
+        std::cout << file << ": ok: study '" << r.protocol->study.name << "' version "
+                  << r.protocol->study.version << ", " << r.protocol->blocks.size() << " blocks, "
+                  << e.trials << " scheduled trials";
+        if (e.staircase_blocks > 0) std::cout << " + " << e.staircase_blocks << " staircase block(s)";
+        std::cout << "; at most " << (e.bounded ? minutes(e.longest_s) : "(unbounded: a staircase stops on reversals only)")
+                  << '\n';
+      }
+    } else {
+      all_ok = false;
+      std::cerr << file << ": " << r.diagnostics.size() << " problem"
+                << (r.diagnostics.size() == 1 ? "" : "s") << '\n';
+    }
+    report.push_back(std::move(j));
+  }
+  if (a.json) std::cout << nlohmann::ordered_json{{"files", report}}.dump(2) << '\n';
+  return all_ok ? 0 : kExitUsage;
+}
+
+}  // namespace
+
+void addCheckCommand(CLI::App& root, int& exit_code) {
+  auto args = std::make_shared<CheckArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "check", "Validate protocol files: every problem as file:line:column: message, exit code 2");
+  cmd->add_option("FILE", args->files, "protocol files (TOML; protocols/README.md)");
+  cmd->add_flag("--json", args->json, "print a JSON report on stdout (problems still on stderr)");
+  cmd->footer("\nExample: balancelab check protocols/library/*.toml");
+  cmd->callback([args, &exit_code] { exit_code = runCheck(*args); });
+}
+
+}  // namespace balance::app

@@ -1,0 +1,305 @@
+// balancelab run PROTOCOL --subject S01 --db out.db: one session of a protocol, headless,
+// played by the model subject or a script, written to the trial database. The same session
+// logic (protocols/session.h) drives the GUI.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <regex>
+#include <thread>
+
+#include "app/cli_util.h"
+#include "app/commands.h"
+#include "app/session_provenance.h"
+#include "data/database.h"
+#include "data/digest.h"
+#include "data/trial_store.h"
+#include "protocols/headless_runner.h"
+#include "protocols/memory_sink.h"
+#include "protocols/protocol_parser.h"
+#include "protocols/script_input.h"
+#include "protocols/session.h"
+
+namespace balance::app {
+
+namespace {
+
+struct RunArgs {
+  std::string protocol;
+  std::string subject;
+  std::string db;
+  std::string seed;  // empty: drawn, printed and stored
+  std::string input = "model";
+  std::string session_number = "1";
+  std::string counterbalance;
+  std::vector<std::string> fields;
+  bool realtime = false;
+  bool json = false;
+  bool quiet = false;
+};
+
+// Headless as fast as possible, the session would outrun the database's writer thread and
+// fill its queue (which then drops samples rather than block a real-time loop). Here nothing
+// is real-time, so the producer waits for the disk every so often instead: nothing is lost.
+class FlushingSink final : public protocols::TrialSink {
+ public:
+  FlushingSink(data::TrialStore& store, bool flush) : store_(store), flush_(flush) {}
+  std::int64_t beginSession(const protocols::SessionInfo& s) override { return store_.beginSession(s); }
+  std::int64_t beginTrial(const protocols::TrialInfo& t) override { return store_.beginTrial(t); }
+  void sample(const sim::StepRecord& r) override {
+    store_.sample(r);
+    if (flush_ && ++since_flush_ >= kFlushEvery) {
+      store_.flush();
+      since_flush_ = 0;
+    }
+  }
+  void frame(const protocols::FrameRecord& f) override { store_.frame(f); }
+  void event(const protocols::EventRecord& e) override { store_.event(e); }
+  void endTrial(const protocols::TrialResult& r) override { store_.endTrial(r); }
+  void endSession(const std::string& s) override { store_.endSession(s); }
+
+ private:
+  // Well below the store's queue (65536 records): the writer is never a queue behind.
+  static constexpr int kFlushEvery = 32768;
+  data::TrialStore& store_;
+  bool flush_;
+  int since_flush_ = 0;
+};
+
+class SteadyClock final : public protocols::RunClock {
+ public:
+  double now() override {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+  void sleepUntil(double t) override {
+    const auto target = std::chrono::steady_clock::time_point(
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(t)));
+    std::this_thread::sleep_until(target);
+  }
+};
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void progressLine(const protocols::TrialSummary& s) {
+  std::string line = "trial " + std::to_string(s.index) + "  block " + std::to_string(s.block) + " '" +
+                     s.block_name + "'  " + (s.practice ? "practice " : "") + "condition '" +
+                     s.condition + "'";
+  if (s.staircase) line += "  " + s.parameter + " = " + fixed(s.level, 4);
+  if (s.attempt > 0) line += "  (repeat " + std::to_string(s.attempt) + ")";
+  line += "  " + s.outcome + "  " + fixed(s.survival_s, 3) + " s";
+  std::cerr << line << '\n';
+}
+
+int runRun(const RunArgs& a) {
+  // Everything the command line says is checked before the database is touched.
+  if (a.protocol.empty()) throw UsageError("PROTOCOL", "give the protocol file");
+  static const std::regex subject_re("^[A-Za-z0-9_-]{1,32}$");
+  if (!std::regex_match(a.subject, subject_re)) {
+    throw UsageError("--subject", "'" + a.subject + "' is not a subject code: 1-32 letters, digits, _ or - "
+                                  "(a pseudonymous code such as S01, never a name)");
+  }
+  if (a.db.empty()) throw UsageError("--db", "give the database file to write (e.g. --db lab.db)");
+  const protocols::ProtocolLoad load = protocols::loadProtocolFile(a.protocol);
+  if (!load.protocol) {
+    for (const auto& d : load.diagnostics) std::cerr << protocols::formatDiagnostic(a.protocol, d) << '\n';
+    throw UsageError(a.protocol, std::to_string(load.diagnostics.size()) +
+                                     " problem(s) in the protocol (listed above); `balancelab check` "
+                                     "validates it");
+  }
+  const protocols::Protocol& protocol = *load.protocol;
+
+  std::unique_ptr<protocols::InputScript> script;
+  bool model = false;
+  if (a.input == "model") {
+    model = true;
+  } else if (a.input.rfind("script:", 0) == 0) {
+    try {
+      script = std::make_unique<protocols::InputScript>(protocols::InputScript::load(a.input.substr(7)));
+    } catch (const protocols::InputError& e) {
+      std::cerr << e.what() << '\n';
+      throw UsageError("--input", "the input script has problems (listed above); format in README.md");
+    }
+  } else {
+    throw UsageError("--input", "'" + a.input + "' is not accepted; accepted: model, script:FILE "
+                                "(devices need the windowed session)");
+  }
+
+  std::uint64_t seed = 0;
+  if (a.seed.empty()) {
+    std::random_device rd;
+    seed = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
+  } else {
+    seed = parseCount(a.seed, "--seed");
+  }
+
+  protocols::SessionInfo info = cliSessionInfo();
+  info.subject = a.subject;
+  info.session_number = static_cast<int>(parseCount(a.session_number, "--session-number"));
+  if (info.session_number < 1) throw UsageError("--session-number", "must be >= 1");
+  for (const auto& f : a.fields) {
+    const auto eq = f.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--field", "'" + f + "' is not name=value");
+    info.subject_fields.emplace_back(f.substr(0, eq), f.substr(eq + 1));
+  }
+  info.protocol_path = a.protocol;
+  info.protocol_text = load.text;
+  info.protocol_sha256 = data::sha256Hex(load.text);
+  info.seed = seed;
+  info.input_source = model ? "model" : a.input;
+  info.input_device_name = model ? "model subject (delayed PD, protocol's model.*)" : "script";
+  info.input_device_id = model ? "" : a.input.substr(7);
+  info.mode = "headless";
+  info.started_utc = data::utcNow();
+
+  protocols::SessionOptions options;
+  options.model_subject = model;
+  options.auto_start = true;
+  options.utc_now = [] { return data::utcNow(); };
+  if (!a.counterbalance.empty()) {
+    options.counterbalance = static_cast<int>(parseCount(a.counterbalance, "--counterbalance"));
+  }
+  if (!a.quiet) options.on_trial_end = progressLine;
+
+  // The session checks what depends on the protocol (model gains, subject fields, a Latin
+  // square's subject number) before the database is opened.
+  // (Constructing a session writes nothing: its sink is first used by begin().)
+  {
+    protocols::MemorySink unused;
+    try {
+      protocols::Session check(protocol, info, unused, options);
+    } catch (const protocols::SessionError& e) {
+      using Cause = protocols::SessionError::Cause;
+      const char* arg = e.cause() == Cause::ModelSubject    ? "--input model"
+                        : e.cause() == Cause::SubjectFields ? "--field"
+                        : e.cause() == Cause::Counterbalance ? "--subject"
+                                                             : "PROTOCOL";
+      throw UsageError(arg, e.what());
+    }
+  }
+  const std::unique_ptr<data::TrialStore> store = data::openTrialStore(a.db);
+  FlushingSink sink(*store, !a.realtime);
+  const auto session = std::make_unique<protocols::Session>(protocol, info, sink, options);
+  if (!a.quiet) {
+    std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version << ", subject "
+              << a.subject << ", seed " << seed << ", input " << info.input_source << ", "
+              << (a.realtime ? "real time" : "as fast as possible") << " -> " << a.db << '\n';
+  }
+
+  g_interrupted.store(false);
+  auto previous = std::signal(SIGINT, onInterrupt);
+  SteadyClock clock;
+  protocols::HeadlessOptions ho;
+  ho.script = script.get();
+  ho.clock = a.realtime ? &clock : nullptr;
+  ho.stop_requested = [] { return g_interrupted.load(); };
+  protocols::runHeadless(*session, ho);
+  std::signal(SIGINT, previous);
+  store->flush();
+  const data::StoreStats stats = store->stats();
+
+  const auto& results = session->results();
+  int succeeded = 0, fell = 0, timed_out = 0, aborted = 0;
+  nlohmann::ordered_json trials = nlohmann::ordered_json::array();
+  for (const auto& r : results) {
+    succeeded += r.outcome == "succeeded";
+    fell += r.outcome == "fell";
+    timed_out += r.outcome == "timed_out";
+    aborted += r.outcome == "aborted";
+    nlohmann::ordered_json t{{"index", r.index},         {"block", r.block},
+                             {"block_name", r.block_name}, {"condition", r.condition},
+                             {"practice", r.practice},     {"repetition", r.repetition},
+                             {"attempt", r.attempt},       {"seed", r.seed},
+                             {"outcome", r.outcome},       {"survival_s", r.survival_s},
+                             {"reason", r.reason}};
+    if (r.staircase) t["staircase"] = {{"parameter", r.parameter}, {"level", r.level}};
+    trials.push_back(std::move(t));
+  }
+  nlohmann::ordered_json stairs = nlohmann::ordered_json::array();
+  for (const auto& s : session->staircases()) {
+    nlohmann::ordered_json j{{"block", s.block},     {"block_name", s.block_name},
+                             {"parameter", s.parameter}, {"rule", s.rule},
+                             {"trials", s.trials},   {"reversals", s.reversals},
+                             {"final_step", s.final_step}, {"estimate_last", s.estimate_last}};
+    j["estimate"] = std::isfinite(s.estimate) ? nlohmann::ordered_json(s.estimate) : nullptr;
+    stairs.push_back(std::move(j));
+  }
+  if (a.json) {
+    nlohmann::ordered_json j{{"status", session->status()},
+                             {"db", a.db},
+                             {"session_id", session->sessionId()},
+                             {"study", protocol.study.name},
+                             {"study_version", protocol.study.version},
+                             {"protocol", a.protocol},
+                             {"protocol_sha256", info.protocol_sha256},
+                             {"subject", a.subject},
+                             {"seed", seed},
+                             {"input", info.input_source},
+                             {"trials", trials},
+                             {"staircases", stairs},
+                             {"samples_dropped", stats.samples_dropped}};
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << "session " << session->sessionId() << " " << session->status() << ": " << results.size()
+              << " trials (" << succeeded << " succeeded, " << fell << " fell, " << timed_out
+              << " timed out, " << aborted << " aborted), subject " << a.subject << ", seed " << seed
+              << " -> " << a.db << '\n';
+    for (const auto& s : session->staircases()) {
+      std::cout << "staircase '" << s.block_name << "' on " << s.parameter << ": threshold "
+                << (std::isfinite(s.estimate) ? fixed(s.estimate, 4) : std::string("none"))
+                << " (mean of the last " << s.estimate_last << " of " << s.reversals.size()
+                << " reversals, " << s.trials << " trials, final step " << s.final_step << ")\n";
+    }
+  }
+  if (stats.samples_dropped > 0) {
+    std::cerr << "balancelab run: " << stats.samples_dropped
+              << " samples were dropped (the database could not keep up); see the queue_overflow events\n";
+    return kExitData;
+  }
+  return g_interrupted.load() ? 130 : 0;
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& root, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "run", "Run one session of a protocol headless (model subject or script) into the trial database");
+  cmd->add_option("PROTOCOL", args->protocol, "the protocol file (TOML; protocols/README.md)");
+  cmd->add_option("--subject", args->subject, "pseudonymous subject code, e.g. S01 (no names)")->required();
+  cmd->add_option("--db", args->db, "the trial database to write (created if missing)")->required();
+  cmd->add_option("--seed", args->seed,
+                  "session seed: the schedule's shuffles and every trial's seed (default: drawn at "
+                  "random, printed and stored)");
+  cmd->add_option("--input", args->input, "who plays: model (the protocol's model subject) or script:FILE "
+                                          "(CSV t,u; README.md)")
+      ->capture_default_str();
+  cmd->add_flag("--realtime", args->realtime,
+                "pace the session by the wall clock (countdowns, trials, rests take their real time)");
+  cmd->add_option("--session-number", args->session_number, "the subject's session number in this study")
+      ->capture_default_str();
+  cmd->add_option("--field", args->fields, "a subject field the protocol declares, name=value (repeatable)");
+  cmd->add_option("--counterbalance", args->counterbalance,
+                  "Latin-square row index (0-based), instead of the number in the subject code");
+  cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
+  cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
+  cmd->footer("\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "
+              "3 unusable database, 130 interrupted (the session is kept, marked aborted).\n"
+              "Example: balancelab run protocols/library/quickstart.toml --subject S01 --db demo.db");
+  cmd->callback([args, &exit_code] { exit_code = runRun(*args); });
+}
+
+}  // namespace balance::app
