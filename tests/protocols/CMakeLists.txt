@@ -7,7 +7,8 @@ set(protocol_test_defs BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 balance_test(protocols_logic_test SOURCES staircase_test.cpp latin_square_test.cpp
              trial_machine_test.cpp script_input_test.cpp LIBS balance_protocols)
-balance_test(protocols_parser_test SOURCES parser_test.cpp library_test.cpp LIBS balance_protocols)
+balance_test(protocols_parser_test SOURCES parser_test.cpp library_test.cpp library_model_test.cpp
+             LIBS balance_protocols)
 target_compile_definitions(protocols_parser_test PRIVATE ${protocol_test_defs})
 balance_test(protocols_fuzz_test SOURCES parser_fuzz_test.cpp LIBS balance_protocols)
 target_compile_definitions(protocols_fuzz_test PRIVATE ${protocol_test_defs})
