@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job on a fresh Debian 12: install what is missing, build in Release, and run a
-# headless demo on the bundled defaults. Output goes to ./demo/ (or $1).
+# The main job on a fresh Debian 12: install what is missing, build in Release, and run the
+# headless demo: protocols/library/quickstart.toml (five short trials) played by the model
+# subject, recorded in demo/demo.db and exported to demo/export/. Output goes to ./demo/ (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh
@@ -9,9 +10,11 @@ cmake --build build/release -j"$(nproc)" --target balancelab
 out="${1:-demo}"
 mkdir -p "$out"
 bin=build/release/app/balancelab
-# One trial of paper 000's model 1.4.2 (ball on a see-saw, torque control, 80 ms delay) with
-# the model subject; gains from balancelab's maximal-multiplicity design at that delay.
-"$bin" simulate --model 1.4.2 --delay 0.08 \
-  --gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983 \
-  --init x=0.1 --duration 20 --seed 1 --out "$out/trial.csv"
-echo "demo output in $out/"
+protocol=protocols/library/quickstart.toml
+"$bin" check "$protocol"
+# A fresh database each time, so the demo is the same on every run (seed 1).
+rm -f "$out/demo.db" "$out/demo.db-wal" "$out/demo.db-shm" "$out/demo.db.lock"
+"$bin" run "$protocol" --subject S01 --seed 1 --input model --db "$out/demo.db"
+"$bin" export "$out/demo.db" --out "$out/export"
+echo "demo: the session is in $out/demo.db, its export (samples.csv, trials.csv, events.csv,"
+echo "frames.csv, sessions.json) in $out/export/"
