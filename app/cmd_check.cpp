@@ -73,7 +73,8 @@ int runCheck(const CheckArgs& a) {
     j["errors"] = nlohmann::ordered_json::array();
     for (const auto& d : r.diagnostics) {
       std::cerr << protocols::formatDiagnostic(file, d) << '\n';
-      j["errors"].push_back({{"line", d.pos.line}, {"column", d.pos.column}, {"message", d.message}});
+      j["errors"].push_back(
+          {{"line", d.pos.line}, {"column", d.pos.column}, {"message", d.message}});
     }
     if (r.protocol) {
       const Extent e = extentOf(*r.protocol);
@@ -87,8 +88,11 @@ int runCheck(const CheckArgs& a) {
         std::cout << file << ": ok: study '" << r.protocol->study.name << "' version "
                   << r.protocol->study.version << ", " << r.protocol->blocks.size() << " blocks, "
                   << e.trials << " scheduled trials";
-        if (e.staircase_blocks > 0) std::cout << " + " << e.staircase_blocks << " staircase block(s)";
-        std::cout << "; at most " << (e.bounded ? minutes(e.longest_s) : "(unbounded: a staircase stops on reversals only)")
+        if (e.staircase_blocks > 0)
+          std::cout << " + " << e.staircase_blocks << " staircase block(s)";
+        std::cout << "; at most "
+                  << (e.bounded ? minutes(e.longest_s)
+                                : "(unbounded: a staircase stops on reversals only)")
                   << '\n';
       }
     } else {

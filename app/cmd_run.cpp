@@ -51,7 +51,9 @@ struct RunArgs {
 class FlushingSink final : public protocols::TrialSink {
  public:
   FlushingSink(data::TrialStore& store, bool flush) : store_(store), flush_(flush) {}
-  std::int64_t beginSession(const protocols::SessionInfo& s) override { return store_.beginSession(s); }
+  std::int64_t beginSession(const protocols::SessionInfo& s) override {
+    return store_.beginSession(s);
+  }
   std::int64_t beginTrial(const protocols::TrialInfo& t) override { return store_.beginTrial(t); }
   void sample(const sim::StepRecord& r) override {
     store_.sample(r);
@@ -76,17 +78,21 @@ class FlushingSink final : public protocols::TrialSink {
 class SteadyClock final : public protocols::RunClock {
  public:
   double now() override {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
   }
   void sleepUntil(double t) override {
     const auto target = std::chrono::steady_clock::time_point(
-        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(t)));
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(t)));
     std::this_thread::sleep_until(target);
   }
 };
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+extern "C" void onInterrupt(int) {
+  g_interrupted.store(true);
+}
 
 std::string fixed(double v, int digits) {
   char buf[64];
@@ -95,8 +101,8 @@ std::string fixed(double v, int digits) {
 }
 
 void progressLine(const protocols::TrialSummary& s) {
-  std::string line = "trial " + std::to_string(s.index) + "  block " + std::to_string(s.block) + " '" +
-                     s.block_name + "'  " + (s.practice ? "practice " : "") + "condition '" +
+  std::string line = "trial " + std::to_string(s.index) + "  block " + std::to_string(s.block) +
+                     " '" + s.block_name + "'  " + (s.practice ? "practice " : "") + "condition '" +
                      s.condition + "'";
   if (s.staircase) line += "  " + s.parameter + " = " + fixed(s.level, 4);
   if (s.attempt > 0) line += "  (repeat " + std::to_string(s.attempt) + ")";
@@ -109,16 +115,19 @@ int runRun(const RunArgs& a) {
   if (a.protocol.empty()) throw UsageError("PROTOCOL", "give the protocol file");
   static const std::regex subject_re("^[A-Za-z0-9_-]{1,32}$");
   if (!std::regex_match(a.subject, subject_re)) {
-    throw UsageError("--subject", "'" + a.subject + "' is not a subject code: 1-32 letters, digits, _ or - "
-                                  "(a pseudonymous code such as S01, never a name)");
+    throw UsageError("--subject", "'" + a.subject +
+                                      "' is not a subject code: 1-32 letters, digits, _ or - "
+                                      "(a pseudonymous code such as S01, never a name)");
   }
   if (a.db.empty()) throw UsageError("--db", "give the database file to write (e.g. --db lab.db)");
   const protocols::ProtocolLoad load = protocols::loadProtocolFile(a.protocol);
   if (!load.protocol) {
-    for (const auto& d : load.diagnostics) std::cerr << protocols::formatDiagnostic(a.protocol, d) << '\n';
-    throw UsageError(a.protocol, std::to_string(load.diagnostics.size()) +
-                                     " problem(s) in the protocol (listed above); `balancelab check` "
-                                     "validates it");
+    for (const auto& d : load.diagnostics)
+      std::cerr << protocols::formatDiagnostic(a.protocol, d) << '\n';
+    throw UsageError(a.protocol,
+                     std::to_string(load.diagnostics.size()) +
+                         " problem(s) in the protocol (listed above); `balancelab check` "
+                         "validates it");
   }
   const protocols::Protocol& protocol = *load.protocol;
 
@@ -128,14 +137,17 @@ int runRun(const RunArgs& a) {
     model = true;
   } else if (a.input.rfind("script:", 0) == 0) {
     try {
-      script = std::make_unique<protocols::InputScript>(protocols::InputScript::load(a.input.substr(7)));
+      script =
+          std::make_unique<protocols::InputScript>(protocols::InputScript::load(a.input.substr(7)));
     } catch (const protocols::InputError& e) {
       std::cerr << e.what() << '\n';
-      throw UsageError("--input", "the input script has problems (listed above); format in README.md");
+      throw UsageError("--input",
+                       "the input script has problems (listed above); format in README.md");
     }
   } else {
-    throw UsageError("--input", "'" + a.input + "' is not accepted; accepted: model, script:FILE "
-                                "(devices need the windowed session)");
+    throw UsageError("--input", "'" + a.input +
+                                    "' is not accepted; accepted: model, script:FILE "
+                                    "(devices need the windowed session)");
   }
 
   std::uint64_t seed = 0;
@@ -152,7 +164,8 @@ int runRun(const RunArgs& a) {
   if (info.session_number < 1) throw UsageError("--session-number", "must be >= 1");
   for (const auto& f : a.fields) {
     const auto eq = f.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--field", "'" + f + "' is not name=value");
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--field", "'" + f + "' is not name=value");
     info.subject_fields.emplace_back(f.substr(0, eq), f.substr(eq + 1));
   }
   info.protocol_path = a.protocol;
@@ -183,8 +196,8 @@ int runRun(const RunArgs& a) {
       protocols::Session check(protocol, info, unused, options);
     } catch (const protocols::SessionError& e) {
       using Cause = protocols::SessionError::Cause;
-      const char* arg = e.cause() == Cause::ModelSubject    ? "--input model"
-                        : e.cause() == Cause::SubjectFields ? "--field"
+      const char* arg = e.cause() == Cause::ModelSubject     ? "--input model"
+                        : e.cause() == Cause::SubjectFields  ? "--field"
                         : e.cause() == Cause::Counterbalance ? "--subject"
                                                              : "PROTOCOL";
       throw UsageError(arg, e.what());
@@ -194,9 +207,10 @@ int runRun(const RunArgs& a) {
   FlushingSink sink(*store, !a.realtime);
   const auto session = std::make_unique<protocols::Session>(protocol, info, sink, options);
   if (!a.quiet) {
-    std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version << ", subject "
-              << a.subject << ", seed " << seed << ", input " << info.input_source << ", "
-              << (a.realtime ? "real time" : "as fast as possible") << " -> " << a.db << '\n';
+    std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version
+              << ", subject " << a.subject << ", seed " << seed << ", input " << info.input_source
+              << ", " << (a.realtime ? "real time" : "as fast as possible") << " -> " << a.db
+              << '\n';
   }
 
   g_interrupted.store(false);
@@ -219,20 +233,19 @@ int runRun(const RunArgs& a) {
     fell += r.outcome == "fell";
     timed_out += r.outcome == "timed_out";
     aborted += r.outcome == "aborted";
-    nlohmann::ordered_json t{{"index", r.index},         {"block", r.block},
-                             {"block_name", r.block_name}, {"condition", r.condition},
-                             {"practice", r.practice},     {"repetition", r.repetition},
-                             {"attempt", r.attempt},       {"seed", r.seed},
-                             {"outcome", r.outcome},       {"survival_s", r.survival_s},
-                             {"reason", r.reason}};
+    nlohmann::ordered_json t{
+        {"index", r.index},           {"block", r.block},       {"block_name", r.block_name},
+        {"condition", r.condition},   {"practice", r.practice}, {"repetition", r.repetition},
+        {"attempt", r.attempt},       {"seed", r.seed},         {"outcome", r.outcome},
+        {"survival_s", r.survival_s}, {"reason", r.reason}};
     if (r.staircase) t["staircase"] = {{"parameter", r.parameter}, {"level", r.level}};
     trials.push_back(std::move(t));
   }
   nlohmann::ordered_json stairs = nlohmann::ordered_json::array();
   for (const auto& s : session->staircases()) {
-    nlohmann::ordered_json j{{"block", s.block},     {"block_name", s.block_name},
-                             {"parameter", s.parameter}, {"rule", s.rule},
-                             {"trials", s.trials},   {"reversals", s.reversals},
+    nlohmann::ordered_json j{{"block", s.block},           {"block_name", s.block_name},
+                             {"parameter", s.parameter},   {"rule", s.rule},
+                             {"trials", s.trials},         {"reversals", s.reversals},
                              {"final_step", s.final_step}, {"estimate_last", s.estimate_last}};
     j["estimate"] = std::isfinite(s.estimate) ? nlohmann::ordered_json(s.estimate) : nullptr;
     stairs.push_back(std::move(j));
@@ -253,10 +266,10 @@ int runRun(const RunArgs& a) {
                              {"samples_dropped", stats.samples_dropped}};
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << "session " << session->sessionId() << " " << session->status() << ": " << results.size()
-              << " trials (" << succeeded << " succeeded, " << fell << " fell, " << timed_out
-              << " timed out, " << aborted << " aborted), subject " << a.subject << ", seed " << seed
-              << " -> " << a.db << '\n';
+    std::cout << "session " << session->sessionId() << " " << session->status() << ": "
+              << results.size() << " trials (" << succeeded << " succeeded, " << fell << " fell, "
+              << timed_out << " timed out, " << aborted << " aborted), subject " << a.subject
+              << ", seed " << seed << " -> " << a.db << '\n';
     for (const auto& s : session->staircases()) {
       std::cout << "staircase '" << s.block_name << "' on " << s.parameter << ": threshold "
                 << (std::isfinite(s.estimate) ? fixed(s.estimate, 4) : std::string("none"))
@@ -266,7 +279,8 @@ int runRun(const RunArgs& a) {
   }
   if (stats.samples_dropped > 0) {
     std::cerr << "balancelab run: " << stats.samples_dropped
-              << " samples were dropped (the database could not keep up); see the queue_overflow events\n";
+              << " samples were dropped (the database could not keep up); see the queue_overflow "
+                 "events\n";
     return kExitData;
   }
   return g_interrupted.load() ? 130 : 0;
@@ -277,28 +291,35 @@ int runRun(const RunArgs& a) {
 void addRunCommand(CLI::App& root, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "run", "Run one session of a protocol headless (model subject or script) into the trial database");
+      "run",
+      "Run one session of a protocol headless (model subject or script) into the trial database");
   cmd->add_option("PROTOCOL", args->protocol, "the protocol file (TOML; protocols/README.md)");
-  cmd->add_option("--subject", args->subject, "pseudonymous subject code, e.g. S01 (no names)")->required();
+  cmd->add_option("--subject", args->subject, "pseudonymous subject code, e.g. S01 (no names)")
+      ->required();
   cmd->add_option("--db", args->db, "the trial database to write (created if missing)")->required();
   cmd->add_option("--seed", args->seed,
                   "session seed: the schedule's shuffles and every trial's seed (default: drawn at "
                   "random, printed and stored)");
-  cmd->add_option("--input", args->input, "who plays: model (the protocol's model subject) or script:FILE "
-                                          "(CSV t,u; README.md)")
+  cmd->add_option("--input", args->input,
+                  "who plays: model (the protocol's model subject) or script:FILE "
+                  "(CSV t,u; README.md)")
       ->capture_default_str();
-  cmd->add_flag("--realtime", args->realtime,
-                "pace the session by the wall clock (countdowns, trials, rests take their real time)");
-  cmd->add_option("--session-number", args->session_number, "the subject's session number in this study")
+  cmd->add_flag(
+      "--realtime", args->realtime,
+      "pace the session by the wall clock (countdowns, trials, rests take their real time)");
+  cmd->add_option("--session-number", args->session_number,
+                  "the subject's session number in this study")
       ->capture_default_str();
-  cmd->add_option("--field", args->fields, "a subject field the protocol declares, name=value (repeatable)");
+  cmd->add_option("--field", args->fields,
+                  "a subject field the protocol declares, name=value (repeatable)");
   cmd->add_option("--counterbalance", args->counterbalance,
                   "Latin-square row index (0-based), instead of the number in the subject code");
   cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
-  cmd->footer("\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "
-              "3 unusable database, 130 interrupted (the session is kept, marked aborted).\n"
-              "Example: balancelab run protocols/library/quickstart.toml --subject S01 --db demo.db");
+  cmd->footer(
+      "\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "
+      "3 unusable database, 130 interrupted (the session is kept, marked aborted).\n"
+      "Example: balancelab run protocols/library/quickstart.toml --subject S01 --db demo.db");
   cmd->callback([args, &exit_code] { exit_code = runRun(*args); });
 }
 

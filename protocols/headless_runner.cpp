@@ -32,13 +32,21 @@ void runHeadless(Session& s, const HeadlessOptions& o) {
       break;
     }
     switch (s.waitingFor()) {
-      case SessionWait::Begin: s.begin(sessionTime()); break;
-      case SessionWait::Acknowledge: s.acknowledge(sessionTime()); break;
-      case SessionWait::Resume: s.resume(sessionTime()); break;
-      case SessionWait::Nothing: return;
+      case SessionWait::Begin:
+        s.begin(sessionTime());
+        break;
+      case SessionWait::Acknowledge:
+        s.acknowledge(sessionTime());
+        break;
+      case SessionWait::Resume:
+        s.resume(sessionTime());
+        break;
+      case SessionWait::Nothing:
+        return;
       case SessionWait::Deadline: {
         const double d = s.nextDeadline();
-        if (!std::isfinite(d)) throw std::logic_error("session waits for a deadline that never comes");
+        if (!std::isfinite(d))
+          throw std::logic_error("session waits for a deadline that never comes");
         if (o.clock != nullptr) {
           o.clock->sleepUntil(origin + d);
         } else {
@@ -59,7 +67,8 @@ void runHeadless(Session& s, const HeadlessOptions& o) {
           for (int i = 0; i < kStepsPerPoll && s.acceptsSteps() && sim.time() < behind; ++i) {
             stepOnce(s, o);
           }
-          if (s.acceptsSteps() && sim.time() >= behind) o.clock->sleepUntil(origin + start + sim.time());
+          if (s.acceptsSteps() && sim.time() >= behind)
+            o.clock->sleepUntil(origin + start + sim.time());
         }
         if (!s.acceptsSteps()) s.advance(o.clock == nullptr ? now : sessionTime());
         break;

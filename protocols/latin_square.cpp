@@ -4,7 +4,9 @@
 
 namespace balance::protocols {
 
-int latinSquareRows(int n) { return n <= 1 ? 1 : (n % 2 == 0 ? n : 2 * n); }
+int latinSquareRows(int n) {
+  return n <= 1 ? 1 : (n % 2 == 0 ? n : 2 * n);
+}
 
 std::vector<int> latinSquareRow(int n, int r) {
   if (n <= 0) return {};

@@ -14,10 +14,10 @@
 namespace balance::protocols {
 
 struct Study {
-  std::string name;         // required
-  std::string version;      // required: the protocol's own version, stored with every session
+  std::string name;     // required
+  std::string version;  // required: the protocol's own version, stored with every session
   std::string description;
-  std::string citation;     // the paper the protocol follows
+  std::string citation;  // the paper the protocol follows
 };
 
 struct Condition {
@@ -35,14 +35,14 @@ struct Condition {
 enum class BlockOrder { Fixed, Shuffled, LatinSquare };
 
 struct Block {
-  std::string name;            // "block N" when not given
-  bool practice = false;       // practice trials are recorded and flagged
-  int repetitions = 1;         // each condition this many times (not for staircase blocks)
+  std::string name;       // "block N" when not given
+  bool practice = false;  // practice trials are recorded and flagged
+  int repetitions = 1;    // each condition this many times (not for staircase blocks)
   BlockOrder order = BlockOrder::Fixed;
-  std::string instructions;    // shown before the block's first trial (may be empty)
-  double break_s = 0.0;        // s, pause after the block (not after the last block)
-  bool repeat_aborted = true;  // an aborted trial is run again at the end of its block
-  std::vector<Condition> conditions;   // a staircase block has exactly one
+  std::string instructions;           // shown before the block's first trial (may be empty)
+  double break_s = 0.0;               // s, pause after the block (not after the last block)
+  bool repeat_aborted = true;         // an aborted trial is run again at the end of its block
+  std::vector<Condition> conditions;  // a staircase block has exactly one
   std::optional<StaircaseSpec> staircase;
   SourcePos pos;
 };

@@ -14,9 +14,12 @@ namespace balance::protocols {
 
 std::string blockOrderName(BlockOrder o) {
   switch (o) {
-    case BlockOrder::Fixed: return "fixed";
-    case BlockOrder::Shuffled: return "shuffled";
-    case BlockOrder::LatinSquare: return "latin_square";
+    case BlockOrder::Fixed:
+      return "fixed";
+    case BlockOrder::Shuffled:
+      return "shuffled";
+    case BlockOrder::LatinSquare:
+      return "latin_square";
   }
   return "?";
 }
@@ -63,13 +66,20 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 
 std::string typeName(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date/time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date/time";
   }
 }
 
@@ -78,7 +88,9 @@ class Parser {
   explicit Parser(std::vector<Diagnostic>& out) : out_(out) {}
 
   void error(SourcePos p, std::string message) { out_.push_back({p, std::move(message)}); }
-  void error(const toml::node& n, std::string message) { error(posOf(n.source()), std::move(message)); }
+  void error(const toml::node& n, std::string message) {
+    error(posOf(n.source()), std::move(message));
+  }
 
   // Unknown keys of a table against the accepted ones.
   void checkKeys(const toml::table& t, const std::vector<std::string_view>& accepted,
@@ -90,8 +102,8 @@ class Parser {
     }
   }
 
-  void unknownKey(SourcePos p, const std::string& name, const std::vector<std::string_view>& accepted,
-                  const std::string& where) {
+  void unknownKey(SourcePos p, const std::string& name,
+                  const std::vector<std::string_view>& accepted, const std::string& where) {
     std::string msg = "unknown key '" + name + "' in " + where;
     std::string_view best;
     std::size_t best_d = 3;
@@ -113,7 +125,8 @@ class Parser {
   }
 
   std::optional<std::string> getString(const toml::table& t, std::string_view key,
-                                       const std::string& where, bool required, SourcePos table_pos) {
+                                       const std::string& where, bool required,
+                                       SourcePos table_pos) {
     const toml::node* n = t.get(key);
     if (n == nullptr) {
       if (required) error(table_pos, where + " needs " + std::string(key) + " (a string)");
@@ -155,8 +168,9 @@ class Parser {
       return std::nullopt;
     }
     if (i->get() < lo || i->get() > hi) {
-      error(*n, std::string(key) + " = " + std::to_string(i->get()) + " is out of range: it must be in [" +
-                    std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      error(*n, std::string(key) + " = " + std::to_string(i->get()) +
+                    " is out of range: it must be in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
       return std::nullopt;
     }
     return static_cast<int>(i->get());
@@ -182,7 +196,8 @@ class Parser {
         std::vector<std::string_view> accepted;
         for (const auto& tk : trialKeys()) {
           const std::string_view p = tk.path;
-          if (p.substr(0, prefix.size()) == prefix && p.find('.', prefix.size()) == std::string_view::npos) {
+          if (p.substr(0, prefix.size()) == prefix &&
+              p.find('.', prefix.size()) == std::string_view::npos) {
             accepted.push_back(p.substr(prefix.size()));
           }
         }
@@ -333,11 +348,11 @@ const std::vector<std::string_view> kTopKeys = {"study", "subject", "defaults", 
 const std::vector<std::string_view> kStudyKeys = {"name", "version", "description", "citation"};
 const std::vector<std::string_view> kSubjectKeys = {"fields"};
 const std::vector<std::string_view> kBlockKeys = {
-    "name",  "practice",       "repetitions", "order",    "instructions",
+    "name",  "practice",       "repetitions", "order",      "instructions",
     "break", "repeat_aborted", "defaults",    "conditions", "staircase"};
 const std::vector<std::string_view> kStaircaseKeys = {
-    "parameter", "start", "steps", "rule", "harder", "min", "max",
-    "stop_reversals", "max_trials", "estimate_last"};
+    "parameter", "start", "steps",          "rule",       "harder",
+    "min",       "max",   "stop_reversals", "max_trials", "estimate_last"};
 
 bool isIdentifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -363,7 +378,8 @@ void parseStudy(Parser& p, const toml::table& root, Protocol& proto) {
   if (auto s = p.getString(*t, "version", "[study]", true, at)) proto.study.version = *s;
   if (auto s = p.getString(*t, "description", "[study]", false, at)) proto.study.description = *s;
   if (auto s = p.getString(*t, "citation", "[study]", false, at)) proto.study.citation = *s;
-  if (proto.study.name.empty() && t->contains("name")) p.error(*t->get("name"), "study name is empty");
+  if (proto.study.name.empty() && t->contains("name"))
+    p.error(*t->get("name"), "study name is empty");
 }
 
 void parseSubject(Parser& p, const toml::table& root, Protocol& proto) {
@@ -460,8 +476,9 @@ std::optional<StaircaseSpec> parseStaircase(Parser& p, const toml::table& t, con
   }
   if (auto v = p.getString(t, "rule", where, false, at)) {
     if (!parseStaircaseRule(*v, s.down, s.up)) {
-      p.error(*t.get("rule"), "rule '" + *v + "' is not of the form \"N-down/M-up\" with N, M in "
-                              "1..10 (e.g. \"1-up/1-down\", \"2-down/1-up\")");
+      p.error(*t.get("rule"), "rule '" + *v +
+                                  "' is not of the form \"N-down/M-up\" with N, M in "
+                                  "1..10 (e.g. \"1-up/1-down\", \"2-down/1-up\")");
       ok = false;
     }
   }
@@ -469,7 +486,8 @@ std::optional<StaircaseSpec> parseStaircase(Parser& p, const toml::table& t, con
     if (*v == "increase" || *v == "decrease") {
       s.harder_increases = *v == "increase";
     } else {
-      p.error(*t.get("harder"), "harder = '" + *v + "' is not accepted; accepted: increase, decrease");
+      p.error(*t.get("harder"),
+              "harder = '" + *v + "' is not accepted; accepted: increase, decrease");
       ok = false;
     }
   }
@@ -491,8 +509,9 @@ std::optional<StaircaseSpec> parseStaircase(Parser& p, const toml::table& t, con
     return std::nullopt;
   }
   if (s.stop_reversals > 0 && s.estimate_last > s.stop_reversals) {
-    p.error(*t.get("estimate_last"), "estimate_last = " + std::to_string(s.estimate_last) +
-                                         " exceeds stop_reversals = " + std::to_string(s.stop_reversals));
+    p.error(*t.get("estimate_last"),
+            "estimate_last = " + std::to_string(s.estimate_last) +
+                " exceeds stop_reversals = " + std::to_string(s.stop_reversals));
     return std::nullopt;
   }
   // Both bounds must give a trial that can run (e.g. a stick length > 0).
@@ -514,11 +533,11 @@ std::optional<StaircaseSpec> parseStaircase(Parser& p, const toml::table& t, con
 }
 
 // The condition's spec: defaults + its table, checked as a whole.
-std::optional<Condition> parseCondition(Parser& p, const toml::table* t, SourcePos at,
-                                        const TrialSpec& defaults, const Origins& default_origins,
-                                        const nlohmann::ordered_json& block_overrides,
-                                        const std::string& block_name, int index,
-                                        std::set<std::pair<std::pair<int, int>, std::string>>& reported) {
+std::optional<Condition> parseCondition(
+    Parser& p, const toml::table* t, SourcePos at, const TrialSpec& defaults,
+    const Origins& default_origins, const nlohmann::ordered_json& block_overrides,
+    const std::string& block_name, int index,
+    std::set<std::pair<std::pair<int, int>, std::string>>& reported) {
   Condition c;
   c.pos = at;
   c.spec = defaults;
@@ -547,8 +566,8 @@ std::optional<Condition> parseCondition(Parser& p, const toml::table* t, SourceP
   return c;
 }
 
-std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index, const TrialSpec& defaults,
-                                const Origins& default_origins,
+std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index,
+                                const TrialSpec& defaults, const Origins& default_origins,
                                 std::set<std::pair<std::pair<int, int>, std::string>>& reported) {
   Block b;
   b.pos = posOf(t.source());
@@ -567,18 +586,23 @@ std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index, cons
   if (auto v = p.getString(t, "instructions", where, false, b.pos)) b.instructions = *v;
   if (auto v = p.getNumber(t, "break")) {
     if (*v < 0 || *v > 3600) {
-      p.error(*t.get("break"), "break = " + std::to_string(*v) + " s is out of range: it must be in [0, 3600] s");
+      p.error(*t.get("break"),
+              "break = " + std::to_string(*v) + " s is out of range: it must be in [0, 3600] s");
       ok = false;
     } else {
       b.break_s = *v;
     }
   }
   if (auto v = p.getString(t, "order", where, false, b.pos)) {
-    if (*v == "fixed") b.order = BlockOrder::Fixed;
-    else if (*v == "shuffled") b.order = BlockOrder::Shuffled;
-    else if (*v == "latin_square") b.order = BlockOrder::LatinSquare;
+    if (*v == "fixed")
+      b.order = BlockOrder::Fixed;
+    else if (*v == "shuffled")
+      b.order = BlockOrder::Shuffled;
+    else if (*v == "latin_square")
+      b.order = BlockOrder::LatinSquare;
     else {
-      p.error(*t.get("order"), "order = '" + *v + "' is not accepted; accepted: fixed, shuffled, latin_square");
+      p.error(*t.get("order"),
+              "order = '" + *v + "' is not accepted; accepted: fixed, shuffled, latin_square");
       ok = false;
     }
   }
@@ -632,13 +656,15 @@ std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index, cons
       return std::nullopt;
     }
     if (tables.size() > 1) {
-      p.error(*n, "a staircase block has one condition (it has " + std::to_string(tables.size()) + ")");
+      p.error(*n,
+              "a staircase block has one condition (it has " + std::to_string(tables.size()) + ")");
       return std::nullopt;
     }
     for (const char* k : {"repetitions", "order"}) {
       if (t.contains(k)) {
-        p.error(*t.get(k), std::string(k) + " does not apply to a staircase block (its trials "
-                                             "follow the staircase)");
+        p.error(*t.get(k), std::string(k) +
+                               " does not apply to a staircase block (its trials "
+                               "follow the staircase)");
         ok = false;
       }
     }
@@ -680,7 +706,8 @@ ProtocolLoad parseProtocol(std::string_view text, const std::string& path) {
   const toml::node* blocks = root.get("blocks");
   if (blocks == nullptr) {
     p.error(SourcePos{1, 1}, "missing [[blocks]]: a protocol needs at least one block");
-  } else if (const auto* a = blocks->as_array(); a == nullptr || !a->is_array_of_tables() || a->empty()) {
+  } else if (const auto* a = blocks->as_array();
+             a == nullptr || !a->is_array_of_tables() || a->empty()) {
     p.error(*blocks, "blocks must be an array of tables ([[blocks]]), at least one");
   } else {
     std::set<std::pair<std::pair<int, int>, std::string>> reported;

@@ -26,9 +26,9 @@
 namespace balance::protocols {
 
 struct ProtocolLoad {
-  std::optional<Protocol> protocol;   // set when there are no diagnostics
+  std::optional<Protocol> protocol;  // set when there are no diagnostics
   std::vector<Diagnostic> diagnostics;
-  std::string text;                   // the file's text as read
+  std::string text;  // the file's text as read
 };
 
 // `path` is only used in messages. Never throws for any input text.

@@ -54,7 +54,8 @@ Schedule makeSchedule(const Protocol& p, const std::string& subject, std::uint64
   s.subject = subject;
   s.seed = seed;
   bool latin = false;
-  for (const auto& b : p.blocks) latin = latin || (!b.staircase && b.order == BlockOrder::LatinSquare);
+  for (const auto& b : p.blocks)
+    latin = latin || (!b.staircase && b.order == BlockOrder::LatinSquare);
   if (latin) {
     if (counterbalance) {
       if (*counterbalance < 0) throw ScheduleError("the counterbalancing index must be >= 0");
@@ -87,7 +88,8 @@ Schedule makeSchedule(const Protocol& p, const std::string& subject, std::uint64
       }
       int slot = 0;
       for (int rep = 1; rep <= b.repetitions; ++rep) {
-        const std::vector<int> order = b.order == BlockOrder::Shuffled ? shuffled(natural, rng) : sb.order;
+        const std::vector<int> order =
+            b.order == BlockOrder::Shuffled ? shuffled(natural, rng) : sb.order;
         for (int c : order) {
           ++slot;
           sb.trials.push_back({sb.index, slot, rep, c, trialSeed(seed, sb.index, slot, 0)});
@@ -113,12 +115,16 @@ std::string scheduleJson(const Protocol& p, const Schedule& s) {
     jb["practice"] = b.practice;
     if (b.staircase) {
       const StaircaseSpec& st = *b.staircase;
-      jb["staircase"] = {{"parameter", st.parameter},  {"start", st.start},
-                         {"steps", st.steps},          {"rule", staircaseRuleName(st)},
+      jb["staircase"] = {{"parameter", st.parameter},
+                         {"start", st.start},
+                         {"steps", st.steps},
+                         {"rule", staircaseRuleName(st)},
                          {"harder", st.harder_increases ? "increase" : "decrease"},
-                         {"min", st.min},              {"max", st.max},
+                         {"min", st.min},
+                         {"max", st.max},
                          {"stop_reversals", st.stop_reversals},
-                         {"max_trials", st.max_trials}, {"estimate_last", st.estimate_last}};
+                         {"max_trials", st.max_trials},
+                         {"estimate_last", st.estimate_last}};
       jb["condition"] = b.conditions.front().name;
     } else {
       jb["order"] = blockOrderName(b.order);
@@ -126,10 +132,11 @@ std::string scheduleJson(const Protocol& p, const Schedule& s) {
       jb["repetitions"] = b.repetitions;
       jb["trials"] = nlohmann::ordered_json::array();
       for (const auto& t : sb.trials) {
-        jb["trials"].push_back({{"slot", t.slot},
-                                {"repetition", t.repetition},
-                                {"condition", b.conditions[static_cast<std::size_t>(t.condition)].name},
-                                {"seed", t.seed}});
+        jb["trials"].push_back(
+            {{"slot", t.slot},
+             {"repetition", t.repetition},
+             {"condition", b.conditions[static_cast<std::size_t>(t.condition)].name},
+             {"seed", t.seed}});
       }
     }
     j["blocks"].push_back(std::move(jb));

@@ -33,10 +33,10 @@ struct ScheduledTrial {
 };
 
 struct ScheduledBlock {
-  int index = 0;                      // 1-based
-  std::vector<int> order;             // condition indices of one repetition (fixed, latin)
-  int latin_row = -1;                 // the row used, for latin_square blocks
-  std::vector<ScheduledTrial> trials; // empty for a staircase block
+  int index = 0;                       // 1-based
+  std::vector<int> order;              // condition indices of one repetition (fixed, latin)
+  int latin_row = -1;                  // the row used, for latin_square blocks
+  std::vector<ScheduledTrial> trials;  // empty for a staircase block
 };
 
 struct Schedule {

@@ -51,7 +51,8 @@ InputScript InputScript::parse(std::string_view text, const std::string& path) {
     const std::string b = comma == std::string::npos ? "" : trim(line.substr(comma + 1));
     if (!header) {
       if (a != "t" || b != "u") {
-        errors.push_back({{line_no, 1}, "the first line must be the header 't,u' (t in s, u in [-1, 1])"});
+        errors.push_back(
+            {{line_no, 1}, "the first line must be the header 't,u' (t in s, u in [-1, 1])"});
         break;
       }
       header = true;
@@ -67,18 +68,21 @@ InputScript InputScript::parse(std::string_view text, const std::string& path) {
       continue;
     }
     if (!number(b, u) || u < -1 || u > 1) {
-      errors.push_back({{line_no, static_cast<int>(comma) + 2}, "u = '" + b + "' is not a number in [-1, 1]"});
+      errors.push_back(
+          {{line_no, static_cast<int>(comma) + 2}, "u = '" + b + "' is not a number in [-1, 1]"});
       continue;
     }
     if (!s.t_.empty() && !(t > s.t_.back())) {
-      errors.push_back({{line_no, 1}, "t must increase strictly (previous sample at " +
-                                          std::to_string(s.t_.back()) + " s)"});
+      errors.push_back(
+          {{line_no, 1},
+           "t must increase strictly (previous sample at " + std::to_string(s.t_.back()) + " s)"});
       continue;
     }
     s.t_.push_back(t);
     s.u_.push_back(u);
   }
-  if (errors.empty() && !header) errors.push_back({{}, "empty script: expected the header 't,u' and samples"});
+  if (errors.empty() && !header)
+    errors.push_back({{}, "empty script: expected the header 't,u' and samples"});
   if (errors.empty() && s.t_.empty()) errors.push_back({{}, "the script has no samples"});
   if (!errors.empty()) throw InputError(path, errors);
   return s;

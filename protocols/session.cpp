@@ -14,18 +14,26 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string json(const nlohmann::ordered_json& j) { return j.dump(); }
+std::string json(const nlohmann::ordered_json& j) {
+  return j.dump();
+}
 
 }  // namespace
 
 std::string sessionPhaseName(SessionPhase p) {
   switch (p) {
-    case SessionPhase::NotStarted: return "not_started";
-    case SessionPhase::Instructions: return "instructions";
-    case SessionPhase::Trial: return "trial";
-    case SessionPhase::Break: return "break";
-    case SessionPhase::Paused: return "paused";
-    case SessionPhase::Finished: return "finished";
+    case SessionPhase::NotStarted:
+      return "not_started";
+    case SessionPhase::Instructions:
+      return "instructions";
+    case SessionPhase::Trial:
+      return "trial";
+    case SessionPhase::Break:
+      return "break";
+    case SessionPhase::Paused:
+      return "paused";
+    case SessionPhase::Finished:
+      return "finished";
   }
   return "?";
 }
@@ -50,9 +58,11 @@ struct Session::Active {
       : info(std::move(i)), spec(std::move(s)), machine(spec.timing), pending(p) {}
 };
 
-Session::Session(const Protocol& protocol, SessionInfo info, TrialSink& sink, SessionOptions options)
+Session::Session(const Protocol& protocol, SessionInfo info, TrialSink& sink,
+                 SessionOptions options)
     : protocol_(protocol), info_(std::move(info)), sink_(sink), options_(std::move(options)) {
-  if (protocol_.blocks.empty()) throw SessionError(SessionError::Cause::Protocol, "the protocol has no blocks");
+  if (protocol_.blocks.empty())
+    throw SessionError(SessionError::Cause::Protocol, "the protocol has no blocks");
   if (options_.model_subject) {
     for (const auto& b : protocol_.blocks) {
       for (const auto& c : b.conditions) {
@@ -78,8 +88,9 @@ Session::Session(const Protocol& protocol, SessionInfo info, TrialSink& sink, Se
   for (const auto& [k, v] : info_.subject_fields) {
     if (std::find(protocol_.subject_fields.begin(), protocol_.subject_fields.end(), k) ==
         protocol_.subject_fields.end()) {
-      throw SessionError(SessionError::Cause::SubjectFields,
-                         "subject field '" + k + "' is not declared by the protocol ([subject] fields)");
+      throw SessionError(
+          SessionError::Cause::SubjectFields,
+          "subject field '" + k + "' is not declared by the protocol ([subject] fields)");
     }
   }
   try {
@@ -94,7 +105,9 @@ Session::Session(const Protocol& protocol, SessionInfo info, TrialSink& sink, Se
 
 Session::~Session() = default;
 
-std::string Session::stamp() const { return options_.utc_now ? options_.utc_now() : std::string(); }
+std::string Session::stamp() const {
+  return options_.utc_now ? options_.utc_now() : std::string();
+}
 
 void Session::event(double t, const std::string& kind, const std::string& payload) {
   sink_.event(EventRecord{t, kind, payload});
@@ -125,7 +138,8 @@ void Session::enterBlock(std::size_t b, double now) {
   } else {
     for (const auto& t : schedule_.blocks[b].trials) queue_.push_back({t, 0});
   }
-  event(now, "block_start", json({{"block", b + 1}, {"name", blk.name}, {"practice", blk.practice}}));
+  event(now, "block_start",
+        json({{"block", b + 1}, {"name", blk.name}, {"practice", blk.practice}}));
   if (!blk.instructions.empty()) {
     phase_ = SessionPhase::Instructions;
     event(now, "instructions", json({{"block", b + 1}, {"text", blk.instructions}}));
@@ -241,12 +255,17 @@ void Session::handleTransitions() {
       case TrialPhase::Countdown:
         event(0.0, "countdown", json({{"duration_s", a.spec.timing.countdown}}));
         break;
-      case TrialPhase::Running: onRunning(); break;
-      case TrialPhase::Feedback: onOutcome(t.at); break;
+      case TrialPhase::Running:
+        onRunning();
+        break;
+      case TrialPhase::Feedback:
+        onOutcome(t.at);
+        break;
       case TrialPhase::Rest:
         event(t.at, "rest", json({{"trial", a.info.index}, {"duration_s", a.spec.timing.rest}}));
         break;
-      default: break;
+      default:
+        break;
     }
   }
 }
@@ -276,8 +295,11 @@ void Session::onOutcome(double now) {
   r.ended_utc = stamp();
   sink_.endTrial(r);
   a.sink_open = false;
-  event(now, "feedback", json({{"trial", a.info.index}, {"outcome", r.outcome},
-                               {"survival_s", r.survival_s}, {"duration_s", a.spec.timing.feedback}}));
+  event(now, "feedback",
+        json({{"trial", a.info.index},
+              {"outcome", r.outcome},
+              {"survival_s", r.survival_s},
+              {"duration_s", a.spec.timing.feedback}}));
 
   const Block& blk = protocol_.blocks[block_];
   TrialSummary s;
@@ -308,13 +330,14 @@ void Session::onOutcome(double now) {
   } else if (a.staircase) {
     staircase_->record(o == TrialOutcome::Succeeded);
     const auto& h = staircase_->history().back();
-    event(now, "staircase", json({{"trial", a.info.index},
-                                  {"parameter", blk.staircase->parameter},
-                                  {"level", h.level},
-                                  {"success", h.success},
-                                  {"step", h.step_direction},
-                                  {"reversal", h.reversal},
-                                  {"next_level", staircase_->level()}}));
+    event(now, "staircase",
+          json({{"trial", a.info.index},
+                {"parameter", blk.staircase->parameter},
+                {"level", h.level},
+                {"success", h.success},
+                {"step", h.step_direction},
+                {"reversal", h.reversal},
+                {"next_level", staircase_->level()}}));
   }
   results_.push_back(s);
   if (options_.on_trial_end) options_.on_trial_end(s);
@@ -352,7 +375,8 @@ void Session::advance(double now) {
         nextTrial(a.machine.phaseStart());
         continue;
       }
-      default: return;
+      default:
+        return;
     }
   }
 }
@@ -446,12 +470,18 @@ double Session::eventTime(double now) const {
 
 SessionWait Session::waitingFor() const {
   switch (phase_) {
-    case SessionPhase::NotStarted: return SessionWait::Begin;
-    case SessionPhase::Instructions: return SessionWait::Acknowledge;
-    case SessionPhase::Break: return SessionWait::Deadline;
-    case SessionPhase::Paused: return SessionWait::Resume;
-    case SessionPhase::Finished: return SessionWait::Nothing;
-    case SessionPhase::Trial: break;
+    case SessionPhase::NotStarted:
+      return SessionWait::Begin;
+    case SessionPhase::Instructions:
+      return SessionWait::Acknowledge;
+    case SessionPhase::Break:
+      return SessionWait::Deadline;
+    case SessionPhase::Paused:
+      return SessionWait::Resume;
+    case SessionPhase::Finished:
+      return SessionWait::Nothing;
+    case SessionPhase::Trial:
+      break;
   }
   const TrialPhase p = active_->machine.phase();
   if (p == TrialPhase::Ready) return SessionWait::Acknowledge;
@@ -467,8 +497,8 @@ double Session::nextDeadline() const {
 }
 
 bool Session::acceptsSteps() const {
-  return phase_ == SessionPhase::Trial && active_ && active_->machine.phase() == TrialPhase::Running &&
-         !active_->ending;
+  return phase_ == SessionPhase::Trial && active_ &&
+         active_->machine.phase() == TrialPhase::Running && !active_->ending;
 }
 
 const sim::StepRecord& Session::step(double u) {
@@ -479,7 +509,8 @@ const sim::StepRecord& Session::step(double u) {
 }
 
 const sim::StepRecord& Session::stepModel() {
-  if (!acceptsSteps()) throw std::logic_error("Session::stepModel called while no trial is running");
+  if (!acceptsSteps())
+    throw std::logic_error("Session::stepModel called while no trial is running");
   const sim::StepRecord& rec = active_->sim->stepModel();
   afterStep(rec);
   return rec;
@@ -497,14 +528,23 @@ void Session::afterStep(const sim::StepRecord& rec) {
   }
 }
 
-const sim::Simulation* Session::simulation() const { return active_ ? active_->sim.get() : nullptr; }
-const TrialStateMachine* Session::trial() const { return active_ ? &active_->machine : nullptr; }
-const TrialInfo* Session::trialInfo() const { return active_ ? &active_->info : nullptr; }
-const TrialSpec* Session::trialSpec() const { return active_ ? &active_->spec : nullptr; }
+const sim::Simulation* Session::simulation() const {
+  return active_ ? active_->sim.get() : nullptr;
+}
+const TrialStateMachine* Session::trial() const {
+  return active_ ? &active_->machine : nullptr;
+}
+const TrialInfo* Session::trialInfo() const {
+  return active_ ? &active_->info : nullptr;
+}
+const TrialSpec* Session::trialSpec() const {
+  return active_ ? &active_->spec : nullptr;
+}
 
 const Block* Session::currentBlock() const {
-  return block_ < protocol_.blocks.size() && phase_ != SessionPhase::NotStarted ? &protocol_.blocks[block_]
-                                                                                : nullptr;
+  return block_ < protocol_.blocks.size() && phase_ != SessionPhase::NotStarted
+             ? &protocol_.blocks[block_]
+             : nullptr;
 }
 
 const std::string& Session::instructions() const {

@@ -67,13 +67,13 @@ class SessionError : public std::invalid_argument {
 };
 
 struct TrialSummary {
-  int index = 0;          // 1-based in the session
-  int block = 0;          // 1-based
+  int index = 0;  // 1-based in the session
+  int block = 0;  // 1-based
   std::string block_name;
   std::string condition;
   bool practice = false;
-  int repetition = 0;     // 1-based (staircase: the staircase trial number)
-  int attempt = 0;        // 0 as scheduled, 1, 2, ... when repeated after an abort
+  int repetition = 0;  // 1-based (staircase: the staircase trial number)
+  int attempt = 0;     // 0 as scheduled, 1, 2, ... when repeated after an abort
   std::uint64_t seed = 0;
   std::string outcome;    // fell, succeeded, timed_out, aborted
   double survival_s = 0;  // sim time until the end of the trial (s)
@@ -88,10 +88,10 @@ struct StaircaseSummary {
   std::string block_name;
   std::string parameter;
   std::string rule;
-  int trials = 0;                // trials counted (aborted ones are not)
-  std::vector<double> reversals; // levels, in order
+  int trials = 0;                 // trials counted (aborted ones are not)
+  std::vector<double> reversals;  // levels, in order
   double final_step = 0;
-  double estimate = 0;           // mean of the last estimate_last reversals; NaN if too few
+  double estimate = 0;  // mean of the last estimate_last reversals; NaN if too few
   int estimate_last = 0;
 };
 
@@ -100,7 +100,7 @@ struct SessionOptions {
   // Start trials and pass instructions without acknowledge() (headless). The GUI sets it
   // false and calls acknowledge() when the subject has read the text / is ready.
   bool auto_start = true;
-  std::optional<int> counterbalance;  // latin-square row index, instead of the subject number
+  std::optional<int> counterbalance;     // latin-square row index, instead of the subject number
   std::function<std::string()> utc_now;  // ISO 8601 wall-clock stamps (app/ui); empty -> ""
   std::function<void(const TrialSummary&)> on_trial_end;  // e.g. a progress line
 };

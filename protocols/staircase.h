@@ -29,17 +29,17 @@
 namespace balance::protocols {
 
 struct StaircaseSpec {
-  std::string parameter;       // a numeric trial key (protocols/trial_keys.h): "visual_delay"
-  double start = 0.0;          // first level (the parameter's unit)
-  std::vector<double> steps;   // > 0, the parameter's unit
-  int down = 1;                // successes in a row for a step harder
-  int up = 1;                  // failures in a row for a step easier
+  std::string parameter;      // a numeric trial key (protocols/trial_keys.h): "visual_delay"
+  double start = 0.0;         // first level (the parameter's unit)
+  std::vector<double> steps;  // > 0, the parameter's unit
+  int down = 1;               // successes in a row for a step harder
+  int up = 1;                 // failures in a row for a step easier
   bool harder_increases = true;
-  double min = 0.0;            // level bounds (inclusive)
+  double min = 0.0;  // level bounds (inclusive)
   double max = 0.0;
-  int stop_reversals = 0;      // 0 = not a stop rule
-  int max_trials = 0;          // 0 = not a stop rule
-  int estimate_last = 0;       // reversals averaged for the threshold (>= 1)
+  int stop_reversals = 0;  // 0 = not a stop rule
+  int max_trials = 0;      // 0 = not a stop rule
+  int estimate_last = 0;   // reversals averaged for the threshold (>= 1)
 };
 
 // "2-down/1-up" or "1-up/2-down" (also "1-up/1-down"): fills down and up. False if the text

@@ -36,9 +36,11 @@ std::optional<TrialEnding> TrialCriteria::afterStep(const sim::Simulation& s) {
   }
   if (s.stepIndex() >= duration_steps_) {
     if (mode_ == SuccessCriterion::Mode::Survive) {
-      return TrialEnding{TrialOutcome::Succeeded, s.time(), "no failure within the trial's duration"};
+      return TrialEnding{TrialOutcome::Succeeded, s.time(),
+                         "no failure within the trial's duration"};
     }
-    return TrialEnding{TrialOutcome::TimedOut, s.time(), "duration reached without " + hold_reason_};
+    return TrialEnding{TrialOutcome::TimedOut, s.time(),
+                       "duration reached without " + hold_reason_};
   }
   return std::nullopt;
 }

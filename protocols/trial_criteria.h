@@ -17,8 +17,8 @@ namespace balance::protocols {
 
 struct TrialEnding {
   TrialOutcome outcome = TrialOutcome::None;
-  double t = 0.0;       // sim time (s): of the fall, of the success, or the duration
-  std::string reason;   // "ball left the beam", "x within bounds for 3 s", "duration reached"
+  double t = 0.0;      // sim time (s): of the fall, of the success, or the duration
+  std::string reason;  // "ball left the beam", "x within bounds for 3 s", "duration reached"
 };
 
 class TrialCriteria {

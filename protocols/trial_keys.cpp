@@ -16,79 +16,181 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-KeyRange atLeast(double lo) { return {lo, kInf, false, false, false}; }
-KeyRange above(double lo) { return {lo, kInf, true, false, false}; }
-KeyRange closed(double lo, double hi) { return {lo, hi, false, false, false}; }
-KeyRange leftOpen(double lo, double hi) { return {lo, hi, true, false, false}; }
-KeyRange any() { return {-kInf, kInf, false, false, false}; }
+KeyRange atLeast(double lo) {
+  return {lo, kInf, false, false, false};
+}
+KeyRange above(double lo) {
+  return {lo, kInf, true, false, false};
+}
+KeyRange closed(double lo, double hi) {
+  return {lo, hi, false, false, false};
+}
+KeyRange leftOpen(double lo, double hi) {
+  return {lo, hi, true, false, false};
+}
+KeyRange any() {
+  return {-kInf, kInf, false, false, false};
+}
 
 // The table. Ranges are the protocol's sanity limits; the simulator checks what it needs on
 // top (parameters > 0, multiples of the physics step).
 const std::vector<TrialKey>& table() {
   static const std::vector<TrialKey> keys = {
-      {"plant", KeyKind::Text, "", "ball-beam, pendulum-cart-beam, stick-cart or reaction-wheel", {}, {}},
-      {"actuation", KeyKind::Text, "",
+      {"plant",
+       KeyKind::Text,
+       "",
+       "ball-beam, pendulum-cart-beam, stick-cart or reaction-wheel",
+       {},
+       {}},
+      {"actuation",
+       KeyKind::Text,
+       "",
        "angle, velocity, acceleration, torque (see-saws); position, velocity, acceleration, force "
-       "(stick); torque (reaction wheel, the default there)", {}, {}},
-      {"params", KeyKind::NamedNumbers, "SI",
+       "(stick); torque (reaction wheel, the default there)",
+       {},
+       {}},
+      {"params",
+       KeyKind::NamedNumbers,
+       "SI",
        "plant parameters by name (m1, l1, l, phi_max, ...; `balancelab simulate --help` lists "
-       "them); failure limits are parameters too", any(), {}},
-      {"duration", KeyKind::Number, "s", "trial length if the plant does not fail first",
-       leftOpen(0, 3600), {}},
+       "them); failure limits are parameters too",
+       any(),
+       {}},
+      {"duration",
+       KeyKind::Number,
+       "s",
+       "trial length if the plant does not fail first",
+       leftOpen(0, 3600),
+       {}},
       {"dt", KeyKind::Number, "s", "physics step (1 kHz default)", leftOpen(0, 0.1), {}},
-      {"visual_delay", KeyKind::Number, "s",
-       "imposed delay between the plant and the display", closed(0, 10), {}},
-      {"visual_interpolation", KeyKind::Choice, "",
-       "how the delayed state is read between physics steps", {}, {"linear", "hold"}},
-      {"countdown", KeyKind::Number, "s", "countdown shown before the plant starts",
-       closed(0, 600), {}},
+      {"visual_delay",
+       KeyKind::Number,
+       "s",
+       "imposed delay between the plant and the display",
+       closed(0, 10),
+       {}},
+      {"visual_interpolation",
+       KeyKind::Choice,
+       "",
+       "how the delayed state is read between physics steps",
+       {},
+       {"linear", "hold"}},
+      {"countdown",
+       KeyKind::Number,
+       "s",
+       "countdown shown before the plant starts",
+       closed(0, 600),
+       {}},
       {"feedback", KeyKind::Number, "s", "outcome shown after the trial", closed(0, 600), {}},
-      {"rest", KeyKind::Number, "s", "pause after the feedback, before the next trial",
-       closed(0, 600), {}},
+      {"rest",
+       KeyKind::Number,
+       "s",
+       "pause after the feedback, before the next trial",
+       closed(0, 600),
+       {}},
       {"input", KeyKind::Group, "", "the subject's device and its mapping to the mv", {}, {}},
-      {"input.device", KeyKind::Choice, "", "device the GUI reads",
-       {}, {"any", "joystick", "mouse", "keyboard"}},
-      {"input.gain", KeyKind::Number, "mv",
+      {"input.device",
+       KeyKind::Choice,
+       "",
+       "device the GUI reads",
+       {},
+       {"any", "joystick", "mouse", "keyboard"}},
+      {"input.gain",
+       KeyKind::Number,
+       "mv",
        "manipulated variable per unit of normalized input u in [-1, 1]",
-       {-1e9, 1e9, false, false, true}, {}},
-      {"input.dead_zone", KeyKind::Number, "1", "|u| below it reads 0 (fraction of the range)",
-       {0, 1, false, true, false}, {}},
+       {-1e9, 1e9, false, false, true},
+       {}},
+      {"input.dead_zone",
+       KeyKind::Number,
+       "1",
+       "|u| below it reads 0 (fraction of the range)",
+       {0, 1, false, true, false},
+       {}},
       {"actuator", KeyKind::Group, "", "digital effects on the mv (paper 003)", {}, {}},
-      {"actuator.saturation", KeyKind::Number, "mv", "saturation Q_max (paper 003 eq. 19)",
-       above(0), {}},
-      {"actuator.quantum", KeyKind::Number, "mv", "quantization step Q_qs (paper 003 eq. 20)",
-       atLeast(0), {}},
-      {"actuator.sampling_period", KeyKind::Number, "s",
+      {"actuator.saturation",
+       KeyKind::Number,
+       "mv",
+       "saturation Q_max (paper 003 eq. 19)",
+       above(0),
+       {}},
+      {"actuator.quantum",
+       KeyKind::Number,
+       "mv",
+       "quantization step Q_qs (paper 003 eq. 20)",
+       atLeast(0),
+       {}},
+      {"actuator.sampling_period",
+       KeyKind::Number,
+       "s",
        "zero-order-hold sampling period dt_s (paper 003 eq. 4); a multiple of dt; 0 = none",
-       closed(0, 10), {}},
-      {"actuator.motor_delay", KeyKind::Number, "s", "extra dead time on the mv; a multiple of dt",
-       closed(0, 10), {}},
-      {"initial", KeyKind::NamedNumbers, "SI",
-       "initial state by state name (x, phi, x_dot, ...); the rest is 0", any(), {}},
-      {"initial_jitter", KeyKind::NamedNumbers, "SI",
+       closed(0, 10),
+       {}},
+      {"actuator.motor_delay",
+       KeyKind::Number,
+       "s",
+       "extra dead time on the mv; a multiple of dt",
+       closed(0, 10),
+       {}},
+      {"initial",
+       KeyKind::NamedNumbers,
+       "SI",
+       "initial state by state name (x, phi, x_dot, ...); the rest is 0",
+       any(),
+       {}},
+      {"initial_jitter",
+       KeyKind::NamedNumbers,
+       "SI",
        "half-width w per state name: each trial adds U(-w, w), from the trial's seed",
-       atLeast(0), {}},
+       atLeast(0),
+       {}},
       {"success", KeyKind::Group, "", "when a trial that did not fall is a success", {}, {}},
-      {"success.mode", KeyKind::Choice, "",
+      {"success.mode",
+       KeyKind::Choice,
+       "",
        "survive: no fall within duration; hold: success.within held for success.hold",
-       {}, {"survive", "hold"}},
-      {"success.hold", KeyKind::Number, "s", "how long the bounds must hold without a break",
-       leftOpen(0, 3600), {}},
-      {"success.within", KeyKind::NamedNumbers, "SI",
-       "bounds by state name: |state| <= bound", above(0), {}},
+       {},
+       {"survive", "hold"}},
+      {"success.hold",
+       KeyKind::Number,
+       "s",
+       "how long the bounds must hold without a break",
+       leftOpen(0, 3600),
+       {}},
+      {"success.within",
+       KeyKind::NamedNumbers,
+       "SI",
+       "bounds by state name: |state| <= bound",
+       above(0),
+       {}},
       {"model", KeyKind::Group, "", "the model subject (delayed PD) for --input model", {}, {}},
-      {"model.gains", KeyKind::NamedNumbers, "",
+      {"model.gains",
+       KeyKind::NamedNumbers,
+       "",
        "PD gains by the papers' names (Px, Dpsi, P, D, pphi, ...; units in `balancelab "
-       "simulate --help`); replaced as a whole by a condition", any(), {}},
-      {"model.reaction_delay", KeyKind::Number, "s",
+       "simulate --help`); replaced as a whole by a condition",
+       any(),
+       {}},
+      {"model.reaction_delay",
+       KeyKind::Number,
+       "s",
        "the model's own delay tau (the gamma kernel's mode), on top of visual_delay",
-       closed(0, 10), {}},
+       closed(0, 10),
+       {}},
       {"model.kernel", KeyKind::Text, "", "discrete or gamma:N (paper 001 eq. 2.3)", {}, {}},
       {"model.noise", KeyKind::Number, "mv", "motor noise standard deviation", atLeast(0), {}},
-      {"model.noise_period", KeyKind::Number, "s", "motor noise redrawn every period",
-       leftOpen(0, 10), {}},
-      {"model.thresholds", KeyKind::NamedNumbers, "SI",
-       "perception thresholds by state name (paper 001 sec. 6)", atLeast(0), {}},
+      {"model.noise_period",
+       KeyKind::Number,
+       "s",
+       "motor noise redrawn every period",
+       leftOpen(0, 10),
+       {}},
+      {"model.thresholds",
+       KeyKind::NamedNumbers,
+       "SI",
+       "perception thresholds by state name (paper 001 sec. 6)",
+       atLeast(0),
+       {}},
   };
   return keys;
 }
@@ -156,23 +258,40 @@ std::string setLeaf(TrialSpec& s, std::string_view path, const KeyValue& v) {
   sim::TrialConfig& c = s.config;
   if (const double* d = std::get_if<double>(&v)) {
     const double x = *d;
-    if (path == "duration") c.duration = x;
-    else if (path == "dt") c.dt = x;
-    else if (path == "visual_delay") c.visual_delay = x;
-    else if (path == "countdown") s.timing.countdown = x;
-    else if (path == "feedback") s.timing.feedback = x;
-    else if (path == "rest") s.timing.rest = x;
-    else if (path == "input.gain") c.mapping.gain = x;
-    else if (path == "input.dead_zone") c.mapping.dead_zone = x;
-    else if (path == "actuator.saturation") c.actuator.saturation = x;
-    else if (path == "actuator.quantum") c.actuator.quantum = x;
-    else if (path == "actuator.sampling_period") c.actuator.sampling_period = x;
-    else if (path == "actuator.motor_delay") c.actuator.motor_delay = x;
-    else if (path == "success.hold") s.success.hold = x;
-    else if (path == "model.reaction_delay") c.reaction_delay = x;
-    else if (path == "model.noise") c.motor_noise = x;
-    else if (path == "model.noise_period") c.noise_period = x;
-    else return "internal: no number key " + std::string(path);
+    if (path == "duration")
+      c.duration = x;
+    else if (path == "dt")
+      c.dt = x;
+    else if (path == "visual_delay")
+      c.visual_delay = x;
+    else if (path == "countdown")
+      s.timing.countdown = x;
+    else if (path == "feedback")
+      s.timing.feedback = x;
+    else if (path == "rest")
+      s.timing.rest = x;
+    else if (path == "input.gain")
+      c.mapping.gain = x;
+    else if (path == "input.dead_zone")
+      c.mapping.dead_zone = x;
+    else if (path == "actuator.saturation")
+      c.actuator.saturation = x;
+    else if (path == "actuator.quantum")
+      c.actuator.quantum = x;
+    else if (path == "actuator.sampling_period")
+      c.actuator.sampling_period = x;
+    else if (path == "actuator.motor_delay")
+      c.actuator.motor_delay = x;
+    else if (path == "success.hold")
+      s.success.hold = x;
+    else if (path == "model.reaction_delay")
+      c.reaction_delay = x;
+    else if (path == "model.noise")
+      c.motor_noise = x;
+    else if (path == "model.noise_period")
+      c.noise_period = x;
+    else
+      return "internal: no number key " + std::string(path);
     return "";
   }
   const std::string& t = std::get<std::string>(v);
@@ -241,7 +360,9 @@ bool wholeSteps(double period, double dt) {
 
 }  // namespace
 
-std::span<const TrialKey> trialKeys() { return table(); }
+std::span<const TrialKey> trialKeys() {
+  return table();
+}
 
 const TrialKey* findTrialKey(std::string_view path) {
   for (const auto& k : table()) {
@@ -370,13 +491,14 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
     try {
       sim::makePlant(kind, {entry});
     } catch (const sim::SpecError& e) {
-      const bool known = std::any_of(param_infos.begin(), param_infos.end(),
-                                     [&](const sim::ParamInfo& p) { return p.name == entry.first; });
+      const bool known =
+          std::any_of(param_infos.begin(), param_infos.end(),
+                      [&](const sim::ParamInfo& p) { return p.name == entry.first; });
       out.push_back({"params." + entry.first,
                      known ? std::string(e.what())
                            : "'" + entry.first + "' is not a parameter of " +
-                                 std::string(sim::plantName(kind)) + "; accepted: " +
-                                 paramNames(*nominal),
+                                 std::string(sim::plantName(kind)) +
+                                 "; accepted: " + paramNames(*nominal),
                      !known});
       params_ok = false;
     }
@@ -395,9 +517,9 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
   const auto checkStates = [&](const sim::NamedValues& t, const std::string& table_path) {
     for (const auto& [name, v] : t) {
       if (plant->stateIndex(name) < 0) {
-        out.push_back({table_path + "." + name, "'" + name + "' is not a state variable of " +
-                                                    std::string(sim::plantName(kind)) +
-                                                    "; accepted: " + stateNames(*plant),
+        out.push_back({table_path + "." + name,
+                       "'" + name + "' is not a state variable of " +
+                           std::string(sim::plantName(kind)) + "; accepted: " + stateNames(*plant),
                        true});
       }
     }
@@ -410,15 +532,16 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
   // The success criterion.
   if (spec.success.mode == SuccessCriterion::Mode::Hold) {
     if (spec.success.within.empty()) {
-      out.push_back({"success.mode", "mode = 'hold' needs success.within (bounds by state "
-                                     "name, e.g. within = { x = 0.05 })"});
+      out.push_back({"success.mode",
+                     "mode = 'hold' needs success.within (bounds by state "
+                     "name, e.g. within = { x = 0.05 })"});
     }
     if (!(spec.success.hold > 0.0)) {
       out.push_back({"success.mode", "mode = 'hold' needs success.hold (s) > 0"});
     } else if (spec.success.hold > c.duration) {
-      out.push_back({"success.hold", "success.hold = " + fmt(spec.success.hold) +
-                                         " s is longer than the trial (duration = " +
-                                         fmt(c.duration) + " s)"});
+      out.push_back({"success.hold",
+                     "success.hold = " + fmt(spec.success.hold) +
+                         " s is longer than the trial (duration = " + fmt(c.duration) + " s)"});
     }
   } else {
     if (!spec.success.within.empty()) {
@@ -431,9 +554,9 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
 
   // Periods that must be whole physics steps.
   if (!wholeSteps(c.actuator.sampling_period, c.dt)) {
-    out.push_back({"actuator.sampling_period", "sampling_period = " +
-                                                   fmt(c.actuator.sampling_period) +
-                                                   " s is not a multiple of dt = " + fmt(c.dt) + " s"});
+    out.push_back(
+        {"actuator.sampling_period", "sampling_period = " + fmt(c.actuator.sampling_period) +
+                                         " s is not a multiple of dt = " + fmt(c.dt) + " s"});
   }
   if (!wholeSteps(c.actuator.motor_delay, c.dt)) {
     out.push_back({"actuator.motor_delay", "motor_delay = " + fmt(c.actuator.motor_delay) +
@@ -443,18 +566,19 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
   // The model subject.
   if (spec.model_declared) {
     if (c.gains.empty()) {
-      out.push_back({"model", "the model subject needs model.gains (e.g. gains = { P = 1.3, "
-                              "D = 0.1 })"});
+      out.push_back({"model",
+                     "the model subject needs model.gains (e.g. gains = { P = 1.3, "
+                     "D = 0.1 })"});
     } else if (actuation_ok) {
       const auto gains = sim::gainTable(*plant, c.actuation);
       bool names_ok = true;
       for (const auto& [name, v] : c.gains) {
         if (std::none_of(gains.begin(), gains.end(),
                          [&](const sim::GainInfo& g) { return g.name == name; })) {
-          out.push_back({"model.gains." + name, "'" + name + "' is not a gain of " +
-                                                    describe(*plant, c.actuation) +
-                                                    "; accepted: " + gainNames(gains),
-                             true});
+          out.push_back({"model.gains." + name,
+                         "'" + name + "' is not a gain of " + describe(*plant, c.actuation) +
+                             "; accepted: " + gainNames(gains),
+                         true});
           names_ok = false;
         }
       }
@@ -503,8 +627,8 @@ std::string staircaseParameterProblem(const TrialSpec& spec, std::string_view pa
     }
     if (t->path == "initial") {
       if (plant->stateIndex(name) >= 0) return "";
-      return "parameter '" + p + "' does not exist: '" + name + "' is not a state variable; accepted: " +
-             stateNames(*plant);
+      return "parameter '" + p + "' does not exist: '" + name +
+             "' is not a state variable; accepted: " + stateNames(*plant);
     }
     if (t->path == "model.gains") {
       sim::Actuation a = spec.config.actuation;
@@ -520,17 +644,18 @@ std::string staircaseParameterProblem(const TrialSpec& spec, std::string_view pa
       return "parameter '" + p + "' does not exist: '" + name + "' is not a gain of " +
              describe(*plant, a) + "; accepted: " + gainNames(gains);
     }
-    return "parameter '" + p + "' cannot be moved by a staircase (only params.*, initial.*, "
+    return "parameter '" + p +
+           "' cannot be moved by a staircase (only params.*, initial.*, "
            "model.gains.* entries and numeric keys)";
   }
   const TrialKey* k = findTrialKey(p);
   if (k != nullptr && k->kind == KeyKind::Number) return "";
   std::string accepted;
   for (const auto& key : table()) {
-    if (key.kind == KeyKind::Number) accepted += (accepted.empty() ? "" : ", ") + std::string(key.path);
+    if (key.kind == KeyKind::Number)
+      accepted += (accepted.empty() ? "" : ", ") + std::string(key.path);
   }
-  return "parameter '" + p + "' does not exist" +
-         std::string(k != nullptr ? " as a number" : "") +
+  return "parameter '" + p + "' does not exist" + std::string(k != nullptr ? " as a number" : "") +
          "; accepted: " + accepted + ", params.<name>, initial.<state>, model.gains.<gain>";
 }
 

@@ -71,7 +71,7 @@ void clearNamedTable(TrialSpec& spec, std::string_view path);
 bool getTrialNumber(const TrialSpec& spec, std::string_view path, double& value);
 
 struct KeyProblem {
-  std::string path;     // the key at fault ("model.gains.Dpsi"), "" for the whole trial
+  std::string path;  // the key at fault ("model.gains.Dpsi"), "" for the whole trial
   std::string message;
   bool at_name = false;  // the entry's name is wrong (not its value)
 };

@@ -4,23 +4,34 @@ namespace balance::protocols {
 
 std::string phaseName(TrialPhase p) {
   switch (p) {
-    case TrialPhase::Ready: return "ready";
-    case TrialPhase::Countdown: return "countdown";
-    case TrialPhase::Running: return "running";
-    case TrialPhase::Feedback: return "feedback";
-    case TrialPhase::Rest: return "rest";
-    case TrialPhase::Done: return "done";
+    case TrialPhase::Ready:
+      return "ready";
+    case TrialPhase::Countdown:
+      return "countdown";
+    case TrialPhase::Running:
+      return "running";
+    case TrialPhase::Feedback:
+      return "feedback";
+    case TrialPhase::Rest:
+      return "rest";
+    case TrialPhase::Done:
+      return "done";
   }
   return "?";
 }
 
 std::string outcomeName(TrialOutcome o) {
   switch (o) {
-    case TrialOutcome::None: return "";
-    case TrialOutcome::Fell: return "fell";
-    case TrialOutcome::Succeeded: return "succeeded";
-    case TrialOutcome::TimedOut: return "timed_out";
-    case TrialOutcome::Aborted: return "aborted";
+    case TrialOutcome::None:
+      return "";
+    case TrialOutcome::Fell:
+      return "fell";
+    case TrialOutcome::Succeeded:
+      return "succeeded";
+    case TrialOutcome::TimedOut:
+      return "timed_out";
+    case TrialOutcome::Aborted:
+      return "aborted";
   }
   return "?";
 }
@@ -35,10 +46,14 @@ void TrialStateMachine::enter(TrialPhase p, double at) {
 
 double TrialStateMachine::length(TrialPhase p) const {
   switch (p) {
-    case TrialPhase::Countdown: return timing_.countdown;
-    case TrialPhase::Feedback: return timing_.feedback;
-    case TrialPhase::Rest: return timing_.rest;
-    default: return std::numeric_limits<double>::infinity();
+    case TrialPhase::Countdown:
+      return timing_.countdown;
+    case TrialPhase::Feedback:
+      return timing_.feedback;
+    case TrialPhase::Rest:
+      return timing_.rest;
+    default:
+      return std::numeric_limits<double>::infinity();
   }
 }
 
@@ -54,10 +69,17 @@ void TrialStateMachine::update(double now) {
     const double end = deadline();
     if (!(end <= now)) return;
     switch (phase_) {
-      case TrialPhase::Countdown: enter(TrialPhase::Running, end); break;
-      case TrialPhase::Feedback: enter(TrialPhase::Rest, end); break;
-      case TrialPhase::Rest: enter(TrialPhase::Done, end); break;
-      default: return;
+      case TrialPhase::Countdown:
+        enter(TrialPhase::Running, end);
+        break;
+      case TrialPhase::Feedback:
+        enter(TrialPhase::Rest, end);
+        break;
+      case TrialPhase::Rest:
+        enter(TrialPhase::Done, end);
+        break;
+      default:
+        return;
     }
   }
 }
@@ -86,8 +108,10 @@ double TrialStateMachine::deadline() const {
   switch (phase_) {
     case TrialPhase::Countdown:
     case TrialPhase::Feedback:
-    case TrialPhase::Rest: return phase_start_ + length(phase_);
-    default: return std::numeric_limits<double>::infinity();
+    case TrialPhase::Rest:
+      return phase_start_ + length(phase_);
+    default:
+      return std::numeric_limits<double>::infinity();
   }
 }
 

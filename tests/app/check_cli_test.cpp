@@ -17,7 +17,8 @@ using testing::runBalancelab;
 const std::string kLibrary = std::string(BALANCE_SOURCE_DIR) + "/protocols/library/";
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "check_" + std::to_string(::getpid()) + "_" + name;
+  const std::string path =
+      ::testing::TempDir() + "check_" + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -27,7 +28,9 @@ TEST(CheckCli, BundledProtocolsPass) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   int ok = 0;
-  for (std::size_t p = r.out.find(": ok: "); p != std::string::npos; p = r.out.find(": ok: ", p + 1)) ++ok;
+  for (std::size_t p = r.out.find(": ok: "); p != std::string::npos;
+       p = r.out.find(": ok: ", p + 1))
+    ++ok;
   EXPECT_EQ(ok, 6) << r.out;
 }
 
@@ -39,21 +42,24 @@ TEST(CheckCli, ReportsEveryProblemWithItsPosition) {
                                     "[defaults]\n"
                                     "plant = \"stick-cart\"\n"
                                     "actuation = \"force\"\n"
-                                    "visual_delay = -0.5\n"         // 7:16 out of range
+                                    "visual_delay = -0.5\n"             // 7:16 out of range
                                     "model.gains = { P = 1, Q = 2 }\n"  // 8:24 no gain Q
                                     "[[blocks]]\n"
-                                    "ordr = \"shuffled\"\n");       // 10:1 unknown key
+                                    "ordr = \"shuffled\"\n");  // 10:1 unknown key
   const std::string good = kLibrary + "quickstart.toml";
   const auto r = runBalancelab("check " + bad + " " + good);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(bad + ":7:16: visual_delay = -0.5 is out of range"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(bad + ":8:24: 'Q' is not a gain of stick-cart under force control"), std::string::npos)
+  EXPECT_NE(r.err.find(bad + ":7:16: visual_delay = -0.5 is out of range"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(bad + ":8:24: 'Q' is not a gain of stick-cart under force control"),
+            std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find(bad + ":10:1: unknown key 'ordr' in block 'block 1'; did you mean 'order'?"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find(bad + ": 3 problems"), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find(good + ": ok"), std::string::npos) << r.out;  // the good one is still checked
+  EXPECT_NE(r.out.find(good + ": ok"), std::string::npos)
+      << r.out;  // the good one is still checked
   std::remove(bad.c_str());
 }
 

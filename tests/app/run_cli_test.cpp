@@ -39,8 +39,10 @@ TEST_P(BundledProtocol, RunsHeadlessWithTheModelSubject) {
   const std::string protocol = kLibrary + name + ".toml";
   const std::string db = tempPath(name + ".db");
   removeDb(db);
-  const std::string fields = name == "seesaw-ball" ? " --field age=30 --field handedness=right" : "";
-  const auto r = runBalancelab("run " + protocol + " --subject S02 --db " + db + " --seed 11 --json" + fields);
+  const std::string fields =
+      name == "seesaw-ball" ? " --field age=30 --field handedness=right" : "";
+  const auto r =
+      runBalancelab("run " + protocol + " --subject S02 --db " + db + " --seed 11 --json" + fields);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "completed");
@@ -50,7 +52,9 @@ TEST_P(BundledProtocol, RunsHeadlessWithTheModelSubject) {
   ASSERT_FALSE(trials.empty());
   // Progress: one line per trial on stderr.
   int lines = 0;
-  for (std::size_t p = r.err.find("\ntrial "); p != std::string::npos; p = r.err.find("\ntrial ", p + 1)) ++lines;
+  for (std::size_t p = r.err.find("\ntrial "); p != std::string::npos;
+       p = r.err.find("\ntrial ", p + 1))
+    ++lines;
   EXPECT_EQ(lines, static_cast<int>(trials.size())) << r.err;
 
   // Read back: the whole session, with its provenance, is in the database.
@@ -78,7 +82,8 @@ TEST_P(BundledProtocol, RunsHeadlessWithTheModelSubject) {
     EXPECT_TRUE(t.model_subject);
     ASSERT_TRUE(t.n_samples.has_value());
     // One sample per physics step up to the end of the trial.
-    EXPECT_EQ(*t.n_samples, std::llround(trials[i]["survival_s"].get<double>() / t.dt)) << "trial " << i + 1;
+    EXPECT_EQ(*t.n_samples, std::llround(trials[i]["survival_s"].get<double>() / t.dt))
+        << "trial " << i + 1;
     EXPECT_EQ(t.seed, std::to_string(trials[i]["seed"].get<std::uint64_t>()));
   }
   removeDb(db);
@@ -86,7 +91,8 @@ TEST_P(BundledProtocol, RunsHeadlessWithTheModelSubject) {
 
 INSTANTIATE_TEST_SUITE_P(Library, BundledProtocol,
                          ::testing::Values("quickstart", "seesaw-ball", "seesaw-pendulum-cart",
-                                           "stick-critical-delay", "stick-length", "reaction-wheel-digital"),
+                                           "stick-critical-delay", "stick-length",
+                                           "reaction-wheel-digital"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n) {
@@ -105,7 +111,8 @@ TEST(RunCli, SameSeedSameSession) {
   ASSERT_EQ(ra.exit_code, 0) << ra.err;
   ASSERT_EQ(rb.exit_code, 0) << rb.err;
   EXPECT_EQ(nlohmann::json::parse(ra.out)["trials"], nlohmann::json::parse(rb.out)["trials"]);
-  const auto rc = runBalancelab("run " + kLibrary + "quickstart.toml --subject S01 --seed 8 --json --db " + b);
+  const auto rc =
+      runBalancelab("run " + kLibrary + "quickstart.toml --subject S01 --seed 8 --json --db " + b);
   ASSERT_EQ(rc.exit_code, 0) << rc.err;
   EXPECT_NE(nlohmann::json::parse(ra.out)["trials"], nlohmann::json::parse(rc.out)["trials"]);
   // A second session goes into the same file.
@@ -117,7 +124,8 @@ TEST(RunCli, SameSeedSameSession) {
 TEST(RunCli, WithoutASeedOneIsDrawnAndStored) {
   const std::string db = tempPath("seed.db");
   removeDb(db);
-  const auto r = runBalancelab("run " + kLibrary + "quickstart.toml --subject S01 --json --quiet --db " + db);
+  const auto r =
+      runBalancelab("run " + kLibrary + "quickstart.toml --subject S01 --json --quiet --db " + db);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto seed = nlohmann::json::parse(r.out)["seed"].get<std::uint64_t>();
   EXPECT_EQ(data::TrialReader(db).sessions().at(0).seed, std::to_string(seed));
@@ -128,8 +136,9 @@ TEST(RunCli, ScriptedInput) {
   const std::string db = tempPath("script.db");
   removeDb(db);
   const std::string script = kSource + "/data/scripts/sine-0.5hz.csv";
-  const auto r = runBalancelab("run " + kLibrary + "quickstart.toml --subject S01 --seed 1 --json --db " + db +
-                               " --input script:" + script);
+  const auto r =
+      runBalancelab("run " + kLibrary + "quickstart.toml --subject S01 --seed 1 --json --db " + db +
+                    " --input script:" + script);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   data::TrialReader reader(db);
   EXPECT_EQ(reader.sessions().at(0).input_source, "script:" + script);
@@ -154,42 +163,53 @@ TEST(RunCli, BadInputsAndTheirExitCodes) {
   const std::string quick = kLibrary + "quickstart.toml";
   // A protocol with problems: each listed, exit 2, nothing written.
   const std::string bad = tempPath("bad.toml");
-  std::ofstream(bad) << "[study]\nname = \"b\"\nversion = \"1\"\n[defaults]\nplant = \"nowhere\"\n[[blocks]]\n";
+  std::ofstream(bad)
+      << "[study]\nname = \"b\"\nversion = \"1\"\n[defaults]\nplant = \"nowhere\"\n[[blocks]]\n";
   auto r = runBalancelab("run " + bad + " --subject S01 --db " + db);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(bad + ":5:9: unknown plant 'nowhere'"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(db));
   // The model subject on a protocol that declares none.
-  std::ofstream(bad) << "[study]\nname = \"b\"\nversion = \"1\"\n[defaults]\nplant = \"reaction-wheel\"\n[[blocks]]\n";
+  std::ofstream(bad) << "[study]\nname = \"b\"\nversion = \"1\"\n[defaults]\nplant = "
+                        "\"reaction-wheel\"\n[[blocks]]\n";
   r = runBalancelab("run " + bad + " --subject S01 --db " + db);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--input model: the model subject cannot play"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(db));
   // Arguments.
   EXPECT_EQ(runBalancelab("run " + quick + " --subject 'Jane Doe' --db " + db).exit_code, 2);
-  EXPECT_EQ(runBalancelab("run " + quick + " --db " + db).exit_code, 2);           // no subject
-  EXPECT_EQ(runBalancelab("run " + quick + " --subject S01").exit_code, 2);        // no db
+  EXPECT_EQ(runBalancelab("run " + quick + " --db " + db).exit_code, 2);     // no subject
+  EXPECT_EQ(runBalancelab("run " + quick + " --subject S01").exit_code, 2);  // no db
   r = runBalancelab("run " + quick + " --subject S01 --db " + db + " --input joystick");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("accepted: model, script:FILE"), std::string::npos) << r.err;
-  r = runBalancelab("run " + quick + " --subject S01 --db " + db + " --input script:/nonexistent.csv");
+  r = runBalancelab("run " + quick + " --subject S01 --db " + db +
+                    " --input script:/nonexistent.csv");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(runBalancelab("run " + quick + " --subject S01 --db " + db + " --seed -3").exit_code, 2);
+  EXPECT_EQ(runBalancelab("run " + quick + " --subject S01 --db " + db + " --seed -3").exit_code,
+            2);
   // Counterbalancing needs a subject number; subject fields are required when declared.
   const std::string ball = kLibrary + "seesaw-ball.toml";
-  r = runBalancelab("run " + ball + " --subject anna --db " + db + " --field age=30 --field handedness=left");
+  r = runBalancelab("run " + ball + " --subject anna --db " + db +
+                    " --field age=30 --field handedness=left");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--subject: subject code 'anna' does not end in a number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--subject: subject code 'anna' does not end in a number"),
+            std::string::npos)
+      << r.err;
   r = runBalancelab("run " + ball + " --subject S01 --db " + db + " --field age=30");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--field: the protocol asks for subject field(s) handedness"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--field: the protocol asks for subject field(s) handedness"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(std::filesystem::exists(db));
   // An unusable database: exit 3.
   const std::string not_db = tempPath("not.db");
-  std::ofstream(not_db) << "this is not a database, just some text that is long enough to have a header\n";
+  std::ofstream(not_db)
+      << "this is not a database, just some text that is long enough to have a header\n";
   r = runBalancelab("run " + quick + " --subject S01 --db " + not_db);
   EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_EQ(runBalancelab("run " + quick + " --subject S01 --db /nonexistent/dir/x.db").exit_code, 3);
+  EXPECT_EQ(runBalancelab("run " + quick + " --subject S01 --db /nonexistent/dir/x.db").exit_code,
+            3);
   std::remove(not_db.c_str());
   std::remove(bad.c_str());
   EXPECT_EQ(runBalancelab("run --help").exit_code, 0);

@@ -37,7 +37,9 @@ class NullSink final : public TrialSink {
   void endSession(const std::string&) override {}
 };
 
-Protocol protocol() { return *parseProtocol(kProtocol, "bench.toml").protocol; }
+Protocol protocol() {
+  return *parseProtocol(kProtocol, "bench.toml").protocol;
+}
 
 void BM_BaselineSimulationStep(benchmark::State& st) {
   const Protocol p = protocol();

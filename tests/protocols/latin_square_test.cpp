@@ -42,7 +42,7 @@ TEST(LatinSquare, BalancedForPositionsAndCarryOver) {
       for (int j = 0; j < n; ++j) ++position[row[j]][j];
       for (int j = 0; j + 1 < n; ++j) ++follows[row[j]][row[j + 1]];
     }
-    const int per_position = rows / n;       // 1 for even n, 2 for odd n
+    const int per_position = rows / n;  // 1 for even n, 2 for odd n
     const int per_pair = rows / n;
     for (int c = 0; c < n; ++c) {
       for (int j = 0; j < n; ++j) EXPECT_EQ(position[c][j], per_position) << "n " << n;

@@ -18,7 +18,8 @@ namespace balance::protocols {
 namespace {
 
 Protocol bundled(const std::string& name) {
-  return loadProtocolOrThrow(std::string(BALANCE_SOURCE_DIR) + "/protocols/library/" + name + ".toml");
+  return loadProtocolOrThrow(std::string(BALANCE_SOURCE_DIR) + "/protocols/library/" + name +
+                             ".toml");
 }
 
 struct Loop {

@@ -35,8 +35,9 @@ TEST(ProtocolLibrary, EveryBundledProtocolIsValidAndCitesItsPaper) {
     EXPECT_EQ(r.protocol->study.name, e.path().stem().string()) << "name the file after its study";
     for (const auto& b : r.protocol->blocks) {
       for (const auto& c : b.conditions) {
-        EXPECT_TRUE(c.spec.model_declared) << e.path() << ": every bundled condition can be run "
-                                                        "by the model subject (CI does)";
+        EXPECT_TRUE(c.spec.model_declared) << e.path()
+                                           << ": every bundled condition can be run "
+                                              "by the model subject (CI does)";
       }
     }
   }
@@ -49,15 +50,64 @@ TEST(ProtocolLibrary, EveryKeyIsDocumented) {
   for (const auto& k : trialKeys()) {
     EXPECT_NE(doc.find("`" + std::string(k.path) + "`"), std::string::npos) << k.path;
   }
-  for (const char* k : {"study.name", "study.version", "study.description", "study.citation",
-                        "subject.fields", "blocks.name", "blocks.practice", "blocks.repetitions",
-                        "blocks.order", "blocks.instructions", "blocks.break", "blocks.repeat_aborted",
-                        "blocks.defaults", "blocks.conditions", "blocks.staircase",
-                        "staircase.parameter", "staircase.start", "staircase.steps",
-                        "staircase.rule", "staircase.harder", "staircase.min", "staircase.max",
-                        "staircase.stop_reversals", "staircase.max_trials",
+  for (const char* k : {"study.name",
+                        "study.version",
+                        "study.description",
+                        "study.citation",
+                        "subject.fields",
+                        "blocks.name",
+                        "blocks.practice",
+                        "blocks.repetitions",
+                        "blocks.order",
+                        "blocks.instructions",
+                        "blocks.break",
+                        "blocks.repeat_aborted",
+                        "blocks.defaults",
+                        "blocks.conditions",
+                        "blocks.staircase",
+                        "staircase.parameter",
+                        "staircase.start",
+                        "staircase.steps",
+                        "staircase.rule",
+                        "staircase.harder",
+                        "staircase.min",
+                        "staircase.max",
+                        "staircase.stop_reversals",
+                        "staircase.max_trials",
                         "staircase.estimate_last"}) {
     EXPECT_NE(doc.find(std::string("`") + k + "`"), std::string::npos) << k;
+  }
+}
+
+TEST(ProtocolLibrary, TheEveryKeyExampleOfTheReadmeIsValid) {
+  const std::string doc = readText(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
+  const std::size_t marker = doc.find("<!-- every-key example -->");
+  ASSERT_NE(marker, std::string::npos);
+  const std::size_t begin = doc.find("```toml\n", marker);
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = doc.find("```", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+  const std::string example = doc.substr(begin + 8, end - begin - 8);
+  const auto r = parseProtocol(example, "README example");
+  std::string errors;
+  for (const auto& d : r.diagnostics) errors += formatDiagnostic("README example", d) + "\n";
+  ASSERT_TRUE(r.protocol.has_value()) << errors;
+  const Protocol& p = *r.protocol;
+  EXPECT_EQ(p.subject_fields.size(), 2u);
+  ASSERT_EQ(p.blocks.size(), 3u);
+  EXPECT_EQ(p.blocks[0].conditions[0].spec.success.mode, SuccessCriterion::Mode::Survive);
+  EXPECT_EQ(p.blocks[1].conditions[0].spec.success.mode, SuccessCriterion::Mode::Hold);
+  EXPECT_EQ(p.blocks[1].order, BlockOrder::LatinSquare);
+  EXPECT_FALSE(p.blocks[1].repeat_aborted);
+  ASSERT_TRUE(p.blocks[2].staircase.has_value());
+  EXPECT_EQ(p.blocks[2].staircase->down, 2);
+  EXPECT_DOUBLE_EQ(p.blocks[2].conditions[0].spec.config.duration, 20.0);
+  EXPECT_DOUBLE_EQ(p.defaults.config.actuator.sampling_period, 0.002);
+  // Every trial key of the table appears in the example.
+  for (const auto& k : trialKeys()) {
+    const std::string path(k.path);
+    const std::string leaf = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
+    EXPECT_NE(example.find(leaf), std::string::npos) << path;
   }
 }
 

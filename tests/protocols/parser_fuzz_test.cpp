@@ -34,7 +34,8 @@ std::vector<std::string> corpus() {
 }
 
 std::size_t pick(sim::Rng& rng, std::size_t n) {
-  return n == 0 ? 0 : std::min(n - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)));
+  return n == 0 ? 0
+                : std::min(n - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(n)));
 }
 
 std::vector<std::string> splitLines(const std::string& s) {
@@ -52,12 +53,46 @@ std::string joinLines(const std::vector<std::string>& lines) {
 }
 
 std::string mutate(std::string s, sim::Rng& rng) {
-  static const std::vector<std::string> tokens = {
-      "=", "[", "]", "[[", "]]", "{", "}", ",", "\"", "'", "#", "\n", ".", "-", "1e999", "-0",
-      "nan", "inf", "-inf", "0x7fffffffffffffff", "9223372036854775807", "-1", "1e-320", "true",
-      "\"\"", "\"\\u0000\"", "\xff\xfe", "\xc3\x28", "model.gains.P", "params.l", "visual_delay",
-      "success.mode = \"hold\"", "[[blocks]]", "[blocks.staircase]", "[[blocks.conditions]]",
-      "\"gamma:0\"", "\"gamma:2\"", "0.0000001", "3600.0001", "1979-05-27T07:32:00Z"};
+  static const std::vector<std::string> tokens = {"=",
+                                                  "[",
+                                                  "]",
+                                                  "[[",
+                                                  "]]",
+                                                  "{",
+                                                  "}",
+                                                  ",",
+                                                  "\"",
+                                                  "'",
+                                                  "#",
+                                                  "\n",
+                                                  ".",
+                                                  "-",
+                                                  "1e999",
+                                                  "-0",
+                                                  "nan",
+                                                  "inf",
+                                                  "-inf",
+                                                  "0x7fffffffffffffff",
+                                                  "9223372036854775807",
+                                                  "-1",
+                                                  "1e-320",
+                                                  "true",
+                                                  "\"\"",
+                                                  "\"\\u0000\"",
+                                                  "\xff\xfe",
+                                                  "\xc3\x28",
+                                                  "model.gains.P",
+                                                  "params.l",
+                                                  "visual_delay",
+                                                  "success.mode = \"hold\"",
+                                                  "[[blocks]]",
+                                                  "[blocks.staircase]",
+                                                  "[[blocks.conditions]]",
+                                                  "\"gamma:0\"",
+                                                  "\"gamma:2\"",
+                                                  "0.0000001",
+                                                  "3600.0001",
+                                                  "1979-05-27T07:32:00Z"};
   const int edits = 1 + static_cast<int>(pick(rng, 4));
   for (int e = 0; e < edits; ++e) {
     switch (pick(rng, 7)) {
@@ -94,7 +129,8 @@ std::string mutate(std::string s, sim::Rng& rng) {
         const std::size_t at = s.find_first_of("0123456789", pick(rng, s.size()));
         if (at == std::string::npos) break;
         const std::size_t end = s.find_first_not_of("0123456789.e-", at);
-        s.replace(at, (end == std::string::npos ? s.size() : end) - at, tokens[pick(rng, tokens.size())]);
+        s.replace(at, (end == std::string::npos ? s.size() : end) - at,
+                  tokens[pick(rng, tokens.size())]);
         break;
       }
       default:  // truncate

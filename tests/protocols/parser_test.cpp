@@ -14,21 +14,21 @@ namespace {
 
 // A valid protocol; tests append to it or replace lines. Line numbers are 1-based.
 const std::string kHead =
-    "[study]\n"                                        // 1
-    "name = \"t\"\n"                                   // 2
-    "version = \"1\"\n"                                // 3
-    "\n"                                               // 4
-    "[defaults]\n"                                     // 5
-    "plant = \"ball-beam\"\n"                          // 6
-    "actuation = \"torque\"\n"                         // 7
-    "duration = 5.0\n"                                 // 8
+    "[study]\n"                                                                       // 1
+    "name = \"t\"\n"                                                                  // 2
+    "version = \"1\"\n"                                                               // 3
+    "\n"                                                                              // 4
+    "[defaults]\n"                                                                    // 5
+    "plant = \"ball-beam\"\n"                                                         // 6
+    "actuation = \"torque\"\n"                                                        // 7
+    "duration = 5.0\n"                                                                // 8
     "model.gains = { Px = -9.999, Ppsi = 5.59147, Dx = -1.93263, Dpsi = 2.39331 }\n"  // 9
-    "model.reaction_delay = 0.1\n"                     // 10
-    "\n"                                               // 11
-    "[[blocks]]\n"                                     // 12
-    "name = \"main\"\n"                                // 13
-    "[[blocks.conditions]]\n"                          // 14
-    "name = \"a\"\n";                                  // 15, the next line is 16
+    "model.reaction_delay = 0.1\n"                                                    // 10
+    "\n"                                                                              // 11
+    "[[blocks]]\n"                                                                    // 12
+    "name = \"main\"\n"                                                               // 13
+    "[[blocks.conditions]]\n"                                                         // 14
+    "name = \"a\"\n";  // 15, the next line is 16
 
 std::vector<Diagnostic> diagnose(const std::string& text) {
   return parseProtocol(text, "p.toml").diagnostics;
@@ -88,7 +88,8 @@ TEST(ProtocolParser, WrongTypeAtTheValue) {
 }
 
 TEST(ProtocolParser, OutOfRangeAtTheValue) {
-  expectOnly(kHead + "visual_delay = -0.1\n", 16, 16, "visual_delay = -0.1 is out of range: it must be in [0, 10] s");
+  expectOnly(kHead + "visual_delay = -0.1\n", 16, 16,
+             "visual_delay = -0.1 is out of range: it must be in [0, 10] s");
   expectOnly(kHead + "input.dead_zone = 1.0\n", 16, 19, "must be in [0, 1)");
   expectOnly(kHead + "success = { mode = \"hold\", hold = 0, within = { x = 0.05 } }\n", 16, 35,
              "success.hold = 0 is out of range");
@@ -101,8 +102,10 @@ TEST(ProtocolParser, GainThePlantLacksUnderTheConditionsActuation) {
   expectOnly(kHead + "actuation = \"angle\"\nmodel.gains = { Px = 0.09, Dx = 0.16, Dpsi = 1.0 }\n",
              17, 39, "'Dpsi' is not a gain of ball-beam under angle control; accepted: Px, Dx");
   // The stick has no see-saw: Ppsi names nothing there.
-  expectOnly(kHead + "plant = \"stick-cart\"\nactuation = \"force\"\nmodel.gains = { P = 1.2, Ppsi = 1.0 }\n",
-             18, 26, "'Ppsi' is not a gain of stick-cart under force control");
+  expectOnly(
+      kHead +
+          "plant = \"stick-cart\"\nactuation = \"force\"\nmodel.gains = { P = 1.2, Ppsi = 1.0 }\n",
+      18, 26, "'Ppsi' is not a gain of stick-cart under force control");
 }
 
 TEST(ProtocolParser, AnErrorCausedByTheDefaultsNamesTheCondition) {
@@ -117,19 +120,23 @@ TEST(ProtocolParser, AnErrorCausedByTheDefaultsNamesTheCondition) {
 }
 
 TEST(ProtocolParser, UnknownNamesOfTheModel) {
-  expectOnly(kHead + "initial = { z = 0.1 }\n", 16, 13, "'z' is not a state variable of ball-beam; accepted: x, psi, x_dot, psi_dot");
+  expectOnly(kHead + "initial = { z = 0.1 }\n", 16, 13,
+             "'z' is not a state variable of ball-beam; accepted: x, psi, x_dot, psi_dot");
   expectOnly(kHead + "params = { l3 = 1.0 }\n", 16, 12, "'l3' is not a parameter of ball-beam");
-  expectOnly(kHead + "actuation = \"force\"\n", 16, 13, "actuation 'force' is not a scheme of ball-beam");
-  expectOnly(kHead + "model.thresholds = { phi = 0.01 }\n", 16, 22, "'phi' is not a state variable");
+  expectOnly(kHead + "actuation = \"force\"\n", 16, 13,
+             "actuation 'force' is not a scheme of ball-beam");
+  expectOnly(kHead + "model.thresholds = { phi = 0.01 }\n", 16, 22,
+             "'phi' is not a state variable");
 }
 
 TEST(ProtocolParser, StaircaseOnAParameterThatDoesNotExist) {
   const std::string stair =
-      "[blocks.staircase]\n"                                   // 16
-      "parameter = \"params.q\"\n"                             // 17
+      "[blocks.staircase]\n"        // 16
+      "parameter = \"params.q\"\n"  // 17
       "start = 0.1\nsteps = [0.02]\nrule = \"1-up/1-down\"\nharder = \"increase\"\n"
       "min = 0.0\nmax = 0.4\nstop_reversals = 6\nestimate_last = 4\n";
-  expectOnly(kHead + stair, 17, 13, "parameter 'params.q' does not exist: ball-beam has no parameter 'q'");
+  expectOnly(kHead + stair, 17, 13,
+             "parameter 'params.q' does not exist: ball-beam has no parameter 'q'");
   std::string bad_key = stair;
   bad_key.replace(bad_key.find("params.q"), 8, "visual_dely");
   expectOnly(kHead + bad_key, 17, 13, "parameter 'visual_dely' does not exist");
@@ -143,7 +150,8 @@ TEST(ProtocolParser, StaircaseOnAParameterThatDoesNotExist) {
 
 TEST(ProtocolParser, StaircaseBoundsAndRule) {
   const std::string head = kHead + "[blocks.staircase]\nparameter = \"visual_delay\"\n";  // 16, 17
-  const std::string rest = "steps = [0.02]\nharder = \"increase\"\nstop_reversals = 6\nestimate_last = 4\n";
+  const std::string rest =
+      "steps = [0.02]\nharder = \"increase\"\nstop_reversals = 6\nestimate_last = 4\n";
   // line 18 onwards
   expectOnly(head + "start = 0.1\nmin = 0.0\nmax = 0.4\nrule = \"1-up/1-dwn\"\n" + rest, 21, 8,
              "not of the form");
@@ -151,53 +159,63 @@ TEST(ProtocolParser, StaircaseBoundsAndRule) {
              "start must lie within [min, max]");
   expectOnly(head + "start = 0.1\nmin = 0.0\nmax = 20.0\nrule = \"1-up/1-down\"\n" + rest, 20, 7,
              "gives a trial that cannot run");
-  expectOnly(head + "start = 0.1\nmin = 0.0\nmax = 0.4\nrule = \"1-up/1-down\"\nsteps = [0.02, -1]\n"
-                    "harder = \"increase\"\nstop_reversals = 6\nestimate_last = 4\n",
+  expectOnly(head +
+                 "start = 0.1\nmin = 0.0\nmax = 0.4\nrule = \"1-up/1-down\"\nsteps = [0.02, -1]\n"
+                 "harder = \"increase\"\nstop_reversals = 6\nestimate_last = 4\n",
              22, 16, "a step size must be a number > 0");
-  expectOnly(head + "start = 0.1\nmin = 0.0\nmax = 0.4\nrule = \"1-up/1-down\"\nsteps = [0.02]\n"
-                    "harder = \"increase\"\nestimate_last = 4\n",
+  expectOnly(head +
+                 "start = 0.1\nmin = 0.0\nmax = 0.4\nrule = \"1-up/1-down\"\nsteps = [0.02]\n"
+                 "harder = \"increase\"\nestimate_last = 4\n",
              16, 1, "needs a stop rule");
 }
 
 TEST(ProtocolParser, MissingRequiredKeys) {
-  expectOnly("[study]\nname = \"t\"\n[defaults]\nplant = \"stick-cart\"\nactuation = \"force\"\n[[blocks]]\n",
-             1, 1, "[study] needs version");
+  expectOnly(
+      "[study]\nname = \"t\"\n[defaults]\nplant = \"stick-cart\"\nactuation = "
+      "\"force\"\n[[blocks]]\n",
+      1, 1, "[study] needs version");
   expectOnly("[study]\nname = \"t\"\nversion = \"1\"\n", 1, 1, "missing [[blocks]]");
   expectOnly("[study]\nname = \"t\"\nversion = \"1\"\n[[blocks]]\nname = \"b\"\n", 4, 1,
              "no plant for condition 'b' of block 'b'");
-  expectOnly("[study]\nname = \"t\"\nversion = 1\n[defaults]\nplant = \"reaction-wheel\"\n[[blocks]]\n", 3, 11,
-             "version must be a string");
+  expectOnly(
+      "[study]\nname = \"t\"\nversion = 1\n[defaults]\nplant = \"reaction-wheel\"\n[[blocks]]\n", 3,
+      11, "version must be a string");
 }
 
 TEST(ProtocolParser, BlockKeys) {
   const std::string b = kHead.substr(0, kHead.find("[[blocks.conditions]]"));  // ends at line 13
-  expectOnly(b + "order = \"random\"\n", 14, 9, "order = 'random' is not accepted; accepted: fixed, shuffled, latin_square");
+  expectOnly(b + "order = \"random\"\n", 14, 9,
+             "order = 'random' is not accepted; accepted: fixed, shuffled, latin_square");
   expectOnly(b + "repetitions = 0\n", 14, 15, "repetitions = 0 is out of range");
   expectOnly(b + "repetitions = 1.5\n", 14, 15, "repetitions must be an integer");
   expectOnly(b + "practice = \"yes\"\n", 14, 12, "practice must be true or false");
   expectOnly(b + "break = -1\n", 14, 9, "break = ");
-  expectOnly(kHead + "[[blocks.conditions]]\nname = \"a\"\n", 16, 1, "condition name 'a' is used twice");
+  expectOnly(kHead + "[[blocks.conditions]]\nname = \"a\"\n", 16, 1,
+             "condition name 'a' is used twice");
 }
 
 TEST(ProtocolParser, SuccessCriterionIsChecked) {
-  expectOnly(kHead + "success.mode = \"hold\"\nsuccess.hold = 2.0\n", 16, 16, "needs success.within");
+  expectOnly(kHead + "success.mode = \"hold\"\nsuccess.hold = 2.0\n", 16, 16,
+             "needs success.within");
   expectOnly(kHead + "success = { mode = \"hold\", hold = 6.0, within = { x = 0.05 } }\n", 16, 35,
              "longer than the trial");
-  expectOnly(kHead + "success = { within = { x = 0.05 } }\n", 16, 22, "only used with mode = 'hold'");
+  expectOnly(kHead + "success = { within = { x = 0.05 } }\n", 16, 22,
+             "only used with mode = 'hold'");
 }
 
 TEST(ProtocolParser, PeriodsMustBeWholePhysicsSteps) {
-  expectOnly(kHead + "actuator.sampling_period = 0.0015\n", 16, 28, "not a multiple of dt = 0.001 s");
+  expectOnly(kHead + "actuator.sampling_period = 0.0015\n", 16, 28,
+             "not a multiple of dt = 0.001 s");
 }
 
 TEST(ProtocolParser, ReportsAllErrorsAtOnceInFileOrder) {
   const std::string text = kHead +
-                           "visual_delay = -1\n"       // 16: out of range
-                           "colour = \"red\"\n"        // 17: unknown key
-                           "initial = { q = 1 }\n"     // 18: unknown state
-                           "[[blocks]]\n"              // 19
-                           "name = \"second\"\n"       // 20
-                           "order = \"sideways\"\n";   // 21: bad order
+                           "visual_delay = -1\n"      // 16: out of range
+                           "colour = \"red\"\n"       // 17: unknown key
+                           "initial = { q = 1 }\n"    // 18: unknown state
+                           "[[blocks]]\n"             // 19
+                           "name = \"second\"\n"      // 20
+                           "order = \"sideways\"\n";  // 21: bad order
   const auto ds = diagnose(text);
   ASSERT_EQ(ds.size(), 4u) << dump(ds);
   EXPECT_EQ(ds[0].pos.line, 16);
@@ -250,13 +268,15 @@ TEST(ProtocolParser, MergesDefaultsBlockDefaultsAndConditions) {
   EXPECT_TRUE(b.success.within.empty());
   EXPECT_DOUBLE_EQ(b.config.visual_delay, 0.1);
   // The record of what the condition wrote includes its block's defaults.
-  EXPECT_NE(cs[1].overrides_json.find("\"visual_delay\":0.1"), std::string::npos) << cs[1].overrides_json;
-  EXPECT_NE(cs[0].overrides_json.find("\"visual_delay\":0.05"), std::string::npos) << cs[0].overrides_json;
+  EXPECT_NE(cs[1].overrides_json.find("\"visual_delay\":0.1"), std::string::npos)
+      << cs[1].overrides_json;
+  EXPECT_NE(cs[0].overrides_json.find("\"visual_delay\":0.05"), std::string::npos)
+      << cs[0].overrides_json;
 }
 
 TEST(ProtocolParser, ABlockWithoutConditionsRunsItsDefaults) {
-  const auto r = parseProtocol(kHead.substr(0, kHead.find("[[blocks.conditions]]")) + "practice = true\n",
-                               "p.toml");
+  const auto r = parseProtocol(
+      kHead.substr(0, kHead.find("[[blocks.conditions]]")) + "practice = true\n", "p.toml");
   ASSERT_TRUE(r.protocol.has_value()) << dump(r.diagnostics);
   ASSERT_EQ(r.protocol->blocks[0].conditions.size(), 1u);
   EXPECT_EQ(r.protocol->blocks[0].conditions[0].name, "main");
@@ -267,7 +287,9 @@ TEST(ProtocolParser, UnreadableFile) {
   const auto r = loadProtocolFile("/nonexistent/protocol.toml");
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].pos.line, 0);
-  EXPECT_EQ(formatDiagnostic("/nonexistent/protocol.toml", r.diagnostics[0]).rfind("/nonexistent/protocol.toml: cannot read", 0), 0u);
+  EXPECT_EQ(formatDiagnostic("/nonexistent/protocol.toml", r.diagnostics[0])
+                .rfind("/nonexistent/protocol.toml: cannot read", 0),
+            0u);
   EXPECT_THROW(loadProtocolOrThrow("/nonexistent/protocol.toml"), InputError);
 }
 

@@ -18,8 +18,8 @@ namespace {
 std::string conditions(int n) {
   std::string s;
   for (int i = 0; i < n; ++i) {
-    s += "[[blocks.conditions]]\nname = \"c" + std::to_string(i) + "\"\nvisual_delay = " +
-         std::to_string(0.01 * i) + "\n";
+    s += "[[blocks.conditions]]\nname = \"c" + std::to_string(i) +
+         "\"\nvisual_delay = " + std::to_string(0.01 * i) + "\n";
   }
   return s;
 }
@@ -29,10 +29,12 @@ Protocol protocol() {
       "[study]\nname = \"s\"\nversion = \"1\"\n"
       "[defaults]\nplant = \"stick-cart\"\nactuation = \"force\"\nduration = 1.0\n"
       "model.gains = { P = 1.2, D = 0.2 }\n"
-      "[[blocks]]\nname = \"fixed\"\nrepetitions = 2\n" + conditions(3) +
-      "[[blocks]]\nname = \"shuffled\"\norder = \"shuffled\"\nrepetitions = 3\n" + conditions(5) +
-      "[[blocks]]\nname = \"latin\"\norder = \"latin_square\"\nrepetitions = 2\n" + conditions(4) +
-      "[[blocks]]\nname = \"stair\"\n[blocks.staircase]\nparameter = \"visual_delay\"\nstart = 0.0\n"
+      "[[blocks]]\nname = \"fixed\"\nrepetitions = 2\n" +
+      conditions(3) + "[[blocks]]\nname = \"shuffled\"\norder = \"shuffled\"\nrepetitions = 3\n" +
+      conditions(5) + "[[blocks]]\nname = \"latin\"\norder = \"latin_square\"\nrepetitions = 2\n" +
+      conditions(4) +
+      "[[blocks]]\nname = \"stair\"\n[blocks.staircase]\nparameter = \"visual_delay\"\nstart = "
+      "0.0\n"
       "steps = [0.02, 0.01]\nrule = \"1-up/1-down\"\nharder = \"increase\"\nmin = 0.0\nmax = 0.3\n"
       "stop_reversals = 6\nestimate_last = 4\n";
   const auto r = parseProtocol(text, "s.toml");
@@ -120,7 +122,8 @@ TEST(Schedule, LatinSquareIsBalancedAcrossSubjects) {
     for (int j = 0; j + 1 < 4; ++j) ++follows[c[j]][c[j + 1]];
   }
   for (int a = 0; a < 4; ++a) {
-    for (int j = 0; j < 4; ++j) EXPECT_EQ(position[a][j], 1) << "condition " << a << " position " << j;
+    for (int j = 0; j < 4; ++j)
+      EXPECT_EQ(position[a][j], 1) << "condition " << a << " position " << j;
     for (int b = 0; b < 4; ++b) {
       if (a != b) {
         EXPECT_EQ(follows[a][b], 1) << a << " -> " << b;

@@ -12,14 +12,14 @@ namespace {
 TEST(InputScript, HoldsTheLatestSampleNotLaterThanTheStep) {
   const auto s = InputScript::parse("# a comment\n\nt,u\n0.1,0.5\n0.25,-1\n1.0,0.125\n", "s.csv");
   EXPECT_EQ(s.size(), 3u);
-  EXPECT_EQ(s.at(0.0), 0.0);      // before the first sample
+  EXPECT_EQ(s.at(0.0), 0.0);  // before the first sample
   EXPECT_EQ(s.at(0.099), 0.0);
   EXPECT_EQ(s.at(100 * 0.001), 0.5);  // step 100 of 1 ms: 0.1 within rounding counts
   EXPECT_EQ(s.at(0.2), 0.5);
   EXPECT_EQ(s.at(0.25), -1.0);
   EXPECT_EQ(s.at(0.999), -1.0);
   EXPECT_EQ(s.at(1.0), 0.125);
-  EXPECT_EQ(s.at(50.0), 0.125);   // held after the last sample
+  EXPECT_EQ(s.at(50.0), 0.125);  // held after the last sample
   EXPECT_DOUBLE_EQ(s.lastTime(), 1.0);
 }
 

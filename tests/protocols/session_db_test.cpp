@@ -22,10 +22,12 @@ const std::string kText =
     "duration = 2.0\ncountdown = 1.0\nfeedback = 0.5\nrest = 0.25\ninitial = { phi = 0.05 }\n"
     "model = { gains = { P = 1.2, D = 0.2 }, reaction_delay = 0.08 }\n"
     "[[blocks]]\nname = \"one\"\n"
-    "[[blocks.conditions]]\nname = \"a\"\n[[blocks.conditions]]\nname = \"b\"\nvisual_delay = 0.02\n";
+    "[[blocks.conditions]]\nname = \"a\"\n[[blocks.conditions]]\nname = \"b\"\nvisual_delay = "
+    "0.02\n";
 
 std::string dbPath(const std::string& name) {
-  const std::string p = ::testing::TempDir() + "session_db_" + std::to_string(::getpid()) + "_" + name;
+  const std::string p =
+      ::testing::TempDir() + "session_db_" + std::to_string(::getpid()) + "_" + name;
   for (const char* s : {"", "-wal", "-shm", ".lock"}) std::remove((p + s).c_str());
   return p;
 }
@@ -41,7 +43,8 @@ SessionInfo info() {
   return i;
 }
 
-std::vector<std::string> kinds(const std::vector<data::EventRow>& es, std::optional<std::int64_t> trial) {
+std::vector<std::string> kinds(const std::vector<data::EventRow>& es,
+                               std::optional<std::int64_t> trial) {
   std::vector<std::string> k;
   for (const auto& e : es) {
     if (e.trial_id == trial) k.push_back(e.kind);
@@ -92,15 +95,18 @@ TEST(SessionWithDatabase, PauseAbortAndRepeatAreRecorded) {
   EXPECT_NE(trials[2].seed, trials[0].seed);  // a repeat has its own seed
   const auto events = reader.events(sessions[0].id);
   EXPECT_EQ(kinds(events, trials[0].id), (std::vector<std::string>{"countdown", "start", "abort"}));
-  EXPECT_EQ(kinds(events, trials[1].id), (std::vector<std::string>{"countdown", "start", "success"}));
+  EXPECT_EQ(kinds(events, trials[1].id),
+            (std::vector<std::string>{"countdown", "start", "success"}));
   const auto between = kinds(events, std::nullopt);
-  for (const char* k : {"session_start", "block_start", "feedback", "rest", "pause_requested", "pause", "resume",
-                        "block_end", "session_end"}) {
+  for (const char* k : {"session_start", "block_start", "feedback", "rest", "pause_requested",
+                        "pause", "resume", "block_end", "session_end"}) {
     EXPECT_NE(std::find(between.begin(), between.end(), k), between.end()) << k;
   }
-  const auto pause = std::find_if(events.begin(), events.end(), [](const auto& e) { return e.kind == "pause"; });
+  const auto pause =
+      std::find_if(events.begin(), events.end(), [](const auto& e) { return e.kind == "pause"; });
   ASSERT_NE(pause, events.end());
-  EXPECT_DOUBLE_EQ(pause->t, 2.15);  // the aborted trial's feedback (0.5 s) and rest (0.25 s) after 1.4 s
+  EXPECT_DOUBLE_EQ(pause->t,
+                   2.15);  // the aborted trial's feedback (0.5 s) and rest (0.25 s) after 1.4 s
   for (const char* s : {"", "-wal", "-shm", ".lock"}) std::remove((path + s).c_str());
 }
 

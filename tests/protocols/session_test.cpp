@@ -19,7 +19,8 @@ namespace {
 // The stick of stick-critical-delay.toml with a model subject whose gains are stable for
 // total delays below 0.12 s: every trial here survives its 2 s.
 std::string text(const std::string& extra_defaults = "", const std::string& block_keys = "",
-                 const std::string& model = "model = { gains = { P = 1.2, D = 0.2 }, reaction_delay = 0.08 }\n") {
+                 const std::string& model =
+                     "model = { gains = { P = 1.2, D = 0.2 }, reaction_delay = 0.08 }\n") {
   return "[study]\nname = \"sess\"\nversion = \"3\"\n"
          "[defaults]\nplant = \"stick-cart\"\nactuation = \"force\"\nparams = { l = 1.0 }\n"
          "duration = 2.0\ncountdown = 1.0\nfeedback = 0.5\nrest = 0.25\n"
@@ -55,7 +56,8 @@ SessionOptions modelOptions() {
   return o;
 }
 
-const EventRecord* findEvent(const std::vector<EventRecord>& es, const std::string& kind, int nth = 0) {
+const EventRecord* findEvent(const std::vector<EventRecord>& es, const std::string& kind,
+                             int nth = 0) {
   for (const auto& e : es) {
     if (e.kind == kind && nth-- == 0) return &e;
   }
@@ -70,7 +72,8 @@ void driveByFrames(Session& s, double frame = 1.0 / 60.0) {
   for (int f = 0; f < 100000 && !s.finished(); ++f) {
     now = f * frame;
     s.advance(now);
-    while (s.acceptsSteps() && s.trial()->phaseStart() + s.simulation()->time() < now) s.stepModel();
+    while (s.acceptsSteps() && s.trial()->phaseStart() + s.simulation()->time() < now)
+      s.stepModel();
     s.advance(now);
   }
 }
@@ -293,8 +296,9 @@ TEST(Session, WithoutAutoStartInstructionsAndTrialsWaitForTheSubject) {
 }
 
 TEST(Session, HoldCriterionSucceedsWhenTheBoundsHeldLongEnough) {
-  const Protocol p = parse(text("success = { mode = \"hold\", hold = 0.5, within = { phi = 0.01 } }\n",
-                                "defaults.duration = 10.0\n"));
+  const Protocol p =
+      parse(text("success = { mode = \"hold\", hold = 0.5, within = { phi = 0.01 } }\n",
+                 "defaults.duration = 10.0\n"));
   MemorySink sink;
   Session s(p, info(), sink, modelOptions());
   runHeadless(s, {});
@@ -311,7 +315,8 @@ TEST(Session, HoldCriterionSucceedsWhenTheBoundsHeldLongEnough) {
 }
 
 TEST(Session, HoldCriterionTimesOutAndFallsAreFalls) {
-  const Protocol p = parse(text("success = { mode = \"hold\", hold = 0.5, within = { phi = 1e-9 } }\n"));
+  const Protocol p =
+      parse(text("success = { mode = \"hold\", hold = 0.5, within = { phi = 1e-9 } }\n"));
   MemorySink sink;
   Session s(p, info(), sink, modelOptions());
   runHeadless(s, {});
@@ -320,8 +325,9 @@ TEST(Session, HoldCriterionTimesOutAndFallsAreFalls) {
   EXPECT_EQ(sink.trials[0].events.back().kind, "timeout");
 
   // A model 0.3 s slow: far beyond the 0.12 s its gains allow.
-  const Protocol q = parse(text("", "defaults.duration = 30.0\n",
-                                "model = { gains = { P = 1.2, D = 0.2 }, reaction_delay = 0.3 }\n"));
+  const Protocol q =
+      parse(text("", "defaults.duration = 30.0\n",
+                 "model = { gains = { P = 1.2, D = 0.2 }, reaction_delay = 0.3 }\n"));
   MemorySink fall;
   Session f(q, info(), fall, modelOptions());
   runHeadless(f, {});
@@ -384,7 +390,8 @@ TEST(Session, SameSeedSameSessionOtherSeedOtherJitter) {
 
 TEST(Session, RefusesSessionsThatCannotRun) {
   const Protocol no_model = parse(
-      "[study]\nname = \"n\"\nversion = \"1\"\n[defaults]\nplant = \"reaction-wheel\"\n[[blocks]]\n");
+      "[study]\nname = \"n\"\nversion = \"1\"\n[defaults]\nplant = "
+      "\"reaction-wheel\"\n[[blocks]]\n");
   MemorySink sink;
   EXPECT_THROW(Session(no_model, info(), sink, modelOptions()), SessionError);
   EXPECT_NO_THROW(Session(no_model, info(), sink, SessionOptions{}));  // a person can play it

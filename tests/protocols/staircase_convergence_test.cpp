@@ -37,7 +37,8 @@ namespace balance::protocols {
 namespace {
 
 Protocol bundled() {
-  return loadProtocolOrThrow(std::string(BALANCE_SOURCE_DIR) + "/protocols/library/stick-critical-delay.toml");
+  return loadProtocolOrThrow(std::string(BALANCE_SOURCE_DIR) +
+                             "/protocols/library/stick-critical-delay.toml");
 }
 
 // The staircase block alone, deterministic: no initial-state jitter (the model has no noise).
@@ -131,9 +132,10 @@ TEST(StaircaseConvergence, ModelSubjectOnTheStickFindsItsCriticalDelay) {
     EXPECT_NEAR(tau_max, std::atan2(D * omega, P) / omega, 1e-6);
   }
   const double predicted = tau_max - tau_r;
-  std::printf("model subject: P = %g N/rad, D = %g N s/rad, tau_r = %g s; tau_max = %.5f s; "
-              "predicted critical imposed delay %.5f s\n",
-              gains.P[1], gains.D[1], tau_r, tau_max, predicted);
+  std::printf(
+      "model subject: P = %g N/rad, D = %g N s/rad, tau_r = %g s; tau_max = %.5f s; "
+      "predicted critical imposed delay %.5f s\n",
+      gains.P[1], gains.D[1], tau_r, tau_max, predicted);
   EXPECT_NEAR(tau_max, 0.1193, 5e-5);  // as the protocol's comment says
 
   // The staircase with the "come to rest" criterion measures the linear limit.
@@ -143,8 +145,9 @@ TEST(StaircaseConvergence, ModelSubjectOnTheStickFindsItsCriticalDelay) {
   sc.hold = 2.0;
   sc.within = {{"phi", 0.01}};
   const StaircaseSummary linear = runStaircase(rest);
-  std::printf("staircase (|phi| <= 0.01 rad for 2 s): estimate %.5f s after %d trials, %zu reversals\n",
-              linear.estimate, linear.trials, linear.reversals.size());
+  std::printf(
+      "staircase (|phi| <= 0.01 rad for 2 s): estimate %.5f s after %d trials, %zu reversals\n",
+      linear.estimate, linear.trials, linear.reversals.size());
   ASSERT_EQ(static_cast<int>(linear.reversals.size()), st.stop_reversals);  // stopped by reversals
   EXPECT_NEAR(linear.estimate, predicted, final_step);
 

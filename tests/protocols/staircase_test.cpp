@@ -151,7 +151,8 @@ TEST(Staircase, RuleTexts) {
   EXPECT_TRUE(parseStaircaseRule(" 1-up / 3-down ", down, up));
   EXPECT_EQ(down, 3);
   EXPECT_EQ(up, 1);
-  for (const char* bad : {"", "2-down/2-down", "0-down/1-up", "11-down/1-up", "2down/1up", "2-down"}) {
+  for (const char* bad :
+       {"", "2-down/2-down", "0-down/1-up", "11-down/1-up", "2down/1up", "2-down"}) {
     EXPECT_FALSE(parseStaircaseRule(bad, down, up)) << bad;
   }
   StaircaseSpec s;

@@ -88,15 +88,15 @@ TEST(TrialMachine, AbortDuringCountdownAndRunning) {
 
 TEST(TrialMachine, RefusesTransitionsThatDoNotExist) {
   TrialStateMachine m(timing(1.0, 1.0, 1.0));
-  EXPECT_FALSE(m.abort(0.0));                            // no trial yet
-  EXPECT_FALSE(m.finish(TrialOutcome::Fell, 0.0));       // not running
+  EXPECT_FALSE(m.abort(0.0));                       // no trial yet
+  EXPECT_FALSE(m.finish(TrialOutcome::Fell, 0.0));  // not running
   m.start(0.0);
-  EXPECT_FALSE(m.finish(TrialOutcome::Fell, 0.5));       // still counting down
+  EXPECT_FALSE(m.finish(TrialOutcome::Fell, 0.5));  // still counting down
   m.update(1.0);
-  EXPECT_FALSE(m.finish(TrialOutcome::Aborted, 2.0));    // aborted only via abort()
+  EXPECT_FALSE(m.finish(TrialOutcome::Aborted, 2.0));  // aborted only via abort()
   EXPECT_FALSE(m.finish(TrialOutcome::None, 2.0));
   ASSERT_TRUE(m.finish(TrialOutcome::TimedOut, 2.0));
-  EXPECT_FALSE(m.abort(2.5));                            // decided: feedback cannot be aborted
+  EXPECT_FALSE(m.abort(2.5));  // decided: feedback cannot be aborted
   EXPECT_EQ(m.outcome(), TrialOutcome::TimedOut);
   EXPECT_FALSE(m.finish(TrialOutcome::Fell, 2.6));
 }
