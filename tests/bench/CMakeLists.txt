@@ -3,6 +3,12 @@ find_package(benchmark REQUIRED)
 add_executable(sim_step_bench sim_step_bench.cpp)
 target_link_libraries(sim_step_bench PRIVATE balance_sim benchmark::benchmark)
 balance_warnings(sim_step_bench)
+
+find_package(SQLite3 REQUIRED)
+add_executable(data_bench data_bench.cpp)
+target_link_libraries(data_bench PRIVATE balance_data SQLite::SQLite3 benchmark::benchmark)
+balance_warnings(data_bench)
+
 add_executable(session_bench session_bench.cpp)
 target_link_libraries(session_bench PRIVATE balance_protocols benchmark::benchmark)
 target_compile_definitions(session_bench PRIVATE BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
