@@ -45,36 +45,6 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// Headless as fast as possible, the session would outrun the database's writer thread and
-// fill its queue (which then drops samples rather than block a real-time loop). Here nothing
-// is real-time, so the producer waits for the disk every so often instead: nothing is lost.
-class FlushingSink final : public protocols::TrialSink {
- public:
-  FlushingSink(data::TrialStore& store, bool flush) : store_(store), flush_(flush) {}
-  std::int64_t beginSession(const protocols::SessionInfo& s) override {
-    return store_.beginSession(s);
-  }
-  std::int64_t beginTrial(const protocols::TrialInfo& t) override { return store_.beginTrial(t); }
-  void sample(const sim::StepRecord& r) override {
-    store_.sample(r);
-    if (flush_ && ++since_flush_ >= kFlushEvery) {
-      store_.flush();
-      since_flush_ = 0;
-    }
-  }
-  void frame(const protocols::FrameRecord& f) override { store_.frame(f); }
-  void event(const protocols::EventRecord& e) override { store_.event(e); }
-  void endTrial(const protocols::TrialResult& r) override { store_.endTrial(r); }
-  void endSession(const std::string& s) override { store_.endSession(s); }
-
- private:
-  // Well below the store's queue (65536 records): the writer is never a queue behind.
-  static constexpr int kFlushEvery = 32768;
-  data::TrialStore& store_;
-  bool flush_;
-  int since_flush_ = 0;
-};
-
 class SteadyClock final : public protocols::RunClock {
  public:
   double now() override {
@@ -203,9 +173,12 @@ int runRun(const RunArgs& a) {
       throw UsageError(arg, e.what());
     }
   }
-  const std::unique_ptr<data::TrialStore> store = data::openTrialStore(a.db);
-  FlushingSink sink(*store, !a.realtime);
-  const auto session = std::make_unique<protocols::Session>(protocol, info, sink, options);
+  // As fast as possible the session outruns any disk: the store then waits for room in its
+  // queue instead of dropping samples. In real time it never waits (and counts any drop).
+  data::StoreOptions store_options;
+  store_options.block_when_full = !a.realtime;
+  const std::unique_ptr<data::TrialStore> store = data::openTrialStore(a.db, store_options);
+  const auto session = std::make_unique<protocols::Session>(protocol, info, *store, options);
   if (!a.quiet) {
     std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version
               << ", subject " << a.subject << ", seed " << seed << ", input " << info.input_source
