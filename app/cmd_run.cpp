@@ -64,6 +64,18 @@ extern "C" void onInterrupt(int) {
   g_interrupted.store(true);
 }
 
+// SIGINT ends the session cleanly (polled by the runner) for as long as the command runs.
+class InterruptGuard {
+ public:
+  InterruptGuard() : previous_(std::signal(SIGINT, onInterrupt)) { g_interrupted.store(false); }
+  ~InterruptGuard() { std::signal(SIGINT, previous_); }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -81,6 +93,7 @@ void progressLine(const protocols::TrialSummary& s) {
 }
 
 int runRun(const RunArgs& a) {
+  const InterruptGuard interrupt;
   // Everything the command line says is checked before the database is touched.
   if (a.protocol.empty()) throw UsageError("PROTOCOL", "give the protocol file");
   static const std::regex subject_re("^[A-Za-z0-9_-]{1,32}$");
@@ -186,15 +199,12 @@ int runRun(const RunArgs& a) {
               << '\n';
   }
 
-  g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, onInterrupt);
   SteadyClock clock;
   protocols::HeadlessOptions ho;
   ho.script = script.get();
   ho.clock = a.realtime ? &clock : nullptr;
   ho.stop_requested = [] { return g_interrupted.load(); };
   protocols::runHeadless(*session, ho);
-  std::signal(SIGINT, previous);
   store->flush();
   const data::StoreStats stats = store->stats();
 

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -154,6 +157,27 @@ TEST(RunCli, ScriptedInput) {
   EXPECT_EQ(u[50], 0.039109);
   EXPECT_EQ(u[99], 0.039109);
   EXPECT_EQ(u[100], 0.077254);
+  removeDb(db);
+}
+
+TEST(RunCli, AnInterruptedSessionIsKeptAndMarkedAborted) {
+  const std::string db = tempPath("interrupt.db");
+  removeDb(db);
+  // In real time, SIGINT after 2 s: during trial 1's 3 s countdown (or, on a slow machine,
+  // before the session began: then it begins and is aborted at once, with the same record).
+  const std::string cmd =
+      "timeout --preserve-status -s INT 2 " + std::string(BALANCELAB_BIN) + " run " + kLibrary +
+      "quickstart.toml --subject S01 --seed 1 --realtime --quiet --db " + db + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  data::TrialReader reader(db);
+  const auto sessions = reader.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0].status, "aborted");
+  const auto trials = reader.trials();
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_EQ(trials[0].outcome.value_or(""), "aborted");
   removeDb(db);
 }
 
