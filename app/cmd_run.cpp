@@ -3,7 +3,9 @@
 // logic (protocols/session.h) drives the GUI.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -12,7 +14,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <regex>
 #include <thread>
 
 #include "app/cli_util.h"
@@ -96,8 +97,11 @@ int runRun(const RunArgs& a) {
   const InterruptGuard interrupt;
   // Everything the command line says is checked before the database is touched.
   if (a.protocol.empty()) throw UsageError("PROTOCOL", "give the protocol file");
-  static const std::regex subject_re("^[A-Za-z0-9_-]{1,32}$");
-  if (!std::regex_match(a.subject, subject_re)) {
+  const bool code_ok = !a.subject.empty() && a.subject.size() <= 32 &&
+                       std::all_of(a.subject.begin(), a.subject.end(), [](char c) {
+                         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+                       });
+  if (!code_ok) {
     throw UsageError("--subject", "'" + a.subject +
                                       "' is not a subject code: 1-32 letters, digits, _ or - "
                                       "(a pseudonymous code such as S01, never a name)");

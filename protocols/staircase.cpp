@@ -3,18 +3,47 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <regex>
+#include <string_view>
 
 namespace balance::protocols {
 
+namespace {
+
+// "  N-down  " or "M-up": a count from 1 to 10 and a direction. (Hand-written: std::regex
+// trips GCC 12's -Wmaybe-uninitialized under the sanitizers.)
+bool parseRulePart(std::string_view part, int& count, bool& down) {
+  const auto trim = [](std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+    return s;
+  };
+  part = trim(part);
+  const auto dash = part.find('-');
+  if (dash == std::string_view::npos || dash == 0 || dash > 2) return false;
+  const std::string_view digits = part.substr(0, dash);
+  if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    return false;
+  }
+  count = digits.size() == 1 ? digits[0] - '0' : 10 * (digits[0] - '0') + (digits[1] - '0');
+  const std::string_view word = part.substr(dash + 1);
+  if (word != "down" && word != "up") return false;
+  down = word == "down";
+  return count >= 1 && count <= 10;
+}
+
+}  // namespace
+
 bool parseStaircaseRule(const std::string& text, int& down, int& up) {
-  static const std::regex re(R"(^\s*(\d+)-(down|up)\s*/\s*(\d+)-(down|up)\s*$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, re) || m[2] == m[4]) return false;
-  const int a = std::stoi(m[1]), b = std::stoi(m[3]);
-  if (a < 1 || a > 10 || b < 1 || b > 10) return false;
-  down = m[2] == "down" ? a : b;
-  up = m[2] == "up" ? a : b;
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) return false;
+  int a = 0, b = 0;
+  bool a_down = false, b_down = false;
+  if (!parseRulePart(std::string_view(text).substr(0, slash), a, a_down) ||
+      !parseRulePart(std::string_view(text).substr(slash + 1), b, b_down) || a_down == b_down) {
+    return false;
+  }
+  down = a_down ? a : b;
+  up = a_down ? b : a;
   return true;
 }
 
