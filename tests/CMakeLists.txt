@@ -14,6 +14,7 @@ function(balance_test name)
 endfunction()
 
 add_subdirectory(sim)
+add_subdirectory(protocols)
 add_subdirectory(app)
 add_subdirectory(data)
 if(BALANCE_BUILD_BENCHMARKS)
