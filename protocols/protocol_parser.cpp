@@ -47,6 +47,13 @@ bool followsFromRefusedValue(const std::string& path, const Origins& origins) {
     if (!o.bad) continue;
     if (p == path) return true;
     if (p.rfind("success.", 0) == 0 && path.rfind("success.", 0) == 0) return true;
+    // An unusable plant (or model code) makes every check against the plant meaningless.
+    if (p == "plant" || p == "model_code") {
+      for (const char* dependent : {"plant", "actuation", "params", "initial", "model.gains",
+                                    "model.thresholds", "success.within"}) {
+        if (path.rfind(dependent, 0) == 0) return true;
+      }
+    }
   }
   return false;
 }
@@ -187,6 +194,18 @@ class Parser {
         it = it->first.rfind("success.", 0) == 0 ? origins.erase(it) : std::next(it);
       }
     }
+    // model_code names plant and actuation; both ways in one table would leave one unused.
+    std::vector<std::string> clashes;
+    if (prefix.empty() && t.contains("model_code")) {
+      for (const char* clash : {"plant", "actuation"}) {
+        if (const auto* node = t.get(clash)) {
+          error(*node, std::string(clash) +
+                           " and model_code in the same table: model_code already names the "
+                           "plant and the actuation; keep one of them");
+          clashes.emplace_back(clash);
+        }
+      }
+    }
     for (auto&& [k, v] : t) {
       const std::string name(k.str());
       if (prefix.empty() && condition && name == "name") continue;
@@ -272,6 +291,7 @@ class Parser {
         }
       }
     }
+    for (const auto& clash : clashes) origins[clash].bad = true;  // reported above
   }
 
   // Problems of a merged trial, placed at the key that caused them.
@@ -554,9 +574,9 @@ std::optional<Condition> parseCondition(
   } else {
     c.overrides_json = block_overrides.dump();
   }
-  if (origins.count("plant") == 0) {
+  if (origins.count("plant") == 0 && origins.count("model_code") == 0) {
     p.error(at, "no plant for condition '" + c.name + "' of block '" + block_name +
-                    "': set plant in [defaults] or in the condition");
+                    "': set plant (or model_code) in [defaults] or in the condition");
     return std::nullopt;
   }
   const auto problems = finalizeTrialSpec(c.spec);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim/gains.h"
+#include "sim/model_code.h"
 #include "sim/plant_registry.h"
 #include "sim/simulation.h"
 #include "sim/spec_error.h"
@@ -40,6 +41,12 @@ const std::vector<TrialKey>& table() {
        KeyKind::Text,
        "",
        "ball-beam, pendulum-cart-beam, stick-cart or reaction-wheel",
+       {},
+       {}},
+      {"model_code",
+       KeyKind::Text,
+       "",
+       "paper 000's model code (\"1.4.2\": ball-beam under torque): sets plant and actuation",
        {},
        {}},
       {"actuation",
@@ -298,6 +305,17 @@ std::string setLeaf(TrialSpec& s, std::string_view path, const KeyValue& v) {
   if (path == "plant") {
     try {
       c.plant = sim::parsePlantName(t);
+    } catch (const sim::SpecError& e) {
+      return e.what();
+    }
+  } else if (path == "model_code") {
+    // Paper 000's code names plant and scheme; its third digit (1 real-time, 2 delayed
+    // feedback) is the paper's controller case. A person always has a reaction delay, so the
+    // digit does not constrain visual_delay here.
+    try {
+      const sim::ModelCode m = sim::parseModelCode(t);
+      c.plant = m.plant;
+      s.actuation = std::string(sim::actuationName(m.plant, m.actuation));
     } catch (const sim::SpecError& e) {
       return e.what();
     }

@@ -283,6 +283,34 @@ TEST(ProtocolParser, ABlockWithoutConditionsRunsItsDefaults) {
   EXPECT_TRUE(r.protocol->blocks[0].practice);
 }
 
+// Paper 000's model codes are accepted as a protocol key: "2.4.2" is the pendulum-cart on a
+// see-saw under torque; a condition may switch the model by code.
+TEST(ProtocolParser, ModelCodeSetsPlantAndActuation) {
+  const std::string text =
+      "[study]\nname = \"c\"\nversion = \"1\"\n"
+      "[defaults]\nmodel_code = \"1.4.2\"\nduration = 2.0\n"
+      "[[blocks]]\nname = \"b\"\n"
+      "[[blocks.conditions]]\nname = \"ball\"\n"
+      "[[blocks.conditions]]\nname = \"cart\"\nmodel_code = \"2.1.2\"\n";
+  const auto r = parseProtocol(text, "c.toml");
+  ASSERT_TRUE(r.protocol.has_value()) << dump(r.diagnostics);
+  const auto& cs = r.protocol->blocks[0].conditions;
+  ASSERT_EQ(cs.size(), 2u);
+  EXPECT_EQ(cs[0].spec.config.plant, sim::PlantKind::BallBeam);
+  EXPECT_EQ(cs[0].spec.config.actuation, sim::Actuation::Effort);
+  EXPECT_EQ(cs[1].spec.config.plant, sim::PlantKind::PendulumCartBeam);
+  EXPECT_EQ(cs[1].spec.config.actuation, sim::Actuation::Position);
+}
+
+TEST(ProtocolParser, ModelCodeErrors) {
+  const std::string head = "[study]\nname = \"c\"\nversion = \"1\"\n[defaults]\n";  // 4 lines
+  const std::string tail = "[[blocks]]\nname = \"b\"\n";
+  expectOnly(head + "model_code = \"1.5.2\"\n" + tail, 5, 14, "1.5.2");
+  // Both ways of naming the plant in one table: which one is meant?
+  expectOnly(head + "model_code = \"1.4.2\"\nplant = \"stick-cart\"\n" + tail, 6, 9,
+             "model_code already names the plant");
+}
+
 TEST(ProtocolParser, UnreadableFile) {
   const auto r = loadProtocolFile("/nonexistent/protocol.toml");
   ASSERT_EQ(r.diagnostics.size(), 1u);
