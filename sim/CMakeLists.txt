@@ -22,6 +22,11 @@ add_library(balance_sim STATIC
   analysis/multiple_root.cpp
   analysis/polynomial.cpp
   analysis/root_count.cpp
+  analysis/quasi_polynomial.cpp
+  analysis/spectrum.cpp
+  analysis/argument_count.cpp
+  analysis/state_space.cpp
+  analysis/sampled_map.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen)

@@ -5,3 +5,4 @@ balance_test(sim_parts_test SOURCES delay_line_test.cpp lag_chain_test.cpp input
 balance_test(sim_characteristic_test SOURCES characteristic_test.cpp LIBS balance_sim)
 balance_test(sim_closed_loop_test SOURCES closed_loop_test.cpp LIBS balance_sim)
 balance_test(sim_determinism_test SOURCES determinism_test.cpp LIBS balance_sim balance_data)
+add_subdirectory(analysis)

@@ -1,0 +1,5 @@
+# The stability-analysis engine (sim/analysis), one executable per file group.
+balance_test(sim_analysis_roots_test SOURCES quasi_polynomial_test.cpp spectrum_test.cpp
+             argument_count_test.cpp LIBS balance_sim)
+balance_test(sim_analysis_state_space_test SOURCES state_space_test.cpp sampled_map_test.cpp
+             LIBS balance_sim)
