@@ -27,9 +27,12 @@ add_library(balance_sim STATIC
   analysis/argument_count.cpp
   analysis/state_space.cpp
   analysis/sampled_map.cpp
+  analysis/gain_axis.cpp
+  analysis/dcurves.cpp
+  analysis/stability_chart.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(balance_sim PUBLIC Eigen3::Eigen)
+target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)
 # Bit-identical replay: no fused multiply-add contraction, no fast-math.
 target_compile_options(balance_sim PRIVATE -ffp-contract=off)
 balance_warnings(balance_sim)
