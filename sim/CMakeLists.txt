@@ -30,6 +30,9 @@ add_library(balance_sim STATIC
   analysis/gain_axis.cpp
   analysis/dcurves.cpp
   analysis/stability_chart.cpp
+  analysis/gain_search.cpp
+  analysis/best_gains.cpp
+  analysis/critical_delay.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

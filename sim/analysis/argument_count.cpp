@@ -69,7 +69,16 @@ ArgumentCount countRootsRightOf(const QuasiPolynomial& f0, double sigma) {
   double w = 0.0;
   int samples = 1;
   double step = base;
+  // The phase moves at most at rate |f'/f| (d/d omega of log f(i omega)): steps stay below
+  // 0.2 rad of it, so crowded roots near the line cannot wrap the phase between samples.
+  const auto rateLimit = [&](double at) {
+    std::complex<double> d[3];
+    f.derivatives(C(0.0, at), d);
+    const double rate = std::abs(d[1] / d[0]);
+    return rate > 0.0 && std::isfinite(rate) ? 0.2 / rate : base;
+  };
   while (w < Omega) {
+    step = std::min(step, rateLimit(w));
     const double wn = std::min(w + step, Omega);
     const C next = value(wn);
     ++samples;

@@ -169,9 +169,35 @@ void findClusters(const QuasiPolynomial& f, Spectrum& sp) {
       if (c.count >= 0) break;
     }
     c.verified = c.count == static_cast<int>(members.size());
+    if (c.count > 0 && c.count < static_cast<int>(members.size())) {
+      // More refined roots than the winding number allows: spurious eigenvalues of the
+      // discretization refined into the noise ball of a multiple root. The circle holds
+      // exactly `count` roots: keep that many, at the centre.
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        sp.roots[members[k]].cluster = -1;  // marked for removal
+      }
+      for (int k = 0; k < c.count; ++k) {
+        CharacteristicRoot r;
+        r.lambda = center.imag() == 0.0 || std::abs(center.imag()) > c.radius ? center : C(center.real(), 0.0);
+        r.residual = residualOf(f, r.lambda);
+        r.cluster = -2;  // placeholder, numbered below
+        sp.roots.push_back(r);
+      }
+      c.verified = true;
+      c.merged = true;
+    }
     sp.clusters.push_back(c);
-    for (int i : members) sp.roots[i].cluster = static_cast<int>(sp.clusters.size());
+    for (int i : members) {
+      if (sp.roots[i].cluster >= 0) sp.roots[i].cluster = static_cast<int>(sp.clusters.size());
+    }
+    for (auto& r : sp.roots) {
+      if (r.cluster == -2) r.cluster = static_cast<int>(sp.clusters.size());
+    }
   }
+  sp.roots.erase(std::remove_if(sp.roots.begin(), sp.roots.end(),
+                                [](const CharacteristicRoot& r) { return r.cluster == -1; }),
+                 sp.roots.end());
+  sortRightmostFirst(sp.roots);
 }
 
 void summarize(Spectrum& sp) {
@@ -210,6 +236,7 @@ void collect(const QuasiPolynomial& f, const std::vector<C>& eigenvalues, double
     CharacteristicRoot r = refineRoot(f, z0);
     if (!(r.residual <= o.residual_tol) || !std::isfinite(std::abs(r.lambda))) {
       sp.rejected += pair ? 2 : 1;
+      sp.unrefined.push_back({z0, r.residual, 0});
       continue;
     }
     if (r.lambda.imag() < 0.0) r.lambda = std::conj(r.lambda);
@@ -274,25 +301,71 @@ double rootRadiusBound(const QuasiPolynomial& f, double sigma) {
   return hi;
 }
 
+namespace {
+
+CharacteristicRoot newtonFrom(const QuasiPolynomial& f, C z0);
+
+}  // namespace
+
 CharacteristicRoot refineRoot(const QuasiPolynomial& f, C z0) {
+  CharacteristicRoot r = newtonFrom(f, z0);
+  // From a real start Newton stays on the real axis; if it stalls there (at a critical point
+  // between crowded roots, often a complex pair close to the axis), start off the axis.
+  if (r.residual > 1e-12 && r.lambda.imag() == 0.0) {
+    for (double rel : {1e-6, 1e-4, 1e-2}) {
+      const double a = std::max(std::abs(r.lambda), 1e-300);
+      const CharacteristicRoot c = newtonFrom(f, C(r.lambda.real(), rel * a));
+      if (c.residual < r.residual) r = c;
+      if (r.residual <= 1e-12) break;
+    }
+    if (r.lambda.imag() < 0.0) r.lambda = std::conj(r.lambda);
+  }
+  return r;
+}
+
+namespace {
+
+CharacteristicRoot newtonFrom(const QuasiPolynomial& f, C z0) {
+  // Newton's iteration, damped when a step does not reduce the residual. Near a k-fold root
+  // Newton converges linearly with ratio (k-1)/k; once that shows, the step is multiplied by
+  // the estimated k (quadratic again). Schroeder's iteration would not need k, but it has the
+  // critical points of Delta as fixed points, and where roots crowd it stalls there.
   C z = z0;
   double res = residualOf(f, z);
-  for (int it = 0; it < 80 && res > 1e-15; ++it) {
+  double prev_step = 0.0;
+  double m = 1.0;
+  for (int it = 0; it < 100 && res > 1e-15; ++it) {
     C d[3];
     f.derivatives(z, d);
     if (d[1] == C(0.0)) break;
-    const C newton = d[0] / d[1];
-    const C den = d[1] * d[1] - d[0] * d[2];
-    const C schroeder = den != C(0.0) ? d[0] * d[1] / den : newton;
-    const C zn = z - newton, zs = z - schroeder;
-    const double rn = residualOf(f, zn), rs = residualOf(f, zs);
-    const C next = rs < rn ? zs : zn;
-    const double rnext = std::min(rs, rn);
-    if (!(rnext < res)) break;  // no progress: at the rounding noise (or lost)
-    const C step = next - z;
+    const C step = m * d[0] / d[1];
+    C next = z;
+    double rnext = res;
+    for (double t = 1.0; t > 1e-3; t *= 0.5) {
+      const C zt = z - t * step;
+      const double rt = residualOf(f, zt);
+      if (rt < res) {
+        next = zt;
+        rnext = rt;
+        break;
+      }
+    }
+    if (!(rnext < res)) {
+      if (m > 1.0) {
+        m = 1.0;  // the multiplicity guess overshoots: back to plain Newton
+        continue;
+      }
+      break;  // no progress: at the rounding noise (or lost)
+    }
+    const double size = std::abs(next - z);
+    if (m == 1.0 && it >= 2 && prev_step > 0.0) {
+      const double ratio = size / prev_step;
+      if (ratio > 0.3 && ratio < 0.95) m = std::clamp(std::round(1.0 / (1.0 - ratio)), 2.0, 12.0);
+    }
+    prev_step = size;
     z = next;
     res = rnext;
-    if (std::abs(step) <= 4e-16 * std::abs(z)) break;
+    if (size <= 4e-16 * std::abs(z)) break;
   }
   // A real root of a real function: drop the rounding-noise imaginary part if that is as good.
   if (z.imag() != 0.0 && std::abs(z.imag()) <= 1e-9 * std::abs(z)) {
@@ -316,6 +389,8 @@ CharacteristicRoot refineRoot(const QuasiPolynomial& f, C z0) {
   return {z, res, 0};
 }
 
+}  // namespace
+
 int rootsInCircle(const QuasiPolynomial& f, C center, double radius) {
   const auto at = [&](double t) { return center + radius * std::polar(1.0, t); };
   const int samples = 256;
@@ -328,6 +403,11 @@ int rootsInCircle(const QuasiPolynomial& f, C center, double radius) {
     double t = t0;
     double dt = t1 - t0;
     while (t < t1 - 1e-15) {
+      // Phase rate bound |f'/f| radius per unit angle (see argument_count.cpp).
+      C d[3];
+      f.derivatives(at(t), d);
+      const double rate = std::abs(d[1] / d[0]) * radius;
+      if (rate > 0.0 && std::isfinite(rate)) dt = std::min(dt, 0.2 / rate);
       const double tn = std::min(t + dt, t1);
       const C next = f(at(tn));
       if (std::abs(next) <= 1e-10 * f.scale(at(tn))) return -1;
@@ -368,8 +448,8 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
     collect(poly, polynomialRoots(p), kInf, o, false, sp);
     sp.certified = static_cast<int>(sp.roots.size()) == p.degree();
     sp.resolved_radius = kInf;
-    summarize(sp);
     if (o.clusters) findClusters(poly, sp);
+    summarize(sp);
     return sp;
   }
   if (sp.type == DelayType::Neutral) {
@@ -387,6 +467,7 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
   for (int attempt = 0; attempt < 4; ++attempt) {
     sp.roots.clear();
     sp.clusters.clear();
+    sp.unrefined.clear();
     sp.rejected = 0;
     sp.nodes = N;
     sp.resolved_radius = kResolvedPerNode * N / f.h;
@@ -407,7 +488,13 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
     sp.note = "neutral: a chain of infinitely many roots towards Re = " + std::to_string(sp.essential) +
               " 1/s; only the roots in the resolved disk are listed";
   }
-  if (o.clusters) findClusters(f, sp);
+  if (o.clusters) {
+    findClusters(f, sp);
+    const double essential = sp.abscissa;
+    summarize(sp);
+    if (sp.type == DelayType::Neutral) sp.abscissa = std::max(sp.abscissa, sp.essential);
+    if (!std::isfinite(sp.abscissa)) sp.abscissa = essential;
+  }
   return sp;
 }
 

@@ -50,6 +50,8 @@ struct RootCluster {
   double radius = 0.0;
   int count = 0;      // roots inside the circle (winding number of Delta)
   bool verified = false;
+  bool merged = false;  // more roots had been refined into it than it holds: `count` copies of
+                        // the centre replace them
 };
 
 struct SpectrumOptions {
@@ -72,6 +74,8 @@ struct Spectrum {
   int nodes = 0;           // Chebyshev nodes used (0: polynomial, solved exactly)
   double resolved_radius = 0.0;  // 1/s
   int rejected = 0;        // eigenvalues in the disk whose refinement failed
+  std::vector<CharacteristicRoot> unrefined;  // those eigenvalues (Im >= 0), with the residual
+                                              // their refinement reached: not roots, reported
   double essential = 0.0;  // neutral: ln(ratio) / h, the chain's asymptote (1/s)
   std::string note;        // why the analysis stopped or what to beware of
 };

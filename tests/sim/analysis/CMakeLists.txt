@@ -4,3 +4,4 @@ balance_test(sim_analysis_roots_test SOURCES quasi_polynomial_test.cpp spectrum_
 balance_test(sim_analysis_state_space_test SOURCES state_space_test.cpp sampled_map_test.cpp
              LIBS balance_sim)
 balance_test(sim_analysis_chart_test SOURCES dcurves_test.cpp stability_chart_test.cpp LIBS balance_sim)
+balance_test(sim_analysis_critical_test SOURCES critical_delay_test.cpp LIBS balance_sim)

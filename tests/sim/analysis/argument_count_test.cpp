@@ -8,6 +8,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/analysis/characteristic.h"
+#include "sim/analysis/multiple_root.h"
+#include "sim/plant_registry.h"
+
 namespace balance::sim {
 namespace {
 
@@ -65,6 +69,22 @@ TEST(ArgumentCount, NeutralStronglyStableAndNot) {
   EXPECT_EQ(countRootsRightOf(f).right, 1);
   f.R = Polynomial{0.0, 1.2};
   EXPECT_EQ(countRootsRightOf(f).right, -1);
+}
+
+// A line passing close to a multiple root: five roots within 0.06 of s = -3.22 (model 1.4.2's
+// quintuple-root design at tau = 0.1 s) wind the phase by ~5 pi over a tenth of a rad/s. The
+// sampling follows the phase rate |f'/f|, so the count is right at distance 0.11 (a fixed step
+// once aliased this to 2).
+TEST(ArgumentCount, LineNearAMultipleRoot) {
+  const auto p = makePlant(PlantKind::BallBeam);
+  const auto ch = characteristic(*p, Actuation::Effort).reduced({"Px", "Dx", "Ppsi", "Dpsi"});
+  const auto d = maximalMultiplicityDesign(ch, 0.1);
+  ASSERT_TRUE(d.has_value());
+  const QuasiPolynomial f = closedLoop(ch, d->gains, {DelayKernel{}, 0.1, 0.0});
+  EXPECT_EQ(countRootsRightOf(f, d->s + 0.11).right, 0);
+  EXPECT_EQ(countRootsRightOf(f, d->s + 2.0).right, 0);
+  EXPECT_EQ(countRootsRightOf(f, d->s - 0.11).right, 5);
+  EXPECT_EQ(countRootsRightOf(f, d->s - 5.0).right, 5);
 }
 
 }  // namespace
