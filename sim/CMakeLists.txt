@@ -33,6 +33,9 @@ add_library(balance_sim STATIC
   analysis/gain_search.cpp
   analysis/best_gains.cpp
   analysis/critical_delay.cpp
+  analysis/digital_design.cpp
+  analysis/robustness.cpp
+  analysis/sweep.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

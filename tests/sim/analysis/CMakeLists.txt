@@ -5,3 +5,4 @@ balance_test(sim_analysis_state_space_test SOURCES state_space_test.cpp sampled_
              LIBS balance_sim)
 balance_test(sim_analysis_chart_test SOURCES dcurves_test.cpp stability_chart_test.cpp LIBS balance_sim)
 balance_test(sim_analysis_critical_test SOURCES critical_delay_test.cpp LIBS balance_sim)
+balance_test(sim_analysis_digital_test SOURCES digital_design_test.cpp sweep_test.cpp LIBS balance_sim)
