@@ -9,5 +9,6 @@ class App;
 namespace balance::app {
 
 void addSimulateCommand(CLI::App& root, int& exit_code);
+void addAnalyzeCommand(CLI::App& root, int& exit_code);
 
 }  // namespace balance::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   addSimulateCommand(app, exit_code);
+  addAnalyzeCommand(app, exit_code);
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();

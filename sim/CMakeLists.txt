@@ -36,6 +36,8 @@ add_library(balance_sim STATIC
   analysis/digital_design.cpp
   analysis/robustness.cpp
   analysis/sweep.cpp
+  analysis/polynomial_bounds.cpp
+  analysis/stabilizability.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

@@ -1,0 +1,41 @@
+// balancelab analyze: the stability-analysis engine (sim/analysis) on the command line.
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "app/analyze_commands.h"
+#include "app/commands.h"
+
+namespace balance::app {
+
+std::string formatNumber(double v, int digits) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+int threadCount(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 2 : static_cast<int>(std::min(hw, 2u));
+}
+
+void addAnalyzeCommand(CLI::App& root, int& exit_code) {
+  CLI::App* cmd = root.add_subcommand(
+      "analyze",
+      "Stability analysis: characteristic roots, stability charts, D-curves, critical delays, "
+      "stabilizability of every paper model, simulation sweeps, gain design");
+  cmd->require_subcommand(1);
+  addAnalyzeRoots(*cmd, exit_code);
+  addAnalyzeChart(*cmd, exit_code);
+  addAnalyzeDCurves(*cmd, exit_code);
+  addAnalyzeCriticalDelay(*cmd, exit_code);
+  addAnalyzeStabilizability(*cmd, exit_code);
+  addAnalyzeSweep(*cmd, exit_code);
+  addAnalyzeDesign(*cmd, exit_code);
+}
+
+}  // namespace balance::app

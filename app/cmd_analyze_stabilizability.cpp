@@ -1,0 +1,81 @@
+// balancelab analyze stabilizability: every paper model, stabilizable or not, how, and the
+// critical delay (sim/analysis/stabilizability.h).
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/analyze_commands.h"
+#include "app/cli_util.h"
+#include "sim/analysis/stabilizability.h"
+
+namespace balance::app {
+
+namespace {
+
+struct Args {
+  std::string threads = "0";
+  bool json = false;
+};
+
+int run(const Args& a) {
+  sim::StabilizabilityOptions o;
+  o.search.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
+  const auto rows = sim::stabilizabilityTable(o);
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const auto& r : rows) {
+    nlohmann::ordered_json e;
+    e["model"] = r.model;
+    e["plant"] = r.plant;
+    e["actuation"] = r.actuation;
+    e["delay"] = r.delay;
+    e["gains"] = r.gains;
+    e["type"] = r.type;
+    e["stabilizable"] = r.stabilizable;
+    e["verdict"] = r.verdict;
+    e["tau_crit"] = std::isinf(r.tau_crit) ? nlohmann::ordered_json("inf")
+                    : r.tau_crit > 0       ? nlohmann::ordered_json(r.tau_crit)
+                                           : nlohmann::ordered_json();
+    e["tau"] = r.tau;
+    e[r.delay.rfind("digital", 0) == 0 ? "best_spectral_radius" : "best_abscissa"] =
+        std::isinf(r.best) ? nlohmann::ordered_json(r.best > 0 ? "inf" : "-inf") : nlohmann::ordered_json(r.best);
+    e["best_gains"] = nlohmann::ordered_json::object();
+    for (const auto& [n, v] : r.best_gains) e["best_gains"][n] = v;
+    e["method"] = r.method;
+    e["detail"] = r.detail;
+    e["controllability_rank"] = r.controllability_rank;
+    e["state_size"] = r.state_size;
+    e["paper"] = r.paper;
+    e["agrees_with_paper"] = r.agrees;
+    j.push_back(e);
+  }
+  if (a.json) {
+    std::cout << j.dump(2) << '\n';
+    return 0;
+  }
+  std::printf("%-15s %-19s %-13s %-13s %-34s %-12s %s\n", "model", "delay", "actuation", "stabilizable", "verdict",
+              "best", "method");
+  for (const auto& r : rows) {
+    std::printf("%-15s %-19s %-13s %-13s %-34s %-12s %s%s\n", r.model.c_str(), r.delay.c_str(), r.actuation.c_str(),
+                r.stabilizable ? "yes" : "no", r.verdict.substr(0, 34).c_str(), formatNumber(r.best, 5).c_str(),
+                r.method.c_str(), r.agrees ? "" : "   <- differs from the paper");
+  }
+  std::cout << "(best: spectral abscissa in 1/s at the reported delay; spectral radius for digital; --json for "
+               "gains, proofs and the papers' claims)\n";
+  return 0;
+}
+
+}  // namespace
+
+void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = analyze.add_subcommand(
+      "stabilizability", "Which paper models can be stabilized, how, and up to which delay (takes a minute or two)");
+  cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")->capture_default_str();
+  cmd->add_flag("--json", args->json, "print one JSON array");
+  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+}
+
+}  // namespace balance::app
