@@ -116,10 +116,9 @@ namespace {
 std::string tickLabel(double v, double step) {
   char b[32];
   const int digits = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  std::snprintf(b, sizeof b, "%.*f", std::min(digits, 6), v);
-  std::string s = b;
-  if (s == "-0") s = "0";
-  return s;
+  // A tick at zero may be -0 (ceil of a tiny negative number): print it as 0.
+  std::snprintf(b, sizeof b, "%.*f", std::min(digits, 6), std::abs(v) < 1e-9 * step ? 0.0 : v);
+  return b;
 }
 
 double niceStep(double span, int target) {

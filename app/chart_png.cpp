@@ -87,6 +87,35 @@ void labelRegions(Canvas& c, const PlotFrame& f, int nx, int ny, Value value, Rg
 
 std::string countText(int v) { return v < 0 ? "inf" : std::to_string(v); }
 
+// Clips the segment to the frame (Liang-Barsky): false if nothing of it is inside. Curves are
+// computed over a window wider than the frame, so lines such as the omega = 0 one have
+// their end points outside it.
+bool clipToFrame(const PlotFrame& f, double* ax, double* ay, double* bx, double* by) {
+  const double dx = *bx - *ax, dy = *by - *ay;
+  double t0 = 0.0, t1 = 1.0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {*ax - f.left, f.right - *ax, *ay - f.top, f.bottom - *ay};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0.0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return false;
+  }
+  const double x0 = *ax, y0 = *ay;
+  *ax = x0 + t0 * dx;
+  *ay = y0 + t0 * dy;
+  *bx = x0 + t1 * dx;
+  *by = y0 + t1 * dy;
+  return true;
+}
+
 }  // namespace
 
 void writeChartPng(const std::string& path, const sim::ChartResult& chart, const std::vector<sim::DCurve>& curves,
@@ -112,9 +141,8 @@ void writeChartPng(const std::string& path, const sim::ChartResult& chart, const
     for (std::size_t k = 1; k < curve.points.size(); ++k) {
       const auto& a = curve.points[k - 1];
       const auto& b = curve.points[k];
-      const double ax = f.px(a.x), ay = f.py(a.y), bx = f.px(b.x), by = f.py(b.y);
-      const auto in = [&](double x, double y) { return x >= f.left && x <= f.right && y >= f.top && y <= f.bottom; };
-      if (in(ax, ay) && in(bx, by)) c.line(ax, ay, bx, by, ink, 2.0);
+      double ax = f.px(a.x), ay = f.py(a.y), bx = f.px(b.x), by = f.py(b.y);
+      if (clipToFrame(f, &ax, &ay, &bx, &by)) c.line(ax, ay, bx, by, ink, 2.0);
     }
   }
   // White margins over anything drawn outside the frame.

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "app/analyze_commands.h"
@@ -71,6 +72,30 @@ int digital(const Args& a, const AnalysisModel& m) {
   return 0;
 }
 
+// A neutral or advanced loop has no finite set of rightmost roots (infinitely many roots
+// accumulate at the essential spectrum, or go to Re = +inf): asking for them is an input
+// error, answered with what the equation is and which gains make it so.
+void rejectNonRetarded(const AnalysisModel& m, const sim::Characteristic& ch, const sim::Spectrum& sp) {
+  if (sp.type == sim::DelayType::Retarded) return;
+  std::string culprits;
+  for (const auto& t : ch.terms) {
+    if (t.B.degree() < ch.P0.degree()) continue;
+    for (const auto& [name, value] : sim::listGains(*m.plant, m.actuation, m.gains)) {
+      if (name == t.gain && value != 0.0) culprits += (culprits.empty() ? "" : ", ") + name;
+    }
+  }
+  const std::string which = culprits.empty() ? "the delayed terms" : culprits + " != 0";
+  if (sp.type == sim::DelayType::Advanced) {
+    throw UsageError("--gains", m.label + " is advanced with " + which +
+                                    " (the delay acts beyond the highest derivative): infinitely many roots with "
+                                    "arbitrarily large real part, no rightmost roots; set them to 0 for a retarded loop");
+  }
+  throw UsageError("--gains", m.label + " is neutral with " + which +
+                                  " (the delay acts on the highest derivative): infinitely many roots accumulate at Re = " +
+                                  formatNumber(sp.essential, 6) +
+                                  " 1/s, so rightmost roots are not defined; set them to 0 for a retarded loop");
+}
+
 int run(const Args& a) {
   const AnalysisModel m = buildAnalysisModel(a.trial);
   if (m.sampling) return digital(a, m);
@@ -80,6 +105,7 @@ int run(const Args& a) {
   sim::SpectrumOptions so;
   so.nodes = static_cast<int>(parseCount(a.nodes, "--nodes"));
   const sim::Spectrum sp = sim::rightmostRoots(f, so);
+  rejectNonRetarded(m, ch, sp);
   const sim::ArgumentCount ac = sim::countRootsRightOf(f, 0.0);
   const std::size_t count = std::min<std::size_t>(parseCount(a.count, "--count"), sp.roots.size());
 
@@ -90,15 +116,26 @@ int run(const Args& a) {
   j["gains"] = gainsJson(m);
   j["type"] = sim::delayTypeName(sp.type);
   j["removed_zero_roots"] = ch.removed_zero_roots;
-  j["abscissa"] = sp.type == sim::DelayType::Advanced ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(sp.abscissa);
-  j["stable"] = sp.unstable == 0 && !sp.on_axis && sp.abscissa < 0.0;
+  j["abscissa"] = sp.abscissa;
+  // Stable only if the spectrum and the argument principle agree and no eigenvalue failed
+  // refinement (a failed one stands for a root we could not place).
+  double unrefined_re = -std::numeric_limits<double>::infinity();
+  for (const auto& u : sp.unrefined) unrefined_re = std::max(unrefined_re, u.lambda.real());
+  const bool counted = ac.valid && !ac.on_line;
+  const bool agree = counted && ac.right == sp.unstable && sp.rejected == 0;
+  const std::string verdict = !agree                                   ? "undetermined"
+                              : sp.unstable > 0                        ? "unstable"
+                              : sp.on_axis || !(sp.abscissa < 0.0)     ? "marginal"
+                              : unrefined_re >= 0.0                    ? "undetermined"
+                                                                       : "stable";
+  j["stable"] = verdict == "stable";
+  j["verdict"] = verdict;
   j["unstable"] = sp.unstable;
   j["unstable_argument_principle"] = ac.valid && !ac.on_line ? nlohmann::ordered_json(ac.right) : nlohmann::ordered_json();
   j["certified"] = sp.certified;
   j["nodes"] = sp.nodes;
   j["resolved_radius"] = sp.resolved_radius;
   j["rejected"] = sp.rejected;
-  if (sp.type == sim::DelayType::Neutral) j["essential_spectrum_re"] = sp.essential;
   j["roots"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < count; ++i) {
     const auto& r = sp.roots[i];
@@ -117,10 +154,6 @@ int run(const Args& a) {
     return 0;
   }
   std::cout << m.label << ", " << delayDescription(m) << ": " << sim::delayTypeName(sp.type) << '\n';
-  if (sp.type == sim::DelayType::Advanced) {
-    std::cout << sp.note << '\n';
-    return 0;
-  }
   std::cout << "rightmost roots (1/s):          re              im    residual\n";
   for (std::size_t i = 0; i < count; ++i) {
     const auto& r = sp.roots[i];
@@ -134,7 +167,7 @@ int run(const Args& a) {
               << (c.verified ? " (winding number)" : " (NOT verified)") << " - a multiple root split by rounding\n";
   }
   std::cout << "spectral abscissa " << formatNumber(sp.abscissa, 10) << " 1/s: "
-            << (sp.unstable == 0 && sp.abscissa < 0 ? "stable" : sp.unstable == 0 ? "marginal" : "unstable")
+            << verdict
             << "; unstable roots " << (sp.unstable < 0 ? std::string("infinitely many") : std::to_string(sp.unstable))
             << " (argument principle: "
             << (ac.valid && !ac.on_line ? (ac.right < 0 ? std::string("infinitely many") : std::to_string(ac.right))
@@ -144,7 +177,14 @@ int run(const Args& a) {
     std::cout << "Chebyshev nodes " << sp.nodes << ", roots resolved for |lambda| < " << formatNumber(sp.resolved_radius, 4)
               << " 1/s" << (sp.certified ? ", certified" : ", NOT certified") << '\n';
   }
-  if (sp.rejected > 0) std::cout << sp.rejected << " eigenvalue(s) failed refinement and are not listed as roots\n";
+  if (sp.rejected > 0) {
+    std::cout << sp.rejected << " eigenvalue(s) failed refinement and are not listed as roots: the verdict is "
+              << "undetermined\n";
+  }
+  if (counted && ac.right != sp.unstable) {
+    std::cout << "the argument principle counts " << ac.right << " unstable root(s), the spectrum " << sp.unstable
+              << ": the verdict is undetermined\n";
+  }
   if (ch.removed_zero_roots > 0) {
     std::cout << ch.removed_zero_roots << " root(s) at lambda = 0 set aside: coordinates with no gain drift\n";
   }

@@ -62,6 +62,11 @@ double abscissaObjective(const Characteristic& ch, const LoopDelay& d, const std
   // search profit from a failure.
   for (const auto& u : sp.unrefined) a = std::max(a, u.lambda.real());
   if (!sp.certified && sp.roots.empty()) return kInf;
+  // A polynomial has all its roots found or the evaluation failed: without this the search
+  // ran to huge gains where the companion matrix's eigenvalues no longer refine (model 2.3.1:
+  // two unrefined eigenvalues left of the axis, two roots right of it by the argument
+  // principle, and a "best" abscissa of -4.3 against a Hurwitz-sign proof).
+  if (sp.nodes == 0 && !sp.certified) return kInf;
   return std::isfinite(a) ? a : kInf;
 }
 
@@ -134,6 +139,7 @@ BestStability bestStability(const Characteristic& ch, const LoopDelay& d, const 
       const Spectrum sp = rightmostRoots(closedLoop(ch, b.gains, d));
       b.abscissa = sp.abscissa;
       for (const auto& u : sp.unrefined) b.abscissa = std::max(b.abscissa, u.lambda.real());
+      if (sp.nodes == 0 && !sp.certified) b.abscissa = kInf;  // not every root found: no claim
     }
   }
   const ArgumentCount c = countRootsRightOf(closedLoop(ch, b.gains, d), 0.0);

@@ -425,6 +425,39 @@ int rootsInCircle(const QuasiPolynomial& f, C center, double radius) {
   return static_cast<int>(std::lround(total / (2 * std::numbers::pi)));
 }
 
+namespace {
+
+// The roots found are all the polynomial's roots, with multiplicity, if prod (lambda - r_i)
+// equals p / lead coefficient by coefficient. Newton from an inaccurate eigenvalue can land
+// on a root another eigenvalue already found (two copies, the true root lost): the count
+// alone does not see that. Each coefficient is compared on the scale of prod (lambda + |r_i|),
+// the size of the terms that make it up.
+bool rootsReproduce(const Polynomial& p, const std::vector<CharacteristicRoot>& roots) {
+  const int n = p.degree();
+  if (static_cast<int>(roots.size()) != n) return false;
+  std::vector<C> c{C(1.0)};
+  std::vector<double> m{1.0};
+  for (const auto& r : roots) {
+    std::vector<C> next(c.size() + 1, C(0.0));
+    std::vector<double> mnext(m.size() + 1, 0.0);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      next[k + 1] += c[k];
+      next[k] -= r.lambda * c[k];
+      mnext[k + 1] += m[k];
+      mnext[k] += std::abs(r.lambda) * m[k];
+    }
+    c = std::move(next);
+    m = std::move(mnext);
+  }
+  const double lead = p[n];
+  for (int k = 0; k < n; ++k) {
+    if (std::abs(c[k] - p[k] / lead) > 1e-6 * m[k] + 1e-300) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
   Spectrum sp;
   sp.type = f.type();
@@ -446,9 +479,13 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
     QuasiPolynomial poly;
     poly.Q = p;
     collect(poly, polynomialRoots(p), kInf, o, false, sp);
-    sp.certified = static_cast<int>(sp.roots.size()) == p.degree();
     sp.resolved_radius = kInf;
     if (o.clusters) findClusters(poly, sp);
+    sp.certified = rootsReproduce(p, sp.roots);
+    if (!sp.certified) {
+      sp.note = "the refined roots do not reproduce the polynomial's coefficients (a root refined onto "
+                "another, or one failed): not every root was found";
+    }
     summarize(sp);
     return sp;
   }

@@ -6,3 +6,4 @@ balance_test(sim_analysis_state_space_test SOURCES state_space_test.cpp sampled_
 balance_test(sim_analysis_chart_test SOURCES dcurves_test.cpp stability_chart_test.cpp LIBS balance_sim)
 balance_test(sim_analysis_critical_test SOURCES critical_delay_test.cpp LIBS balance_sim)
 balance_test(sim_analysis_digital_test SOURCES digital_design_test.cpp sweep_test.cpp LIBS balance_sim)
+balance_test(sim_analysis_stabilizability_test SOURCES stabilizability_test.cpp LIBS balance_sim)

@@ -1,0 +1,312 @@
+// balancelab analyze, run as a user runs it (the real binary, tests/app/run_command.h).
+// Each test checks the output against something derived independently of the command that
+// printed it: a closed form, a second subcommand, or the simulator.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/app/run_command.h"
+
+namespace balance {
+namespace {
+
+using testing::CommandResult;
+using testing::runBalancelab;
+
+constexpr double kG = 9.81;      // m/s^2, the plants' default
+constexpr double kStickL = 0.3;  // m, paper 001's stick
+constexpr double kStickM = 0.1;  // kg
+
+const std::string kStick = "--plant stick-cart --actuation force";
+
+std::string tempPath(const std::string& name) {
+  return ::testing::TempDir() + "balancelab_analyze_" + std::to_string(::getpid()) + "_" + name;
+}
+
+// A CSV file as rows of named fields.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+  double number(std::size_t row, const std::string& name) const { return std::stod(rows[row][column(name)]); }
+};
+
+Csv readCsv(const std::string& path) {
+  Csv c;
+  std::ifstream f(path);
+  std::string line;
+  bool first = true;
+  while (std::getline(f, line)) {
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    std::string field;
+    while (std::getline(s, field, ',')) fields.push_back(field);
+    if (first) {
+      c.header = fields;
+      first = false;
+    } else {
+      c.rows.push_back(fields);
+    }
+  }
+  return c;
+}
+
+// Bad input: exit code 2 and exactly one line on stderr naming the option.
+void expectUsageError(const CommandResult& r, const std::string& option) {
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+// The gains `design` computes from the maximal-multiplicity root (sim/analysis/multiple_root.h)
+// are checked by `roots`, which finds the spectrum by Chebyshev collocation and counts the
+// unstable roots by the argument principle: two independent methods.
+TEST(AnalyzeCli, DesignedGainsGiveTheirMultipleRootAsRightmostRoot) {
+  const auto d = runBalancelab("analyze design --model 1.4.2 --delay 0.08 --json");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const auto dj = nlohmann::json::parse(d.out);
+  EXPECT_EQ(dj["multiplicity"], 5);  // 4 gains: multiplicity 4 + 1
+  const double s = dj["root"].get<double>();
+  std::string gains;
+  for (const auto& [k, v] : dj["gains"].items()) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%s=%.17g", k.c_str(), v.get<double>());
+    gains += (gains.empty() ? "" : ",") + std::string(b);
+  }
+  const auto r = runBalancelab("analyze roots --model 1.4.2 --delay 0.08 --count 8 --json --gains " + gains);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["type"], "retarded");
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_EQ(j["unstable"], 0);
+  EXPECT_EQ(j["unstable_argument_principle"], 0);
+  // A 5-fold root is split by rounding by about |s| eps^(1/5) ~ 3e-3 |s|: 1e-2 relative.
+  EXPECT_NEAR(j["abscissa"].get<double>(), s, 1e-2 * std::abs(s));
+  ASSERT_GE(j["roots"].size(), 5u);
+  for (const auto& root : j["roots"]) EXPECT_LT(root["residual"].get<double>(), 1e-8) << root.dump();
+}
+
+// On the stick's D-curve (paper 001, P and D) the tip of the first branch (largest P within
+// the window P < 1.75 N/rad, 0 < D < 0.2 N s/rad) bounds the stable region, so there the
+// rightmost root is i omega itself: real part zero to 1e-9, imaginary part omega.
+TEST(AnalyzeCli, RightmostRootOnTheDCurveIsOnTheImaginaryAxis) {
+  const std::string path = tempPath("dcurves.csv");
+  const auto d = runBalancelab("analyze dcurves " + kStick + " --delay 0.05 --x P --y D --out " + path);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  const Csv c = readCsv(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(c.header, (std::vector<std::string>{"branch", "zero_frequency", "omega_rad_s", "P", "D"}));
+  std::size_t tip = 0;
+  double tip_p = -1e300;
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    if (c.rows[i][1] == "1") {
+      // omega = 0: Delta(0) = 0 is P = m g (paper 001 eq. 3.5 at lambda = 0).
+      EXPECT_NEAR(c.number(i, "P"), kStickM * kG, 1e-12);
+      continue;
+    }
+    const double p = c.number(i, "P"), dd = c.number(i, "D");
+    if (dd > 0.0 && dd < 0.2 && p < 1.75 && p > tip_p) {  // within the chart of paper 001 Fig. 3
+      tip_p = p;
+      tip = i;
+    }
+  }
+  ASSERT_GT(tip_p, kStickM * kG);
+  const double omega = c.number(tip, "omega_rad_s");
+  const auto r = runBalancelab("analyze roots " + kStick + " --delay 0.05 --json --gains P=" + c.rows[tip][3] +
+                               ",D=" + c.rows[tip][4]);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& first = j["roots"][0];
+  EXPECT_NEAR(first["re"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(first["im"].get<double>()), omega, 1e-6 * omega);
+}
+
+// The chart's CSV against the omega = 0 line: no gain set with P < m g is stable (Delta(0) < 0
+// with Delta(+inf) > 0 gives a real root > 0), the count there is odd; the stable points in
+// the CSV are those the JSON summary counts; the picture is a small PNG.
+TEST(AnalyzeCli, ChartCsvJsonAndPictureAgree) {
+  const std::string csv = tempPath("chart.csv"), png = tempPath("chart.png");
+  const auto r = runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:0.75:1.75:21 --y D:0:0.2:11 --out " +
+                               csv + " --png " + png + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["points"], 231);
+  const Csv c = readCsv(csv);
+  ASSERT_EQ(c.rows.size(), 231u);
+  int stable = 0;
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    const double p = c.number(i, "P");
+    const int unstable = static_cast<int>(c.number(i, "unstable"));
+    const bool is_stable = c.rows[i][c.column("stable")] == "1";
+    stable += is_stable;
+    EXPECT_EQ(is_stable, unstable == 0 && c.number(i, "abscissa") < 0.0) << "row " << i;
+    if (p < kStickM * kG) {
+      EXPECT_EQ(unstable % 2, 1) << "P = " << p;
+    }
+  }
+  EXPECT_GT(stable, 0);
+  EXPECT_EQ(j["stable_points"], stable);
+  const std::string bytes = testing::readFile(png);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_LT(bytes.size(), 200'000u);
+  std::remove(csv.c_str());
+  std::remove(png.c_str());
+}
+
+// Paper 001 eq. 5.1: tau_crit = sqrt(l / (3 g)) for the discrete delay; with the gamma kernel
+// n = 2 our derivation from eq. 3.4 gives sqrt(2 l / (9 g)) (tests/sim/analysis/
+// critical_delay_test.cpp derives it; the paper's eq. 5.2 says sqrt(2 l / (3 g))).
+TEST(AnalyzeCli, CriticalDelayOfTheStickIsTheClosedForm) {
+  for (const auto& [option, l, expected] :
+       {std::tuple{std::string(""), kStickL, std::sqrt(kStickL / (3 * kG))},
+        std::tuple{std::string(" --param l=0.5"), 0.5, std::sqrt(0.5 / (3 * kG))},
+        std::tuple{std::string(" --kernel gamma:2"), kStickL, std::sqrt(2 * kStickL / (9 * kG))}}) {
+    const auto r = runBalancelab("analyze critical-delay " + kStick + option + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["verdict"], "critical delay") << option;
+    EXPECT_NEAR(j["tau_crit"].get<double>(), expected, 1e-6 * expected) << option << " l = " << l;
+    EXPECT_EQ(j["below"]["unstable_argument_principle"], 0) << option;
+  }
+}
+
+// Paper 003 sec. 3: the experimental point (tau = T = 0.04 s, pphi = 79.3, dphi = 12.96,
+// dpsi = 0.2) is stable under digital control (the map itself is tested against eq. 18 in
+// tests/sim/analysis/sampled_map_test.cpp).
+TEST(AnalyzeCli, ExperimentalPointOfPaper003IsStable) {
+  const auto r = runBalancelab(
+      "analyze roots --plant reaction-wheel --sampling 0.04 --delay 0.04 --gains pphi=79.3,dphi=12.96,dpsi=0.2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double radius = j["spectral_radius"].get<double>();
+  ::testing::Test::RecordProperty("spectral_radius", std::to_string(radius));
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_EQ(j["multipliers_outside_unit_circle"], 0);
+  EXPECT_LT(radius, 1.0);
+  EXPECT_DOUBLE_EQ(std::hypot(j["multipliers"][0]["re"].get<double>(), j["multipliers"][0]["im"].get<double>()),
+                   radius);
+}
+
+// The sweep at the experimental point (with the quantization and saturation of paper 003
+// sec. 4) survives, and its linear spectral radius equals the one `roots` prints.
+TEST(AnalyzeCli, SweepClassifiesEveryPoint) {
+  const std::string csv = tempPath("sweep.csv");
+  const auto r = runBalancelab(
+      "analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:79.3:150:3 --y dphi:0:12.96:3 "
+      "--fixed dpsi=0.2 --quantum 0.000537 --saturation 0.0537 --duration 20 --out " + csv + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["points"], 9);
+  EXPECT_EQ(j["rest"].get<int>() + j["bounded"].get<int>() + j["transient"].get<int>() + j["falls"].get<int>(), 9);
+  const Csv c = readCsv(csv);
+  std::remove(csv.c_str());
+  ASSERT_EQ(c.rows.size(), 9u);
+  for (const auto& row : c.rows) {
+    const std::string& k = row[c.column("class")];
+    EXPECT_TRUE(k == "rest" || k == "bounded" || k == "transient" || k == "falls") << k;
+  }
+  // pphi = 79.3 with dphi = 12.96 is the last row of the first column.
+  std::size_t at = c.rows.size();
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    if (c.number(i, "pphi") == 79.3 && c.number(i, "dphi") == 12.96) at = i;
+  }
+  ASSERT_LT(at, c.rows.size());
+  const std::string k = c.rows[at][c.column("class")];
+  EXPECT_TRUE(k == "rest" || k == "bounded") << k;
+  const auto roots = runBalancelab(
+      "analyze roots --plant reaction-wheel --sampling 0.04 --delay 0.04 --gains pphi=79.3,dphi=12.96,dpsi=0.2 --json");
+  ASSERT_EQ(roots.exit_code, 0) << roots.err;
+  EXPECT_NEAR(c.number(at, "linear_radius"), nlohmann::json::parse(roots.out)["spectral_radius"].get<double>(), 1e-12);
+}
+
+// `simulate` integrates the nonlinear plant (RK4, 1 kHz) at an amplitude where sin phi = phi to
+// 1e-12; after the faster modes have died out, phi grows or decays at the rate of the rightmost
+// (real, simple) root. The simulator holds the input constant over each 1 ms step, which
+// delays it by dt/2 on average: the rate is that of the root at tau + dt/2 (checked to 1e-3;
+// at tau itself it differs by about 1 %, well outside the tolerance).
+TEST(AnalyzeCli, SimulatedTrajectoryFollowsTheRightmostRoot) {
+  constexpr double kTau = 0.05, kDt = 0.001;
+  for (const char* gains : {"P=0.9,D=0.1", "P=1.02,D=0.1"}) {
+    const std::string series = tempPath("series.csv");
+    const auto s = runBalancelab("simulate " + kStick + " --delay 0.05 --gains " + std::string(gains) +
+                                 " --init phi=1e-6 --duration 5 --out " + series);
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    const Csv c = readCsv(series);
+    std::remove(series.c_str());
+    ASSERT_GE(c.rows.size(), 4901u);
+    const std::size_t i1 = 2000, i2 = 4900;  // t = 2 s and 4.9 s
+    const double rate = std::log(std::abs(c.number(i2, "phi") / c.number(i1, "phi"))) /
+                        (c.number(i2, "t") - c.number(i1, "t"));
+    const auto rightmost = [&](double tau) {
+      char d[32];
+      std::snprintf(d, sizeof d, "%.17g", tau);
+      const auto r = runBalancelab("analyze roots " + kStick + " --delay " + d + " --json --gains " + gains);
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      EXPECT_EQ(j["roots"][0]["im"].get<double>(), 0.0);
+      return j["roots"][0]["re"].get<double>();
+    };
+    const double expected = rightmost(kTau + kDt / 2);
+    EXPECT_NEAR(rate, expected, 1e-3 * std::abs(expected)) << gains;
+    EXPECT_GT(std::abs(rate - rightmost(kTau)), 3e-3 * std::abs(expected)) << gains;
+  }
+}
+
+TEST(AnalyzeCli, RejectsAGainTheModelLacks) {
+  expectUsageError(runBalancelab("analyze roots --model 1.4.2 --delay 0.08 --gains Pphi=1"), "--gains");
+  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x Q:1:2:10 --y D:0:0.2:10"), "--x");
+}
+
+TEST(AnalyzeCli, RejectsAnEmptyRange) {
+  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:1:10 --y D:0:0.2:10"), "--x");
+  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:10 --y D:0.2:0:10"), "--y");
+  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:0 --y D:0:0.2:10"), "--x");
+}
+
+TEST(AnalyzeCli, RejectsAGridTooLarge) {
+  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:3000 --y D:0:0.2:3000"),
+                   "grid too large");
+  expectUsageError(runBalancelab("analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:0:150:3000 "
+                                 "--y dphi:0:25:3000 --fixed dpsi=0.2"),
+                   "grid too large");
+}
+
+// Models 2.1.2 and 2.2.2 of paper 000: the delay reaches the highest derivative, so no finite
+// set of rightmost roots exists; asking for them is an error that says why.
+TEST(AnalyzeCli, RejectsRootsOfNeutralAndAdvancedLoops) {
+  const auto neutral = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=1");
+  expectUsageError(neutral, "neutral");
+  EXPECT_NE(neutral.err.find("Dphi"), std::string::npos) << neutral.err;
+  expectUsageError(runBalancelab("analyze roots --model 2.1.2 --delay 0.1 --gains Pphi=1,Dphi=1"), "advanced");
+  // Without the gain on the highest derivative the same model is retarded and analysed.
+  const auto retarded = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1 --json");
+  ASSERT_EQ(retarded.exit_code, 0) << retarded.err;
+  EXPECT_EQ(nlohmann::json::parse(retarded.out)["type"], "retarded");
+}
+
+TEST(AnalyzeCli, EverySubcommandHasHelp) {
+  for (const char* sub : {"roots", "chart", "dcurves", "critical-delay", "stabilizability", "sweep", "design"}) {
+    const auto r = runBalancelab(std::string("analyze ") + sub + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.out.find("--json"), std::string::npos) << sub;
+  }
+}
+
+}  // namespace
+}  // namespace balance
