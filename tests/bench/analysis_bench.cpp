@@ -1,0 +1,93 @@
+// Speed of the stability-analysis engine (issue 3), with a baseline in the same process so the
+// figures can be quoted as ratios on a shared, noisy machine: one rightmost-root computation
+// of the stick (the unit a chart repeats per grid point).
+//   - the stick chart of paper 001 (m = 0.1 kg, l = 0.3 m, tau = 0.05 s, P in [0.75, 1.75]
+//     N/rad, D in [0, 0.2] N s/rad, eq. 2.6 gains): 50 x 50 on one thread (goal: well under a
+//     second) and 200 x 200 on both cores;
+//   - the paper 003 Fig. 8 sweep (reaction wheel, T = tau = 0.04 s, dpsi = 0.2, pphi in
+//     [0, 150], dphi in [0, 25], 90 s per point, fail at 20 deg) with saturation Q_max =
+//     53.7 N mm and quantization Q_qs = 0.537 N mm, 200 x 200 on both cores.
+// Run: build/<dir>/tests/bench/analysis_bench
+
+#include <benchmark/benchmark.h>
+
+#include "sim/analysis/spectrum.h"
+#include "sim/analysis/stability_chart.h"
+#include "sim/analysis/sweep.h"
+#include "sim/plant_registry.h"
+
+namespace balance::sim {
+namespace {
+
+const Plant& stick() {
+  static const auto p = makePlant(PlantKind::StickCart);
+  return *p;
+}
+
+ChartSpec stickChart(int n, int threads) {
+  ChartSpec s;
+  s.ch = characteristic(stick(), Actuation::Effort);
+  s.plant = &stick();
+  s.actuation = Actuation::Effort;
+  s.fixed = Gains{};  // Px = Dx = 0: the paper's stick, the cart's position not fed back
+  s.x = {gainAxis(stick(), Actuation::Effort, "P"), 0.75, 1.75, n};
+  s.y = {gainAxis(stick(), Actuation::Effort, "D"), 0.0, 0.2, n};
+  s.delay = LoopDelay{DelayKernel{}, 0.05, 0.0};
+  s.threads = threads;
+  return s;
+}
+
+void BM_BaselineOneStickSpectrum(benchmark::State& st) {
+  const ChartSpec s = stickChart(2, 1);
+  const Characteristic ch = s.ch.reduced({"P", "D"});
+  Gains g = s.fixed;
+  gainRef(g, s.x.gain) = 1.2;
+  gainRef(g, s.y.gain) = 0.1;
+  SpectrumOptions o;
+  o.clusters = false;
+  for (auto _ : st) {
+    const Spectrum sp = rightmostRoots(closedLoop(ch, g, s.delay), o);
+    benchmark::DoNotOptimize(sp.abscissa);
+  }
+}
+BENCHMARK(BM_BaselineOneStickSpectrum)->Unit(benchmark::kMicrosecond);
+
+void BM_StickChart(benchmark::State& st) {
+  const ChartSpec s = stickChart(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
+  for (auto _ : st) {
+    const ChartResult r = stabilityChart(s);
+    benchmark::DoNotOptimize(r.cells.data());
+  }
+  st.counters["points"] = static_cast<double>(st.range(0) * st.range(0));
+}
+BENCHMARK(BM_StickChart)->Args({50, 1})->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Fig8Sweep(benchmark::State& st) {
+  static const auto wheel = makePlant(PlantKind::ReactionWheel);
+  SweepSpec s;
+  s.plant = wheel.get();
+  s.actuation = Actuation::Effort;
+  s.fixed = makeGains(*wheel, Actuation::Effort, {{"dpsi", 0.2}});
+  const int n = static_cast<int>(st.range(0));
+  s.x = {gainAxis(*wheel, Actuation::Effort, "pphi"), 0.0, 150.0, n};
+  s.y = {gainAxis(*wheel, Actuation::Effort, "dphi"), 0.0, 25.0, n};
+  s.run.period = 0.04;
+  s.run.delay_steps = 1;
+  s.run.quantum = 0.000537;   // N m (0.537 N mm)
+  s.run.saturation = 0.0537;  // N m (53.7 N mm)
+  s.run.duration = 90.0;
+  s.run.initial = State::Zero(wheel->stateSize());
+  s.run.initial[wheel->stateIndex("phi")] = 0.01;
+  s.threads = 2;
+  for (auto _ : st) {
+    const SweepResult r = sweep(s);
+    benchmark::DoNotOptimize(r.cells.data());
+  }
+  st.counters["points"] = static_cast<double>(n) * n;
+}
+BENCHMARK(BM_Fig8Sweep)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace balance::sim
+
+BENCHMARK_MAIN();
