@@ -72,28 +72,36 @@ int digital(const Args& a, const AnalysisModel& m) {
   return 0;
 }
 
-// A neutral or advanced loop has no finite set of rightmost roots (infinitely many roots
-// accumulate at the essential spectrum, or go to Re = +inf): asking for them is an input
-// error, answered with what the equation is and which gains make it so.
-void rejectNonRetarded(const AnalysisModel& m, const sim::Characteristic& ch, const sim::Spectrum& sp) {
-  if (sp.type == sim::DelayType::Retarded) return;
-  std::string culprits;
+// An advanced loop, or a neutral one whose chain of roots lies on or right of the imaginary
+// axis, has no finite set of rightmost roots (infinitely many roots go to Re = +inf, or
+// accumulate at Re >= 0): asking for them is an input error, answered with what the equation
+// is and which gains make it so. A strongly stable neutral loop (chain at Re < 0) is analysed.
+std::string gainsOfDegree(const AnalysisModel& m, const sim::Characteristic& ch, bool above) {
+  std::string out;
   for (const auto& t : ch.terms) {
-    if (t.B.degree() < ch.P0.degree()) continue;
+    const int d = t.B.degree(), n = ch.P0.degree();
+    if (above ? d <= n : d != n) continue;
     for (const auto& [name, value] : sim::listGains(*m.plant, m.actuation, m.gains)) {
-      if (name == t.gain && value != 0.0) culprits += (culprits.empty() ? "" : ", ") + name;
+      if (name == t.gain && value != 0.0) out += (out.empty() ? "" : ", ") + name;
     }
   }
-  const std::string which = culprits.empty() ? "the delayed terms" : culprits + " != 0";
+  return out;
+}
+
+void rejectNonRetarded(const AnalysisModel& m, const sim::Characteristic& ch, const sim::Spectrum& sp) {
   if (sp.type == sim::DelayType::Advanced) {
-    throw UsageError("--gains", m.label + " is advanced with " + which +
+    const std::string g = gainsOfDegree(m, ch, true);
+    throw UsageError("--gains", m.label + " is advanced with " + (g.empty() ? "these gains" : g + " != 0") +
                                     " (the delay acts beyond the highest derivative): infinitely many roots with "
-                                    "arbitrarily large real part, no rightmost roots; set them to 0 for a retarded loop");
+                                    "arbitrarily large real part, no rightmost roots; set them to 0");
   }
-  throw UsageError("--gains", m.label + " is neutral with " + which +
-                                  " (the delay acts on the highest derivative): infinitely many roots accumulate at Re = " +
-                                  formatNumber(sp.essential, 6) +
-                                  " 1/s, so rightmost roots are not defined; set them to 0 for a retarded loop");
+  if (sp.type == sim::DelayType::Neutral && sp.essential >= 0.0) {
+    const std::string g = gainsOfDegree(m, ch, false);
+    throw UsageError("--gains", m.label + " is neutral with " + (g.empty() ? "these gains" : g + " != 0") +
+                                    " (the delay acts on the highest derivative): infinitely many roots accumulate at "
+                                    "Re = " + formatNumber(sp.essential, 6) +
+                                    " 1/s >= 0, so rightmost roots are not defined; set them to 0");
+  }
 }
 
 int run(const Args& a) {
@@ -136,6 +144,7 @@ int run(const Args& a) {
   j["nodes"] = sp.nodes;
   j["resolved_radius"] = sp.resolved_radius;
   j["rejected"] = sp.rejected;
+  if (sp.type == sim::DelayType::Neutral) j["essential_spectrum_re"] = sp.essential;
   j["roots"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < count; ++i) {
     const auto& r = sp.roots[i];

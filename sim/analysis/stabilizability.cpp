@@ -218,6 +218,9 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     bool claim = false;
     r.paper = paperClaim(code, &claim);
     r.agrees = claim == r.stabilizable;
+    // The paper's critical delays (sec. 3.4: 0.32 s; sec. 4.4: about 0.05 s) must match too.
+    const double paper_tau = std::string(code) == "1.4.2" ? 0.32 : std::string(code) == "2.4.2" ? 0.05 : 0.0;
+    if (paper_tau > 0.0) r.agrees = r.agrees && std::abs(r.tau_crit - paper_tau) < 0.1 * paper_tau;
     rows.push_back(r);
   }
   const auto stick = makePlant(PlantKind::StickCart);

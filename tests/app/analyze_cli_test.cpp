@@ -287,13 +287,21 @@ TEST(AnalyzeCli, RejectsAGridTooLarge) {
                    "grid too large");
 }
 
-// Models 2.1.2 and 2.2.2 of paper 000: the delay reaches the highest derivative, so no finite
-// set of rightmost roots exists; asking for them is an error that says why.
+// Models 2.1.2 and 2.2.2 of paper 000: the delay reaches the highest derivative. Advanced, or
+// neutral with the chain of roots at Re >= 0: no finite set of rightmost roots exists, and
+// asking for them is an error that says why.
 TEST(AnalyzeCli, RejectsRootsOfNeutralAndAdvancedLoops) {
   const auto neutral = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=1");
   expectUsageError(neutral, "neutral");
   EXPECT_NE(neutral.err.find("Dphi"), std::string::npos) << neutral.err;
   expectUsageError(runBalancelab("analyze roots --model 2.1.2 --delay 0.1 --gains Pphi=1,Dphi=1"), "advanced");
+  // A smaller Dphi moves the chain left of the axis (|r_n / q_n| < 1): strongly stable
+  // neutral, analysed, with the chain's asymptote in the output.
+  const auto strongly = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=0.3 --json");
+  ASSERT_EQ(strongly.exit_code, 0) << strongly.err;
+  const auto sj = nlohmann::json::parse(strongly.out);
+  EXPECT_EQ(sj["type"], "neutral");
+  EXPECT_LT(sj["essential_spectrum_re"].get<double>(), 0.0);
   // Without the gain on the highest derivative the same model is retarded and analysed.
   const auto retarded = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1 --json");
   ASSERT_EQ(retarded.exit_code, 0) << retarded.err;

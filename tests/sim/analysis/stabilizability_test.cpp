@@ -113,10 +113,12 @@ void checkCriticalDelaysAreTheClosedForms() {
   const double t142 = std::pow(24 * (2.0 / 3.0) / (1.0 * g * g), 0.25);
   EXPECT_NEAR(row("1.4.2", "discrete").tau_crit, t142, 1e-6 * t142);
   EXPECT_EQ(row("1.4.2", "discrete").method, "maximal multiplicity");
+  EXPECT_FALSE(row("1.4.2", "discrete").agrees);
   // 2.4.2: the 7-fold root reaches 0 near 0.34 s, far above the paper's "about 0.05 s".
   EXPECT_GT(row("2.4.2", "discrete").tau_crit, 0.3);
   EXPECT_LT(row("2.4.2", "discrete").tau_crit, 0.4);
   EXPECT_EQ(row("2.4.2", "discrete").method, "maximal multiplicity");
+  EXPECT_FALSE(row("2.4.2", "discrete").agrees);
   // 1.1.2: stable for every delay (paper 000 sec. 3.1).
   EXPECT_TRUE(std::isinf(row("1.1.2", "discrete").tau_crit));
   // Reaction wheel, analogue: sqrt(2) / alpha.
