@@ -17,12 +17,19 @@ namespace {
 
 struct Args {
   std::string threads = "0";
+  bool quick = false;
   bool json = false;
 };
 
 int run(const Args& a) {
   sim::StabilizabilityOptions o;
   o.search.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
+  if (a.quick) {
+    // The proofs and closed forms do not depend on the search; the searched rows' "best"
+    // values are then upper bounds from a smaller search.
+    o.search.random_starts = 2;
+    o.search.evaluations = 150;
+  }
   const auto rows = sim::stabilizabilityTable(o);
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   for (const auto& r : rows) {
@@ -72,8 +79,11 @@ int run(const Args& a) {
 void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = analyze.add_subcommand(
-      "stabilizability", "Which paper models can be stabilized, how, and up to which delay (takes a minute or two)");
+      "stabilizability", "Which paper models can be stabilized, how, and up to which delay (about 10 min; --quick: 1 min)");
   cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")->capture_default_str();
+  cmd->add_flag("--quick", args->quick,
+                "smaller numerical searches (2 random starts, 150 evaluations each): same proofs and critical delays, "
+                "searched rows' best values from less work");
   cmd->add_flag("--json", args->json, "print one JSON array");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -268,6 +268,40 @@ TEST(AnalyzeCli, SimulatedTrajectoryFollowsTheRightmostRoot) {
   }
 }
 
+// The table as a user gets it: 20 rows with the documented fields; the closed-form critical
+// delays (paper 001 eq. 5.1; n = 2 derived; 1.4.2) and the verdicts of the mechanics
+// (tests/sim/analysis/stabilizability_test.cpp asserts every row in detail).
+TEST(AnalyzeCli, StabilizabilityTable) {
+  const auto r = runBalancelab("analyze stabilizability --quick --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 20u);
+  int stabilizable = 0;
+  for (const auto& row : j) {
+    for (const char* k : {"model", "delay", "gains", "type", "stabilizable", "verdict", "method", "detail",
+                          "controllability_rank", "state_size", "paper", "agrees_with_paper"}) {
+      EXPECT_TRUE(row.contains(k)) << k << " in " << row.dump();
+    }
+    stabilizable += row["stabilizable"].get<bool>();
+    const std::string model = row["model"];
+    const std::string delay = row["delay"];
+    if (model == "stick" && delay == "discrete") {
+      EXPECT_NEAR(row["tau_crit"].get<double>(), std::sqrt(kStickL / (3 * kG)), 1e-7);
+    }
+    if (model == "stick" && delay == "gamma:2") {
+      EXPECT_NEAR(row["tau_crit"].get<double>(), std::sqrt(2 * kStickL / (9 * kG)), 1e-7);
+    }
+    if (model == "1.4.2") {
+      EXPECT_NEAR(row["tau_crit"].get<double>(), std::pow(24 * (2.0 / 3.0) / (kG * kG), 0.25), 1e-6);
+    }
+    if (model == "1.1.2") {
+      EXPECT_EQ(row["tau_crit"], "inf");
+    }
+  }
+  // 1.1.x, 1.4.x, 2.4.x, two sticks, two wheels.
+  EXPECT_EQ(stabilizable, 10);
+}
+
 TEST(AnalyzeCli, RejectsAGainTheModelLacks) {
   expectUsageError(runBalancelab("analyze roots --model 1.4.2 --delay 0.08 --gains Pphi=1"), "--gains");
   expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x Q:1:2:10 --y D:0:0.2:10"), "--x");
