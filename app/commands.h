@@ -13,5 +13,6 @@ void addExportCommand(CLI::App& root, int& exit_code);
 void addReplayCommand(CLI::App& root, int& exit_code);
 void addRunCommand(CLI::App& root, int& exit_code);
 void addCheckCommand(CLI::App& root, int& exit_code);
+void addAnalyzeCommand(CLI::App& root, int& exit_code);
 
 }  // namespace balance::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   addReplayCommand(app, exit_code);
   addRunCommand(app, exit_code);
   addCheckCommand(app, exit_code);
+  addAnalyzeCommand(app, exit_code);
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();

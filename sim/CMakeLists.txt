@@ -22,9 +22,25 @@ add_library(balance_sim STATIC
   analysis/multiple_root.cpp
   analysis/polynomial.cpp
   analysis/root_count.cpp
+  analysis/quasi_polynomial.cpp
+  analysis/spectrum.cpp
+  analysis/argument_count.cpp
+  analysis/state_space.cpp
+  analysis/sampled_map.cpp
+  analysis/gain_axis.cpp
+  analysis/dcurves.cpp
+  analysis/stability_chart.cpp
+  analysis/gain_search.cpp
+  analysis/best_gains.cpp
+  analysis/critical_delay.cpp
+  analysis/digital_design.cpp
+  analysis/robustness.cpp
+  analysis/sweep.cpp
+  analysis/polynomial_bounds.cpp
+  analysis/stabilizability.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(balance_sim PUBLIC Eigen3::Eigen)
+target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)
 # Bit-identical replay: no fused multiply-add contraction, no fast-math.
 target_compile_options(balance_sim PRIVATE -ffp-contract=off)
 balance_warnings(balance_sim)

@@ -24,3 +24,7 @@ balance_test(app_run_cli_test SOURCES run_cli_test.cpp LIBS balance_data nlohman
 target_compile_definitions(app_run_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
                            BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_run_cli_test balancelab)
+
+balance_test(app_analyze_cli_test SOURCES analyze_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(app_analyze_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
+add_dependencies(app_analyze_cli_test balancelab)

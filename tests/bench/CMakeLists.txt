@@ -13,3 +13,7 @@ add_executable(session_bench session_bench.cpp)
 target_link_libraries(session_bench PRIVATE balance_protocols benchmark::benchmark)
 target_compile_definitions(session_bench PRIVATE BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 balance_warnings(session_bench)
+
+add_executable(analysis_bench analysis_bench.cpp)
+target_link_libraries(analysis_bench PRIVATE balance_sim benchmark::benchmark)
+balance_warnings(analysis_bench)
