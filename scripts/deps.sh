@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libsdl2-dev libimgui-dev libosmesa6-dev xvfb xauth
+  fonts-dejavu-core libxtst-dev
   python3 python3-pandas
 )
 

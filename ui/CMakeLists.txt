@@ -1,1 +1,31 @@
-# balance_ui: renderer, window, input devices, ImGui console (issue 6).
+# balance_ui: the two-stage renderer (draw list, GL 3.3 core renderer), its surfaces
+# (OSMesa, SDL2 window), PNG files, input devices and the ImGui console panels (issue 6).
+# Dependencies per TOOLCHAIN.md: SDL2, OSMesa, Dear ImGui 1.86 (Debian's static archive,
+# with our own build of its OpenGL3 backend), libpng.
+find_package(SDL2 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# libimgui.a needs SDL's symbols after it (Debian links --as-needed).
+target_link_libraries(PkgConfig::IMGUI INTERFACE SDL2::SDL2 ${CMAKE_DL_LIBS})
+
+add_library(balance_ui STATIC
+  draw_list.cpp
+  font_atlas.cpp
+  osmesa_surface.cpp
+  png_io.cpp
+  scene.cpp
+  tessellate.cpp
+  view.cpp
+  gl/gl_api.cpp
+  gl/gl_renderer.cpp
+  scenes/plant_scenes.cpp
+  scenes/reaction_wheel_scene.cpp
+  scenes/see_saw_scene.cpp
+  scenes/stick_cart_scene.cpp
+)
+target_include_directories(balance_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(balance_ui PUBLIC balance_sim balance_protocols PkgConfig::IMGUI SDL2::SDL2
+                      PRIVATE PkgConfig::OSMESA PNG::PNG)
+balance_warnings(balance_ui)

@@ -1,0 +1,5 @@
+# ui/ tests. Off-screen ones use OSMesa; windowed ones start their own Xvfb (xvfb_server.h).
+balance_test(ui_scene_test SOURCES scene_test.cpp tessellate_test.cpp LIBS balance_ui)
+balance_test(ui_golden_test SOURCES golden_test.cpp LIBS balance_ui)
+target_compile_definitions(ui_golden_test PRIVATE
+  BALANCE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
