@@ -3,3 +3,4 @@ balance_test(ui_scene_test SOURCES scene_test.cpp tessellate_test.cpp LIBS balan
 balance_test(ui_golden_test SOURCES golden_test.cpp LIBS balance_ui)
 target_compile_definitions(ui_golden_test PRIVATE
   BALANCE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+balance_test(ui_delay_test SOURCES delay_test.cpp LIBS balance_ui)
