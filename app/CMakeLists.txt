@@ -9,11 +9,18 @@ add_library(balance_app STATIC
   catalog.cpp
   cli_util.cpp
   cmd_simulate.cpp
+  size_option.cpp
   trial_options.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_app PUBLIC balance_sim balance_data CLI11::CLI11 nlohmann_json::nlohmann_json)
 balance_warnings(balance_app)
+# The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
+if(BALANCE_BUILD_UI)
+  target_sources(balance_app PRIVATE cmd_render.cpp)
+  target_link_libraries(balance_app PUBLIC balance_ui)
+  target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
+endif()
 
 add_executable(balancelab main.cpp)
 target_link_libraries(balancelab PRIVATE balance_app)

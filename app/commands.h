@@ -9,5 +9,7 @@ class App;
 namespace balance::app {
 
 void addSimulateCommand(CLI::App& root, int& exit_code);
+// Built with BALANCE_BUILD_UI only (BALANCE_HAVE_UI): off-screen frames, the window.
+void addRenderCommand(CLI::App& root, int& exit_code);
 
 }  // namespace balance::app

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   addSimulateCommand(app, exit_code);
+#ifdef BALANCE_HAVE_UI
+  addRenderCommand(app, exit_code);
+#endif
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();

@@ -15,6 +15,7 @@ add_library(balance_ui STATIC
   font_atlas.cpp
   osmesa_surface.cpp
   png_io.cpp
+  png_queue.cpp
   scene.cpp
   tessellate.cpp
   view.cpp
@@ -27,5 +28,6 @@ add_library(balance_ui STATIC
 )
 target_include_directories(balance_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_ui PUBLIC balance_sim balance_protocols PkgConfig::IMGUI SDL2::SDL2
+                      Threads::Threads
                       PRIVATE PkgConfig::OSMESA PNG::PNG)
 balance_warnings(balance_ui)

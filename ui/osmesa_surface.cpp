@@ -4,6 +4,7 @@
 #include <GL/glcorearb.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +48,18 @@ void OsMesaSurface::makeCurrent() {
   if (!OSMesaMakeCurrent(ctx_->handle, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
     throw std::runtime_error("OSMesaMakeCurrent failed");
   }
+}
+
+Image OsMesaSurface::capture() const {
+  Image img;
+  img.width = width_;
+  img.height = height_;
+  img.rgba.resize(buffer_.size());
+  const std::size_t stride = std::size_t(width_) * 4;
+  for (int y = 0; y < height_; ++y) {
+    std::copy_n(&buffer_[std::size_t(height_ - 1 - y) * stride], stride, img.pixel(0, y));
+  }
+  return img;
 }
 
 void OsMesaSurface::present() {

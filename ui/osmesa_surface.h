@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "ui/image.h"
 #include "ui/surface.h"
 
 namespace balance::ui {
@@ -25,6 +26,11 @@ class OsMesaSurface final : public Surface {
   void present() override;  // glFinish: the buffer then holds the frame (bottom-up rows)
   bool hasVsync() const override { return false; }
   double refreshHz() const override { return 0.0; }
+
+  // The frame after present(), top-down. Read from OSMesa's buffer, which equals what
+  // glReadPixels returns (bottom-up rows, TOOLCHAIN.md) at a tenth of its cost here
+  // (glReadPixels through llvmpipe: ~20 ms at 1280x720; this copy: ~1 ms).
+  Image capture() const;
 
  private:
   struct Context;

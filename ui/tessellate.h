@@ -5,6 +5,11 @@
 // batch with its own transform. All world shapes are drawn first, then all screen shapes
 // (text and the latency patch are always on top), each batch in draw-list order. Curves are
 // split finely enough that no chord is longer than kMaxChordPx on screen.
+//
+// Anti-aliasing is geometric: every shape is a convex polygon (or a ring) whose edges get a
+// fringe kFringePx wide, centred on the true edge, across which the vertex alpha ramps from
+// the shape's alpha to 0; the covered area weighted by alpha equals the shape's area. This
+// is as smooth as 4x multisampling at a twentieth of its cost on llvmpipe (ui_bench).
 
 #include <cstdint>
 #include <functional>
@@ -16,6 +21,7 @@
 namespace balance::ui {
 
 inline constexpr double kMaxChordPx = 3.0;  // px, longest straight piece of a drawn circle
+inline constexpr double kFringePx = 1.0;    // px, width of the anti-aliasing ramp
 
 struct Vertex {
   float x = 0, y = 0;   // m (world batch) or px (screen batch)

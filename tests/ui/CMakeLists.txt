@@ -4,3 +4,7 @@ balance_test(ui_golden_test SOURCES golden_test.cpp LIBS balance_ui)
 target_compile_definitions(ui_golden_test PRIVATE
   BALANCE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 balance_test(ui_delay_test SOURCES delay_test.cpp LIBS balance_ui)
+find_package(nlohmann_json 3.11 REQUIRED)
+balance_test(ui_render_cli_test SOURCES render_cli_test.cpp LIBS balance_ui nlohmann_json::nlohmann_json)
+target_compile_definitions(ui_render_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
+add_dependencies(ui_render_cli_test balancelab)

@@ -167,8 +167,51 @@ TEST(RenderedPixels, WheelMarkerAndStickTipAreWhereTheStateSays) {
   EXPECT_NEAR(blob.y, want.y, 0.5);
 }
 
-TEST(Renderer, UsesMultisampling) {
-  EXPECT_GE(offscreen().renderer().samples(), 4);
+TEST(Renderer, EdgesAreAntiAliasedWithTheRightCoverage) {
+  // Along the pixel row through the ball's centre, each pixel's blend between background and
+  // ball colour is the fraction of it the disc covers (a one-pixel box filter), so the sum of
+  // those fractions across the edge is where the edge is, to a tenth of a pixel, whatever
+  // its sub-pixel position.
+  const auto plant = sim::makePlant(sim::PlantKind::BallBeam);
+  const Scene scene(*plant, kW, kH);
+  const double px = 1.0 / scene.view().px_per_m;
+  int partial = 0;
+  for (double shift : {0.0, 0.25, 0.5, 0.75}) {
+    DrawList d;
+    scene.build(state(*plant, {0.3 + shift * px, 0.0}), {}, d);
+    const Image img = offscreen().render(d, scene.view());
+    const auto& ball = std::get<Circle>(d.find("ball")->geometry);
+    const Vec2 c = scene.view().toPixel(ball.centre);
+    const double r = scene.view().pixels(ball.radius);
+    const int y = static_cast<int>(c.y);
+    const double dy = (y + 0.5) - c.y;
+    const double edge = c.x + std::sqrt(r * r - dy * dy);
+    const int x0 = static_cast<int>(edge) - 3;
+    const double bg = palette::kBackground.b * 255, fg = palette::kBall.b * 255;
+    double covered = 0;
+    for (int x = x0; x <= x0 + 6; ++x) {
+      const double f = (img.pixel(x, y)[2] - bg) / (fg - bg);
+      covered += f;
+      if (f > 0.05 && f < 0.95) ++partial;
+    }
+    EXPECT_NEAR(covered, edge - x0, 0.1) << "shift " << shift << " px";
+  }
+  EXPECT_GE(partial, 2);  // intermediate values exist (no hard, aliased edge)
+}
+
+}  // namespace
+}  // namespace balance::ui
+
+namespace balance::ui {
+namespace {
+
+TEST(OsMesaSurface, CaptureEqualsGlReadPixels) {
+  const auto plant = sim::makePlant(sim::PlantKind::ReactionWheel);
+  const Scene scene(*plant, kW, kH);
+  const Image a = offscreen().render(scene, state(*plant, {0.1, 0.5}));
+  const Image b = offscreen().renderer().readPixels(kW, kH);
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  EXPECT_TRUE(a.rgba == b.rgba);
 }
 
 }  // namespace

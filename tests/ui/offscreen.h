@@ -19,7 +19,7 @@ class Offscreen {
     surface_.makeCurrent();
     renderer_.render(list, view);
     surface_.present();
-    return renderer_.readPixels(surface_.width(), surface_.height());
+    return surface_.capture();
   }
   ui::Image render(const ui::Scene& scene, const sim::State& s, const ui::SceneOverlay& o = {}) {
     ui::DrawList list;
@@ -27,6 +27,7 @@ class Offscreen {
     return render(list, scene.view());
   }
   ui::GlRenderer& renderer() { return renderer_; }
+  ui::OsMesaSurface& surface() { return surface_; }
 
  private:
   ui::OsMesaSurface surface_;

@@ -2,9 +2,10 @@
 // Stage two of rendering: one OpenGL 3.3 core renderer for a draw list, used unchanged by
 // the SDL window and the OSMesa buffer.
 //
-// Anti-aliasing: the scene is drawn into a multisampled framebuffer (kMsaaSamples, or what
-// the driver offers) and resolved into the surface's framebuffer with glBlitFramebuffer;
-// text is anti-aliased by the font rasterizer. Blending keeps the destination's alpha at 1
+// Anti-aliasing: geometric, by the tessellation's one-pixel alpha fringe (ui/tessellate.h);
+// text is anti-aliased by the font rasterizer. Multisampling can be added on top
+// (msaa_samples > 1: drawn into a multisampled framebuffer resolved by glBlitFramebuffer),
+// but costs ~20x the render time on llvmpipe, so it is off by default. Blending keeps the destination's alpha at 1
 // over the opaque background (the ImGui OpenGL2 trap of TOOLCHAIN.md does not arise).
 
 #include <cstdint>
@@ -19,13 +20,13 @@
 
 namespace balance::ui {
 
-inline constexpr int kMsaaSamples = 4;
+inline constexpr int kDefaultMsaaSamples = 0;
 
 class GlRenderer {
  public:
   // A GL 3.3 core context must be current. Throws std::runtime_error on a missing function,
   // a shader that does not compile, or an unreadable font.
-  explicit GlRenderer(GetProcAddressFn proc, int msaa_samples = kMsaaSamples);
+  explicit GlRenderer(GetProcAddressFn proc, int msaa_samples = kDefaultMsaaSamples);
   ~GlRenderer();
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;
