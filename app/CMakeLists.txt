@@ -11,6 +11,10 @@ add_library(balance_app STATIC
   cmd_simulate.cpp
   size_option.cpp
   trial_options.cpp
+  realtime/clock.cpp
+  realtime/frame_pacer.cpp
+  realtime/frame_stats.cpp
+  realtime/step_scheduler.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_app PUBLIC balance_sim balance_data CLI11::CLI11 nlohmann_json::nlohmann_json)
