@@ -20,6 +20,14 @@ add_library(balance_ui STATIC
   tessellate.cpp
   view.cpp
   gl/gl_api.cpp
+  input/axis_calibration.cpp
+  input/event_clock.cpp
+  input/event_pump.cpp
+  input/gamepad_input.cpp
+  input/input_device.cpp
+  input/input_timeline.cpp
+  input/keyboard_input.cpp
+  input/mouse_input.cpp
   gl/gl_renderer.cpp
   scenes/plant_scenes.cpp
   scenes/reaction_wheel_scene.cpp

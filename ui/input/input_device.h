@@ -1,0 +1,44 @@
+#pragma once
+// The subject's input device behind one interface: mouse, joystick/gamepad, keyboard.
+// Each turns SDL events (their timestamps already on the steady_clock line) into samples of
+// the normalized input u in [-1, 1] on an InputTimeline, and reports losing and regaining
+// its hardware (device_lost / device_back).
+
+#include <SDL.h>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ui/input/input_timeline.h"
+
+namespace balance::ui {
+
+enum class DeviceState { Waiting, Connected, Lost };  // Waiting: none plugged in yet
+
+struct DeviceEvent {
+  enum class Kind { Lost, Back, Connected };
+  Kind kind;
+  std::int64_t t_ns = 0;
+  std::string detail;  // device name
+};
+
+std::string_view deviceEventName(DeviceEvent::Kind k);  // "device_lost", "device_back", ...
+std::string_view deviceStateName(DeviceState s);        // "waiting", "connected", "lost"
+
+class InputDevice {
+ public:
+  virtual ~InputDevice() = default;
+  virtual std::string_view kind() const = 0;  // "mouse", "joystick", "keyboard"
+  virtual std::string name() const = 0;       // as the system names it
+  virtual std::string id() const = 0;         // stable identifier (GUID), may be empty
+  virtual DeviceState state() const = 0;
+  // One event; samples go to `out`, state changes to `events`.
+  virtual void handle(const SDL_Event& e, std::int64_t t_ns, InputTimeline& out,
+                      std::vector<DeviceEvent>& events) = 0;
+  // The value of the latest sample this device produced.
+  virtual double value() const = 0;
+};
+
+}  // namespace balance::ui
