@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   addSimulateCommand(app, exit_code);
 #ifdef BALANCE_HAVE_UI
   addRenderCommand(app, exit_code);
+  addWindowCommand(app, exit_code);
 #endif
 
   const auto command = [&] {

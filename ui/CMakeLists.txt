@@ -11,12 +11,15 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 target_link_libraries(PkgConfig::IMGUI INTERFACE SDL2::SDL2 ${CMAKE_DL_LIBS})
 
 add_library(balance_ui STATIC
+  console.cpp
   draw_list.cpp
   font_atlas.cpp
+  latency_check.cpp
   osmesa_surface.cpp
   png_io.cpp
   png_queue.cpp
   scene.cpp
+  sdl_window.cpp
   tessellate.cpp
   view.cpp
   gl/gl_api.cpp
@@ -29,6 +32,11 @@ add_library(balance_ui STATIC
   input/keyboard_input.cpp
   input/mouse_input.cpp
   gl/gl_renderer.cpp
+  panels/device_panel.cpp
+  panels/frame_timing_panel.cpp
+  panels/live_plot_panel.cpp
+  panels/live_series.cpp
+  panels/trial_control_panel.cpp
   scenes/plant_scenes.cpp
   scenes/reaction_wheel_scene.cpp
   scenes/see_saw_scene.cpp
@@ -39,3 +47,11 @@ target_link_libraries(balance_ui PUBLIC balance_sim balance_protocols PkgConfig:
                       Threads::Threads
                       PRIVATE PkgConfig::OSMESA PNG::PNG)
 balance_warnings(balance_ui)
+
+# ImGui's OpenGL3 backend, our build of it (third-party code: not held to our warning set).
+add_library(balance_imgui_gl3 STATIC third_party/imgui_opengl3_backend.cpp)
+target_include_directories(balance_imgui_gl3 PRIVATE ${PROJECT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}
+                           ${IMGUI_INCLUDEDIR}/backends
+                           ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
+target_link_libraries(balance_imgui_gl3 PUBLIC PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+target_link_libraries(balance_ui PRIVATE balance_imgui_gl3)

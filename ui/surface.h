@@ -3,7 +3,7 @@
 // (one .cpp each: ui/osmesa_surface.cpp, ui/sdl_window.cpp). Both give a GL 3.3 core
 // context and the getProcAddress that loads its functions.
 
-#include "ui/gl/gl_api.h"
+#include "ui/gl/gl_proc.h"
 
 namespace balance::ui {
 

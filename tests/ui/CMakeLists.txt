@@ -9,3 +9,5 @@ balance_test(ui_render_cli_test SOURCES render_cli_test.cpp LIBS balance_ui nloh
 target_compile_definitions(ui_render_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
 add_dependencies(ui_render_cli_test balancelab)
 balance_test(ui_input_test SOURCES input_test.cpp gamepad_test.cpp LIBS balance_ui)
+find_package(X11 REQUIRED)
+balance_test(ui_window_test SOURCES window_app_test.cpp x11_screen.cpp LIBS balance_app X11::X11 X11::Xtst)

@@ -5,10 +5,9 @@
 
 #include <GL/glcorearb.h>
 
-namespace balance::ui {
+#include "ui/gl/gl_proc.h"
 
-using GlProc = void (*)();
-using GetProcAddressFn = GlProc (*)(const char* name);
+namespace balance::ui {
 
 #define BALANCE_GL_FUNCTIONS(X)                                                     \
   X(PFNGLGETSTRINGPROC, GetString)                                                  \

@@ -26,6 +26,7 @@ class InputTimeline {
   void prune(std::int64_t t_ns);
 
   double latest() const { return samples_.empty() ? initial_ : samples_.back().u; }
+  const std::deque<InputSample>& samples() const { return samples_; }
   std::size_t size() const { return samples_.size(); }
 
  private:

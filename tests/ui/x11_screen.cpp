@@ -1,0 +1,53 @@
+#include "tests/ui/x11_screen.h"
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <X11/extensions/XTest.h>
+
+#include <stdexcept>
+
+namespace balance::testing {
+
+namespace {
+
+struct Connection {
+  Connection() : d(XOpenDisplay(nullptr)) {
+    if (d == nullptr) throw std::runtime_error("cannot open the X display");
+  }
+  ~Connection() { XCloseDisplay(d); }
+  Display* d;
+};
+
+}  // namespace
+
+XShot grabScreen(int x, int y, int w, int h) {
+  Connection c;
+  XImage* img = XGetImage(c.d, DefaultRootWindow(c.d), x, y, static_cast<unsigned>(w),
+                          static_cast<unsigned>(h), AllPlanes, ZPixmap);
+  if (img == nullptr) throw std::runtime_error("XGetImage failed");
+  XShot s;
+  s.w = w;
+  s.h = h;
+  s.rgb.reserve(std::size_t(w) * h);
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      s.rgb.push_back(static_cast<std::uint32_t>(XGetPixel(img, i, j)) & 0xFFFFFFu);
+    }
+  }
+  XDestroyImage(img);
+  return s;
+}
+
+void fakeMotion(int x, int y) {
+  Connection c;
+  XTestFakeMotionEvent(c.d, -1, x, y, 0);
+  XSync(c.d, False);
+}
+
+void fakeButton(bool down) {
+  Connection c;
+  XTestFakeButtonEvent(c.d, 1, down ? True : False, 0);
+  XSync(c.d, False);
+}
+
+}  // namespace balance::testing

@@ -1,0 +1,68 @@
+#pragma once
+// What the experimenter console shows (filled by the app every frame) and what its controls
+// ask for. Plain data: the panels (ui/panels/*.cpp) draw it; ui/ never sees the app's loop.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ui/panels/live_series.h"
+
+namespace balance::ui {
+
+struct TrialView {
+  std::string plant;        // "ball-beam", ...
+  std::string actuation;
+  std::string input_source; // "model", "joystick", ...
+  double sim_time_s = 0;
+  double visual_delay_s = 0;
+  std::string status;       // "running", "paused", "fell: ball left the beam", ...
+  bool paused = false;
+  bool can_resume = false;  // false while the device is lost or after a fall
+};
+
+struct DeviceView {
+  std::string kind;         // "joystick", "mouse", "keyboard", "model"
+  std::string name;
+  std::string id;
+  std::string state;        // "connected", "lost", "waiting"
+  double input = 0;         // current normalized input u
+  std::vector<std::string> log;  // recent device events, newest last
+};
+
+struct TimingView {
+  std::int64_t frames = 0;
+  std::int64_t dropped = 0;      // intervals > 1.5 periods
+  double period_ms = 0;          // the target frame period
+  bool vsync = false;            // false: the loop paces frames itself
+  double last_interval_ms = 0;
+  double cpu_p50_ms = 0, cpu_p99_ms = 0;  // loop CPU per frame, recent frames
+  double lead_ms = 0;            // frame start to presentation (predicted)
+  int resyncs = 0;               // physics re-synchronisations after stalls
+  std::span<const float> recent_intervals_ms;
+};
+
+struct ConsoleModel {
+  TrialView trial;
+  DeviceView device;
+  TimingView timing;
+  const LiveSeries* series = nullptr;  // displayed state, input, mv
+};
+
+struct ConsoleActions {
+  bool pause = false;
+  bool resume = false;
+  bool restart = false;
+  bool quit = false;
+};
+
+// A control's rectangle on screen (px, window coordinates), recorded each frame so tests can
+// click it.
+struct ControlRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float cx() const { return 0.5f * (x0 + x1); }
+  float cy() const { return 0.5f * (y0 + y1); }
+};
+
+}  // namespace balance::ui
