@@ -28,4 +28,7 @@ endif()
 
 add_executable(balancelab main.cpp)
 target_link_libraries(balancelab PRIVATE balance_app)
+if(BALANCE_BUILD_UI AND BALANCE_SANITIZE)
+  target_link_libraries(balancelab PRIVATE balance_lsan_suppressions)
+endif()
 balance_warnings(balancelab)

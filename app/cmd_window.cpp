@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdlib>
 #include <array>
 #include <iostream>
 #include <memory>
@@ -110,9 +111,12 @@ int runWindow(const WindowArgs& a) {
     j["interval_ms"] = distributionJson(s.interval_ms);
     j["cpu_ms"] = distributionJson(s.cpu_ms);
     j["cpu_fraction_of_period_p50"] = s.cpu_ms.p50 / (s.period_s * 1e3);
+    j["core_cpu_ms"] = distributionJson(s.core_cpu_ms);
+    j["delay_shortfall_ms"] = distributionJson(distribution(app->delayShortfallsMs()));
+    double load[3] = {0, 0, 0};
+    if (getloadavg(load, 3) == 3) j["load_average_1min"] = load[0];
     j["physics_steps"] = app->simulation().stepIndex();
     j["physics_resyncs"] = app->scheduler().resyncs();
-    j["max_delay_shortfall_ms"] = app->maxDelayShortfallS() * 1e3;
     std::cout << j.dump(2) << '\n';
   }
   return 0;

@@ -323,6 +323,8 @@ bool WindowApp::frame() {
                                             });
   if (pumped.quit) quit_ = true;
   handleDeviceEvents(start);
+  // Before the physics prunes the timeline: every event of this frame is seen.
+  if (latency_) latency_->update(timeline_);
 
   // 2. Physics up to now.
   const std::int64_t before = sim_->stepIndex();
@@ -337,16 +339,16 @@ bool WindowApp::frame() {
   const double t_read = std::min(t_present, sim_->time() + tau_v);  // no state from the future
   rep.shown_state_t = t_read - tau_v;
   if (!scheduler_.paused()) {
-    max_shortfall_s_ = std::max(max_shortfall_s_, rep.wanted_state_t - rep.shown_state_t);
+    const double shortfall = rep.wanted_state_t - rep.shown_state_t;
+    max_shortfall_s_ = std::max(max_shortfall_s_, shortfall);
+    shortfalls_ms_.push_back(static_cast<float>(shortfall * 1e3));
   }
   ui::SceneOverlay overlay;
   overlay.target = opt_.target;
   if (trial_over_) overlay.message = status_;
   scene_->build(sim_->displayedAt(t_read), overlay, list_);
-  if (latency_) {
-    latency_->update(timeline_);
-    latency_->draw(scene_->view(), list_);
-  }
+  if (latency_) latency_->draw(scene_->view(), list_);
+  const std::int64_t core_cpu = threadCpuNs() - cpu0;
   window_->makeCurrent();
   renderer_->render(list_, scene_->view());
   if (console_) {
@@ -367,7 +369,7 @@ bool WindowApp::frame() {
   const std::int64_t cpu = threadCpuNs() - cpu0;
   const double lead = static_cast<double>(presented - start);
   lead_ns_ = stats_.frames() == 0 ? lead : lead_ns_ + kPresentLeadSmoothing * (lead - lead_ns_);
-  const FrameTiming ft = stats_.add(presented, cpu);
+  const FrameTiming ft = stats_.add(presented, cpu, core_cpu);
   if (latency_) latency_->presented(presented);
   rep.index = ft.index;
   rep.dropped = ft.dropped;

@@ -92,6 +92,8 @@ class WindowApp {
   // Largest shortfall so far of the state shown behind the state wanted (s): nonzero only
   // when the visual delay is shorter than the frame's lead (the future is not known).
   double maxDelayShortfallS() const { return max_shortfall_s_; }
+  // Per running frame: how far the state shown was behind the state wanted (ms).
+  const std::vector<float>& delayShortfallsMs() const { return shortfalls_ms_; }
 
   // The next frame is read back before it is presented (glReadPixels of the back buffer).
   void captureNextFrame() { capture_ = true; }
@@ -134,6 +136,7 @@ class WindowApp {
   double lead_ns_ = 0;  // smoothed frame start -> presentation
   double last_input_ = 0;  // u of the newest physics step
   double max_shortfall_s_ = 0;
+  std::vector<float> shortfalls_ms_;
   std::string status_;
   FrameReport last_;
   bool capture_ = false;

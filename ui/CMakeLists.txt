@@ -55,3 +55,7 @@ target_include_directories(balance_imgui_gl3 PRIVATE ${PROJECT_SOURCE_DIR} ${IMG
                            ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
 target_link_libraries(balance_imgui_gl3 PUBLIC PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 target_link_libraries(balance_ui PRIVATE balance_imgui_gl3)
+
+# Sanitizer builds: executables that use ui/ link these suppressions directly (an object
+# library's objects reach only the targets that link it directly).
+add_library(balance_lsan_suppressions OBJECT lsan_suppressions.cpp)

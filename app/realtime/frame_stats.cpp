@@ -8,7 +8,7 @@ namespace balance::app {
 
 FrameStats::FrameStats(double period_s) : period_s_(period_s) {}
 
-FrameTiming FrameStats::add(std::int64_t present_ns, std::int64_t cpu_ns) {
+FrameTiming FrameStats::add(std::int64_t present_ns, std::int64_t cpu_ns, std::int64_t core_cpu_ns) {
   FrameTiming f;
   f.index = frames_;
   if (frames_ > 0) {
@@ -18,6 +18,7 @@ FrameTiming FrameStats::add(std::int64_t present_ns, std::int64_t cpu_ns) {
     if (f.dropped) ++dropped_;
   }
   cpu_.push_back(static_cast<float>(static_cast<double>(cpu_ns) * 1e-6));
+  core_cpu_.push_back(static_cast<float>(static_cast<double>(core_cpu_ns) * 1e-6));
   last_present_ = present_ns;
   ++frames_;
   return f;
@@ -48,6 +49,7 @@ FrameSummary FrameStats::summary() const {
   s.period_s = period_s_;
   s.interval_ms = distribution(intervals_);
   s.cpu_ms = distribution(cpu_);
+  s.core_cpu_ms = distribution(core_cpu_);
   return s;
 }
 

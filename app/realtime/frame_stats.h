@@ -25,15 +25,17 @@ struct FrameSummary {
   std::int64_t dropped = 0;
   double period_s = 0;
   Distribution interval_ms;
-  Distribution cpu_ms;
+  Distribution cpu_ms;       // the loop's thread, the whole frame's work
+  Distribution core_cpu_ms;  // of which input + physics + draw list (before any GL call)
 };
 
 class FrameStats {
  public:
   explicit FrameStats(double period_s);
 
-  // One presented frame: its presentation time (ns) and the loop's CPU time for it (ns).
-  FrameTiming add(std::int64_t present_ns, std::int64_t cpu_ns);
+  // One presented frame: its presentation time (ns), the loop's CPU time for it (ns), and
+  // the part of it spent before rendering (input, physics, draw list; ns).
+  FrameTiming add(std::int64_t present_ns, std::int64_t cpu_ns, std::int64_t core_cpu_ns = 0);
 
   std::int64_t frames() const { return frames_; }
   std::int64_t dropped() const { return dropped_; }
@@ -49,6 +51,7 @@ class FrameStats {
   std::int64_t last_present_ = 0;
   std::vector<float> intervals_;  // ms
   std::vector<float> cpu_;        // ms
+  std::vector<float> core_cpu_;   // ms
 };
 
 Distribution distribution(std::vector<float> values);

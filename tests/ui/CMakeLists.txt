@@ -1,5 +1,6 @@
 # ui/ tests. Off-screen ones use OSMesa; windowed ones start their own Xvfb (xvfb_server.h).
-balance_test(ui_scene_test SOURCES scene_test.cpp tessellate_test.cpp LIBS balance_ui)
+balance_test(ui_scene_test SOURCES scene_test.cpp tessellate_test.cpp latency_check_test.cpp
+             LIBS balance_ui)
 balance_test(ui_golden_test SOURCES golden_test.cpp LIBS balance_ui)
 target_compile_definitions(ui_golden_test PRIVATE
   BALANCE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
@@ -11,3 +12,9 @@ add_dependencies(ui_render_cli_test balancelab)
 balance_test(ui_input_test SOURCES input_test.cpp gamepad_test.cpp LIBS balance_ui)
 find_package(X11 REQUIRED)
 balance_test(ui_window_test SOURCES window_app_test.cpp x11_screen.cpp LIBS balance_app X11::X11 X11::Xtst)
+
+if(BALANCE_SANITIZE)
+  foreach(t ui_scene_test ui_golden_test ui_delay_test ui_render_cli_test ui_input_test ui_window_test)
+    target_link_libraries(${t} PRIVATE balance_lsan_suppressions)
+  endforeach()
+endif()

@@ -10,7 +10,7 @@ namespace balance::ui {
 
 void drawFrameTimingPanel(const TimingView& t) {
   ImGui::SetNextWindowPos(ImVec2(10, 330), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
   ImGui::Begin("Frame timing");
   ImGui::Text("period %.2f ms, %s", t.period_ms, t.vsync ? "vsync" : "no vsync: paced by the app");
   ImGui::Text("frames %lld, dropped %lld (> 1.5 periods)", static_cast<long long>(t.frames),
