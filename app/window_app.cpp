@@ -16,8 +16,8 @@ namespace balance::app {
 
 namespace {
 
-constexpr Uint32 kSdlSystems = SDL_INIT_VIDEO | SDL_INIT_GAMECONTROLLER | SDL_INIT_JOYSTICK |
-                               SDL_INIT_EVENTS;
+// Video is started (and refused without a display) by ui::SdlWindow itself.
+constexpr Uint32 kSdlSystems = SDL_INIT_GAMECONTROLLER | SDL_INIT_JOYSTICK | SDL_INIT_EVENTS;
 constexpr std::size_t kRecentFrames = 240;  // frames the console's timing panel summarises
 constexpr std::size_t kDeviceLogLines = 6;
 

@@ -1,5 +1,6 @@
 #include "ui/sdl_window.h"
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace balance::ui {
@@ -15,10 +16,26 @@ GlProc sdlProc(const char* name) { return reinterpret_cast<GlProc>(SDL_GL_GetPro
 }  // namespace
 
 SdlWindow::SdlWindow(const WindowConfig& c) {
-  if (SDL_WasInit(SDL_INIT_VIDEO) == 0 && SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
+  const bool driver_chosen = std::getenv("SDL_VIDEODRIVER") != nullptr;
+  if (!driver_chosen && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
+    // No X or Wayland session: only the console's direct rendering (KMS/DRM) can show a
+    // window; probing the others would print their own complaints.
+    SDL_SetHint(SDL_HINT_VIDEODRIVER, "kmsdrm");
+  }
+  if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {  // reference-counted; quit in the destructor
     fail("cannot open a window (no display? set DISPLAY, or use `balancelab render`)");
   }
+  // Without a display SDL 2.26 falls back to its invisible "offscreen" driver: a window
+  // nobody can see is an error unless that was asked for (SDL_VIDEODRIVER=offscreen).
+  const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
+  if ((driver == "offscreen" || driver == "dummy") && !driver_chosen) {
+    SDL_QuitSubSystem(SDL_INIT_VIDEO);
+    throw std::runtime_error("cannot open a window: no display found (set DISPLAY; "
+                             "SDL_VIDEODRIVER=offscreen runs invisibly on purpose; "
+                             "`balancelab render` needs no display)");
+  }
   if (c.display < 0 || c.display >= SDL_GetNumVideoDisplays()) {
+    SDL_QuitSubSystem(SDL_INIT_VIDEO);
     throw std::runtime_error("display " + std::to_string(c.display) + " does not exist (" +
                              std::to_string(SDL_GetNumVideoDisplays()) + " found)");
   }
@@ -32,11 +49,17 @@ SdlWindow::SdlWindow(const WindowConfig& c) {
   if (c.fullscreen) flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
   window_ = SDL_CreateWindow(c.title.c_str(), SDL_WINDOWPOS_CENTERED_DISPLAY(c.display),
                              SDL_WINDOWPOS_CENTERED_DISPLAY(c.display), c.width, c.height, flags);
-  if (window_ == nullptr) fail("cannot create the window");
+  if (window_ == nullptr) {
+    const std::string why = SDL_GetError();
+    SDL_QuitSubSystem(SDL_INIT_VIDEO);
+    throw std::runtime_error("cannot create the window: " + why);
+  }
   gl_ = SDL_GL_CreateContext(window_);
   if (gl_ == nullptr) {
     SDL_DestroyWindow(window_);
-    fail("cannot create a GL 3.3 core context");
+    const std::string why = SDL_GetError();
+    SDL_QuitSubSystem(SDL_INIT_VIDEO);
+    throw std::runtime_error("cannot create a GL 3.3 core context: " + why);
   }
   makeCurrent();
   vsync_ = c.vsync && SDL_GL_SetSwapInterval(1) == 0;
@@ -51,6 +74,7 @@ SdlWindow::SdlWindow(const WindowConfig& c) {
 SdlWindow::~SdlWindow() {
   if (gl_ != nullptr) SDL_GL_DeleteContext(gl_);
   if (window_ != nullptr) SDL_DestroyWindow(window_);
+  SDL_QuitSubSystem(SDL_INIT_VIDEO);
 }
 
 int SdlWindow::width() const {

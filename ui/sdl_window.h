@@ -25,7 +25,8 @@ struct WindowConfig {
 class SdlWindow final : public Surface {
  public:
   // Initialises SDL's video subsystem if needed. Throws std::runtime_error with SDL's reason
-  // (no display, no GL 3.3 core, bad display index).
+  // (no display, no GL 3.3 core, bad display index). SDL's invisible fallback drivers
+  // (offscreen, dummy) are refused unless SDL_VIDEODRIVER names them.
   explicit SdlWindow(const WindowConfig& config);
   ~SdlWindow() override;
   SdlWindow(const SdlWindow&) = delete;
