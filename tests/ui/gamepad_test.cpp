@@ -45,7 +45,7 @@ class VirtualJoystick : public ::testing::Test {
   }
   // Virtual axis 0 is the controller's leftx in SDL's mapping for virtual controllers.
   void setAxis(Sint16 v, int axis = 0) { ASSERT_EQ(SDL_JoystickSetVirtualAxis(joy_, axis, v), 0); }
-  PumpResult pump(GamepadInput& g) { return pump_.drain(nowNs(), &g, timeline_, events_); }
+  PumpResult pump(GamepadInput& g) { return pump_.drain(&g, timeline_, events_); }
 
   SDL_Joystick* joy_ = nullptr;
   int index_ = -1;

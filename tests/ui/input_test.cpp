@@ -40,28 +40,28 @@ TEST(InputTimeline, OutOfOrderEventDoesNotRewriteThePast) {
   EXPECT_EQ(tl.valueAt(10 * kMs), -1.0);
 }
 
-TEST(EventClock, StampsMapToTheEndOfTheirMillisecond) {
-  EventClock c;
-  // SDL's ticks started at steady 1'000'000'400'000 ns (0.4 ms into a millisecond of ours):
-  // readings see ticks truncated, so steady - ticks varies in [start, start + 1 ms).
+TEST(EventClock, EventsArePlacedNoEarlierThanTheyCanHaveHappened) {
+  // SDL's ticks are within 1 ms either side of the elapsed time since its tick 0 (at steady
+  // `start`); the readings below include both extremes.
   const std::int64_t start = 1'000'000'400'000;
-  for (std::int64_t t : {start + 5'300'000, start + 6'999'999, start + 8'000'001}) {
-    c.calibrate(t, static_cast<std::uint64_t>((t - start) / kMs));
-  }
-  // The smallest difference seen is 1 ns above the true start.
+  EventClock c;
+  c.calibrate(start + 5'300'000, 5);  // floor
+  c.calibrate(start + 6'999'999, 7);  // rounded up: 1 ms ahead
+  c.calibrate(start + 8'000'001, 8);
+  // An event stamped 8 happened before start + 9 ms (ticks can lag the truth by < 1 ms),
+  // and the clock may be 1 ms early in its offset: placed at offset + 10 ms.
   const std::int64_t at = c.toSteady(8);
-  EXPECT_EQ(at, start + 1 + 9 * kMs);
-  // An event stamped 8 ms happened in [start + 8 ms, start + 9 ms): never placed earlier.
+  EXPECT_EQ(at, start - 1 + 10 * kMs);
   EXPECT_GE(at, start + 9 * kMs);
-  EXPECT_LE(at - (start + 8 * kMs), kMs + 1);
+  EXPECT_LE(at - (start + 9 * kMs), kMs);
 }
 
 TEST(EventClock, UnwrapsThe32BitStamps) {
   EventClock c;
   const std::uint64_t ticks = (1ULL << 32) + 50;  // 49.7 days after SDL_Init
   c.calibrate(static_cast<std::int64_t>(ticks) * kMs, ticks);
-  EXPECT_EQ(c.toSteady(40), static_cast<std::int64_t>((1ULL << 32) + 41) * kMs);
-  EXPECT_EQ(c.toSteady(0xFFFFFFF0u), static_cast<std::int64_t>(0xFFFFFFF0ULL + 1) * kMs);
+  EXPECT_EQ(c.toSteady(40), static_cast<std::int64_t>((1ULL << 32) + 42) * kMs);
+  EXPECT_EQ(c.toSteady(0xFFFFFFF0u), static_cast<std::int64_t>(0xFFFFFFF0ULL + 2) * kMs);
 }
 
 TEST(AxisCalibration, CentreRangeDeadZoneInversion) {
@@ -159,6 +159,24 @@ TEST(KeyboardInput, ArrowsHoldPlusMinusLevel) {
   k.handle(key(true, SDLK_LEFT, true), 4 * kMs, tl, ev);  // repeat: ignored
   k.handle(key(true, SDLK_SPACE), 5 * kMs, tl, ev);      // not an input key
   EXPECT_EQ(tl.size(), n);
+}
+
+}  // namespace
+}  // namespace balance::ui
+
+namespace balance::ui {
+namespace {
+
+TEST(EventClock, ADelayBetweenTheTwoReadsNeverMakesEventsEarly) {
+  // Readings are taken SDL first, steady second: a reader preempted in between sees a
+  // larger steady - ticks, which the minimum ignores.
+  const std::int64_t start = 7'000'000'000;  // SDL's tick 0 on the steady clock
+  EventClock c;
+  c.calibrate(start + 10 * kMs + 200'000, 10);       // prompt reading, 0.2 ms into tick 10
+  c.calibrate(start + 20 * kMs + 3'000'000, 17);     // preempted for 3 ms after reading tick 17
+  // An event stamped 20 ms happened before start + 21 ms.
+  EXPECT_GE(c.toSteady(20), start + 21 * kMs);
+  EXPECT_LE(c.toSteady(20), start + 22 * kMs + 200'000);
 }
 
 }  // namespace

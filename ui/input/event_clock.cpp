@@ -1,6 +1,9 @@
 #include "ui/input/event_clock.h"
 
+#include <SDL.h>
+
 #include <algorithm>
+#include <chrono>
 
 namespace balance::ui {
 
@@ -13,11 +16,20 @@ void EventClock::calibrate(std::int64_t steady_ns, std::uint64_t sdl_ticks_ms) {
   last_ticks_ = sdl_ticks_ms;
 }
 
+void EventClock::calibrateNow() {
+  const std::uint64_t ticks = SDL_GetTicks64();
+  const std::int64_t steady = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::steady_clock::now().time_since_epoch())
+                                  .count();
+  calibrate(steady, ticks);
+}
+
 std::int64_t EventClock::toSteady(std::uint32_t stamp_ms) const {
   // The 64-bit tick count of the stamp: the latest value <= last_ticks_ with these low bits.
   const auto back = static_cast<std::uint32_t>(static_cast<std::uint32_t>(last_ticks_) - stamp_ms);
   const std::uint64_t ticks = last_ticks_ >= back ? last_ticks_ - back : stamp_ms;
-  return offset_ + static_cast<std::int64_t>(ticks + 1) * 1'000'000;
+  // offset_ >= true offset - 1 ms and true time < true offset + (stamp + 1) ms.
+  return offset_ + static_cast<std::int64_t>(ticks + 2) * 1'000'000;
 }
 
 }  // namespace balance::ui

@@ -1,17 +1,26 @@
 #include "ui/input/event_pump.h"
 
+#include <algorithm>
+#include <chrono>
+
 namespace balance::ui {
 
-PumpResult EventPump::drain(std::int64_t now_ns, InputDevice* device, InputTimeline& timeline,
+PumpResult EventPump::drain(InputDevice* device, InputTimeline& timeline,
                             std::vector<DeviceEvent>& device_events,
                             const std::function<void(const SDL_Event&)>& also) {
-  clock_.calibrate(now_ns, SDL_GetTicks64());
+  clock_.calibrateNow();
   SDL_PumpEvents();
-  PumpResult r;
+  batch_.clear();
   SDL_Event e;
-  while (SDL_PeepEvents(&e, 1, SDL_GETEVENT, SDL_FIRSTEVENT, SDL_LASTEVENT) > 0) {
+  while (SDL_PeepEvents(&e, 1, SDL_GETEVENT, SDL_FIRSTEVENT, SDL_LASTEVENT) > 0) batch_.push_back(e);
+  const std::int64_t drained = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::steady_clock::now().time_since_epoch())
+                                   .count();
+  PumpResult r;
+  for (const SDL_Event& ev : batch_) {
+    e = ev;
     ++r.events;
-    const std::int64_t t = clock_.toSteady(e.common.timestamp);
+    const std::int64_t t = std::min(clock_.toSteady(e.common.timestamp), drained);
     if (device != nullptr) device->handle(e, t, timeline, device_events);
     if (also) also(e);
     if (e.type == SDL_QUIT ||

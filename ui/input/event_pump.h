@@ -1,6 +1,8 @@
 #pragma once
-// Drains SDL's event queue once per frame: every event gets its steady_clock time
-// (ui/input/event_clock.h) and goes to the input device and to the console (ImGui).
+// Drains SDL's event queue once per frame: every event gets its steady_clock time (the
+// earlier of its timestamp's upper bound, ui/input/event_clock.h, and the moment the queue
+// was emptied: an event in the queue happened before then) and goes to the input device
+// and to the console (ImGui).
 
 #include <SDL.h>
 
@@ -21,14 +23,15 @@ struct PumpResult {
 
 class EventPump {
  public:
-  // Pumps and drains everything queued. `now_ns` is steady_clock now (read just before).
-  PumpResult drain(std::int64_t now_ns, InputDevice* device, InputTimeline& timeline,
+  // Pumps and drains everything queued.
+  PumpResult drain(InputDevice* device, InputTimeline& timeline,
                    std::vector<DeviceEvent>& device_events,
                    const std::function<void(const SDL_Event&)>& also = {});
   const EventClock& clock() const { return clock_; }
 
  private:
   EventClock clock_;
+  std::vector<SDL_Event> batch_;
 };
 
 }  // namespace balance::ui
