@@ -209,7 +209,7 @@ void WindowApp::pause() {
 
 void WindowApp::resume() {
   if (trial_over_ || device_lost_ || !scheduler_.paused()) return;
-  scheduler_.resume(steadyNowNs());
+  scheduler_.resume(steadyNowNs(), sim_->stepIndex());
   status_ = "running";
   event("resume");
 }
@@ -317,7 +317,7 @@ bool WindowApp::frame() {
   FrameReport rep;
 
   // 1. Input.
-  const ui::PumpResult pumped = pump_.drain(start, device_.get(), timeline_, device_events_,
+  const ui::PumpResult pumped = pump_.drain(device_.get(), timeline_, device_events_,
                                             [this](const SDL_Event& e) {
                                               if (console_) console_->handleEvent(e);
                                             });
@@ -336,6 +336,8 @@ bool WindowApp::frame() {
   const double tau_v = resolved_.spec.visual_delay;
   const double t_present = scheduler_.simTimeAt(predicted);
   rep.wanted_state_t = t_present - tau_v;
+  rep.predicted_present_s = static_cast<double>(predicted - trial_start_ns_) * 1e-9;
+  rep.predicted_present_t = t_present;
   const double t_read = std::min(t_present, sim_->time() + tau_v);  // no state from the future
   rep.shown_state_t = t_read - tau_v;
   if (!scheduler_.paused()) {

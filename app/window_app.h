@@ -58,6 +58,8 @@ struct FrameReport {
   int steps = 0;               // physics steps run this frame
   double shown_state_t = 0;    // s, sim time of the state shown
   double wanted_state_t = 0;   // s, (predicted present time - visual delay) in sim time
+  double predicted_present_s = 0;  // s since the trial's start (wall), before rendering
+  double predicted_present_t = 0;  // s, the same instant in sim time
   double present_s = 0;        // s since the trial's start (wall)
   bool dropped = false;
 };

@@ -11,6 +11,7 @@
 // Pausing stops the sim clock: wall time spent paused is added to the origin.
 
 #include <cstdint>
+#include <vector>
 
 namespace balance::app {
 
@@ -32,10 +33,12 @@ class StepScheduler {
   int due(std::int64_t now_ns, std::int64_t steps_done);
 
   void pause(std::int64_t now_ns);
-  void resume(std::int64_t now_ns);
+  // steps_done: the steps run so far (the next step is the first on the shifted clock).
+  void resume(std::int64_t now_ns, std::int64_t steps_done);
   bool paused() const { return paused_; }
 
-  // Wall time (ns) at which step k's input is sampled: origin + k dt.
+  // Wall time (ns) at which step k's input is sampled: origin + k dt, with the origin in
+  // force when step k ran (re-syncs and pauses move it for the steps after them).
   std::int64_t wallTimeOfStep(std::int64_t k) const;
   // Sim time (s) that corresponds to wall time now_ns (the clock the frames are shown on).
   double simTimeAt(std::int64_t now_ns) const;
@@ -48,6 +51,11 @@ class StepScheduler {
   double dt_;
   std::int64_t dt_ns_;  // dt in ns, rounded (1 kHz: exactly 1'000'000)
   std::int64_t origin_ns_ = 0;
+  struct Segment {
+    std::int64_t first_step;  // steps >= first_step use origin_ns
+    std::int64_t origin_ns;
+  };
+  std::vector<Segment> history_;  // earlier origins, oldest first (shifts are rare)
   std::int64_t paused_at_ = 0;
   bool paused_ = false;
   int resyncs_ = 0;

@@ -65,6 +65,11 @@ TEST(StepScheduler, ResyncsAfterAStallInsteadOfRacing) {
   // From then on the sim runs in step with the wall clock again.
   done += s.due(2'010 * kMs, done);
   EXPECT_EQ(done, 70);
+  // The steps run after the stall map to the newest wall times (the lost time is skipped);
+  // the ones before keep theirs.
+  EXPECT_EQ(s.wallTimeOfStep(9), 9 * kMs);
+  EXPECT_EQ(s.wallTimeOfStep(59), 2'000 * kMs - kMs);
+  EXPECT_LE(s.wallTimeOfStep(69), 2'010 * kMs);
 }
 
 TEST(StepScheduler, PausedWallTimeIsNotSimTime) {
@@ -76,10 +81,13 @@ TEST(StepScheduler, PausedWallTimeIsNotSimTime) {
   s.pause(100 * kMs);
   EXPECT_EQ(s.due(5'000 * kMs, done), 0);
   EXPECT_NEAR(s.simTimeAt(5'000 * kMs), 0.1, 1e-12);
-  s.resume(5'000 * kMs);
+  s.resume(5'000 * kMs, done);
   done += s.due(5'020 * kMs, done);
   EXPECT_EQ(done, 120);
   EXPECT_EQ(s.resyncs(), 0);
+  // Steps before the pause keep their wall times; those after are shifted by the pause.
+  EXPECT_EQ(s.wallTimeOfStep(99), 99 * kMs);
+  EXPECT_EQ(s.wallTimeOfStep(100), 5'000 * kMs);
 }
 
 TEST(FramePacer, AbsoluteScheduleDoesNotDrift) {
