@@ -6,6 +6,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/version.h"
+#include "data/database_error.h"
 #include "sim/spec_error.h"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,10 @@ int main(int argc, char** argv) {
   addRenderCommand(app, exit_code);
   addWindowCommand(app, exit_code);
 #endif
+  addExportCommand(app, exit_code);
+  addReplayCommand(app, exit_code);
+  addRunCommand(app, exit_code);
+  addCheckCommand(app, exit_code);
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();
@@ -43,6 +48,9 @@ int main(int argc, char** argv) {
   } catch (const balance::sim::SpecError& e) {
     std::cerr << command() << ": " << e.what() << '\n';
     return kExitUsage;
+  } catch (const balance::data::DatabaseError& e) {
+    std::cerr << command() << ": " << e.what() << '\n';
+    return kExitData;
   }
   if (app.get_subcommands().empty()) {
     std::cout << app.help();

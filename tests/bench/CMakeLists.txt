@@ -8,3 +8,13 @@ if(BALANCE_BUILD_UI)
   target_link_libraries(ui_bench PRIVATE balance_ui benchmark::benchmark)
   balance_warnings(ui_bench)
 endif()
+
+find_package(SQLite3 REQUIRED)
+add_executable(data_bench data_bench.cpp)
+target_link_libraries(data_bench PRIVATE balance_data SQLite::SQLite3 benchmark::benchmark)
+balance_warnings(data_bench)
+
+add_executable(session_bench session_bench.cpp)
+target_link_libraries(session_bench PRIVATE balance_protocols benchmark::benchmark)
+target_compile_definitions(session_bench PRIVATE BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+balance_warnings(session_bench)
