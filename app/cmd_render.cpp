@@ -1,10 +1,10 @@
 // balancelab render: PNG frames of a trial as the subject saw it, off-screen (OSMesa).
 //
-// Phase 1: the trial is described by the simulate options (app/trial_options.h) and played
-// by the model subject; `--db DB --trial ID` (a logged trial) follows when data/ has landed.
-// Frames are scheduled on sim time, t_i = from + i / fps, and frame i shows
-// Simulation::displayedAt(t_i): the plant's state at t_i - visual delay, i.e. exactly what
-// the subject's screen showed at t_i.
+// The trial is described by the simulate options (app/trial_options.h) and played by the
+// model subject, or it is a logged trial (`--db DB --trial ID`) re-simulated from the
+// database. Frames are scheduled on sim time (app/frame_renderer.h): frame i at
+// t_i = from + i / fps shows the plant's state at t_i - visual delay, exactly what the
+// subject's screen showed at t_i.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -13,17 +13,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/size_option.h"
+#include "app/frame_renderer.h"
 #include "app/trial_options.h"
+#include "data/trial_config_json.h"
+#include "data/trial_reader.h"
 #include "sim/simulation.h"
-#include "ui/gl/gl_renderer.h"
-#include "ui/image.h"
-#include "ui/osmesa_surface.h"
-#include "ui/png_queue.h"
 #include "ui/scene.h"
 
 namespace balance::app {
@@ -39,6 +39,9 @@ struct RenderArgs {
   std::string to;  // empty: the trial's end
   std::string target;
   std::string message;
+  std::string db;        // a logged trial: --db DB --trial ID
+  std::string trial_id;
+  bool trial_options_given = false;
   bool json = false;
 };
 
@@ -52,110 +55,133 @@ std::optional<ui::TargetZone> parseTarget(const std::string& text) {
   return z;
 }
 
+// What is rendered: a trial described by options (model subject), or a logged trial
+// re-simulated from the database (data/replay.h's drives: the model subject with the
+// logged seed, or the logged input u step by step).
+struct Source {
+  sim::TrialConfig config;
+  std::int64_t trial_id = 0;  // 0: from options
+  std::string outcome_logged;
+};
+
 int runRender(const RenderArgs& a) {
-  const sim::TrialConfig c = buildTrialConfig(a.trial);
+  const bool from_db = !a.db.empty() || !a.trial_id.empty();
+  if (from_db && (a.db.empty() || a.trial_id.empty())) {
+    throw UsageError(a.db.empty() ? "--db" : "--trial",
+                     "give both --db DB and --trial ID to render a logged trial");
+  }
+  if (from_db && a.trial_options_given) {
+    throw UsageError("--db", "a logged trial's physics comes from the database: drop the trial "
+                             "options (--plant, --model, --tau, ...)");
+  }
   const double fps = parseNumber(a.fps, "--fps");
   if (fps <= 0 || fps > 1000) throw UsageError("--fps", "must be in (0, 1000] frames per second");
   const PixelSize size = parsePixelSize(a.size, "--size");
   const double from = parseNumber(a.from, "--from");
   if (from < 0) throw UsageError("--from", "must be >= 0 s");
+
+  Source src;
+  std::unique_ptr<data::TrialReader> reader;
+  if (from_db) {
+    src.trial_id = static_cast<std::int64_t>(parseCount(a.trial_id, "--trial"));
+    reader = std::make_unique<data::TrialReader>(a.db);
+    const std::optional<data::TrialRecord> t = reader->trial(src.trial_id);
+    if (!t) {
+      throw UsageError("--trial", "no trial " + a.trial_id + " in " + a.db +
+                                      " (`balancelab export " + a.db + "` lists the trials)");
+    }
+    src.config = data::trialConfigFromJson(t->config_json);
+    src.outcome_logged = t->outcome.value_or(t->status);
+  } else {
+    src.config = buildTrialConfig(a.trial);
+  }
+  const sim::TrialConfig& c = src.config;
   const double to = a.to.empty() ? c.duration : parseNumber(a.to, "--to");
   if (to < from) throw UsageError("--to", "must not be before --from");
-  ui::SceneOverlay overlay;
-  overlay.target = parseTarget(a.target);
-  overlay.message = a.message;
-
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec || !fs::is_directory(a.out)) {
-    throw UsageError("--out", "cannot create the directory '" + a.out + "'");
-  }
+  FrameRendererOptions fo;
+  fo.size = size;
+  fo.fps = fps;
+  fo.from = from;
+  fo.to = std::min(to, c.duration);
+  fo.overlay.target = parseTarget(a.target);
+  fo.overlay.message = a.message;
 
   const sim::ResolvedTrial r = sim::resolve(c);
   sim::Simulation s(r.plant, r.spec);
-  std::unique_ptr<ui::OsMesaSurface> surface;
-  std::unique_ptr<ui::GlRenderer> renderer;
+  std::unique_ptr<FrameRenderer> frames;
   try {
-    surface = std::make_unique<ui::OsMesaSurface>(size.width, size.height);
-    renderer = std::make_unique<ui::GlRenderer>(surface->procAddress());
+    frames = std::make_unique<FrameRenderer>(s.plant(), c.visual_delay, a.out, fo);
+  } catch (const UsageError&) {
+    throw;
   } catch (const std::exception& e) {
     std::cerr << "balancelab render: cannot render off-screen: " << e.what() << '\n';
     return 1;
   }
-  const ui::Scene scene(s.plant(), size.width, size.height);
 
-  const std::string index_path = (fs::path(a.out) / "frames.csv").string();
-  std::FILE* index = std::fopen(index_path.c_str(), "w");
-  if (index == nullptr) throw UsageError("--out", "cannot write '" + index_path + "'");
-  std::fputs("frame,t_s,shown_state_t_s,file\n", index);
-
-  const double end = std::min(to, c.duration);
   const auto started = std::chrono::steady_clock::now();
-  double render_s = 0, wait_s = 0;  // rendering; waiting for the PNG worker
-  ui::PngQueue pngs;
-  std::int64_t frames = 0;
-  ui::DrawList list;
-  for (;; ++frames) {
-    const double t = from + static_cast<double>(frames) / fps;
-    if (t > end + 1e-9) break;
-    // Advance the physics until sim time t is in the history (or the plant has failed:
-    // the trial ends at the fall, so does the recording).
-    while (s.time() < t - 1e-12 && s.failure() == nullptr) s.stepModel();
-    if (s.failure() != nullptr && t > s.failureTime() + 1e-12) break;
-    const auto t0 = std::chrono::steady_clock::now();
-    scene.build(s.displayedAt(t), overlay, list);
-    renderer->render(list, scene.view());
-    surface->present();
-    ui::Image img = surface->capture();
-    const auto t1 = std::chrono::steady_clock::now();
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(frames));
-    try {
-      pngs.push((fs::path(a.out) / name).string(), std::move(img));
-    } catch (const std::exception& e) {
-      std::fclose(index);
-      std::cerr << "balancelab render: " << e.what() << '\n';
-      return 1;
-    }
-    const auto t2 = std::chrono::steady_clock::now();
-    render_s += std::chrono::duration<double>(t1 - t0).count();
-    wait_s += std::chrono::duration<double>(t2 - t1).count();
-    std::fprintf(index, "%lld,%.9g,%.9g,%s\n", static_cast<long long>(frames), t,
-                 t - c.visual_delay, name);
-  }
   try {
-    pngs.finish();
+    frames->renderDue(s);
+    if (from_db) {
+      // The logged trial step by step: the model subject again (its logged seed), or the
+      // logged input. A missing sample (queue overflow) ends the pictures there.
+      std::string gap;
+      reader->forEachSample(src.trial_id, [&](const data::StoredSample& x) {
+        if (!gap.empty() || s.stepIndex() > fo.to / c.dt + 1) return;
+        if (x.step != s.stepIndex() && !c.model_subject) {
+          gap = "the input of step " + std::to_string(s.stepIndex()) + " was not logged";
+          return;
+        }
+        while (s.stepIndex() <= x.step) {
+          if (c.model_subject) {
+            s.stepModel();
+          } else {
+            s.step(x.input);
+          }
+          frames->renderDue(s);
+        }
+      });
+      if (!gap.empty()) std::cerr << "balancelab render: " << gap << ": frames end there\n";
+    } else {
+      while (s.time() < fo.to - 1e-12 && s.failure() == nullptr) {
+        s.stepModel();
+        frames->renderDue(s);
+      }
+    }
+    frames->finish();
   } catch (const std::exception& e) {
-    std::fclose(index);
     std::cerr << "balancelab render: " << e.what() << '\n';
     return 1;
   }
-  const bool index_ok = std::ferror(index) == 0;
-  if (std::fclose(index) != 0 || !index_ok) throw UsageError("--out", "writing frames.csv failed");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::int64_t n = frames->frames();
 
   nlohmann::ordered_json j;
-  j["frames"] = frames;
+  if (from_db) {
+    j["db"] = a.db;
+    j["trial"] = src.trial_id;
+    j["outcome_logged"] = src.outcome_logged;
+  }
+  j["frames"] = n;
   j["fps"] = fps;
   j["width"] = size.width;
   j["height"] = size.height;
   j["from_s"] = from;
-  j["to_s"] = frames > 0 ? from + static_cast<double>(frames - 1) / fps : from;
+  j["to_s"] = n > 0 ? frames->lastFrameTime() : from;
   j["visual_delay_s"] = c.visual_delay;
   j["outcome"] = s.failure() != nullptr ? "fell" : "survived";
   j["survived_s"] = s.failure() != nullptr ? s.failureTime() : s.time();
-  j["msaa_samples"] = renderer->samples();
-  j["render_ms_per_frame"] = frames > 0 ? 1e3 * render_s / frames : 0.0;
-  j["png_wait_ms_per_frame"] = frames > 0 ? 1e3 * wait_s / frames : 0.0;
+  j["msaa_samples"] = frames->msaaSamples();
+  j["render_ms_per_frame"] = n > 0 ? 1e3 * frames->renderSeconds() / n : 0.0;
+  j["png_wait_ms_per_frame"] = n > 0 ? 1e3 * frames->pngWaitSeconds() / n : 0.0;
   j["wall_s"] = wall;
   j["out"] = a.out;
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << "rendered " << frames << " frames (" << size.width << "x" << size.height << ", "
-              << fps << " fps of sim time, visual delay " << c.visual_delay << " s) into "
-              << a.out << "/\n"
+    std::cout << "rendered " << n << " frames (" << size.width << "x" << size.height << ", "
+              << fps << " fps of sim time, visual delay " << c.visual_delay << " s"
+              << (from_db ? ", trial " + std::to_string(src.trial_id) + " of " + a.db : "")
+              << ") into " << a.out << "/\n"
               << "per frame: render + read-back " << j["render_ms_per_frame"].get<double>()
               << " ms, waiting for the PNG writer " << j["png_wait_ms_per_frame"].get<double>()
               << " ms\n";
@@ -179,8 +205,19 @@ void addRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--target", args->target,
                   "draw a target zone LO,HI (m along the beam or track; rad for the reaction wheel)");
   cmd->add_option("--message", args->message, "a message shown at the top of every frame");
+  cmd->add_option("--db", args->db, "a trial database: render a logged trial (with --trial)");
+  cmd->add_option("--trial", args->trial_id, "the logged trial's id (with --db)");
   cmd->add_flag("--json", args->json, "print one JSON object instead of the summary");
-  cmd->callback([args, &exit_code] { exit_code = runRender(*args); });
+  cmd->callback([args, cmd, &exit_code] {
+    // Any option but render's own describes a trial (app/trial_options.h).
+    static const std::set<std::string> own{"--out",    "--fps",     "--size", "--from",
+                                           "--to",     "--target",  "--message", "--db",
+                                           "--trial",  "--json",    "--help"};
+    for (const CLI::Option* o : cmd->get_options()) {
+      if (o->count() > 0 && own.count(o->get_name()) == 0) args->trial_options_given = true;
+    }
+    exit_code = runRender(*args);
+  });
 }
 
 }  // namespace balance::app

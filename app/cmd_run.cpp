@@ -27,6 +27,10 @@
 #include "protocols/protocol_parser.h"
 #include "protocols/script_input.h"
 #include "protocols/session.h"
+#ifdef BALANCE_HAVE_UI
+#include "app/run_window.h"
+#include "app/session_window.h"
+#endif
 
 namespace balance::app {
 
@@ -44,6 +48,9 @@ struct RunArgs {
   bool realtime = false;
   bool json = false;
   bool quiet = false;
+#ifdef BALANCE_HAVE_UI
+  RunWindowArgs window;  // --window and its options (app/run_window.h)
+#endif
 };
 
 class SteadyClock final : public protocols::RunClock {
@@ -120,7 +127,17 @@ int runRun(const RunArgs& a) {
 
   std::unique_ptr<protocols::InputScript> script;
   bool model = false;
-  if (a.input == "model") {
+  bool windowed = false;
+#ifdef BALANCE_HAVE_UI
+  windowed = a.window.window;
+  checkRunWindowArgs(a.window, a.input);
+  const bool device = windowed && a.input != "model" && a.input.rfind("script:", 0) != 0;
+#else
+  const bool device = false;
+#endif
+  if (device) {
+    // A device plays (the window's input); checked by checkRunWindowArgs.
+  } else if (a.input == "model") {
     model = true;
   } else if (a.input.rfind("script:", 0) == 0) {
     try {
@@ -134,7 +151,7 @@ int runRun(const RunArgs& a) {
   } else {
     throw UsageError("--input", "'" + a.input +
                                     "' is not accepted; accepted: model, script:FILE "
-                                    "(devices need the windowed session)");
+                                    "(devices need the windowed session, --window)");
   }
 
   std::uint64_t seed = 0;
@@ -160,9 +177,11 @@ int runRun(const RunArgs& a) {
   info.protocol_sha256 = data::sha256Hex(load.text);
   info.seed = seed;
   info.input_source = model ? "model" : a.input;
-  info.input_device_name = model ? "model subject (delayed PD, protocol's model.*)" : "script";
-  info.input_device_id = model ? "" : a.input.substr(7);
-  info.mode = "headless";
+  info.input_device_name = model ? "model subject (delayed PD, protocol's model.*)"
+                           : device ? a.input  // the window fills in the device's own name
+                                    : "script";
+  info.input_device_id = model || device ? "" : a.input.substr(7);
+  info.mode = windowed ? "window" : "headless";
   info.started_utc = data::utcNow();
 
   protocols::SessionOptions options;
@@ -193,22 +212,57 @@ int runRun(const RunArgs& a) {
   // As fast as possible the session outruns any disk: the store then waits for room in its
   // queue instead of dropping samples. In real time it never waits (and counts any drop).
   data::StoreOptions store_options;
-  store_options.block_when_full = !a.realtime;
+  store_options.block_when_full = !a.realtime && !windowed;
   const std::unique_ptr<data::TrialStore> store = data::openTrialStore(a.db, store_options);
-  const auto session = std::make_unique<protocols::Session>(protocol, info, *store, options);
+  std::unique_ptr<protocols::Session> headless;
+#ifdef BALANCE_HAVE_UI
+  std::unique_ptr<SessionWindow> win;
+  if (windowed) {
+    try {
+      win = openRunWindow(protocol, info, *store, options, script.get(), a.input, a.window);
+    } catch (const protocols::SessionError& e) {
+      throw UsageError("PROTOCOL", e.what());
+    } catch (const std::runtime_error& e) {
+      std::cerr << "balancelab run: " << e.what() << '\n';
+      return 1;
+    }
+  }
+#endif
+  protocols::TrialSink* sink = store.get();
+#ifdef BALANCE_HAVE_UI
+  const std::unique_ptr<protocols::TrialSink> frame_sink = makeFrameSink(a.window, *store);
+  if (frame_sink) sink = frame_sink.get();
+#endif
+  if (!windowed) headless = std::make_unique<protocols::Session>(protocol, info, *sink, options);
+#ifdef BALANCE_HAVE_UI
+  if (frame_sink) setFrameSinkSession(*frame_sink, headless.get());
+#endif
+#ifdef BALANCE_HAVE_UI
+  const protocols::Session* session = windowed ? &windowSession(*win) : headless.get();
+#else
+  const protocols::Session* session = headless.get();
+#endif
   if (!a.quiet) {
     std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version
               << ", subject " << a.subject << ", seed " << seed << ", input " << info.input_source
-              << ", " << (a.realtime ? "real time" : "as fast as possible") << " -> " << a.db
+              << ", "
+              << (windowed ? "in the window" : a.realtime ? "real time" : "as fast as possible")
+              << " -> " << a.db
               << '\n';
   }
 
-  SteadyClock clock;
-  protocols::HeadlessOptions ho;
-  ho.script = script.get();
-  ho.clock = a.realtime ? &clock : nullptr;
-  ho.stop_requested = [] { return g_interrupted.load(); };
-  protocols::runHeadless(*session, ho);
+  if (windowed) {
+#ifdef BALANCE_HAVE_UI
+    runWindowLoop(*win, a.window, [] { return g_interrupted.load(); });
+#endif
+  } else {
+    SteadyClock clock;
+    protocols::HeadlessOptions ho;
+    ho.script = script.get();
+    ho.clock = a.realtime ? &clock : nullptr;
+    ho.stop_requested = [] { return g_interrupted.load(); };
+    protocols::runHeadless(*headless, ho);
+  }
   store->flush();
   const data::StoreStats stats = store->stats();
 
@@ -302,6 +356,9 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--counterbalance", args->counterbalance,
                   "Latin-square row index (0-based), instead of the number in the subject code");
   cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
+#ifdef BALANCE_HAVE_UI
+  addRunWindowOptions(*cmd, args->window);
+#endif
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->footer(
       "\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "

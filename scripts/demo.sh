@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on a fresh Debian 12: install what is missing, build in Release, and run the
 # headless demo: protocols/library/quickstart.toml (five short trials) played by the model
-# subject, recorded in demo/demo.db and exported to demo/export/. Output goes to ./demo/ (or $1).
+# subject, recorded in demo/demo.db, exported to demo/export/, and its first trial drawn as
+# the subject saw it (PNG frames, off-screen) in demo/frames/. Output goes to ./demo/ (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh
@@ -16,5 +17,8 @@ protocol=protocols/library/quickstart.toml
 rm -f "$out/demo.db" "$out/demo.db-wal" "$out/demo.db-shm" "$out/demo.db.lock"
 "$bin" run "$protocol" --subject S01 --seed 1 --input model --db "$out/demo.db"
 "$bin" export "$out/demo.db" --out "$out/export"
+# Pictures of the first trial from the database, two per second of sim time (no display).
+rm -rf "$out/frames"
+"$bin" render --db "$out/demo.db" --trial 1 --fps 2 --out "$out/frames"
 echo "demo: the session is in $out/demo.db, its export (samples.csv, trials.csv, events.csv,"
-echo "frames.csv, sessions.json) in $out/export/"
+echo "frames.csv, sessions.json) in $out/export/, pictures of trial 1 in $out/frames/"

@@ -36,6 +36,7 @@ add_library(balance_ui STATIC
   panels/frame_timing_panel.cpp
   panels/live_plot_panel.cpp
   panels/live_series.cpp
+  panels/session_panel.cpp
   panels/trial_control_panel.cpp
   scenes/plant_scenes.cpp
   scenes/reaction_wheel_scene.cpp

@@ -51,9 +51,15 @@ ConsoleActions Console::draw(const ConsoleModel& m) {
   ImGui::NewFrame();
   rects_.clear();
   if (visible_) {
-    drawTrialControlPanel(m.trial, actions, rects_);
-    drawDevicePanel(m.device);
-    drawFrameTimingPanel(m.timing);
+    if (m.session != nullptr) {
+      drawSessionPanel(*m.session, actions, rects_, note_);
+    } else {
+      drawTrialControlPanel(m.trial, actions, rects_);
+    }
+    // A session's panel is taller than the trial's: the left column moves down under it.
+    const float shift = m.session != nullptr ? kSessionPanelHeight + 20 - 170 : 0;
+    drawDevicePanel(m.device, 170 + shift);
+    drawFrameTimingPanel(m.timing, 330 + shift);
     if (m.series != nullptr) drawLivePlotPanel(*m.series);
   }
   ImGui::Render();

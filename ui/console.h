@@ -5,6 +5,7 @@
 
 #include <SDL.h>
 
+#include <array>
 #include <optional>
 #include <string_view>
 
@@ -32,7 +33,8 @@ class Console {
   bool visible() const { return visible_; }
   void setVisible(bool v) { visible_ = v; }
   // A control's rectangle (window px) as drawn in the last frame ("pause", "resume",
-  // "restart", "quit"), if it was drawn.
+  // "restart", "quit"; session panel: "start", "pause", "abort_trial", "abort_session",
+  // "note_field", "log_note"), if it was drawn.
   std::optional<ControlRect> controlRect(std::string_view id) const;
 
  private:
@@ -40,6 +42,7 @@ class Console {
   ImGuiContext* ctx_ = nullptr;
   bool visible_ = true;
   ControlRects rects_;
+  std::array<char, 256> note_{};  // the session panel's note field
 };
 
 }  // namespace balance::ui

@@ -43,8 +43,38 @@ struct TimingView {
   std::span<const float> recent_intervals_ms;
 };
 
+// A protocol session (balancelab run --window): what the session panel shows.
+struct SessionTrialRow {
+  int index = 0;            // 1-based in the session
+  std::string block;        // block name
+  std::string condition;
+  bool practice = false;
+  int attempt = 0;          // 0 as scheduled, 1, 2... when repeated after an abort
+  std::string outcome;      // fell, succeeded, timed_out, aborted
+  double survival_s = 0;
+};
+
+struct SessionView {
+  std::string protocol;     // path as given
+  std::string study;        // name and version
+  std::string subject;
+  std::uint64_t seed = 0;
+  std::string phase;        // "instructions", "trial 3 of 20: running", "paused", ...
+  std::string status;       // one line of what the session waits for
+  std::string start_label;  // "Start", "Continue", "Resume" (empty: nothing to start)
+  bool can_start = false;   // acknowledge (instructions, ready) or resume
+  bool can_pause = false;   // pause before the next trial
+  bool pause_pending = false;
+  bool can_abort_trial = false;
+  bool can_abort_session = false;
+  bool finished = false;
+  std::vector<SessionTrialRow> trials;  // finished trials, in order
+  std::vector<std::string> notes;       // notes logged so far, newest last
+};
+
 struct ConsoleModel {
   TrialView trial;
+  const SessionView* session = nullptr;  // set: the session panel replaces the trial panel
   DeviceView device;
   TimingView timing;
   const LiveSeries* series = nullptr;  // displayed state, input, mv
@@ -55,6 +85,11 @@ struct ConsoleActions {
   bool resume = false;
   bool restart = false;
   bool quit = false;
+  // Session panel (balancelab run --window):
+  bool start = false;          // acknowledge / resume
+  bool abort_trial = false;
+  bool abort_session = false;
+  std::string note;            // a note to log (non-empty when "Log note" was pressed)
 };
 
 // A control's rectangle on screen (px, window coordinates), recorded each frame so tests can

@@ -13,24 +13,35 @@ namespace {
 constexpr double kMessageSize = 1.0 / 16.0;
 constexpr double kMessageBaseline = 0.10;  // from the top
 constexpr double kCountdownSize = 1.0 / 4.0;
+constexpr double kLineSpacing = 1.4;  // baseline to baseline, in text heights
 
 }  // namespace
+
+void addOverlayText(const SceneOverlay& overlay, double width_px, double height_px, DrawList& out) {
+  const double h = height_px;
+  // One text item per line: the first keeps the name "message" (tests find it by name).
+  std::size_t begin = 0;
+  for (int line = 0; begin < overlay.message.size(); ++line) {
+    std::size_t end = overlay.message.find('\n', begin);
+    if (end == std::string::npos) end = overlay.message.size();
+    const double y = kMessageBaseline * h + (1 + kLineSpacing * line) * kMessageSize * h;
+    out.add(line == 0 ? "message" : "message_line", Text{overlay.message.substr(begin, end - begin),
+            {0.5 * width_px, y}, kMessageSize * h, palette::kText, Align::Centre});
+    begin = end + 1;
+  }
+  if (!overlay.countdown.empty()) {
+    out.add("countdown", Text{overlay.countdown, {0.5 * width_px, 0.5 * h + 0.35 * kCountdownSize * h},
+                              kCountdownSize * h, palette::kText, Align::Centre});
+  }
+}
 
 Scene::Scene(const sim::Plant& plant, int width_px, int height_px)
     : plant_(makePlantScene(plant)), view_(fitView(plant_->bounds(), width_px, height_px)) {}
 
 void Scene::build(const sim::State& shown, const SceneOverlay& overlay, DrawList& out) const {
   out.clear(palette::kBackground);
-  plant_->draw(shown, overlay.target, out);
-  const double h = view_.height_px;
-  if (!overlay.message.empty()) {
-    out.add("message", Text{overlay.message, {0.5 * view_.width_px, kMessageBaseline * h + kMessageSize * h},
-                            kMessageSize * h, palette::kText, Align::Centre});
-  }
-  if (!overlay.countdown.empty()) {
-    out.add("countdown", Text{overlay.countdown, {0.5 * view_.width_px, 0.5 * h + 0.35 * kCountdownSize * h},
-                              kCountdownSize * h, palette::kText, Align::Centre});
-  }
+  if (!overlay.hide_plant) plant_->draw(shown, overlay.target, out);
+  addOverlayText(overlay, view_.width_px, view_.height_px, out);
 }
 
 }  // namespace balance::ui

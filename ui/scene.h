@@ -25,12 +25,17 @@ struct TargetZone {
 };
 
 // What is drawn over the plant: the protocol's target zone, a short message ("rest",
-// "trial 4 of 20") near the top and a large countdown in the middle (empty = none).
+// "trial 4 of 20"; '\n' starts a new line) near the top and a large countdown in the middle
+// (empty = none). hide_plant: the text alone (rest, instructions, between trials).
 struct SceneOverlay {
   std::optional<TargetZone> target;
   std::string message;
   std::string countdown;
+  bool hide_plant = false;
 };
+
+// The overlay's message and countdown (text items, in pixels) for a surface of this size.
+void addOverlayText(const SceneOverlay& overlay, double width_px, double height_px, DrawList& out);
 
 // One plant's drawing, in world coordinates.
 class PlantScene {

@@ -8,8 +8,8 @@
 
 namespace balance::ui {
 
-void drawDevicePanel(const DeviceView& d) {
-  ImGui::SetNextWindowPos(ImVec2(10, 170), ImGuiCond_FirstUseEver);
+void drawDevicePanel(const DeviceView& d, float top) {
+  ImGui::SetNextWindowPos(ImVec2(10, top), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("Device");
   ImGui::Text("%s: %s", d.kind.c_str(), d.name.empty() ? "-" : d.name.c_str());

@@ -8,8 +8,8 @@
 
 namespace balance::ui {
 
-void drawFrameTimingPanel(const TimingView& t) {
-  ImGui::SetNextWindowPos(ImVec2(10, 330), ImGuiCond_FirstUseEver);
+void drawFrameTimingPanel(const TimingView& t, float top) {
+  ImGui::SetNextWindowPos(ImVec2(10, top), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
   ImGui::Begin("Frame timing");
   ImGui::Text("period %.2f ms, %s", t.period_ms, t.vsync ? "vsync" : "no vsync: paced by the app");

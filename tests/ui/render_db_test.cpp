@@ -1,0 +1,108 @@
+// balancelab render --db DB --trial ID and balancelab run --frames DIR, run as a user runs
+// them: the frames of a logged trial are the frames of the same trial rendered from its
+// options (model subject), and the frames a headless session draws while it runs are the
+// ones `render --db` draws afterwards from the database (scripted input, logged u).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/run_command.h"
+#include "ui/image.h"
+
+namespace balance {
+namespace {
+
+using testing::runBalancelab;
+namespace fs = std::filesystem;
+
+std::string tempPath(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "render_db_" + name + "_" + std::to_string(::getpid());
+  fs::remove_all(d);
+  for (const char* s : {"-wal", "-shm", ".lock"}) fs::remove(d + s);
+  return d;
+}
+
+std::string frame(const std::string& dir, int i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%06d.png", i);
+  return dir + name;
+}
+
+// Same number of frames, every frame's pixels equal.
+void expectSameFrames(const std::string& a, const std::string& b, int n) {
+  for (int i = 0; i < n; ++i) {
+    const ui::Image x = ui::readPng(frame(a, i)), y = ui::readPng(frame(b, i));
+    ASSERT_EQ(x.width, y.width);
+    ASSERT_EQ(x.height, y.height);
+    ASSERT_TRUE(x.rgba == y.rgba) << "frame " << i << " differs";
+  }
+  EXPECT_FALSE(fs::exists(frame(a, n)));
+  EXPECT_FALSE(fs::exists(frame(b, n)));
+}
+
+// The ball on the see-saw balanced by the model subject (paper 000 model 1.4.2, README
+// gains at tau = 0.08 s), with a visual delay: frames depend on the delay and the control.
+const std::string kTrial =
+    "--model 1.4.2 --init x=0.1 --delay 0.08 --visual-delay 0.05 --duration 1 "
+    "--gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983";
+
+TEST(RenderDb, ALoggedTrialRendersAsTheSameTrialFromItsOptions) {
+  const std::string db = tempPath("model") + ".db";
+  const auto sim = runBalancelab("simulate " + kTrial + " --db " + db);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const std::string a = tempPath("from_db"), b = tempPath("from_options");
+  const auto ra = runBalancelab("render --db " + db + " --trial 1 --fps 30 --size 320x180 --json --out " + a);
+  ASSERT_EQ(ra.exit_code, 0) << ra.err;
+  const auto rb = runBalancelab("render " + kTrial + " --fps 30 --size 320x180 --json --out " + b);
+  ASSERT_EQ(rb.exit_code, 0) << rb.err;
+  const auto ja = nlohmann::json::parse(ra.out), jb = nlohmann::json::parse(rb.out);
+  EXPECT_EQ(ja["frames"], 31);  // t = 0, 1/30, ..., 1 s
+  EXPECT_EQ(ja["frames"], jb["frames"]);
+  EXPECT_EQ(ja["visual_delay_s"], 0.05);
+  expectSameFrames(a, b, ja["frames"].get<int>());
+  // And the frame index says which state each frame showed (tau_v old).
+  EXPECT_EQ(testing::readFile(a + "/frames.csv"), testing::readFile(b + "/frames.csv"));
+  // The ball moves: the first and the last frames differ.
+  EXPECT_FALSE(ui::readPng(frame(a, 0)).rgba == ui::readPng(frame(a, 30)).rgba);
+}
+
+TEST(RenderDb, FramesDrawnDuringAHeadlessSessionEqualTheRenderOfItsDatabase) {
+  const std::string db = tempPath("script") + ".db";
+  const std::string live = tempPath("live"), later = tempPath("later");
+  const std::string protocol = std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
+  const std::string script = std::string(BALANCE_SOURCE_DIR) + "/data/scripts/sine-0.5hz.csv";
+  const auto run = runBalancelab("run " + protocol + " --subject S01 --seed 3 --quiet --json --db " +
+                                 db + " --input script:" + script + " --frames " + live +
+                                 " --frames-fps 10 --frames-size 320x180");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  ASSERT_EQ(j["trials"].size(), 5u);
+  // The second trial has an imposed delay (the first block is "no delay").
+  const auto r = runBalancelab("render --db " + db + " --trial 2 --fps 10 --size 320x180 --json --out " + later);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto jr = nlohmann::json::parse(r.out);
+  EXPECT_GT(jr["visual_delay_s"].get<double>(), 0.0);
+  const int n = jr["frames"].get<int>();
+  EXPECT_EQ(n, static_cast<int>(std::floor(j["trials"][1]["survival_s"].get<double>() * 10 + 1e-9)) + 1);
+  expectSameFrames(live + "/trial_0002", later, n);
+}
+
+TEST(RenderDb, BadArgumentsSayWhatToFix) {
+  const std::string db = tempPath("bad") + ".db";
+  ASSERT_EQ(runBalancelab("simulate " + kTrial + " --db " + db).exit_code, 0);
+  const auto no_trial = runBalancelab("render --db " + db + " --out " + tempPath("x"));
+  EXPECT_EQ(no_trial.exit_code, 2);
+  EXPECT_NE(no_trial.err.find("--trial"), std::string::npos) << no_trial.err;
+  const auto missing = runBalancelab("render --db " + db + " --trial 9 --out " + tempPath("y"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("no trial 9"), std::string::npos) << missing.err;
+  const auto both = runBalancelab("render --db " + db + " --trial 1 --model 1.4.2 --out " + tempPath("z"));
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("from the database"), std::string::npos) << both.err;
+}
+
+}  // namespace
+}  // namespace balance

@@ -1,0 +1,418 @@
+// A protocol session in the window under a private Xvfb, written to a real SQLite database:
+// SDL's virtual joystick plays a scripted axis sequence through a short protocol (the trial
+// rows, their samples and frames are in the file); an X-server screenshot shows the scene
+// where the state says; injected clicks (XTest) work the session panel (start, abort trial,
+// pause, abort session); unplugging the joystick mid-trial holds the trial, logs device_lost
+// in the events table, and loses no step.
+//
+// BALANCE_DOCS_DIR set: the screenshots of the README's walkthrough are written there
+// (docs/session_*.png; scripts/docs_screenshots.sh).
+
+#include <gtest/gtest.h>
+
+#include <SDL.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "app/realtime/clock.h"
+#include "app/session_window.h"
+#include "data/trial_reader.h"
+#include "data/trial_store.h"
+#include "protocols/protocol_parser.h"
+#include "tests/ui/keep_gl_loaded.h"
+#include "tests/ui/x11_screen.h"
+#include "tests/ui/xvfb_server.h"
+#include "ui/color.h"
+#include "ui/image.h"
+
+namespace balance::app {
+namespace {
+
+testing::XvfbServer& xvfb() {
+  static testing::XvfbServer server;
+  testing::keepGlLibrariesLoaded();
+  return server;
+}
+
+// Three 1.5 s trials of the ball on a see-saw under angle control, with short phases. The
+// stick sets the see-saw's angle (gain 0.02 rad at full deflection), so the ball rolls
+// slowly and stays on for the whole trial whatever the script does.
+constexpr double kDuration = 1.5;  // s
+constexpr double kDt = 0.001;      // s
+constexpr const char* kProtocol = R"(
+[study]
+name = "window test"
+version = "1"
+
+[defaults]
+plant = "ball-beam"
+actuation = "angle"
+duration = 1.5
+countdown = 0.5
+feedback = 0.3
+rest = 0.2
+initial = { x = 0.05 }
+input = { device = "any", gain = 0.02 }
+success = { mode = "survive" }
+
+[[blocks]]
+name = "only"
+repetitions = 3
+instructions = "Keep the ball on the see-saw."
+
+[[blocks.conditions]]
+name = "delay 0.1 s"
+visual_delay = 0.1
+)";
+
+protocols::Protocol protocol() {
+  const protocols::ProtocolLoad load = protocols::parseProtocol(kProtocol, "window-test.toml");
+  if (!load.protocol) throw std::runtime_error("test protocol does not parse");
+  return *load.protocol;
+}
+
+protocols::SessionInfo info() {
+  protocols::SessionInfo i;
+  i.subject = "S07";
+  i.seed = 11;
+  i.protocol_path = "window-test.toml";
+  i.protocol_text = kProtocol;
+  i.input_source = "joystick";
+  return i;
+}
+
+using testing::XShot;
+
+XShot grab(SDL_Window* win) {
+  int x = 0, y = 0, w = 0, h = 0;
+  SDL_GetWindowPosition(win, &x, &y);
+  SDL_GetWindowSize(win, &w, &h);
+  return testing::grabScreen(x, y, w, h);
+}
+
+void savePng(const XShot& s, const std::string& name) {
+  const char* dir = std::getenv("BALANCE_DOCS_DIR");
+  if (dir == nullptr || *dir == '\0') return;
+  ui::Image img;
+  img.width = s.w;
+  img.height = s.h;
+  img.rgba.resize(std::size_t(s.w) * s.h * 4);
+  for (int y = 0; y < s.h; ++y) {
+    for (int x = 0; x < s.w; ++x) {
+      const std::uint32_t p = s.at(x, y);
+      std::uint8_t* q = &img.rgba[(std::size_t(y) * s.w + x) * 4];
+      q[0] = std::uint8_t(p >> 16);
+      q[1] = std::uint8_t(p >> 8);
+      q[2] = std::uint8_t(p);
+      q[3] = 255;
+    }
+  }
+  ui::writePng((std::filesystem::path(dir) / name).string(), img);
+}
+
+struct Centroid {
+  double x = 0, y = 0;
+  int n = 0;
+};
+
+Centroid blob(const XShot& s, const ui::Color& c, int tol = 30) {
+  const int r = int(c.r * 255 + 0.5), g = int(c.g * 255 + 0.5), b = int(c.b * 255 + 0.5);
+  Centroid out;
+  for (int y = 0; y < s.h; ++y) {
+    for (int x = 0; x < s.w; ++x) {
+      const std::uint32_t p = s.at(x, y);
+      if (std::abs(int(p >> 16) - r) <= tol && std::abs(int((p >> 8) & 255) - g) <= tol &&
+          std::abs(int(p & 255) - b) <= tol) {
+        out.x += x + 0.5;
+        out.y += y + 0.5;
+        ++out.n;
+      }
+    }
+  }
+  if (out.n > 0) {
+    out.x /= out.n;
+    out.y /= out.n;
+  }
+  return out;
+}
+
+class SessionWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_FALSE(xvfb().display().empty());
+    SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
+    ASSERT_EQ(SDL_InitSubSystem(SDL_INIT_JOYSTICK | SDL_INIT_GAMECONTROLLER), 0);
+    attach();
+    db_ = (std::filesystem::temp_directory_path() /
+           ("balance_session_window_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".db"))
+              .string();
+    for (const char* suffix : {"", "-wal", "-shm", ".lock"}) std::filesystem::remove(db_ + suffix);
+  }
+  void TearDown() override {
+    if (joy_ != nullptr) detach();
+    SDL_QuitSubSystem(SDL_INIT_JOYSTICK | SDL_INIT_GAMECONTROLLER);
+    for (const char* suffix : {"", "-wal", "-shm", ".lock"}) std::filesystem::remove(db_ + suffix);
+  }
+  void attach() {
+    index_ = SDL_JoystickAttachVirtual(SDL_JOYSTICK_TYPE_GAMECONTROLLER, 6, 15, 1);
+    ASSERT_GE(index_, 0) << SDL_GetError();
+    joy_ = SDL_JoystickOpen(index_);
+    ASSERT_NE(joy_, nullptr);
+  }
+  void detach() {
+    SDL_JoystickClose(joy_);
+    joy_ = nullptr;
+    SDL_JoystickDetachVirtual(index_);
+  }
+  void setAxis(Sint16 v) { SDL_JoystickSetVirtualAxis(joy_, 0, v); }
+
+  std::unique_ptr<SessionWindow> open(protocols::TrialSink& sink, bool unattended) {
+    SessionWindowOptions o;
+    o.input = "joystick";
+    o.window.width = 1280;  // the default size: the console's panels leave the scene free
+    o.window.height = 720;
+    o.unattended = unattended;
+    return std::make_unique<SessionWindow>(protocol(), info(), sink, protocols::SessionOptions{}, o);
+  }
+
+  // Frames until `done` (at most `limit` frames); false if it never was.
+  static bool until(SessionWindow& w, const std::function<bool()>& done, int limit = 2000) {
+    for (int i = 0; i < limit; ++i) {
+      if (done()) return true;
+      w.frame();
+    }
+    return done();
+  }
+
+  void click(SessionWindow& w, const char* id) {
+    const auto r = w.console()->controlRect(id);
+    ASSERT_TRUE(r.has_value()) << "no control " << id;
+    int wx = 0, wy = 0;
+    SDL_GetWindowPosition(w.window().handle(), &wx, &wy);
+    testing::fakeMotion(wx + static_cast<int>(r->cx()), wy + static_cast<int>(r->cy()));
+    for (int i = 0; i < 3; ++i) w.frame();
+    testing::fakeButton(true);
+    for (int i = 0; i < 3; ++i) w.frame();
+    testing::fakeButton(false);
+    for (int i = 0; i < 3; ++i) w.frame();
+  }
+
+  static bool running(const SessionWindow& w) { return w.session().acceptsSteps(); }
+
+  std::string db_;
+  SDL_Joystick* joy_ = nullptr;
+  int index_ = -1;
+};
+
+TEST_F(SessionWindowTest, VirtualJoystickPlaysAShortSessionIntoTheDatabase) {
+  const Sint16 script[] = {0, 16384, -8192, 32767, -32768, 4096};
+  std::vector<double> expected_u;
+  for (Sint16 v : script) expected_u.push_back(v < 0 ? v / 32768.0 : v / 32767.0);
+  {
+    const auto store = data::openTrialStore(db_);
+    auto win = open(*store, true);
+    bool shot_checked = false;
+    int frames = 0;
+    for (; frames < 3000; ++frames) {
+      setAxis(script[(frames / 10) % 6]);
+      if (!win->frame()) break;
+      if (!shot_checked && running(*win) && win->session().simulation()->time() > 0.5) {
+        win->frame();
+        const XShot shot = grab(win->window().handle());
+        const auto* item = win->lastDrawList().find("ball");
+        ASSERT_NE(item, nullptr);
+        const auto& ball = std::get<ui::Circle>(item->geometry);
+        const ui::Vec2 want = win->scene()->view().toPixel(ball.centre);
+        const Centroid c = blob(shot, ui::palette::kBall);
+        ASSERT_GT(c.n, 300) << "no ball on screen";
+        EXPECT_NEAR(c.x, want.x, 1.5);
+        EXPECT_NEAR(c.y, want.y, 1.5);
+        EXPECT_GT(blob(shot, ui::palette::kBeam).n, 1500) << "no see-saw on screen";
+        savePng(shot, "session_subject_console.png");
+        shot_checked = true;
+        if (std::getenv("BALANCE_DOCS_DIR") != nullptr) {
+          // The subject's view alone (F1 hides the console).
+          win->console()->setVisible(false);
+          win->frame();
+          win->frame();
+          savePng(grab(win->window().handle()), "session_subject.png");
+          win->console()->setVisible(true);
+        }
+      }
+    }
+    ASSERT_TRUE(win->session().finished()) << "the session did not end in " << frames << " frames";
+    EXPECT_EQ(win->session().status(), "completed");
+    EXPECT_TRUE(shot_checked);
+    store->flush();
+  }
+
+  data::TrialReader reader(db_);
+  const auto sessions = reader.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0].status, "completed");
+  EXPECT_EQ(sessions[0].mode, "window");
+  EXPECT_EQ(sessions[0].input_source, "joystick");
+  EXPECT_EQ(sessions[0].display_width, 1280);
+  const auto trials = reader.trials();
+  ASSERT_EQ(trials.size(), 3u);
+  const std::int64_t steps = std::llround(kDuration / kDt);
+  std::map<std::int64_t, std::int64_t> frames_per_trial;
+  for (const auto& f : reader.frames(sessions[0].id)) {
+    ASSERT_TRUE(f.trial_id.has_value()) << "a frame outside a trial";
+    ++frames_per_trial[*f.trial_id];
+  }
+  for (const auto& t : trials) {
+    EXPECT_EQ(t.outcome.value_or(""), "succeeded") << "trial " << t.index;  // survived 1.5 s
+    EXPECT_NEAR(t.visual_delay, 0.1, 1e-12);
+    // Every step of the trial is in the file, in order, and its input is one of the script's.
+    std::int64_t n = 0;
+    std::map<double, int> seen;
+    reader.forEachSample(t.id, [&](const data::StoredSample& s) {
+      EXPECT_EQ(s.step, n);
+      ++n;
+      const bool known = std::any_of(expected_u.begin(), expected_u.end(),
+                                     [&](double u) { return std::abs(u - s.input) < 1e-12; });
+      EXPECT_TRUE(known) << "step " << s.step << " input " << s.input;
+      ++seen[s.input];
+    });
+    EXPECT_EQ(n, steps) << "trial " << t.index;
+    EXPECT_GE(seen.size(), 3u) << "the script's axis changes did not reach trial " << t.index;
+    // One frame row per frame shown while the trial ran: about 90 in 1.5 s at 60 Hz (fewer
+    // when a loaded machine drops frames), none before or after the running phase.
+    EXPECT_GE(frames_per_trial[t.id], 30) << "trial " << t.index;
+    EXPECT_LE(frames_per_trial[t.id], 100) << "trial " << t.index;
+  }
+  const auto events = reader.events(sessions[0].id);
+  const auto count = [&](const std::string& kind) {
+    return std::count_if(events.begin(), events.end(), [&](const auto& e) { return e.kind == kind; });
+  };
+  EXPECT_EQ(count("start"), 3);
+  EXPECT_EQ(count("frame_pacing"), 1);
+}
+
+TEST_F(SessionWindowTest, InjectedClicksStartAbortPauseAndEndTheSession) {
+  std::int64_t aborted_trial_index = 0;
+  {
+    const auto store = data::openTrialStore(db_);
+    auto win = open(*store, false);
+    // Instructions wait for the experimenter.
+    for (int i = 0; i < 5; ++i) win->frame();
+    ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Instructions);
+    EXPECT_NE(win->message().find("Keep the ball"), std::string::npos);
+    savePng(grab(win->window().handle()), "session_instructions.png");
+    click(*win, "start");  // "Continue"
+    ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Trial);
+    EXPECT_EQ(win->session().trial()->phase(), protocols::TrialPhase::Ready);
+    EXPECT_EQ(win->message(), "trial 1 of 3\nget ready");
+    click(*win, "start");  // the trial
+    ASSERT_TRUE(until(*win, [&] { return win->countdown() == "1" || running(*win); }));
+    if (!running(*win)) savePng(grab(win->window().handle()), "session_countdown.png");
+    ASSERT_TRUE(until(*win, [&] { return running(*win); }));
+    win->note("subject sneezed");
+    click(*win, "abort_trial");
+    ASSERT_FALSE(running(*win));
+    ASSERT_EQ(win->session().results().size(), 1u);
+    EXPECT_EQ(win->session().results()[0].outcome, "aborted");
+    aborted_trial_index = win->session().results()[0].index;
+    // Pause: no further trial once this one's feedback and rest are over.
+    click(*win, "pause");
+    EXPECT_TRUE(win->session().pausePending() ||
+                win->session().phase() == protocols::SessionPhase::Paused);
+    ASSERT_TRUE(until(*win, [&] { return win->session().phase() == protocols::SessionPhase::Paused; }));
+    for (int i = 0; i < 30; ++i) win->frame();
+    EXPECT_EQ(win->session().phase(), protocols::SessionPhase::Paused);
+    click(*win, "abort_session");
+    EXPECT_TRUE(win->session().finished());
+    EXPECT_EQ(win->session().status(), "aborted");
+    store->flush();
+  }
+  data::TrialReader reader(db_);
+  const auto sessions = reader.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0].status, "aborted");
+  const auto trials = reader.trials();
+  ASSERT_GE(trials.size(), 1u);
+  EXPECT_EQ(trials[0].index, aborted_trial_index);
+  EXPECT_EQ(trials[0].outcome.value_or(""), "aborted");
+  const auto events = reader.events(sessions[0].id);
+  const auto has = [&](const std::string& kind, const std::string& payload_part = "") {
+    return std::any_of(events.begin(), events.end(), [&](const auto& e) {
+      return e.kind == kind && e.payload_json.find(payload_part) != std::string::npos;
+    });
+  };
+  EXPECT_TRUE(has("note", "subject sneezed"));
+  EXPECT_TRUE(has("abort"));
+  EXPECT_TRUE(has("pause"));
+  EXPECT_TRUE(has("session_abort"));
+}
+
+TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing) {
+  std::int64_t frozen = 0;
+  {
+    const auto store = data::openTrialStore(db_);
+    auto win = open(*store, true);
+    setAxis(8000);
+    ASSERT_TRUE(until(*win, [&] {
+      return running(*win) && win->session().simulation()->time() > 0.4;
+    }));
+    detach();
+    win->frame();
+    win->frame();
+    ASSERT_TRUE(win->held());
+    frozen = win->session().simulation()->stepIndex();
+    for (int i = 0; i < 20; ++i) win->frame();
+    EXPECT_EQ(win->session().simulation()->stepIndex(), frozen) << "physics ran without a device";
+    EXPECT_TRUE(win->session().acceptsSteps()) << "the trial ended instead of waiting";
+    EXPECT_EQ(win->message(), "paused: the controller was disconnected");
+    savePng(grab(win->window().handle()), "session_device_lost.png");
+    // Resume is refused while the device is away.
+    win->start();
+    EXPECT_TRUE(win->held());
+    attach();
+    setAxis(-6000);
+    ASSERT_TRUE(until(*win, [&] { return win->deviceBack(); }, 20));
+    for (int i = 0; i < 5; ++i) win->frame();
+    EXPECT_EQ(win->session().simulation()->stepIndex(), frozen) << "resumed without Resume";
+    click(*win, "start");  // "Resume"
+    EXPECT_FALSE(win->held());
+    ASSERT_TRUE(until(*win, [&] { return win->session().finished(); }));
+    EXPECT_EQ(win->session().status(), "completed");
+    store->flush();
+  }
+  data::TrialReader reader(db_);
+  const auto sessions = reader.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  const auto trials = reader.trials();
+  ASSERT_EQ(trials.size(), 3u);
+  const auto events = reader.events(sessions[0].id);
+  const auto lost = std::find_if(events.begin(), events.end(),
+                                 [](const auto& e) { return e.kind == "device_lost"; });
+  ASSERT_NE(lost, events.end()) << "no device_lost event in the database";
+  ASSERT_TRUE(lost->trial_id.has_value());
+  EXPECT_EQ(*lost->trial_id, trials[0].id);
+  EXPECT_NEAR(lost->t, frozen * kDt, 1e-9);  // at the sim time the trial stopped
+  for (const char* kind : {"device_back", "device_resume"}) {
+    EXPECT_TRUE(std::any_of(events.begin(), events.end(), [&](const auto& e) { return e.kind == kind; }))
+        << kind;
+  }
+  // Nothing lost: the interrupted trial has every step, before and after the hold, in order,
+  // and ran to its end; the input after the hold is the replugged stick's.
+  std::int64_t n = 0;
+  double last_u = 0;
+  reader.forEachSample(trials[0].id, [&](const data::StoredSample& s) {
+    EXPECT_EQ(s.step, n);
+    ++n;
+    last_u = s.input;
+  });
+  EXPECT_EQ(n, std::llround(kDuration / kDt));
+  EXPECT_NEAR(last_u, -6000.0 / 32768.0, 1e-12);
+  EXPECT_EQ(trials[0].outcome.value_or(""), "succeeded");
+}
+
+}  // namespace
+}  // namespace balance::app
