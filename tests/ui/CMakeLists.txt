@@ -13,6 +13,11 @@ balance_test(ui_render_db_test SOURCES render_db_test.cpp LIBS balance_ui nlohma
 target_compile_definitions(ui_render_db_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
                            BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(ui_render_db_test balancelab)
+balance_test(ui_run_window_cli_test SOURCES run_window_cli_test.cpp
+             LIBS balance_ui balance_data nlohmann_json::nlohmann_json)
+target_compile_definitions(ui_run_window_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
+                           BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(ui_run_window_cli_test balancelab)
 balance_test(ui_window_cli_test SOURCES window_cli_test.cpp LIBS balance_ui)
 target_compile_definitions(ui_window_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
 add_dependencies(ui_window_cli_test balancelab)
@@ -24,7 +29,7 @@ balance_test(ui_session_window_test SOURCES session_window_test.cpp x11_screen.c
 
 if(BALANCE_SANITIZE)
   foreach(t ui_scene_test ui_golden_test ui_delay_test ui_render_cli_test ui_render_db_test
-            ui_window_cli_test
+            ui_window_cli_test ui_run_window_cli_test
             ui_input_test ui_window_test ui_session_window_test)
     target_link_libraries(${t} PRIVATE balance_lsan_suppressions)
   endforeach()
