@@ -309,11 +309,15 @@ TEST_F(SessionWindowTest, InjectedClicksStartAbortPauseAndEndTheSession) {
     ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Trial);
     EXPECT_EQ(win->session().trial()->phase(), protocols::TrialPhase::Ready);
     EXPECT_EQ(win->message(), "trial 1 of 3\nget ready");
+    // A note typed into the console's field (XTest keys) and logged with its button.
+    click(*win, "note_field");
+    testing::fakeType("subject sneezed");
+    for (int i = 0; i < 3; ++i) win->frame();
+    click(*win, "log_note");
     click(*win, "start");  // the trial
     ASSERT_TRUE(until(*win, [&] { return win->countdown() == "1" || running(*win); }));
     if (!running(*win)) savePng(grab(win->window().handle()), "session_countdown.png");
     ASSERT_TRUE(until(*win, [&] { return running(*win); }));
-    win->note("subject sneezed");
     click(*win, "abort_trial");
     ASSERT_FALSE(running(*win));
     ASSERT_EQ(win->session().results().size(), 1u);

@@ -5,6 +5,7 @@
 #include <X11/extensions/XTest.h>
 
 #include <stdexcept>
+#include <string>
 
 namespace balance::testing {
 
@@ -47,6 +48,18 @@ void fakeMotion(int x, int y) {
 void fakeButton(bool down) {
   Connection c;
   XTestFakeButtonEvent(c.d, 1, down ? True : False, 0);
+  XSync(c.d, False);
+}
+
+void fakeType(const std::string& text) {
+  Connection c;
+  for (char ch : text) {
+    const std::string name = ch == ' ' ? "space" : std::string(1, ch);
+    const KeyCode code = XKeysymToKeycode(c.d, XStringToKeysym(name.c_str()));
+    if (code == 0) throw std::runtime_error("no key for '" + name + "'");
+    XTestFakeKeyEvent(c.d, code, True, 0);
+    XTestFakeKeyEvent(c.d, code, False, 0);
+  }
   XSync(c.d, False);
 }
 

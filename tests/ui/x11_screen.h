@@ -3,6 +3,7 @@
 // (XTest). X11 headers stay in x11_screen.cpp (their macros clash with Eigen's).
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace balance::testing {
@@ -19,5 +20,8 @@ XShot grabScreen(int x, int y, int w, int h);
 void fakeMotion(int x, int y);
 // Presses (down = true) or releases the left button.
 void fakeButton(bool down);
+// Types lowercase letters, digits and spaces (key presses to the window under the pointer:
+// without a window manager, X's focus follows the pointer).
+void fakeType(const std::string& text);
 
 }  // namespace balance::testing
