@@ -80,6 +80,12 @@ std::optional<ui::TargetZone> targetOf(const protocols::TrialSpec* spec, const s
   return std::nullopt;
 }
 
+bool isStartKey(const SDL_Event& e) {
+  if (e.type != SDL_KEYDOWN || e.key.repeat != 0) return false;
+  const SDL_Keycode k = e.key.keysym.sym;
+  return k == SDLK_SPACE || k == SDLK_RETURN || k == SDLK_KP_ENTER;
+}
+
 }  // namespace
 
 SessionWindow::SessionWindow(const protocols::Protocol& protocol, protocols::SessionInfo info,
@@ -496,12 +502,16 @@ bool SessionWindow::frame() {
   const std::int64_t cpu0 = threadCpuNs();
 
   // 1-2. Input and the device's comings and goings.
+  bool start_key = false;
   const ui::PumpResult pumped = pump_.drain(device_.get(), timeline_, device_events_,
-                                            [this](const SDL_Event& e) {
+                                            [this, &start_key](const SDL_Event& e) {
                                               if (console_) console_->handleEvent(e);
+                                              start_key |= isStartKey(e);
                                             });
   if (pumped.quit) quit_ = true;
   handleDeviceEvents(start_ns);
+  // Without the console on screen (--no-console, or F1), Space or Enter is its Start button.
+  if (start_key && (!console_ || !console_->visible())) start();
 
   // 3. The session and the physics up to now.
   const double now = sessionTimeAt(start_ns);

@@ -75,7 +75,8 @@ class SessionWindow {
   // running, is aborted) or, unattended, once the session has ended.
   bool frame();
 
-  // The console's controls (also callable directly).
+  // The console's controls (also callable directly). Without the console on screen
+  // (--no-console, or hidden with F1), Space or Enter does start().
   void start();         // acknowledge instructions / "ready", resume a pause or a device hold
   void pause();         // no further trial until start()
   void abortTrial();

@@ -355,6 +355,27 @@ TEST_F(SessionWindowTest, InjectedClicksStartAbortPauseAndEndTheSession) {
   EXPECT_TRUE(has("session_abort"));
 }
 
+TEST_F(SessionWindowTest, WithoutTheConsoleSpaceIsTheStartButton) {
+  const auto store = data::openTrialStore(db_);
+  auto win = open(*store, false);
+  int wx = 0, wy = 0;
+  SDL_GetWindowPosition(win->window().handle(), &wx, &wy);
+  testing::fakeMotion(wx + 640, wy + 360);  // X's focus follows the pointer
+  for (int i = 0; i < 3; ++i) win->frame();
+  // With the console shown, Space does nothing (the experimenter may be typing a note).
+  testing::fakeType(" ");
+  for (int i = 0; i < 3; ++i) win->frame();
+  ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Instructions);
+  win->console()->setVisible(false);
+  testing::fakeType(" ");
+  for (int i = 0; i < 3; ++i) win->frame();
+  ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Trial);
+  EXPECT_EQ(win->session().trial()->phase(), protocols::TrialPhase::Ready);
+  testing::fakeType(" ");
+  for (int i = 0; i < 3; ++i) win->frame();
+  EXPECT_NE(win->session().trial()->phase(), protocols::TrialPhase::Ready);
+}
+
 TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing) {
   std::int64_t frozen = 0;
   {
