@@ -14,6 +14,7 @@ add_library(balance_app STATIC
   cmd_replay.cpp
   cmd_run.cpp
   cmd_simulate.cpp
+  size_option.cpp
   session_provenance.cpp
   trial_options.cpp
   analysis_options.cpp
@@ -27,12 +28,26 @@ add_library(balance_app STATIC
   cmd_analyze_roots.cpp
   cmd_analyze_stabilizability.cpp
   cmd_analyze_sweep.cpp
+  realtime/clock.cpp
+  realtime/frame_pacer.cpp
+  realtime/frame_stats.cpp
+  realtime/step_scheduler.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols CLI11::CLI11
                       nlohmann_json::nlohmann_json PNG::PNG)
 balance_warnings(balance_app)
+# The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
+if(BALANCE_BUILD_UI)
+  target_sources(balance_app PRIVATE cmd_render.cpp cmd_window.cpp frame_renderer.cpp frame_sink.cpp
+                                     run_window.cpp session_window.cpp window_app.cpp)
+  target_link_libraries(balance_app PUBLIC balance_ui)
+  target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
+endif()
 
 add_executable(balancelab main.cpp)
 target_link_libraries(balancelab PRIVATE balance_app)
+if(BALANCE_BUILD_UI AND BALANCE_SANITIZE)
+  target_link_libraries(balancelab PRIVATE balance_lsan_suppressions)
+endif()
 balance_warnings(balancelab)

@@ -9,6 +9,9 @@ class App;
 namespace balance::app {
 
 void addSimulateCommand(CLI::App& root, int& exit_code);
+// Built with BALANCE_BUILD_UI only (BALANCE_HAVE_UI): off-screen frames, the window.
+void addRenderCommand(CLI::App& root, int& exit_code);
+void addWindowCommand(CLI::App& root, int& exit_code);
 void addExportCommand(CLI::App& root, int& exit_code);
 void addReplayCommand(CLI::App& root, int& exit_code);
 void addRunCommand(CLI::App& root, int& exit_code);

@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   int exit_code = 0;
   addSimulateCommand(app, exit_code);
+#ifdef BALANCE_HAVE_UI
+  addRenderCommand(app, exit_code);
+  addWindowCommand(app, exit_code);
+#endif
   addExportCommand(app, exit_code);
   addReplayCommand(app, exit_code);
   addRunCommand(app, exit_code);

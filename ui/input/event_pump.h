@@ -1,0 +1,37 @@
+#pragma once
+// Drains SDL's event queue once per frame: every event gets its steady_clock time (the
+// earlier of its timestamp's upper bound, ui/input/event_clock.h, and the moment the queue
+// was emptied: an event in the queue happened before then) and goes to the input device
+// and to the console (ImGui).
+
+#include <SDL.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "ui/input/event_clock.h"
+#include "ui/input/input_device.h"
+#include "ui/input/input_timeline.h"
+
+namespace balance::ui {
+
+struct PumpResult {
+  int events = 0;
+  bool quit = false;  // window closed or SDL_QUIT
+};
+
+class EventPump {
+ public:
+  // Pumps and drains everything queued.
+  PumpResult drain(InputDevice* device, InputTimeline& timeline,
+                   std::vector<DeviceEvent>& device_events,
+                   const std::function<void(const SDL_Event&)>& also = {});
+  const EventClock& clock() const { return clock_; }
+
+ private:
+  EventClock clock_;
+  std::vector<SDL_Event> batch_;
+};
+
+}  // namespace balance::ui
