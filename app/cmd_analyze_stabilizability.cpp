@@ -2,6 +2,7 @@
 // critical delay (sim/analysis/stabilizability.h).
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -18,12 +19,22 @@ namespace {
 struct Args {
   std::string threads = "0";
   bool quick = false;
+  std::vector<std::string> only;
   bool json = false;
 };
 
 int run(const Args& a) {
   sim::StabilizabilityOptions o;
   o.search.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
+  const std::vector<std::string> known = {"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1",
+                                          "1.4.2", "2.1.1", "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2",
+                                          "2.4.1", "2.4.2", "stick", "reaction-wheel"};
+  for (const auto& m : a.only) {
+    if (std::find(known.begin(), known.end(), m) == known.end()) {
+      throw UsageError("--only", "unknown row '" + m + "'; accepted: paper 000 codes 1.1.1 .. 2.4.2, stick, reaction-wheel");
+    }
+  }
+  o.only = a.only;
   if (a.quick) {
     // The proofs and closed forms do not depend on the search; the searched rows' "best"
     // values are then upper bounds from a smaller search.
@@ -84,6 +95,7 @@ void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
   cmd->add_flag("--quick", args->quick,
                 "smaller numerical searches (2 random starts, 150 evaluations each): same proofs and critical delays, "
                 "searched rows' best values from less work");
+  cmd->add_option("--only", args->only, "only these rows, e.g. 1.4.2,stick (default: all)")->delimiter(',');
   cmd->add_flag("--json", args->json, "print one JSON array");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

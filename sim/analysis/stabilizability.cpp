@@ -1,5 +1,6 @@
 #include "sim/analysis/stabilizability.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -200,8 +201,12 @@ void analyseDelayedGains(const Plant& p, Actuation a, DelayKernel kernel, const 
 
 std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOptions& o) {
   std::vector<StabilizabilityRow> rows;
+  const auto wanted = [&](const std::string& model) {
+    return o.only.empty() || std::find(o.only.begin(), o.only.end(), model) != o.only.end();
+  };
   for (const char* code : {"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1", "1.4.2", "2.1.1",
                            "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2"}) {
+    if (!wanted(code)) continue;
     const ModelCode m = parseModelCode(code);
     const auto plant = makePlant(m.plant);
     StabilizabilityRow r;
@@ -225,6 +230,7 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
   }
   const auto stick = makePlant(PlantKind::StickCart);
   for (const DelayKernel k : {DelayKernel{}, DelayKernel{DelayKernel::Kind::Gamma, 2}}) {
+    if (!wanted("stick")) break;
     StabilizabilityRow r;
     r.model = "stick";
     r.plant = "stick-cart";
@@ -241,7 +247,7 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     rows.push_back(r);
   }
   const auto wheel = makePlant(PlantKind::ReactionWheel);
-  {
+  if (wanted("reaction-wheel")) {
     StabilizabilityRow r;
     r.model = "reaction-wheel";
     r.plant = "reaction-wheel";
@@ -255,7 +261,7 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     r.agrees = r.stabilizable;
     rows.push_back(r);
   }
-  {
+  if (wanted("reaction-wheel")) {
     StabilizabilityRow r;
     r.model = "reaction-wheel";
     r.plant = "reaction-wheel";

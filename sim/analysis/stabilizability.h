@@ -46,6 +46,8 @@ struct StabilizabilityRow {
 struct StabilizabilityOptions {
   SearchOptions search;
   double report_delay = 0.1;  // s, delay at which `best` is reported for delayed models
+  // Only these rows ("1.4.2", "stick", "reaction-wheel"; empty = all), in the table's order.
+  std::vector<std::string> only;
 };
 
 std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOptions& o);

@@ -268,14 +268,15 @@ TEST(AnalyzeCli, SimulatedTrajectoryFollowsTheRightmostRoot) {
   }
 }
 
-// The table as a user gets it: 20 rows with the documented fields; the closed-form critical
-// delays (paper 001 eq. 5.1; n = 2 derived; 1.4.2) and the verdicts of the mechanics
-// (tests/sim/analysis/stabilizability_test.cpp asserts every row in detail).
+// The table as a user gets it, for a few rows (the whole table takes about 10 minutes under
+// the sanitizers; tests/sim/analysis/stabilizability_test.cpp asserts every row in detail):
+// the documented fields, the closed-form critical delays (paper 001 eq. 5.1; n = 2 derived;
+// 1.4.2), the verdicts of the mechanics.
 TEST(AnalyzeCli, StabilizabilityTable) {
-  const auto r = runBalancelab("analyze stabilizability --quick --json");
+  const auto r = runBalancelab("analyze stabilizability --quick --only 1.1.1,1.1.2,1.2.1,1.4.2,2.3.1,stick --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 20u);
+  ASSERT_EQ(j.size(), 7u);
   int stabilizable = 0;
   for (const auto& row : j) {
     for (const char* k : {"model", "delay", "gains", "type", "stabilizable", "verdict", "method", "detail",
@@ -298,8 +299,9 @@ TEST(AnalyzeCli, StabilizabilityTable) {
       EXPECT_EQ(row["tau_crit"], "inf");
     }
   }
-  // 1.1.x, 1.4.x, 2.4.x, two sticks, two wheels.
-  EXPECT_EQ(stabilizable, 10);
+  // 1.1.1, 1.1.2, 1.4.2 and the two sticks; not 1.2.1 (Gauss-Lucas), 2.3.1 (Routh).
+  EXPECT_EQ(stabilizable, 5);
+  expectUsageError(runBalancelab("analyze stabilizability --only 3.1.1"), "--only");
 }
 
 TEST(AnalyzeCli, RejectsAGainTheModelLacks) {
