@@ -29,18 +29,23 @@ namespace {
 
 constexpr double g = 9.81;
 
-const std::vector<StabilizabilityRow>& table() {
-  static const std::vector<StabilizabilityRow> rows = [] {
-    StabilizabilityOptions o;
-    // A small search budget: the verdicts below come from proofs and closed forms, the
-    // search only has to fail to find stable gains where none exist.
-    o.search.random_starts = 2;
-    o.search.evaluations = 150;
-    o.search.threads = 2;
-    return stabilizabilityTable(o);
-  }();
-  return rows;
+// The rows of the group under test. The whole table takes ~50 s to compute (critical-delay
+// bisections, searches), ~10 min under the sanitizers: it is computed in two groups, one test
+// case each (ctest runs them as two processes, in parallel), each group once.
+const std::vector<StabilizabilityRow>* g_rows = nullptr;
+
+std::vector<StabilizabilityRow> computeRows(const std::vector<std::string>& only) {
+  StabilizabilityOptions o;
+  // A small search budget: the verdicts below come from proofs and closed forms, the
+  // search only has to fail to find stable gains where none exist.
+  o.search.random_starts = 2;
+  o.search.evaluations = 150;
+  o.search.threads = 2;
+  o.only = only;
+  return stabilizabilityTable(o);
 }
+
+const std::vector<StabilizabilityRow>& table() { return *g_rows; }
 
 const StabilizabilityRow& row(const std::string& model, const std::string& delay) {
   for (const auto& r : table()) {
@@ -51,8 +56,8 @@ const StabilizabilityRow& row(const std::string& model, const std::string& delay
   return none;
 }
 
-void checkEveryModelIsListedOnce() {
-  EXPECT_EQ(table().size(), 20u);
+void checkEveryModelIsListedOnce(std::size_t rows) {
+  EXPECT_EQ(table().size(), rows);
   std::map<std::string, int> seen;
   for (const auto& r : table()) ++seen[r.model + " " + r.delay];
   for (const auto& [k, n] : seen) EXPECT_EQ(n, 1) << k;
@@ -92,12 +97,16 @@ void checkNoStableValueBehindANegativeVerdict() {
   }
 }
 
-void checkNoDelayProofs() {
-  for (const char* m : {"1.1.1", "1.4.1", "2.4.1"}) EXPECT_EQ(row(m, "none").method, "any spectrum") << m;
+void checkNoDelayProofsBall() {
+  for (const char* m : {"1.1.1", "1.4.1"}) EXPECT_EQ(row(m, "none").method, "any spectrum") << m;
   for (const char* m : {"1.2.1", "1.3.1"}) {
     EXPECT_EQ(row(m, "none").method, "Gauss-Lucas") << m;
     EXPECT_NEAR(row(m, "none").best, 0.0, 1e-12) << m;  // the centroid of the roots stays at 0
   }
+}
+
+void checkNoDelayProofsPendulumCart() {
+  EXPECT_EQ(row("2.4.1", "none").method, "any spectrum");
   for (const char* m : {"2.1.1", "2.2.1", "2.3.1"}) EXPECT_EQ(row(m, "none").method, "Hurwitz sign") << m;
 }
 
@@ -114,11 +123,6 @@ void checkCriticalDelaysAreTheClosedForms() {
   EXPECT_NEAR(row("1.4.2", "discrete").tau_crit, t142, 1e-6 * t142);
   EXPECT_EQ(row("1.4.2", "discrete").method, "maximal multiplicity");
   EXPECT_FALSE(row("1.4.2", "discrete").agrees);
-  // 2.4.2: the 7-fold root reaches 0 near 0.34 s, far above the paper's "about 0.05 s".
-  EXPECT_GT(row("2.4.2", "discrete").tau_crit, 0.3);
-  EXPECT_LT(row("2.4.2", "discrete").tau_crit, 0.4);
-  EXPECT_EQ(row("2.4.2", "discrete").method, "maximal multiplicity");
-  EXPECT_FALSE(row("2.4.2", "discrete").agrees);
   // 1.1.2: stable for every delay (paper 000 sec. 3.1).
   EXPECT_TRUE(std::isinf(row("1.1.2", "discrete").tau_crit));
   // Reaction wheel, analogue: sqrt(2) / alpha.
@@ -131,6 +135,14 @@ void checkCriticalDelaysAreTheClosedForms() {
   EXPECT_GT(digital.tau_crit, 0.04);
   EXPECT_LT(digital.tau_crit, row("reaction-wheel", "discrete").tau_crit);
   EXPECT_LT(digital.best, 1.0);
+}
+
+// 2.4.2: the 7-fold root reaches 0 near 0.34 s, far above the paper's "about 0.05 s".
+void checkCriticalDelay242() {
+  EXPECT_GT(row("2.4.2", "discrete").tau_crit, 0.3);
+  EXPECT_LT(row("2.4.2", "discrete").tau_crit, 0.4);
+  EXPECT_EQ(row("2.4.2", "discrete").method, "maximal multiplicity");
+  EXPECT_FALSE(row("2.4.2", "discrete").agrees);
 }
 
 // Paper 000 sec. 4.3 says model 2.3 fails Kalman's test; (A, B) is controllable (rank 6).
@@ -149,13 +161,12 @@ void checkNeutralAndAdvancedModelsAreRecognised() {
   EXPECT_NE(row("2.2.2", "discrete").type.find("neutral"), std::string::npos) << row("2.2.2", "discrete").type;
 }
 
-// The table takes ~40 s to compute (critical-delay bisections, searches): one test case, so
-// ctest (one process per case) computes it once.
-TEST(Stabilizability, TableAgreesWithTheMechanics) {
-  {
-    SCOPED_TRACE("EveryModelIsListedOnce");
-    checkEveryModelIsListedOnce();
-  }
+// Ball on the see-saw (1.x.y), the stick and the reaction wheel: 8 + 2 + 2 rows.
+TEST(Stabilizability, BallStickAndWheelAgreeWithTheMechanics) {
+  const auto rows = computeRows({"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1", "1.4.2", "stick",
+                                 "reaction-wheel"});
+  g_rows = &rows;
+  checkEveryModelIsListedOnce(12);
   {
     SCOPED_TRACE("VerdictsAreThoseOfTheMechanics");
     checkVerdictsAreThoseOfTheMechanics();
@@ -165,12 +176,35 @@ TEST(Stabilizability, TableAgreesWithTheMechanics) {
     checkNoStableValueBehindANegativeVerdict();
   }
   {
-    SCOPED_TRACE("NoDelayProofs");
-    checkNoDelayProofs();
+    SCOPED_TRACE("NoDelayProofsBall");
+    checkNoDelayProofsBall();
   }
   {
     SCOPED_TRACE("CriticalDelaysAreTheClosedForms");
     checkCriticalDelaysAreTheClosedForms();
+  }
+}
+
+// Pendulum-cart on the see-saw (2.x.y): 8 rows.
+TEST(Stabilizability, PendulumCartAgreesWithTheMechanics) {
+  const auto rows = computeRows({"2.1.1", "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2"});
+  g_rows = &rows;
+  checkEveryModelIsListedOnce(8);
+  {
+    SCOPED_TRACE("VerdictsAreThoseOfTheMechanics");
+    checkVerdictsAreThoseOfTheMechanics();
+  }
+  {
+    SCOPED_TRACE("NoStableValueBehindANegativeVerdict");
+    checkNoStableValueBehindANegativeVerdict();
+  }
+  {
+    SCOPED_TRACE("NoDelayProofsPendulumCart");
+    checkNoDelayProofsPendulumCart();
+  }
+  {
+    SCOPED_TRACE("CriticalDelay242");
+    checkCriticalDelay242();
   }
   {
     SCOPED_TRACE("Model23IsControllable");
