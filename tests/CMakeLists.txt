@@ -3,14 +3,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# balance_test(<name> SOURCES ... LIBS ...)
+# balance_test(<name> SOURCES ... LIBS ... [TIMEOUT seconds])
+# TIMEOUT overrides ctest's --timeout for this suite's cases (a case that is slow only under
+# the sanitizers, with the reason stated where it is used).
 function(balance_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   balance_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
+  set(props LABELS "${name}")
+  if(T_TIMEOUT)
+    list(APPEND props TIMEOUT ${T_TIMEOUT})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
 
 add_subdirectory(sim)
