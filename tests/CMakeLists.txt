@@ -3,11 +3,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# balance_test(<name> SOURCES ... LIBS ... [TIMEOUT seconds])
+# balance_test(<name> SOURCES ... LIBS ... [TIMEOUT seconds] [COST seconds])
 # TIMEOUT overrides ctest's --timeout for this suite's cases (a case that is slow only under
-# the sanitizers, with the reason stated where it is used).
+# the sanitizers, with the reason stated where it is used). COST: about how long a case runs;
+# `ctest -j` starts the costliest first, so on a clean clone (no timing history) a long case
+# runs beside the many short ones instead of after them.
 function(balance_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -15,6 +17,9 @@ function(balance_test name)
   set(props LABELS "${name}")
   if(T_TIMEOUT)
     list(APPEND props TIMEOUT ${T_TIMEOUT})
+  endif()
+  if(T_COST)
+    list(APPEND props COST ${T_COST})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()

@@ -7,6 +7,7 @@ balance_test(sim_analysis_chart_test SOURCES dcurves_test.cpp stability_chart_te
 balance_test(sim_analysis_critical_test SOURCES critical_delay_test.cpp LIBS balance_sim)
 balance_test(sim_analysis_digital_test SOURCES digital_design_test.cpp sweep_test.cpp LIBS balance_sim)
 # The whole table (critical-delay bisections on large collocation eigenproblems) takes ~50 s
-# in Release and ~520 s per group under ASan/UBSan on this machine: close to ctest's 600 s.
+# in Release and 75 s (ball/stick/wheel) and 334-520 s (pendulum-cart) under ASan/UBSan on
+# this machine: close to ctest's 600 s, and the longest cases of the suite (started first).
 balance_test(sim_analysis_stabilizability_test SOURCES stabilizability_test.cpp LIBS balance_sim
-             TIMEOUT 1800)
+             TIMEOUT 1800 COST 400)
