@@ -20,9 +20,11 @@
 #include "app/commands.h"
 #include "app/size_option.h"
 #include "app/frame_renderer.h"
+#include "app/target_zone.h"
 #include "app/trial_options.h"
 #include "data/trial_config_json.h"
 #include "data/trial_reader.h"
+#include "protocols/protocol_parser.h"
 #include "sim/simulation.h"
 #include "ui/scene.h"
 
@@ -45,10 +47,11 @@ struct RenderArgs {
   bool json = false;
 };
 
+// --target LO,HI, or "none" (a logged trial's own zone is not drawn).
 std::optional<ui::TargetZone> parseTarget(const std::string& text) {
-  if (text.empty()) return std::nullopt;
+  if (text.empty() || text == "none") return std::nullopt;
   const std::size_t c = text.find(',');
-  if (c == std::string::npos) throw UsageError("--target", "give LO,HI (e.g. -0.1,0.1)");
+  if (c == std::string::npos) throw UsageError("--target", "give LO,HI (e.g. -0.1,0.1) or none");
   ui::TargetZone z{parseNumber(text.substr(0, c), "--target"),
                    parseNumber(text.substr(c + 1), "--target")};
   if (!(z.lo < z.hi)) throw UsageError("--target", "LO must be below HI");
@@ -62,7 +65,34 @@ struct Source {
   sim::TrialConfig config;
   std::int64_t trial_id = 0;  // 0: from options
   std::string outcome_logged;
+  std::optional<ui::TargetZone> target;  // the protocol's zone, as the subject saw it
 };
+
+// A logged trial's target zone: its session's stored protocol, parsed again, gives the
+// trial's condition and so its hold criterion. A protocol that no longer parses (stored by
+// another version) or has lost the condition is said on stderr, not passed over.
+std::optional<ui::TargetZone> loggedTarget(data::TrialReader& reader, const data::TrialRecord& t,
+                                           const sim::Plant& plant) {
+  const std::optional<data::SessionRecord> s = reader.session(t.session_id);
+  // Only `run` sessions have a protocol file; simulate and window sessions keep their command
+  // line in protocol_text, with no protocol_path.
+  if (!s || s->protocol_path.empty() || s->protocol_text.empty()) return std::nullopt;
+  const protocols::ProtocolLoad load = protocols::parseProtocol(s->protocol_text, s->protocol_path);
+  const char* no_zone = "balancelab render: no target zone drawn: ";
+  if (!load.protocol) {
+    std::cerr << no_zone << "the session's stored protocol does not parse here ("
+              << (load.diagnostics.empty() ? std::string("?") : protocols::formatDiagnostic(s->protocol_path, load.diagnostics.front()))
+              << "); give --target LO,HI to draw one\n";
+    return std::nullopt;
+  }
+  const protocols::TrialSpec* spec = loggedTrialSpec(*load.protocol, t.block, t.condition_name);
+  if (spec == nullptr) {
+    std::cerr << no_zone << "block " << t.block << " of the stored protocol has no condition '"
+              << t.condition_name << "'; give --target LO,HI to draw one\n";
+    return std::nullopt;
+  }
+  return targetZoneOf(*spec, plant);
+}
 
 int runRender(const RenderArgs& a) {
   const bool from_db = !a.db.empty() || !a.trial_id.empty();
@@ -103,11 +133,15 @@ int runRender(const RenderArgs& a) {
   fo.fps = fps;
   fo.from = from;
   fo.to = std::min(to, c.duration);
-  fo.overlay.target = parseTarget(a.target);
   fo.overlay.message = a.message;
 
   const sim::ResolvedTrial r = sim::resolve(c);
   sim::Simulation s(r.plant, r.spec);
+  if (!a.target.empty()) {
+    fo.overlay.target = parseTarget(a.target);
+  } else if (from_db) {
+    fo.overlay.target = loggedTarget(*reader, *reader->trial(src.trial_id), s.plant());
+  }
   std::unique_ptr<FrameRenderer> frames;
   try {
     frames = std::make_unique<FrameRenderer>(s.plant(), c.visual_delay, a.out, fo);
@@ -168,6 +202,8 @@ int runRender(const RenderArgs& a) {
   j["from_s"] = from;
   j["to_s"] = n > 0 ? frames->lastFrameTime() : from;
   j["visual_delay_s"] = c.visual_delay;
+  j["target"] = fo.overlay.target ? nlohmann::json::array({fo.overlay.target->lo, fo.overlay.target->hi})
+                                  : nlohmann::json(nullptr);
   j["outcome"] = s.failure() != nullptr ? "fell" : "survived";
   j["survived_s"] = s.failure() != nullptr ? s.failureTime() : s.time();
   j["msaa_samples"] = frames->msaaSamples();
@@ -203,7 +239,8 @@ void addRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--from", args->from, "first frame's sim time (s)")->capture_default_str();
   cmd->add_option("--to", args->to, "last frame's sim time (s; default: the trial's end)");
   cmd->add_option("--target", args->target,
-                  "draw a target zone LO,HI (m along the beam or track; rad for the reaction wheel)");
+                  "draw a target zone LO,HI (m along the beam or track; rad for the reaction "
+                  "wheel); a logged trial draws its protocol's zone unless given (none: no zone)");
   cmd->add_option("--message", args->message, "a message shown at the top of every frame");
   cmd->add_option("--db", args->db, "a trial database: render a logged trial (with --trial)");
   cmd->add_option("--trial", args->trial_id, "the logged trial's id (with --db)");

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/target_zone.h"
+
 namespace balance::app {
 
 FrameSink::FrameSink(protocols::TrialSink& inner, std::string dir, FrameRendererOptions options)
@@ -27,6 +29,9 @@ void FrameSink::sample(const sim::StepRecord& r) {
     std::snprintf(name, sizeof name, "trial_%04d", trial_index_);
     FrameRendererOptions o = options_;
     o.to = std::min(o.to, session_->trialInfo()->config.duration);
+    if (!o.overlay.target && session_->trialSpec() != nullptr) {
+      o.overlay.target = targetZoneOf(*session_->trialSpec(), sim->plant());
+    }
     renderer_ = std::make_unique<FrameRenderer>(
         sim->plant(), session_->trialInfo()->config.visual_delay,
         (std::filesystem::path(dir_) / name).string(), o);

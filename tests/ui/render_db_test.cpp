@@ -90,6 +90,43 @@ TEST(RenderDb, FramesDrawnDuringAHeadlessSessionEqualTheRenderOfItsDatabase) {
   expectSameFrames(live + "/trial_0002", later, n);
 }
 
+// The quickstart protocol's success is "ball within 5 cm of centre for 3 s": the subject
+// saw that zone, so the logged trial's frames draw it, found again in the session's stored
+// protocol text (the trials table keeps the block and condition).
+TEST(RenderDb, ALoggedTrialDrawsItsProtocolsTargetZone) {
+  const std::string db = tempPath("zone") + ".db";
+  const std::string protocol = std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
+  const auto run = runBalancelab("run " + protocol + " --subject S02 --seed 5 --quiet --input model --db " + db);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string own = tempPath("own"), given = tempPath("given"), none = tempPath("none");
+  const std::string common = "render --db " + db + " --trial 1 --fps 5 --size 320x180 --to 1 --json --out ";
+  const auto r_own = runBalancelab(common + own);
+  ASSERT_EQ(r_own.exit_code, 0) << r_own.err;
+  EXPECT_EQ(r_own.err.find("target zone"), std::string::npos) << r_own.err;
+  const auto j = nlohmann::json::parse(r_own.out);
+  EXPECT_EQ(j["target"], nlohmann::json::array({-0.05, 0.05}));
+  const auto r_given = runBalancelab(common + given + " --target=-0.05,0.05");
+  ASSERT_EQ(r_given.exit_code, 0) << r_given.err;
+  const auto r_none = runBalancelab(common + none + " --target none");
+  ASSERT_EQ(r_none.exit_code, 0) << r_none.err;
+  EXPECT_TRUE(nlohmann::json::parse(r_none.out)["target"].is_null());
+  const int n = j["frames"].get<int>();
+  ASSERT_EQ(n, 6);
+  // The protocol's zone is the zone given by hand, pixel for pixel, and it is visible.
+  expectSameFrames(own, given, n);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_FALSE(ui::readPng(frame(own, i)).rgba == ui::readPng(frame(none, i)).rgba) << "frame " << i;
+  }
+  // A trial without a protocol (simulate) has no zone, and says nothing about it.
+  const std::string sim_db = tempPath("zone_sim") + ".db";
+  ASSERT_EQ(runBalancelab("simulate " + kTrial + " --db " + sim_db).exit_code, 0);
+  const auto r_sim = runBalancelab("render --db " + sim_db + " --trial 1 --fps 5 --size 320x180 --json --out " +
+                                   tempPath("sim_out"));
+  ASSERT_EQ(r_sim.exit_code, 0) << r_sim.err;
+  EXPECT_TRUE(nlohmann::json::parse(r_sim.out)["target"].is_null());
+  EXPECT_EQ(r_sim.err.find("target zone"), std::string::npos) << r_sim.err;
+}
+
 TEST(RenderDb, BadArgumentsSayWhatToFix) {
   const std::string db = tempPath("bad") + ".db";
   ASSERT_EQ(runBalancelab("simulate " + kTrial + " --db " + db).exit_code, 0);
@@ -99,6 +136,9 @@ TEST(RenderDb, BadArgumentsSayWhatToFix) {
   const auto missing = runBalancelab("render --db " + db + " --trial 9 --out " + tempPath("y"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("no trial 9"), std::string::npos) << missing.err;
+  const auto zone = runBalancelab("render --db " + db + " --trial 1 --target 0.1 --out " + tempPath("w"));
+  EXPECT_EQ(zone.exit_code, 2);
+  EXPECT_NE(zone.err.find("LO,HI"), std::string::npos) << zone.err;
   const auto both = runBalancelab("render --db " + db + " --trial 1 --model 1.4.2 --out " + tempPath("z"));
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.err.find("from the database"), std::string::npos) << both.err;
