@@ -31,6 +31,7 @@ add_library(balance_app STATIC
   realtime/clock.cpp
   realtime/frame_pacer.cpp
   realtime/frame_stats.cpp
+  realtime/input_latency.cpp
   realtime/step_scheduler.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -40,7 +41,8 @@ balance_warnings(balance_app)
 # The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
 if(BALANCE_BUILD_UI)
   target_sources(balance_app PRIVATE cmd_render.cpp cmd_window.cpp frame_renderer.cpp frame_sink.cpp
-                                     run_window.cpp session_window.cpp target_zone.cpp window_app.cpp)
+                                     run_window.cpp session_window.cpp target_zone.cpp window_app.cpp
+                                     window_setup.cpp)
   target_link_libraries(balance_app PUBLIC balance_ui)
   target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
 endif()

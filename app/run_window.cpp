@@ -30,6 +30,11 @@ void addRunWindowOptions(CLI::App& cmd, RunWindowArgs& w) {
   cmd.add_flag("--fullscreen", w.fullscreen, "window: full screen on --display");
   cmd.add_option("--display", w.display, "window: display (monitor) index")->capture_default_str();
   cmd.add_flag("--no-console", w.no_console, "window: the subject's view only");
+  cmd.add_option("--console-display", w.console_display,
+                 "window: the experimenter console in a window of its own on this display "
+                 "(a second monitor), not over the subject's scene");
+  cmd.add_option("--console-size", w.console_size, "window: the console window's size WxH (px)")
+      ->capture_default_str();
   cmd.add_option("--pace", w.pace,
                  "window: frame rate (Hz) without vsync (0: the display's refresh rate, else 60)")
       ->capture_default_str();
@@ -40,6 +45,10 @@ void addRunWindowOptions(CLI::App& cmd, RunWindowArgs& w) {
                  "window: close after this many frames (0 = until closed)")
       ->capture_default_str();
   cmd.add_option("--screenshot", w.screenshot, "window: write the last frame as PNG");
+  cmd.add_option("--latency-check", w.latency_check,
+                 "window: latency-check mode: the bottom-left patch is white while the device's "
+                 "input u is above this threshold (for a photodiode or a camera); every flip is "
+                 "logged as a latency_patch event");
   cmd.add_option("--frames", w.frames_dir,
                  "headless: write PNG frames of every trial as the subject would have seen them "
                  "into DIR/trial_NNNN/ (as `balancelab render --db`)");
@@ -72,7 +81,13 @@ void checkRunWindowArgs(const RunWindowArgs& w, const std::string& input) {
     if (fps <= 0 || fps > 1000) throw UsageError("--frames-fps", "must be in (0, 1000]");
     parsePixelSize(w.frames_size, "--frames-size");
   }
-  if (!w.window) return;
+  if (!w.window) {
+    if (!w.latency_check.empty()) {
+      throw UsageError("--latency-check", "needs the windowed session (--window) and a device "
+                                          "input (--input joystick, mouse, keyboard)");
+    }
+    return;
+  }
   const std::array<std::string_view, 5> devices{"model", "mouse", "mouse-relative", "joystick",
                                                  "keyboard"};
   if (std::find(devices.begin(), devices.end(), input) == devices.end() &&
@@ -88,9 +103,24 @@ void checkRunWindowArgs(const RunWindowArgs& w, const std::string& input) {
   }
   parsePixelSize(w.size, "--size");
   parseCount(w.display, "--display");
+  if (!w.console_display.empty()) {
+    if (w.no_console) {
+      throw UsageError("--console-display", "asks for the console; --no-console for none: give one");
+    }
+    parseCount(w.console_display, "--console-display");
+    parsePixelSize(w.console_size, "--console-size");
+  }
   const double pace = parseNumber(w.pace, "--pace");
   if (pace < 0 || pace > 1000) throw UsageError("--pace", "must be in [0, 1000] Hz");
   parseCount(w.max_frames, "--max-frames");
+  if (!w.latency_check.empty()) {
+    if (input == "model" || input.rfind("script:", 0) == 0) {
+      throw UsageError("--latency-check", "flashes on the device's input: give --input joystick, "
+                                          "mouse, mouse-relative or keyboard");
+    }
+    const double u = parseNumber(w.latency_check, "--latency-check");
+    if (!(u > -1 && u < 1)) throw UsageError("--latency-check", "must be in (-1, 1) (input units)");
+  }
 }
 
 std::unique_ptr<SessionWindow> openRunWindow(const protocols::Protocol& protocol,
@@ -113,8 +143,16 @@ std::unique_ptr<SessionWindow> openRunWindow(const protocols::Protocol& protocol
   o.window.display = static_cast<int>(parseCount(w.display, "--display"));
   o.window.title = "balancelab: " + protocol.study.name + ", subject " + info.subject;
   o.console = !w.no_console;
+  if (!w.console_display.empty()) {
+    o.console_window = true;
+    o.console_config.display = static_cast<int>(parseCount(w.console_display, "--console-display"));
+    const PixelSize cs = parsePixelSize(w.console_size, "--console-size");
+    o.console_config.width = cs.width;
+    o.console_config.height = cs.height;
+  }
   o.pacing_hz = parseNumber(w.pace, "--pace");
   o.unattended = w.unattended;
+  if (!w.latency_check.empty()) o.latency_threshold = parseNumber(w.latency_check, "--latency-check");
   return std::make_unique<SessionWindow>(protocol, std::move(info), sink, std::move(options), o);
 }
 

@@ -29,10 +29,13 @@ struct RunWindowArgs {
   bool fullscreen = false;
   std::string display = "0";
   bool no_console = false;
+  std::string console_display;  // the console in its own window on this display (empty: none)
+  std::string console_size = "1280x720";
   std::string pace = "0";
   bool unattended = false;
   std::string max_frames = "0";
   std::string screenshot;
+  std::string latency_check;  // threshold u: the latency-check patch (empty: off)
   // Headless: PNG frames of every trial while the session runs (app/frame_sink.h).
   std::string frames_dir;
   std::string frames_fps = "60";

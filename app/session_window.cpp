@@ -6,34 +6,16 @@
 #include <stdexcept>
 
 #include "app/realtime/clock.h"
+#include "app/target_zone.h"
+#include "app/window_setup.h"
 #include "sim/actuation.h"
 #include "sim/plant_registry.h"
-#include "ui/input/keyboard_input.h"
 
 namespace balance::app {
 
 namespace {
 
-// Video is started (and refused without a display) by ui::SdlWindow itself.
-constexpr Uint32 kSdlSystems = SDL_INIT_GAMECONTROLLER | SDL_INIT_JOYSTICK | SDL_INIT_EVENTS;
-constexpr double kDefaultHz = 60.0;           // frame rate without vsync or a known refresh
-constexpr double kLeadSmoothing = 0.1;        // EMA weight of the newest frame's lead
-constexpr std::size_t kRecentFrames = 240;    // frames the timing panel summarises
-constexpr std::size_t kDeviceLogLines = 6;
 constexpr std::size_t kMessageLineChars = 48;  // instructions are wrapped at this width
-
-std::unique_ptr<ui::InputDevice> makeDevice(const SessionWindowOptions& o) {
-  if (o.input == "model" || o.input == "script") return nullptr;
-  if (o.input == "joystick") return std::make_unique<ui::GamepadInput>(o.gamepad);
-  if (o.input == "keyboard") return std::make_unique<ui::KeyboardInput>();
-  if (o.input == "mouse" || o.input == "mouse-relative") {
-    ui::MouseConfig m = o.mouse;
-    m.mode = o.input == "mouse" ? ui::MouseConfig::Mode::Absolute : ui::MouseConfig::Mode::Relative;
-    return std::make_unique<ui::MouseInput>(m);
-  }
-  throw std::runtime_error("unknown input '" + o.input +
-                           "' (accepted: model, script, mouse, mouse-relative, joystick, keyboard)");
-}
 
 // Greedy word wrap for the subject's messages (the scene draws one line per '\n').
 std::string wrap(const std::string& text, std::size_t width) {
@@ -67,19 +49,6 @@ int scheduledTrials(const protocols::Schedule& s) {
   return n;
 }
 
-// The protocol's target zone: a hold criterion on the plant's first coordinate (x along the
-// beam or track, phi for the reaction wheel) is the zone the subject aims for.
-std::optional<ui::TargetZone> targetOf(const protocols::TrialSpec* spec, const sim::Plant& p) {
-  if (spec == nullptr || spec->success.mode != protocols::SuccessCriterion::Mode::Hold) {
-    return std::nullopt;
-  }
-  const std::string first = p.stateName(0);
-  for (const auto& [name, bound] : spec->success.within) {
-    if (name == first) return ui::TargetZone{-bound, bound};
-  }
-  return std::nullopt;
-}
-
 bool isStartKey(const SDL_Event& e) {
   if (e.type != SDL_KEYDOWN || e.key.repeat != 0) return false;
   const SDL_Keycode k = e.key.keysym.sym;
@@ -93,47 +62,57 @@ SessionWindow::SessionWindow(const protocols::Protocol& protocol, protocols::Ses
                              SessionWindowOptions options)
     : opt_(std::move(options)),
       sink_(sink),
+      session_sink_(*this, sink),
       protocol_path_(info.protocol_path),
       study_(protocol.study.name + " v" + protocol.study.version),
       series_({}, 2, 1),
       scheduler_(0.001),
       pacer_(1),
-      stats_(1.0 / kDefaultHz),
-      period_s_(1.0 / kDefaultHz) {
+      stats_(1.0 / kDefaultPacingHz),
+      period_s_(1.0 / kDefaultPacingHz) {
   if (opt_.input == "script" && opt_.script == nullptr) {
     throw std::runtime_error("input 'script' needs the script");
   }
-  device_ = makeDevice(opt_);
-  SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
-  SDL_SetHint(SDL_HINT_MOUSE_FOCUS_CLICKTHROUGH, "1");
-  if (SDL_InitSubSystem(kSdlSystems) != 0) {
-    throw std::runtime_error(std::string("SDL could not start: ") + SDL_GetError());
+  device_ = makeInputDevice(opt_.input, opt_.gamepad, opt_.mouse);
+  if (opt_.latency_threshold) {
+    if (!device_) {
+      throw std::runtime_error("the latency check needs a device input (joystick, mouse, "
+                               "mouse-relative or keyboard): it flashes when the device's input "
+                               "crosses the threshold");
+    }
+    latency_check_ = std::make_unique<ui::LatencyCheck>(*opt_.latency_threshold);
   }
+  startSdlInput();
   try {
     window_ = std::make_unique<ui::SdlWindow>(opt_.window);
     renderer_ = std::make_unique<ui::GlRenderer>(window_->procAddress());
-    if (opt_.console) console_ = std::make_unique<ui::Console>(*window_);
+    if (opt_.console && opt_.console_window) {
+      ui::WindowConfig c = opt_.console_config;
+      c.vsync = false;
+      if (c.title == ui::WindowConfig{}.title) c.title = opt_.window.title + " (console)";
+      console_window_ = std::make_unique<ui::SdlWindow>(c);
+      console_renderer_ = std::make_unique<ui::GlRenderer>(console_window_->procAddress());
+      console_ = std::make_unique<ui::Console>(*console_window_);
+    } else if (opt_.console) {
+      console_ = std::make_unique<ui::Console>(*window_);
+    }
   } catch (...) {
     console_.reset();
+    console_renderer_.reset();
+    console_window_.reset();
     renderer_.reset();
     window_.reset();
     device_.reset();
-    SDL_QuitSubSystem(kSdlSystems);
+    stopSdlInput();
     throw;
   }
-  const double hz = opt_.pacing_hz > 0           ? opt_.pacing_hz
-                    : window_->refreshHz() > 0 ? window_->refreshHz()
-                                               : kDefaultHz;
-  period_s_ = 1.0 / hz;
+  period_s_ = pacedFramePeriodS(opt_.pacing_hz, *window_);
   pacer_ = FramePacer(static_cast<std::int64_t>(std::llround(period_s_ * 1e9)));
   stats_ = FrameStats(period_s_);
-  if (auto* mouse = dynamic_cast<ui::MouseInput*>(device_.get())) {
-    mouse->setWindowWidth(window_->width());
-    if (mouse->config().mode == ui::MouseConfig::Mode::Relative) SDL_SetRelativeMouseMode(SDL_TRUE);
-  }
-  if (auto* pad = dynamic_cast<ui::GamepadInput*>(device_.get())) {
-    pad->openExisting(steadyNowNs(), timeline_, device_events_);
-  }
+  attachDevice(device_.get(), *window_, steadyNowNs(), timeline_, device_events_);
+  // The device's state at opening is where the input starts, not an input event to time.
+  if (latency_check_) latency_check_->prime(timeline_);
+  if (!timeline_.samples().empty()) latency_scanned_ns_ = timeline_.samples().back().t_ns;
 
   info.display_width = window_->width();
   info.display_height = window_->height();
@@ -146,7 +125,7 @@ SessionWindow::SessionWindow(const protocols::Protocol& protocol, protocols::Ses
   }
   session_options.model_subject = opt_.input == "model";
   session_options.auto_start = opt_.unattended;
-  session_ = std::make_unique<protocols::Session>(protocol, std::move(info), sink_,
+  session_ = std::make_unique<protocols::Session>(protocol, std::move(info), session_sink_,
                                                   std::move(session_options));
   trials_scheduled_ = scheduledTrials(session_->schedule());
   // Two frames before the clock starts (ImGui shows auto-sized windows on the second), so
@@ -155,8 +134,9 @@ SessionWindow::SessionWindow(const protocols::Protocol& protocol, protocols::Ses
     list_.clear(ui::palette::kBackground);
     window_->makeCurrent();
     renderer_->render(list_, textView());
-    if (console_) console_->draw(consoleModel());
+    if (console_ && !console_window_) console_->draw(consoleModel());
     window_->present();
+    if (console_window_) drawConsoleWindow();
   }
   origin_ns_ = steadyNowNs();
   session_->begin(0.0);
@@ -185,10 +165,12 @@ SessionWindow::~SessionWindow() {
   if (SDL_GetRelativeMouseMode()) SDL_SetRelativeMouseMode(SDL_FALSE);
   session_.reset();
   console_.reset();
+  console_renderer_.reset();
+  console_window_.reset();
   renderer_.reset();
   window_.reset();
   device_.reset();  // closes the controller before SDL's subsystems go
-  SDL_QuitSubSystem(kSdlSystems);
+  stopSdlInput();
 }
 
 double SessionWindow::sessionTimeAt(std::int64_t wall_ns) const {
@@ -294,6 +276,51 @@ void SessionWindow::note(const std::string& text) {
   notes_.push_back(text);
 }
 
+void SessionWindow::scanInputForLatency() {
+  // Before the physics prunes the timeline: every event drained this frame is seen.
+  if (latency_check_) latency_check_->update(timeline_);
+  for (const ui::InputSample& e : timeline_.samples()) {
+    if (e.t_ns <= latency_scanned_ns_) continue;
+    input_latency_.arrived(e.t_ns);
+    latency_scanned_ns_ = e.t_ns;
+  }
+}
+
+void SessionWindow::logLatencyPatch(std::int64_t presented_ns) {
+  if (!latency_check_) return;
+  const std::size_t before = latency_check_->latenciesMs().size();
+  latency_check_->presented(presented_ns);
+  if (latency_check_->latenciesMs().size() == before || session_->finished()) return;
+  // A flip reached the screen: when (session time of the presentation, to align a
+  // photodiode or camera recording) and the software part of its latency.
+  event("latency_patch", nlohmann::json{{"on", latency_check_->on()},
+                                        {"present_session_t", sessionTimeAt(presented_ns)},
+                                        {"software_latency_ms", latency_check_->latenciesMs().back()}}
+                             .dump());
+}
+
+void SessionWindow::logSoftwareLatency() {
+  // Once, as the session ends (completed, aborted, window closed): the store still takes
+  // events. Sessions without a device (model, script) have no input events to time.
+  if (latency_logged_ || !device_) return;
+  latency_logged_ = true;
+  const Distribution d = input_latency_.summary();
+  nlohmann::json j{{"definition", "per frame with new input: oldest input event (SDL timestamp) "
+                                  "to that frame's presentation; excludes the visual delay"},
+                   {"device", std::string(device_->kind())},
+                   {"frames_with_input", input_latency_.samples()},
+                   {"mean_ms", d.mean}, {"p50_ms", d.p50}, {"p95_ms", d.p95},
+                   {"p99_ms", d.p99},   {"max_ms", d.max}, {"min_ms", d.min},
+                   {"vsync", window_->hasVsync()}, {"frame_period_s", period_s_}};
+  if (latency_check_) {
+    const Distribution c = distribution(latency_check_->latenciesMs());
+    j["latency_check"] = {{"threshold", latency_check_->threshold()},
+                          {"flips", latency_check_->latenciesMs().size()},
+                          {"p50_ms", c.p50}, {"max_ms", c.max}};
+  }
+  sink_.event({sessionTime(), "software_latency", j.dump()});
+}
+
 void SessionWindow::runPhysics(std::int64_t now_ns, double now) {
   if (!session_->acceptsSteps()) return;
   const sim::Simulation& sim = *session_->simulation();
@@ -334,7 +361,8 @@ void SessionWindow::updateScene() {
   scene_ = std::make_unique<ui::Scene>(sim->plant(), window_->width(), window_->height());
   scene_trial_ = t;
   scene_index_ = t->index;
-  target_ = targetOf(session_->trialSpec(), sim->plant());
+  target_ = session_->trialSpec() != nullptr ? targetZoneOf(*session_->trialSpec(), sim->plant())
+                                             : std::nullopt;
   std::vector<std::string> names;
   for (int i = 0; i < sim->plant().stateSize(); ++i) names.push_back(sim->plant().stateName(i) + " shown");
   names.emplace_back("input u");
@@ -476,25 +504,29 @@ ui::ConsoleModel SessionWindow::consoleModel() {
   m.device.state = device_ ? std::string(ui::deviceStateName(device_->state())) : "connected";
   m.device.input = device_ ? device_->value() : last_input_;
   m.device.log = device_log_;
-  m.timing.frames = stats_.frames();
-  m.timing.dropped = stats_.dropped();
-  m.timing.period_ms = period_s_ * 1e3;
-  m.timing.vsync = window_->hasVsync();
-  m.timing.last_interval_ms = stats_.lastIntervalS() * 1e3;
-  const auto& cpu = stats_.cpuMs();
-  const std::size_t nc = std::min(cpu.size(), kRecentFrames);
-  if (nc > 0) {
-    const Distribution d = distribution({cpu.end() - static_cast<std::ptrdiff_t>(nc), cpu.end()});
-    m.timing.cpu_p50_ms = d.p50;
-    m.timing.cpu_p99_ms = d.p99;
-  }
-  m.timing.lead_ms = lead_ns_ * 1e-6;
-  m.timing.resyncs = scheduler_.resyncs();
-  const auto& iv = stats_.intervalsMs();
-  const std::size_t ni = std::min(iv.size(), kRecentFrames);
-  m.timing.recent_intervals_ms = std::span<const float>(iv.data() + (iv.size() - ni), ni);
+  m.timing = timingView(stats_, period_s_, window_->hasVsync(), lead_ns_, scheduler_.resyncs());
   m.series = sim != nullptr ? &series_ : nullptr;
   return m;
+}
+
+ui::ConsoleActions SessionWindow::drawConsoleWindow() {
+  console_window_->makeCurrent();
+  ui::DrawList blank;
+  blank.clear(ui::palette::kBackground);
+  console_renderer_->render(
+      blank, ui::fitView(ui::WorldBox{}, console_window_->width(), console_window_->height()));
+  const ui::ConsoleActions a = console_->draw(consoleModel());
+  console_window_->present();
+  return a;
+}
+
+void SessionWindow::apply(const ui::ConsoleActions& a) {
+  if (a.start) start();
+  if (a.pause) pause();
+  if (a.abort_trial) abortTrial();
+  if (a.abort_session) abortSession();
+  if (!a.note.empty()) note(a.note);
+  if (a.quit) quit_ = true;
 }
 
 bool SessionWindow::frame() {
@@ -503,13 +535,21 @@ bool SessionWindow::frame() {
 
   // 1-2. Input and the device's comings and goings.
   bool start_key = false;
-  const ui::PumpResult pumped = pump_.drain(device_.get(), timeline_, device_events_,
-                                            [this, &start_key](const SDL_Event& e) {
-                                              if (console_) console_->handleEvent(e);
-                                              start_key |= isStartKey(e);
-                                            });
+  const Uint32 console_id = console_window_ ? SDL_GetWindowID(console_window_->handle()) : 0;
+  const Uint32 subject_id = SDL_GetWindowID(window_->handle());
+  const ui::PumpResult pumped = pump_.drain(
+      device_.get(), timeline_, device_events_,
+      [this, &start_key, console_id, subject_id](const SDL_Event& e) {
+        const Uint32 w = ui::eventWindowId(e);
+        // With two windows each gets its own: the console's clicks and keys go to ImGui,
+        // the subject's window gives Space/Enter.
+        if (console_ && (console_id == 0 || w == 0 || w == console_id)) console_->handleEvent(e);
+        if (console_id == 0 || w == subject_id) start_key |= isStartKey(e);
+      },
+      console_id != 0 ? subject_id : 0);
   if (pumped.quit) quit_ = true;
   handleDeviceEvents(start_ns);
+  scanInputForLatency();
   // Without the console on screen (--no-console, or F1), Space or Enter is its Start button.
   if (start_key && (!console_ || !console_->visible())) start();
 
@@ -547,18 +587,12 @@ bool SessionWindow::frame() {
     list_.clear(ui::palette::kBackground);
     ui::addOverlayText(overlay_, window_->width(), window_->height(), list_);
   }
+  if (latency_check_) latency_check_->draw(textView(), list_);  // screen space: any view
   const std::int64_t core_cpu = threadCpuNs() - cpu0;
   window_->makeCurrent();
   renderer_->render(list_, scene_ && sim != nullptr ? scene_->view() : textView());
-  if (console_) {
-    const ui::ConsoleActions a = console_->draw(consoleModel());
-    if (a.start) start();
-    if (a.pause) pause();
-    if (a.abort_trial) abortTrial();
-    if (a.abort_session) abortSession();
-    if (!a.note.empty()) note(a.note);
-    if (a.quit) quit_ = true;
-  }
+  ui::ConsoleActions actions;
+  if (console_ && !console_window_) actions = console_->draw(consoleModel());
   if (capture_) {
     captured_ = renderer_->readPixels(window_->width(), window_->height());
     capture_ = false;
@@ -567,10 +601,15 @@ bool SessionWindow::frame() {
   // 5. Present, log the frame while the trial runs, pace.
   window_->present();
   const std::int64_t presented = steadyNowNs();
+  // The console's own window after the subject's frame is out (it does not delay it); its
+  // work is the loop's too, so it counts in the frame's CPU time.
+  if (console_window_) actions = drawConsoleWindow();
   const std::int64_t cpu = threadCpuNs() - cpu0;
   const double lead = static_cast<double>(presented - start_ns);
-  lead_ns_ = stats_.frames() == 0 ? lead : lead_ns_ + kLeadSmoothing * (lead - lead_ns_);
+  lead_ns_ = stats_.frames() == 0 ? lead : lead_ns_ + kPresentLeadSmoothing * (lead - lead_ns_);
   const FrameTiming ft = stats_.add(presented, cpu, core_cpu);
+  input_latency_.presented(presented);
+  logLatencyPatch(presented);
   if (running && session_->acceptsSteps()) {
     protocols::FrameRecord f;
     f.index = trial_frames_++;
@@ -580,6 +619,8 @@ bool SessionWindow::frame() {
     f.dropped = ft.dropped;
     sink_.frame(f);
   }
+  // What the experimenter pressed, once the frame is logged: it showed the state before.
+  apply(actions);
   if (!window_->hasVsync()) sleepUntilNs(pacer_.nextDeadline(steadyNowNs()));
   if (quit_) return false;
   return !(opt_.unattended && session_->finished());

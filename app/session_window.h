@@ -19,6 +19,11 @@
 //      "trial 4 of 20", "rest", instructions), then the console;
 //   5. present, log the frame (TrialSink::frame) while the trial runs, pace without vsync.
 //
+// Latency. With a device, every frame that drained new input adds a sample of the software
+// latency (app/realtime/input_latency.h); the session's distribution is logged as one
+// `software_latency` event just before the session ends (whatever ends it), so each
+// windowed session in the database carries the estimate of the setup it ran on.
+//
 // Device events go to the same sink as the session's, with the session's time convention:
 // the trial's sim time while a trial is recorded, session time between trials.
 
@@ -30,6 +35,7 @@
 
 #include "app/realtime/frame_pacer.h"
 #include "app/realtime/frame_stats.h"
+#include "app/realtime/input_latency.h"
 #include "app/realtime/step_scheduler.h"
 #include "protocols/protocol.h"
 #include "protocols/script_input.h"
@@ -39,6 +45,7 @@
 #include "ui/input/event_pump.h"
 #include "ui/input/gamepad_input.h"
 #include "ui/input/mouse_input.h"
+#include "ui/latency_check.h"
 #include "ui/panels/live_series.h"
 #include "ui/scene.h"
 #include "ui/sdl_window.h"
@@ -53,11 +60,18 @@ struct SessionWindowOptions {
   ui::MouseConfig mouse;
   ui::WindowConfig window;
   bool console = true;
+  // The console in a window of its own (a second monitor: console_config.display), not over
+  // the subject's scene. Its window never waits for vsync: the subject's window paces.
+  bool console_window = false;
+  ui::WindowConfig console_config;
   double pacing_hz = 0;  // 0: the display's refresh rate, else 60 Hz
   // Instructions and trials start without the experimenter's Start, and frame() returns
   // false once the session has ended (demos, tests). Otherwise the experimenter starts each
   // block's instructions and each trial, and closes the window at the end.
   bool unattended = false;
+  // Latency-check mode (ui/latency_check.h): the corner patch flips when the device's input
+  // crosses this threshold; every flip is logged (`latency_patch`). Needs a device input.
+  std::optional<double> latency_threshold;
 };
 
 class SessionWindow {
@@ -90,9 +104,12 @@ class SessionWindow {
   const std::string& countdown() const { return overlay_.countdown; }
   ui::Console* console() { return console_.get(); }
   ui::SdlWindow& window() { return *window_; }
+  ui::SdlWindow* consoleWindow() { return console_window_.get(); }  // null: the console is in window()
   const ui::Scene* scene() const { return scene_.get(); }
   const ui::DrawList& lastDrawList() const { return list_; }
   const FrameStats& stats() const { return stats_; }
+  const InputLatency& inputLatency() const { return input_latency_; }
+  const ui::LatencyCheck* latencyCheck() const { return latency_check_.get(); }
   double framePeriodS() const { return period_s_; }
   double sessionTime() const;
 
@@ -110,15 +127,48 @@ class SessionWindow {
   void event(const std::string& kind, const std::string& payload_json);
   double eventTime() const;
   ui::View textView() const;
+  void scanInputForLatency();
+  void logLatencyPatch(std::int64_t presented_ns);
+  void logSoftwareLatency();
+  ui::ConsoleActions drawConsoleWindow();
+  void apply(const ui::ConsoleActions& a);
+
+  // Between the session and the caller's sink: logs the software-latency estimate when the
+  // session ends, before the end reaches the store.
+  class EndOfSessionSink final : public protocols::TrialSink {
+   public:
+    EndOfSessionSink(SessionWindow& w, protocols::TrialSink& inner) : w_(w), inner_(inner) {}
+    std::int64_t beginSession(const protocols::SessionInfo& s) override { return inner_.beginSession(s); }
+    std::int64_t beginTrial(const protocols::TrialInfo& t) override { return inner_.beginTrial(t); }
+    void sample(const sim::StepRecord& r) override { inner_.sample(r); }
+    void frame(const protocols::FrameRecord& f) override { inner_.frame(f); }
+    void event(const protocols::EventRecord& e) override { inner_.event(e); }
+    void endTrial(const protocols::TrialResult& r) override { inner_.endTrial(r); }
+    void endSession(const std::string& status) override {
+      w_.logSoftwareLatency();
+      inner_.endSession(status);
+    }
+
+   private:
+    SessionWindow& w_;
+    protocols::TrialSink& inner_;
+  };
 
   SessionWindowOptions opt_;
   protocols::TrialSink& sink_;
+  EndOfSessionSink session_sink_;
   std::string protocol_path_;
   std::string study_;
   std::unique_ptr<ui::SdlWindow> window_;
   std::unique_ptr<ui::GlRenderer> renderer_;
+  std::unique_ptr<ui::SdlWindow> console_window_;    // the console's own window, if any
+  std::unique_ptr<ui::GlRenderer> console_renderer_;  // clears it
   std::unique_ptr<ui::Console> console_;
   std::unique_ptr<ui::InputDevice> device_;
+  std::unique_ptr<ui::LatencyCheck> latency_check_;
+  InputLatency input_latency_;
+  std::int64_t latency_scanned_ns_ = INT64_MIN;  // input events up to here were seen
+  bool latency_logged_ = false;
   std::unique_ptr<protocols::Session> session_;
   int trials_scheduled_ = 0;  // 0 when a staircase block makes the count open
 

@@ -7,19 +7,15 @@
 #include <stdexcept>
 
 #include "app/realtime/clock.h"
+#include "app/window_setup.h"
 #include "app/version.h"
 #include "sim/actuation.h"
 #include "sim/plant_registry.h"
-#include "ui/input/keyboard_input.h"
 
 namespace balance::app {
 
 namespace {
 
-// Video is started (and refused without a display) by ui::SdlWindow itself.
-constexpr Uint32 kSdlSystems = SDL_INIT_GAMECONTROLLER | SDL_INIT_JOYSTICK | SDL_INIT_EVENTS;
-constexpr std::size_t kRecentFrames = 240;  // frames the console's timing panel summarises
-constexpr std::size_t kDeviceLogLines = 6;
 
 std::string utcNow() {
   const std::time_t t = std::time(nullptr);
@@ -36,19 +32,6 @@ std::vector<std::string> seriesNames(const sim::Plant& p) {
   names.emplace_back("input u");
   names.emplace_back("mv");
   return names;
-}
-
-std::unique_ptr<ui::InputDevice> makeDevice(const WindowAppOptions& o) {
-  if (o.input == "model") return nullptr;
-  if (o.input == "joystick") return std::make_unique<ui::GamepadInput>(o.gamepad);
-  if (o.input == "keyboard") return std::make_unique<ui::KeyboardInput>();
-  if (o.input == "mouse" || o.input == "mouse-relative") {
-    ui::MouseConfig m = o.mouse;
-    m.mode = o.input == "mouse" ? ui::MouseConfig::Mode::Absolute : ui::MouseConfig::Mode::Relative;
-    return std::make_unique<ui::MouseInput>(m);
-  }
-  throw std::runtime_error("unknown input '" + o.input +
-                           "' (accepted: model, mouse, mouse-relative, joystick, keyboard)");
 }
 
 }  // namespace
@@ -70,12 +53,8 @@ WindowApp::WindowApp(WindowAppOptions options)
   if (opt_.latency_threshold && model_) {
     throw std::runtime_error("the latency check needs a device input (--input joystick, mouse, keyboard)");
   }
-  device_ = makeDevice(opt_);
-  SDL_SetHint(SDL_HINT_JOYSTICK_ALLOW_BACKGROUND_EVENTS, "1");
-  SDL_SetHint(SDL_HINT_MOUSE_FOCUS_CLICKTHROUGH, "1");
-  if (SDL_InitSubSystem(kSdlSystems) != 0) {
-    throw std::runtime_error(std::string("SDL could not start: ") + SDL_GetError());
-  }
+  device_ = makeInputDevice(opt_.input, opt_.gamepad, opt_.mouse);
+  startSdlInput();
   try {
     window_ = std::make_unique<ui::SdlWindow>(opt_.window);
     renderer_ = std::make_unique<ui::GlRenderer>(window_->procAddress());
@@ -84,27 +63,17 @@ WindowApp::WindowApp(WindowAppOptions options)
     console_.reset();
     renderer_.reset();
     window_.reset();
-    SDL_QuitSubSystem(kSdlSystems);
+    stopSdlInput();
     throw;
   }
-  const double hz = opt_.pacing_hz > 0           ? opt_.pacing_hz
-                    : window_->refreshHz() > 0 ? window_->refreshHz()
-                                               : kDefaultPacingHz;
-  period_s_ = 1.0 / hz;
+  period_s_ = pacedFramePeriodS(opt_.pacing_hz, *window_);
   pacer_ = FramePacer(static_cast<std::int64_t>(std::llround(period_s_ * 1e9)));
   stats_ = FrameStats(period_s_);
-  if (auto* mouse = dynamic_cast<ui::MouseInput*>(device_.get())) {
-    mouse->setWindowWidth(window_->width());
-    if (mouse->config().mode == ui::MouseConfig::Mode::Relative) SDL_SetRelativeMouseMode(SDL_TRUE);
-  }
   if (opt_.latency_threshold) latency_ = std::make_unique<ui::LatencyCheck>(*opt_.latency_threshold);
   scene_ = std::make_unique<ui::Scene>(*resolved_.plant, window_->width(), window_->height());
   series_ = ui::LiveSeries(seriesNames(*resolved_.plant), 1000, 10);
 
-  const std::int64_t now = steadyNowNs();
-  if (auto* pad = dynamic_cast<ui::GamepadInput*>(device_.get())) {
-    pad->openExisting(now, timeline_, device_events_);
-  }
+  attachDevice(device_.get(), *window_, steadyNowNs(), timeline_, device_events_);
   if (opt_.sink != nullptr) {
     protocols::SessionInfo s;
     s.study = "balancelab window";
@@ -158,7 +127,7 @@ WindowApp::~WindowApp() {
   renderer_.reset();
   window_.reset();
   device_.reset();  // closes the controller before SDL's subsystems go
-  SDL_QuitSubSystem(kSdlSystems);
+  stopSdlInput();
 }
 
 void WindowApp::event(const std::string& kind, const std::string& payload_json) {
@@ -290,23 +259,7 @@ ui::ConsoleModel WindowApp::consoleModel() const {
   m.device.state = device_ ? std::string(ui::deviceStateName(device_->state())) : "connected";
   m.device.input = device_ ? device_->value() : last_input_;
   m.device.log = device_log_;
-  m.timing.frames = stats_.frames();
-  m.timing.dropped = stats_.dropped();
-  m.timing.period_ms = period_s_ * 1e3;
-  m.timing.vsync = window_->hasVsync();
-  m.timing.last_interval_ms = stats_.lastIntervalS() * 1e3;
-  const auto& cpu = stats_.cpuMs();
-  const std::size_t nc = std::min(cpu.size(), kRecentFrames);
-  if (nc > 0) {
-    const Distribution d = distribution({cpu.end() - static_cast<std::ptrdiff_t>(nc), cpu.end()});
-    m.timing.cpu_p50_ms = d.p50;
-    m.timing.cpu_p99_ms = d.p99;
-  }
-  m.timing.lead_ms = lead_ns_ * 1e-6;
-  m.timing.resyncs = scheduler_.resyncs();
-  const auto& iv = stats_.intervalsMs();
-  const std::size_t ni = std::min(iv.size(), kRecentFrames);
-  m.timing.recent_intervals_ms = std::span<const float>(iv.data() + (iv.size() - ni), ni);
+  m.timing = timingView(stats_, period_s_, window_->hasVsync(), lead_ns_, scheduler_.resyncs());
   m.series = &series_;
   return m;
 }

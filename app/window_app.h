@@ -36,9 +36,6 @@
 
 namespace balance::app {
 
-inline constexpr double kDefaultPacingHz = 60.0;  // frame rate without vsync or a known refresh
-inline constexpr double kPresentLeadSmoothing = 0.1;  // EMA weight of the newest frame's lead
-
 struct WindowAppOptions {
   sim::TrialConfig trial;
   std::string input = "model";  // model | mouse | mouse-relative | joystick | keyboard

@@ -25,6 +25,12 @@ class LatencyCheck {
   // At the start of a frame's drawing: reads the input events that arrived since the last
   // frame and decides the patch's state.
   void update(const InputTimeline& input);
+  // Before the first frame: the input so far sets the patch's initial state, which is not a
+  // crossing (a stick already above the threshold when the device opened).
+  void prime(const InputTimeline& input) {
+    update(input);
+    pending_ = false;
+  }
   // Adds the patch (bottom-left corner, screen space, tag "latency_patch").
   void draw(const View& view, DrawList& out) const;
   // After the frame was presented at present_ns: completes the pending crossing, if any.

@@ -47,8 +47,11 @@ SdlWindow::SdlWindow(const WindowConfig& c) {
   SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 0);
   Uint32 flags = SDL_WINDOW_OPENGL | SDL_WINDOW_ALLOW_HIGHDPI;
   if (c.fullscreen) flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
-  window_ = SDL_CreateWindow(c.title.c_str(), SDL_WINDOWPOS_CENTERED_DISPLAY(c.display),
-                             SDL_WINDOWPOS_CENTERED_DISPLAY(c.display), c.width, c.height, flags);
+  SDL_Rect bounds{};
+  SDL_GetDisplayBounds(c.display, &bounds);
+  const int x = c.x < 0 || c.fullscreen ? SDL_WINDOWPOS_CENTERED_DISPLAY(c.display) : bounds.x + c.x;
+  const int y = c.y < 0 || c.fullscreen ? SDL_WINDOWPOS_CENTERED_DISPLAY(c.display) : bounds.y + c.y;
+  window_ = SDL_CreateWindow(c.title.c_str(), x, y, c.width, c.height, flags);
   if (window_ == nullptr) {
     const std::string why = SDL_GetError();
     SDL_QuitSubSystem(SDL_INIT_VIDEO);

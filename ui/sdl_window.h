@@ -19,6 +19,7 @@ struct WindowConfig {
   int height = 720;   // px
   bool fullscreen = false;
   int display = 0;    // index of the display (monitor) to open on
+  int x = -1, y = -1;  // px from the display's top-left corner; -1: centred on the display
   bool vsync = true;  // request vsync (swap interval 1)
 };
 

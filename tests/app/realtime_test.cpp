@@ -1,5 +1,6 @@
 // The real-time loop's pieces with scripted clocks: fixed-step scheduling with bounded
-// catch-up and re-sync, pausing, frame pacing without vsync, dropped-frame counting.
+// catch-up and re-sync, pausing, frame pacing without vsync, dropped-frame counting, the
+// software-latency estimate.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 
 #include "app/realtime/frame_pacer.h"
 #include "app/realtime/frame_stats.h"
+#include "app/realtime/input_latency.h"
 #include "app/realtime/step_scheduler.h"
 
 namespace balance::app {
@@ -131,6 +133,27 @@ TEST(FrameStats, DroppedIsAnIntervalOverOneAndAHalfPeriods) {
   EXPECT_NEAR(sum.interval_ms.p50, 14.9, 1e-4);  // nearest rank: 3rd of 5
   EXPECT_NEAR(sum.interval_ms.mean, 80.0 / 5, 1e-4);
   EXPECT_NEAR(sum.cpu_ms.max, 2.0, 1e-6);
+}
+
+// One sample per frame with new input: from its oldest event to the frame's presentation;
+// frames without new input add nothing.
+TEST(InputLatency, OldestEventOfAFrameToItsPresentation) {
+  InputLatency l;
+  l.presented(5 * kMs);  // no input yet
+  EXPECT_EQ(l.samples(), 0);
+  l.arrived(10 * kMs);
+  l.arrived(8 * kMs);   // stamped earlier, drained in the same frame (out of order)
+  l.arrived(12 * kMs);
+  l.presented(20 * kMs);  // 20 - 8
+  l.presented(36 * kMs);  // nothing new
+  l.arrived(37 * kMs);
+  l.presented(53 * kMs);  // 53 - 37
+  ASSERT_EQ(l.samples(), 2);
+  EXPECT_FLOAT_EQ(l.latenciesMs()[0], 12.0f);
+  EXPECT_FLOAT_EQ(l.latenciesMs()[1], 16.0f);
+  const Distribution d = l.summary();
+  EXPECT_DOUBLE_EQ(d.p50, 12.0);
+  EXPECT_DOUBLE_EQ(d.max, 16.0);
 }
 
 }  // namespace

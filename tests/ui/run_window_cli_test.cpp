@@ -79,7 +79,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--window --dead-zone 1", "--dead-zone"},
                       BadInput{"--window --pace 2000", "--pace"},
                       BadInput{"--window --frames out", "--frames"},
-                      BadInput{"--frames out --frames-fps 0", "--frames-fps"}));
+                      BadInput{"--frames out --frames-fps 0", "--frames-fps"},
+                      BadInput{"--latency-check 0.5", "--latency-check"},
+                      BadInput{"--window --input model --latency-check 0.5", "--latency-check"},
+                      BadInput{"--window --input keyboard --latency-check 1.5", "--latency-check"},
+                      BadInput{"--window --console-display 0 --no-console", "--console-display"},
+                      BadInput{"--window --console-display 0 --console-size 9", "--console-size"}));
 
 TEST(RunWindowCli, NoDisplayIsAClearOneLineError) {
   const char* saved = std::getenv("DISPLAY");

@@ -16,7 +16,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "app/realtime/clock.h"
 #include "app/session_window.h"
@@ -33,7 +35,8 @@ namespace balance::app {
 namespace {
 
 testing::XvfbServer& xvfb() {
-  static testing::XvfbServer server;
+  // Two 1280-px windows side by side for the two-window test (console on "a second monitor").
+  static testing::XvfbServer server("2560x800x24");
   testing::keepGlLibrariesLoaded();
   return server;
 }
@@ -171,8 +174,18 @@ class SessionWindowTest : public ::testing::Test {
   }
   void setAxis(Sint16 v) { SDL_JoystickSetVirtualAxis(joy_, 0, v); }
 
-  std::unique_ptr<SessionWindow> open(protocols::TrialSink& sink, bool unattended) {
+  std::unique_ptr<SessionWindow> open(protocols::TrialSink& sink, bool unattended,
+                                      std::optional<double> latency_threshold = std::nullopt,
+                                      bool console_window = false) {
     SessionWindowOptions o;
+    o.latency_threshold = latency_threshold;
+    if (console_window) {  // side by side: the subject's window left, the console's right
+      o.console_window = true;
+      o.window.x = 0;
+      o.window.y = 0;
+      o.console_config.x = 1280;
+      o.console_config.y = 0;
+    }
     o.input = "joystick";
     o.window.width = 1280;  // the default size: the console's panels leave the scene free
     o.window.height = 720;
@@ -193,7 +206,8 @@ class SessionWindowTest : public ::testing::Test {
     const auto r = w.console()->controlRect(id);
     ASSERT_TRUE(r.has_value()) << "no control " << id;
     int wx = 0, wy = 0;
-    SDL_GetWindowPosition(w.window().handle(), &wx, &wy);
+    SDL_Window* console = w.consoleWindow() ? w.consoleWindow()->handle() : w.window().handle();
+    SDL_GetWindowPosition(console, &wx, &wy);
     testing::fakeMotion(wx + static_cast<int>(r->cx()), wy + static_cast<int>(r->cy()));
     for (int i = 0; i < 3; ++i) w.frame();
     testing::fakeButton(true);
@@ -293,6 +307,111 @@ TEST_F(SessionWindowTest, VirtualJoystickPlaysAShortSessionIntoTheDatabase) {
   };
   EXPECT_EQ(count("start"), 3);
   EXPECT_EQ(count("frame_pacing"), 1);
+}
+
+// The latency check inside a protocol session: the corner patch follows the stick's
+// crossings of the threshold in the very frame that drained them (in the instructions, the
+// trials and the rests alike), every flip that reached the screen is a latency_patch event,
+// and the session ends with one software_latency event summarising every frame that had new
+// input: the stick moves every 10th frame, so that is exactly one sample per move.
+TEST_F(SessionWindowTest, LatencyCheckPatchAndTheSessionsSoftwareLatencyEstimate) {
+  constexpr double kThreshold = 0.5;
+  int moves = 0;
+  std::size_t flips = 0;
+  std::int64_t samples = 0;
+  {
+    const auto store = data::openTrialStore(db_);
+    auto win = open(*store, true, kThreshold);
+    ASSERT_NE(win->latencyCheck(), nullptr);
+    Sint16 axis = 0;
+    int frames = 0;
+    for (; frames < 3000; ++frames) {
+      if (frames % 10 == 5) {
+        axis = axis == 0 ? 32767 : 0;  // u = 1 (above the threshold) or 0
+        setAxis(axis);
+        ++moves;
+      }
+      if (!win->frame()) break;
+      const auto* patch = win->lastDrawList().find("latency_patch");
+      ASSERT_NE(patch, nullptr) << "frame " << frames;
+      const ui::Color want = axis > 0 ? ui::palette::kFlashOn : ui::palette::kFlashOff;
+      ASSERT_EQ(std::get<ui::Polygon>(patch->geometry).fill.r, want.r) << "frame " << frames;
+    }
+    ASSERT_TRUE(win->session().finished());
+    flips = win->latencyCheck()->latenciesMs().size();
+    samples = win->inputLatency().samples();
+    for (float ms : win->inputLatency().latenciesMs()) {
+      EXPECT_GE(ms, 0.0f);    // presented after the event
+      EXPECT_LT(ms, 1000.0f);  // and in the frame that drained it
+    }
+    store->flush();
+  }
+  EXPECT_EQ(flips, static_cast<std::size_t>(moves));
+  EXPECT_EQ(samples, moves);
+  data::TrialReader reader(db_);
+  const auto sessions = reader.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  std::size_t patch_events = 0;
+  std::vector<nlohmann::json> summaries;
+  for (const auto& e : reader.events(sessions[0].id)) {
+    if (e.kind == "latency_patch") ++patch_events;
+    if (e.kind == "software_latency") {
+      EXPECT_FALSE(e.trial_id.has_value()) << "a session event";
+      summaries.push_back(nlohmann::json::parse(e.payload_json));
+    }
+  }
+  // The last move may fall in the frame that ended the session, after the end was logged.
+  EXPECT_GE(patch_events, flips - 1);
+  EXPECT_LE(patch_events, flips);
+  ASSERT_EQ(summaries.size(), 1u);
+  std::cout << "software_latency: " << summaries[0].dump() << '\n';  // for the closing notes
+  EXPECT_EQ(summaries[0]["device"], "joystick");
+  EXPECT_EQ(summaries[0]["frames_with_input"].get<std::int64_t>(), samples);
+  EXPECT_GT(summaries[0]["p50_ms"].get<double>(), 0.0);
+  EXPECT_LE(summaries[0]["p50_ms"].get<double>(), summaries[0]["max_ms"].get<double>());
+  EXPECT_EQ(summaries[0]["latency_check"]["threshold"], kThreshold);
+}
+
+// The console in a window of its own (the experimenter's monitor): the subject's window
+// shows the scene and nothing of the console, the console's window has the controls, and
+// clicks there work the session.
+TEST_F(SessionWindowTest, TheConsoleInItsOwnWindowLeavesTheSubjectsViewAlone) {
+  const auto store = data::openTrialStore(db_);
+  auto win = open(*store, false, std::nullopt, true);
+  ASSERT_NE(win->consoleWindow(), nullptr);
+  EXPECT_NE(SDL_GetWindowID(win->consoleWindow()->handle()), SDL_GetWindowID(win->window().handle()));
+  for (int i = 0; i < 5; ++i) win->frame();
+  ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Instructions);
+  const auto start = win->console()->controlRect("start");
+  ASSERT_TRUE(start.has_value());
+  const XShot subject = grab(win->window().handle());
+  const XShot console = grab(win->consoleWindow()->handle());
+  const int bx = static_cast<int>(start->cx()), by = static_cast<int>(start->cy());
+  // Where the console's Start button is in its window, the subject's window is background
+  // (the instructions are centred, lower down).
+  const std::uint32_t bg = (std::uint32_t(ui::palette::kBackground.r * 255 + 0.5f) << 16) |
+                           (std::uint32_t(ui::palette::kBackground.g * 255 + 0.5f) << 8) |
+                           std::uint32_t(ui::palette::kBackground.b * 255 + 0.5f);
+  EXPECT_EQ(subject.at(bx, by) & 0xFFFFFFu, bg);
+  EXPECT_NE(console.at(bx, by) & 0xFFFFFFu, bg);
+  EXPECT_LT(blob(subject, ui::palette::kBackground, 2).n, subject.w * subject.h);  // the text
+  savePng(console, "session_console_window.png");
+  click(*win, "start");  // "Continue", in the console's window
+  ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Trial);
+  click(*win, "start");  // the trial
+  ASSERT_TRUE(until(*win, [&] { return running(*win) && win->session().simulation()->time() > 0.3; }));
+  win->frame();
+  const XShot shot = grab(win->window().handle());
+  const auto* item = win->lastDrawList().find("ball");
+  ASSERT_NE(item, nullptr);
+  const ui::Vec2 want = win->scene()->view().toPixel(std::get<ui::Circle>(item->geometry).centre);
+  const Centroid c = blob(shot, ui::palette::kBall);
+  ASSERT_GT(c.n, 300) << "no ball in the subject's window";
+  EXPECT_NEAR(c.x, want.x, 1.5);
+  EXPECT_NEAR(c.y, want.y, 1.5);
+  savePng(shot, "session_subject_window.png");
+  click(*win, "abort_session");
+  EXPECT_TRUE(win->session().finished());
 }
 
 TEST_F(SessionWindowTest, InjectedClicksStartAbortPauseAndEndTheSession) {

@@ -21,12 +21,19 @@ struct PumpResult {
   bool quit = false;  // window closed or SDL_QUIT
 };
 
+// The window an event belongs to (keyboard, mouse, text, window events), 0 for the others
+// (controllers, quit).
+Uint32 eventWindowId(const SDL_Event& e);
+
 class EventPump {
  public:
-  // Pumps and drains everything queued.
+  // Pumps and drains everything queued. device_window != 0: events of other windows (the
+  // console's own window) do not reach the device: the mouse over the console does not
+  // move the see-saw.
   PumpResult drain(InputDevice* device, InputTimeline& timeline,
                    std::vector<DeviceEvent>& device_events,
-                   const std::function<void(const SDL_Event&)>& also = {});
+                   const std::function<void(const SDL_Event&)>& also = {},
+                   Uint32 device_window = 0);
   const EventClock& clock() const { return clock_; }
 
  private:
