@@ -18,6 +18,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/run_session.h"
 #include "app/session_provenance.h"
 #include "data/database.h"
 #include "data/digest.h"
@@ -35,23 +36,6 @@
 namespace balance::app {
 
 namespace {
-
-struct RunArgs {
-  std::string protocol;
-  std::string subject;
-  std::string db;
-  std::string seed;  // empty: drawn, printed and stored
-  std::string input = "model";
-  std::string session_number = "1";
-  std::string counterbalance;
-  std::vector<std::string> fields;
-  bool realtime = false;
-  bool json = false;
-  bool quiet = false;
-#ifdef BALANCE_HAVE_UI
-  RunWindowArgs window;  // --window and its options (app/run_window.h)
-#endif
-};
 
 class SteadyClock final : public protocols::RunClock {
  public:
@@ -100,21 +84,25 @@ void progressLine(const protocols::TrialSummary& s) {
   std::cerr << line << '\n';
 }
 
-int runRun(const RunArgs& a) {
-  const InterruptGuard interrupt;
+// What the command line amounts to, checked before the database is touched.
+struct PreparedRun {
+  protocols::ProtocolLoad load;
+  std::unique_ptr<protocols::InputScript> script;
+  bool model = false;
+  bool windowed = false;
+  std::uint64_t seed = 0;
+  protocols::SessionInfo info;
+  protocols::SessionOptions options;
+};
+
+PreparedRun prepareRun(const RunArgs& a) {
+  PreparedRun p;
   // Everything the command line says is checked before the database is touched.
   if (a.protocol.empty()) throw UsageError("PROTOCOL", "give the protocol file");
-  const bool code_ok = !a.subject.empty() && a.subject.size() <= 32 &&
-                       std::all_of(a.subject.begin(), a.subject.end(), [](char c) {
-                         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-                       });
-  if (!code_ok) {
-    throw UsageError("--subject", "'" + a.subject +
-                                      "' is not a subject code: 1-32 letters, digits, _ or - "
-                                      "(a pseudonymous code such as S01, never a name)");
-  }
+  if (const auto problem = subjectCodeProblem(a.subject)) throw UsageError("--subject", *problem);
   if (a.db.empty()) throw UsageError("--db", "give the database file to write (e.g. --db lab.db)");
-  const protocols::ProtocolLoad load = protocols::loadProtocolFile(a.protocol);
+  p.load = protocols::loadProtocolFile(a.protocol);
+  const protocols::ProtocolLoad& load = p.load;
   if (!load.protocol) {
     for (const auto& d : load.diagnostics)
       std::cerr << protocols::formatDiagnostic(a.protocol, d) << '\n';
@@ -125,9 +113,9 @@ int runRun(const RunArgs& a) {
   }
   const protocols::Protocol& protocol = *load.protocol;
 
-  std::unique_ptr<protocols::InputScript> script;
-  bool model = false;
-  bool windowed = false;
+  std::unique_ptr<protocols::InputScript>& script = p.script;
+  bool& model = p.model;
+  bool& windowed = p.windowed;
 #ifdef BALANCE_HAVE_UI
   windowed = a.window.window;
   checkRunWindowArgs(a.window, a.input);
@@ -154,7 +142,7 @@ int runRun(const RunArgs& a) {
                                     "(devices need the windowed session, --window)");
   }
 
-  std::uint64_t seed = 0;
+  std::uint64_t& seed = p.seed;
   if (a.seed.empty()) {
     std::random_device rd;
     seed = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
@@ -162,7 +150,8 @@ int runRun(const RunArgs& a) {
     seed = parseCount(a.seed, "--seed");
   }
 
-  protocols::SessionInfo info = cliSessionInfo();
+  protocols::SessionInfo& info = p.info;
+  info = cliSessionInfo();
   info.subject = a.subject;
   info.session_number = static_cast<int>(parseCount(a.session_number, "--session-number"));
   if (info.session_number < 1) throw UsageError("--session-number", "must be >= 1");
@@ -184,7 +173,7 @@ int runRun(const RunArgs& a) {
   info.mode = windowed ? "window" : "headless";
   info.started_utc = data::utcNow();
 
-  protocols::SessionOptions options;
+  protocols::SessionOptions& options = p.options;
   options.model_subject = model;
   options.auto_start = true;
   options.utc_now = [] { return data::utcNow(); };
@@ -209,6 +198,33 @@ int runRun(const RunArgs& a) {
       throw UsageError(arg, e.what());
     }
   }
+  return p;
+}
+
+}  // namespace
+
+std::optional<std::string> subjectCodeProblem(const std::string& code) {
+  const bool ok = !code.empty() && code.size() <= 32 &&
+                  std::all_of(code.begin(), code.end(), [](char c) {
+                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+                  });
+  if (ok) return std::nullopt;
+  return "'" + code +
+         "' is not a subject code: 1-32 letters, digits, _ or - "
+         "(a pseudonymous code such as S01, never a name)";
+}
+
+void checkRun(const RunArgs& a) { (void)prepareRun(a); }
+
+int runSession(const RunArgs& a, RunOutcome* outcome) {
+  const InterruptGuard interrupt;
+  PreparedRun p = prepareRun(a);
+  const protocols::Protocol& protocol = *p.load.protocol;
+  const std::unique_ptr<protocols::InputScript>& script = p.script;
+  const bool windowed = p.windowed;
+  const std::uint64_t seed = p.seed;
+  const protocols::SessionInfo& info = p.info;
+  const protocols::SessionOptions& options = p.options;
   // As fast as possible the session outruns any disk: the store then waits for room in its
   // queue instead of dropping samples. In real time it never waits (and counts any drop).
   data::StoreOptions store_options;
@@ -267,6 +283,10 @@ int runRun(const RunArgs& a) {
   const data::StoreStats stats = store->stats();
 
   const auto& results = session->results();
+  if (outcome != nullptr) {
+    *outcome = RunOutcome{session->sessionId(), session->status(),
+                          static_cast<int>(results.size()), seed};
+  }
   int succeeded = 0, fell = 0, timed_out = 0, aborted = 0;
   nlohmann::ordered_json trials = nlohmann::ordered_json::array();
   for (const auto& r : results) {
@@ -327,8 +347,6 @@ int runRun(const RunArgs& a) {
   return g_interrupted.load() ? 130 : 0;
 }
 
-}  // namespace
-
 void addRunCommand(CLI::App& root, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand(
@@ -364,7 +382,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
       "\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "
       "3 unusable database, 130 interrupted (the session is kept, marked aborted).\n"
       "Example: balancelab run protocols/library/quickstart.toml --subject S01 --db demo.db");
-  cmd->callback([args, &exit_code] { exit_code = runRun(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runSession(*args); });
 }
 
 }  // namespace balance::app
