@@ -20,6 +20,7 @@ add_library(balance_ui STATIC
   png_queue.cpp
   scene.cpp
   sdl_window.cpp
+  setup_screen.cpp
   tessellate.cpp
   view.cpp
   gl/gl_api.cpp
@@ -37,6 +38,7 @@ add_library(balance_ui STATIC
   panels/live_plot_panel.cpp
   panels/live_series.cpp
   panels/session_panel.cpp
+  panels/setup_panel.cpp
   panels/trial_control_panel.cpp
   scenes/plant_scenes.cpp
   scenes/reaction_wheel_scene.cpp

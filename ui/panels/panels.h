@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ui/console_model.h"
+#include "ui/setup_model.h"
 
 namespace balance::ui {
 
@@ -29,5 +30,8 @@ void drawDevicePanel(const DeviceView& d, float top = 170);
 void drawFrameTimingPanel(const TimingView& t, float top = 330);
 // Live plots of the displayed state, the input and the mv (ui/panels/live_plot_panel.cpp).
 void drawLivePlotPanel(const LiveSeries& s);
+// The set-up screen (balancelab with no subcommand): protocol, subject, fields, seed,
+// database, device, Start and Quit, filling the window (ui/panels/setup_panel.cpp).
+void drawSetupPanel(const SetupView& v, SetupFields& f, SetupActions& actions, ControlRects& rects);
 
 }  // namespace balance::ui
