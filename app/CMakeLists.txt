@@ -40,9 +40,12 @@ balance_warnings(balance_app)
 # The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
 if(BALANCE_BUILD_UI)
   target_sources(balance_app PRIVATE cmd_render.cpp cmd_window.cpp frame_renderer.cpp frame_sink.cpp
-                                     run_window.cpp session_window.cpp window_app.cpp)
+                                     launcher.cpp launcher_state.cpp run_window.cpp session_window.cpp window_app.cpp)
   target_link_libraries(balance_app PUBLIC balance_ui)
   target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
+  # The set-up screen lists the bundled protocols from the source tree (app/launcher_state.h).
+  set_source_files_properties(launcher_state.cpp PROPERTIES COMPILE_DEFINITIONS
+                              BALANCE_PROTOCOL_DIR="${PROJECT_SOURCE_DIR}/protocols/library")
 endif()
 
 add_executable(balancelab main.cpp)

@@ -8,6 +8,9 @@
 #include "app/version.h"
 #include "data/database_error.h"
 #include "sim/spec_error.h"
+#ifdef BALANCE_HAVE_UI
+#include "app/launcher.h"
+#endif
 
 int main(int argc, char** argv) {
   using namespace balance::app;
@@ -27,6 +30,10 @@ int main(int argc, char** argv) {
   addRunCommand(app, exit_code);
   addCheckCommand(app, exit_code);
   addAnalyzeCommand(app, exit_code);
+#ifdef BALANCE_HAVE_UI
+  // No subcommand: the experimenter's set-up screen (app/launcher.h).
+  const auto launcher = addLauncher(app);
+#endif
 
   const auto command = [&] {
     const auto subs = app.get_subcommands();
@@ -54,8 +61,12 @@ int main(int argc, char** argv) {
     return kExitData;
   }
   if (app.get_subcommands().empty()) {
+#ifdef BALANCE_HAVE_UI
+    return launcher();
+#else
     std::cout << app.help();
     return 0;
+#endif
   }
   return exit_code;
 }
