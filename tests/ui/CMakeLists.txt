@@ -26,11 +26,16 @@ find_package(X11 REQUIRED)
 balance_test(ui_window_test SOURCES window_app_test.cpp x11_screen.cpp LIBS balance_app X11::X11 X11::Xtst)
 balance_test(ui_session_window_test SOURCES session_window_test.cpp x11_screen.cpp
              LIBS balance_app X11::X11 X11::Xtst)
+# The set-up screen (balancelab with no subcommand): in-process, XTest, and the CLI.
+balance_test(ui_launcher_test SOURCES launcher_test.cpp launcher_cli_test.cpp x11_screen.cpp
+             LIBS balance_app X11::X11 X11::Xtst)
+target_compile_definitions(ui_launcher_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
+add_dependencies(ui_launcher_test balancelab)
 
 if(BALANCE_SANITIZE)
   foreach(t ui_scene_test ui_golden_test ui_delay_test ui_render_cli_test ui_render_db_test
             ui_window_cli_test ui_run_window_cli_test
-            ui_input_test ui_window_test ui_session_window_test)
+            ui_input_test ui_window_test ui_session_window_test ui_launcher_test)
     target_link_libraries(${t} PRIVATE balance_lsan_suppressions)
   endforeach()
 endif()

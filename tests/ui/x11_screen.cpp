@@ -3,6 +3,7 @@
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
 #include <X11/extensions/XTest.h>
+#include <X11/keysym.h>
 
 #include <stdexcept>
 #include <string>
@@ -53,12 +54,23 @@ void fakeButton(bool down) {
 
 void fakeType(const std::string& text) {
   Connection c;
+  const KeyCode shift = XKeysymToKeycode(c.d, XK_Shift_L);
   for (char ch : text) {
-    const std::string name = ch == ' ' ? "space" : std::string(1, ch);
+    // The keysym of the key that types `ch`, and whether it needs Shift (US layout).
+    std::string name(1, ch);
+    bool shifted = false;
+    if (ch == ' ') name = "space";
+    if (ch == '/') name = "slash";
+    if (ch == '.') name = "period";
+    if (ch == '-') name = "minus";
+    if (ch == '_') name = "minus", shifted = true;
+    if (ch >= 'A' && ch <= 'Z') name = std::string(1, char(ch - 'A' + 'a')), shifted = true;
     const KeyCode code = XKeysymToKeycode(c.d, XStringToKeysym(name.c_str()));
-    if (code == 0) throw std::runtime_error("no key for '" + name + "'");
+    if (code == 0 || (shifted && shift == 0)) throw std::runtime_error("no key for '" + name + "'");
+    if (shifted) XTestFakeKeyEvent(c.d, shift, True, 0);
     XTestFakeKeyEvent(c.d, code, True, 0);
     XTestFakeKeyEvent(c.d, code, False, 0);
+    if (shifted) XTestFakeKeyEvent(c.d, shift, False, 0);
   }
   XSync(c.d, False);
 }

@@ -20,8 +20,9 @@ XShot grabScreen(int x, int y, int w, int h);
 void fakeMotion(int x, int y);
 // Presses (down = true) or releases the left button.
 void fakeButton(bool down);
-// Types lowercase letters, digits and spaces (key presses to the window under the pointer:
-// without a window manager, X's focus follows the pointer).
+// Types letters, digits, spaces and / . - _ (US layout; Shift for capitals and _): key
+// presses to the window under the pointer (without a window manager, X's focus follows the
+// pointer).
 void fakeType(const std::string& text);
 
 }  // namespace balance::testing
