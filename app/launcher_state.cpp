@@ -32,6 +32,15 @@ std::string afterArg(const std::string& what, const std::string& arg) {
   return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
 }
 
+// A path as the experimenter would type it: relative to the current directory when it is
+// under it (what `run` is then given and stores), else as found.
+std::string shortPath(const fs::path& p) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(p, fs::current_path(ec), ec);
+  if (ec || rel.empty() || *rel.begin() == "..") return p.lexically_normal().string();
+  return rel.string();
+}
+
 }  // namespace
 
 std::vector<std::string> LauncherOptions::defaultLibraryDirs() {
@@ -53,18 +62,23 @@ LauncherState::LauncherState(const LauncherOptions& o) : opt_(o) {
   view_.inputs = launcherInputs();
   fields_.db.set(opt_.db);
   std::string shown;
+  std::vector<fs::path> seen;  // canonical paths: a folder given twice lists its files once
   for (const std::string& dir : opt_.library_dirs) {
     std::error_code ec;
     std::vector<std::string> found;
     for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const fs::path canonical = fs::weakly_canonical(e.path(), ec);
+      if (std::find(seen.begin(), seen.end(), canonical) != seen.end()) continue;
       if (e.path().extension() == ".toml" && e.is_regular_file(ec)) {
-        found.push_back(dir == "." ? e.path().filename().string() : e.path().string());
+        seen.push_back(canonical);
+        found.push_back(shortPath(e.path()));
       }
     }
     if (found.empty()) continue;
     std::sort(found.begin(), found.end());
     view_.library.insert(view_.library.end(), found.begin(), found.end());
-    shown += (shown.empty() ? "" : ", ") + (dir == "." ? std::string("current directory") : dir);
+    shown += (shown.empty() ? "" : ", ") +
+             (dir == "." ? std::string("current directory") : shortPath(dir));
   }
   view_.library_dir = shown;
   check();

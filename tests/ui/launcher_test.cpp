@@ -38,7 +38,9 @@ testing::XvfbServer& xvfb() {
 }
 
 std::string temp(const std::string& name) {
-  const std::string p = ::testing::TempDir() + "launcher-" + name + "-" + std::to_string(::getpid());
+  const fs::path n(name);  // launcher-NAME-PID.EXT
+  const std::string p = ::testing::TempDir() + "launcher-" + n.stem().string() + "-" +
+                        std::to_string(::getpid()) + n.extension().string();
   for (const char* s : {"", "-wal", "-shm", ".lock"}) fs::remove(p + s);
   return p;
 }
@@ -263,6 +265,31 @@ TEST(LauncherState, ListsTheBundledProtocols) {
 
 // ---- the real panel under Xvfb ----
 
+// BALANCE_DOCS_DIR set: the window's pixels (from the X server) as DIR/name.
+void savePng(LauncherWindow& w, const std::string& name) {
+  const char* dir = std::getenv("BALANCE_DOCS_DIR");
+  if (dir == nullptr || *dir == '\0') return;
+  int x = 0, y = 0, ww = 0, hh = 0;
+  SDL_GetWindowPosition(w.window().handle(), &x, &y);
+  SDL_GetWindowSize(w.window().handle(), &ww, &hh);
+  const testing::XShot s = testing::grabScreen(x, y, ww, hh);
+  ui::Image img;
+  img.width = s.w;
+  img.height = s.h;
+  img.rgba.resize(std::size_t(s.w) * s.h * 4);
+  for (int j = 0; j < s.h; ++j) {
+    for (int i = 0; i < s.w; ++i) {
+      const std::uint32_t p = s.at(i, j);
+      std::uint8_t* q = &img.rgba[(std::size_t(j) * s.w + i) * 4];
+      q[0] = std::uint8_t(p >> 16);
+      q[1] = std::uint8_t(p >> 8);
+      q[2] = std::uint8_t(p);
+      q[3] = 255;
+    }
+  }
+  ui::writePng((fs::path(dir) / name).string(), img);
+}
+
 class LauncherWindowTest : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_FALSE(xvfb().display().empty()); }
@@ -378,12 +405,24 @@ TEST_F(LauncherWindowTest, TypedAndClickedTheSessionRunsAsRunWouldRunIt) {
   EXPECT_EQ(click(w, "quit"), LauncherWindow::Result::Quit);
 }
 
-TEST_F(LauncherWindowTest, APickedBundledProtocolShowsItsStudyAndFields) {
+TEST_F(LauncherWindowTest, ABadProtocolShowsItsProblemsThenAPickedOneItsStudyAndFields) {
   LauncherOptions o = options(temp("docs.db"));
-  o.db = "balancelab.db";  // as the experimenter sees it
+  o.db = "balancelab.db";  // as the experimenter sees it (nothing is written here)
   LauncherState state(o);
   LauncherWindow w(state, launcherWindowConfig());
   frames(w, 3);
+  // The protocol with three problems: typed, Load, listed with their positions.
+  const std::string bad = write("bad.toml", kBad);
+  type(w, "protocol_field", bad);
+  type(w, "subject_field", "S01");
+  click(w, "load");
+  ASSERT_EQ(state.view().diagnostics.size(), 3u);
+  EXPECT_EQ(state.view().diagnostics[0].rfind(bad + ":7:16: ", 0), 0u);
+  EXPECT_FALSE(state.view().can_start);
+  EXPECT_EQ(click(w, "start"), LauncherWindow::Result::None);
+  frames(w, 3);
+  savePng(w, "launcher_errors.png");
+  // A bundled protocol picked from the list replaces it.
   const auto& lib = state.view().library;
   const auto it = std::find_if(lib.begin(), lib.end(), [](const std::string& p) {
     return fs::path(p).filename() == "seesaw-ball.toml";
@@ -392,8 +431,9 @@ TEST_F(LauncherWindowTest, APickedBundledProtocolShowsItsStudyAndFields) {
   const std::string id = "library_" + std::to_string(it - lib.begin());
   click(w, id.c_str());
   ASSERT_TRUE(state.view().loaded);
+  EXPECT_TRUE(state.view().diagnostics.empty());
+  EXPECT_EQ(state.fields().subject.str(), "S01");  // kept
   ASSERT_EQ(state.view().field_names.size(), 2u);  // age, handedness
-  type(w, "subject_field", "S01");
   type(w, "field_0", "31");
   frames(w, 3);
   EXPECT_FALSE(state.view().can_start);  // handedness is still missing
@@ -401,27 +441,7 @@ TEST_F(LauncherWindowTest, APickedBundledProtocolShowsItsStudyAndFields) {
   type(w, "field_1", "right");
   EXPECT_TRUE(state.view().can_start) << state.view().start_hint;
   frames(w, 3);
-  if (const char* dir = std::getenv("BALANCE_DOCS_DIR"); dir != nullptr && *dir != '\0') {
-    int x = 0, y = 0, ww = 0, hh = 0;
-    SDL_GetWindowPosition(w.window().handle(), &x, &y);
-    SDL_GetWindowSize(w.window().handle(), &ww, &hh);
-    const testing::XShot s = testing::grabScreen(x, y, ww, hh);
-    ui::Image img;
-    img.width = s.w;
-    img.height = s.h;
-    img.rgba.resize(std::size_t(s.w) * s.h * 4);
-    for (int j = 0; j < s.h; ++j) {
-      for (int i = 0; i < s.w; ++i) {
-        const std::uint32_t p = s.at(i, j);
-        std::uint8_t* q = &img.rgba[(std::size_t(j) * s.w + i) * 4];
-        q[0] = std::uint8_t(p >> 16);
-        q[1] = std::uint8_t(p >> 8);
-        q[2] = std::uint8_t(p);
-        q[3] = 255;
-      }
-    }
-    ui::writePng((fs::path(dir) / "launcher.png").string(), img);
-  }
+  savePng(w, "launcher.png");
 }
 
 }  // namespace
