@@ -253,6 +253,13 @@ TEST(LauncherState, ListsTheBundledProtocols) {
   for (const char* name : {"quickstart.toml", "seesaw-ball.toml", "stick-length.toml"}) {
     EXPECT_TRUE(has(name)) << name;
   }
+  // The same folder twice lists its protocols once.
+  const std::string dir = LauncherOptions::defaultLibraryDirs().front();
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path().extension() == ".toml";
+  LauncherOptions twice;
+  twice.library_dirs = {dir, dir};
+  EXPECT_EQ(LauncherState(twice).view().library.size(), files);
   // Picking one loads it.
   const auto it = std::find_if(lib.begin(), lib.end(), [](const std::string& p) {
     return fs::path(p).filename() == "quickstart.toml";
