@@ -61,6 +61,8 @@ const std::vector<std::string>& launcherInputs() {
 LauncherState::LauncherState(const LauncherOptions& o) : opt_(o) {
   view_.inputs = launcherInputs();
   fields_.db.set(opt_.db);
+  fields_.fullscreen = opt_.window.fullscreen;
+  fields_.display.set(opt_.window.display);
   std::string shown;
   std::vector<fs::path> seen;  // canonical paths: a folder given twice lists its files once
   for (const std::string& dir : opt_.library_dirs) {
@@ -150,6 +152,8 @@ RunArgs LauncherState::args() const {
   }
   a.window = opt_.window;
   a.window.window = true;
+  a.window.fullscreen = fields_.fullscreen;
+  a.window.display = fields_.display.str();
   return a;
 }
 
@@ -159,6 +163,7 @@ void LauncherState::check() {
   view_.seed_error.clear();
   view_.db_error.clear();
   view_.input_error.clear();
+  view_.display_error.clear();
   view_.field_errors.assign(view_.field_names.size(), "");
   view_.can_start = false;
 
@@ -206,9 +211,15 @@ void LauncherState::check() {
     }
   }
 
+  try {
+    parseCount(fields_.display.str(), "display");
+  } catch (const UsageError& e) {
+    view_.display_error = afterArg(e.what(), "display") + " (0 is the first display)";
+  }
+
   const bool fields_ok =
       view_.protocol_error.empty() && view_.subject_error.empty() && view_.seed_error.empty() &&
-      view_.db_error.empty() &&
+      view_.db_error.empty() && view_.display_error.empty() &&
       std::all_of(view_.field_errors.begin(), view_.field_errors.end(),
                   [](const std::string& e) { return e.empty(); });
   if (fields_ok) {
@@ -223,6 +234,8 @@ void LauncherState::check() {
         view_.subject_error = afterArg(what, "--subject");
       } else if (what.rfind("--input", 0) == 0) {
         view_.input_error = afterArg(afterArg(what, "--input model"), "--input");
+      } else if (what.rfind("--display", 0) == 0) {
+        view_.display_error = afterArg(what, "--display");
       } else if (what.rfind("--seed", 0) == 0) {
         view_.seed_error = afterArg(what, "--seed");
       } else if (what.rfind("--field", 0) == 0 && !view_.field_errors.empty()) {
@@ -235,7 +248,8 @@ void LauncherState::check() {
   if (view_.can_start) {
     const RunArgs a = args();
     view_.start_hint = "runs subject " + a.subject + " with " + a.input + ", seed " +
-                       (a.seed.empty() ? std::string("drawn") : a.seed) + ", into " + a.db;
+                       (a.seed.empty() ? std::string("drawn") : a.seed) + ", into " + a.db +
+                       (a.window.fullscreen ? ", full screen on display " + a.window.display : "");
   } else {
     view_.start_hint = "Start needs every field above accepted";
   }

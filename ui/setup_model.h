@@ -30,6 +30,8 @@ struct SetupFields {
   TextField seed;      // empty: drawn at random and logged
   TextField db;        // trial database path
   int input = 0;       // index into SetupView::inputs
+  bool fullscreen = false;  // the session's window full screen on `display`
+  TextField display;        // display (monitor) index, "0" the first
 };
 
 struct SetupView {
@@ -49,6 +51,7 @@ struct SetupView {
   std::string seed_error;
   std::string db_error;
   std::string input_error;
+  std::string display_error;
   std::vector<std::string> inputs;  // joystick, mouse, mouse-relative, keyboard, model
   bool can_start = false;
   std::string start_hint;    // why Start is disabled, or what Start will do

@@ -30,7 +30,7 @@ class SetupScreen {
   SetupActions draw(const SetupView& v, SetupFields& f);
   // A control's rectangle (window px) as drawn in the last frame: "protocol_field", "load",
   // "library_N", "subject_field", "field_N", "seed_field", "db_field", "input_<device>",
-  // "start", "quit".
+  // "fullscreen", "display_field", "start", "quit".
   std::optional<ControlRect> controlRect(std::string_view id) const;
 
  private:

@@ -192,6 +192,19 @@ TEST(LauncherState, EveryRejectedValueHasItsOneLineReason) {
   s.check();
   EXPECT_TRUE(s.view().can_start) << s.view().input_error << s.view().protocol_error;
 
+  // The session window's display.
+  s.fields().display.set("one");
+  s.check();
+  EXPECT_FALSE(s.view().can_start);
+  EXPECT_NE(s.view().display_error.find("'one' is not a non-negative integer"), std::string::npos)
+      << s.view().display_error;
+  s.fields().display.set("1");
+  s.fields().fullscreen = true;
+  s.check();
+  EXPECT_TRUE(s.view().can_start);
+  EXPECT_TRUE(s.choice()->window.fullscreen);
+  EXPECT_EQ(s.choice()->window.display, "1");
+
   // An edited path is not the loaded protocol until Load.
   s.fields().protocol.set(write("good.toml", kGood) + "x");
   s.check();
@@ -223,6 +236,8 @@ TEST(LauncherState, TheChoiceIsWhatRunGetsAndTheNextSubjectStartsClean) {
   EXPECT_EQ(c->db, db);
   EXPECT_EQ(c->input, "mouse");
   EXPECT_TRUE(c->window.window);
+  EXPECT_FALSE(c->window.fullscreen);  // `run --window` without --fullscreen
+  EXPECT_EQ(c->window.display, "0");
   const RunArgs defaults;
   EXPECT_EQ(c->session_number, defaults.session_number);
   EXPECT_EQ(c->counterbalance, defaults.counterbalance);

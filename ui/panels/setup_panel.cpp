@@ -122,6 +122,20 @@ void drawSetupPanel(const SetupView& v, SetupFields& f, SetupActions& actions,
     recordRect(rects, "input_" + v.inputs[i]);
   }
   reason(v.input_error);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Session window");
+  ImGui::SameLine(kLabelWidth + ImGui::GetStyle().WindowPadding.x);
+  if (ImGui::Checkbox("full screen on display", &f.fullscreen)) actions.edited = true;
+  recordRect(rects, "fullscreen");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(50);
+  if (ImGui::InputText("##display", f.display.buf.data(), f.display.buf.size())) {
+    actions.edited = true;
+  }
+  recordRect(rects, "display_field");
+  ImGui::SameLine();
+  ImGui::TextDisabled("(0: the first; the subject's monitor)");
+  reason(v.display_error);
   ImGui::Separator();
 
   ImGui::BeginDisabled(!v.can_start);
