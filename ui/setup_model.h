@@ -60,7 +60,7 @@ struct SetupView {
 
 struct SetupActions {
   bool edited = false;   // a field changed (the app checks the values again)
-  bool load = false;     // Load pressed (or Enter in the protocol field)
+  bool load = false;     // Load pressed
   int pick = -1;         // a bundled protocol picked (index into SetupView::library)
   bool start = false;
   bool quit = false;

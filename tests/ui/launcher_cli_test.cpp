@@ -85,6 +85,7 @@ TEST(LauncherCli, HelpIsUnchangedAndHidesTheTestOption) {
 }
 
 TEST(LauncherCli, UnderXvfbTheSetUpScreenOpens) {
+  const EnvVar keep("DISPLAY", std::getenv("DISPLAY"));  // restored after the server stops
   testing::XvfbServer xvfb;
   const EnvVar w("WAYLAND_DISPLAY", nullptr);
   const auto r = runBalancelab("--launcher-max-frames 10");
