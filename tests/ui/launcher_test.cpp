@@ -7,7 +7,7 @@
 // back for the next subject with the subject cleared.
 //
 // BALANCE_DOCS_DIR set: the README's screenshot of the set-up screen is written there
-// (docs/launcher.png).
+// (docs/launcher.png, docs/launcher_errors.png).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
