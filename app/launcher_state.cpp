@@ -63,6 +63,8 @@ LauncherState::LauncherState(const LauncherOptions& o) : opt_(o) {
   fields_.db.set(opt_.db);
   fields_.fullscreen = opt_.window.fullscreen;
   fields_.display.set(opt_.window.display);
+  fields_.console_window = !opt_.window.console_display.empty();
+  fields_.console_display.set(opt_.window.console_display.empty() ? "0" : opt_.window.console_display);
   std::string shown;
   std::vector<fs::path> seen;  // canonical paths: a folder given twice lists its files once
   for (const std::string& dir : opt_.library_dirs) {
@@ -154,6 +156,7 @@ RunArgs LauncherState::args() const {
   a.window.window = true;
   a.window.fullscreen = fields_.fullscreen;
   a.window.display = fields_.display.str();
+  a.window.console_display = fields_.console_window ? fields_.console_display.str() : "";
   return a;
 }
 
@@ -164,6 +167,7 @@ void LauncherState::check() {
   view_.db_error.clear();
   view_.input_error.clear();
   view_.display_error.clear();
+  view_.console_display_error.clear();
   view_.field_errors.assign(view_.field_names.size(), "");
   view_.can_start = false;
 
@@ -216,10 +220,17 @@ void LauncherState::check() {
   } catch (const UsageError& e) {
     view_.display_error = afterArg(e.what(), "display") + " (0 is the first display)";
   }
+  if (fields_.console_window) {
+    try {
+      parseCount(fields_.console_display.str(), "display");
+    } catch (const UsageError& e) {
+      view_.console_display_error = afterArg(e.what(), "display") + " (0 is the first display)";
+    }
+  }
 
   const bool fields_ok =
       view_.protocol_error.empty() && view_.subject_error.empty() && view_.seed_error.empty() &&
-      view_.db_error.empty() && view_.display_error.empty() &&
+      view_.db_error.empty() && view_.display_error.empty() && view_.console_display_error.empty() &&
       std::all_of(view_.field_errors.begin(), view_.field_errors.end(),
                   [](const std::string& e) { return e.empty(); });
   if (fields_ok) {
@@ -234,6 +245,8 @@ void LauncherState::check() {
         view_.subject_error = afterArg(what, "--subject");
       } else if (what.rfind("--input", 0) == 0) {
         view_.input_error = afterArg(afterArg(what, "--input model"), "--input");
+      } else if (what.rfind("--console-display", 0) == 0) {
+        view_.console_display_error = afterArg(what, "--console-display");
       } else if (what.rfind("--display", 0) == 0) {
         view_.display_error = afterArg(what, "--display");
       } else if (what.rfind("--seed", 0) == 0) {
@@ -249,7 +262,10 @@ void LauncherState::check() {
     const RunArgs a = args();
     view_.start_hint = "runs subject " + a.subject + " with " + a.input + ", seed " +
                        (a.seed.empty() ? std::string("drawn") : a.seed) + ", into " + a.db +
-                       (a.window.fullscreen ? ", full screen on display " + a.window.display : "");
+                       (a.window.fullscreen ? ", full screen on display " + a.window.display : "") +
+                       (a.window.console_display.empty()
+                            ? ""
+                            : ", the console on display " + a.window.console_display);
   } else {
     view_.start_hint = "Start needs every field above accepted";
   }

@@ -39,3 +39,8 @@ extern "C" const char* __lsan_default_suppressions() {
          "leak:libfontconfig.so\n"
          "leak:libudev.so\n";
 }
+
+// The matched-suppressions summary goes to stderr at exit: the CLI tests read the program's
+// stderr line by line (one line per error), and a sanitizer build must say what a normal one
+// says. The leaks themselves are still checked; only the summary of the suppressed is quiet.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }

@@ -32,6 +32,8 @@ struct SetupFields {
   int input = 0;       // index into SetupView::inputs
   bool fullscreen = false;  // the session's window full screen on `display`
   TextField display;        // display (monitor) index, "0" the first
+  bool console_window = false;  // the session's console in its own window on console_display
+  TextField console_display;    // the experimenter's monitor
 };
 
 struct SetupView {
@@ -52,6 +54,7 @@ struct SetupView {
   std::string db_error;
   std::string input_error;
   std::string display_error;
+  std::string console_display_error;
   std::vector<std::string> inputs;  // joystick, mouse, mouse-relative, keyboard, model
   bool can_start = false;
   std::string start_hint;    // why Start is disabled, or what Start will do

@@ -204,6 +204,21 @@ TEST(LauncherState, EveryRejectedValueHasItsOneLineReason) {
   EXPECT_TRUE(s.view().can_start);
   EXPECT_TRUE(s.choice()->window.fullscreen);
   EXPECT_EQ(s.choice()->window.display, "1");
+  EXPECT_EQ(s.choice()->window.console_display, "");  // the console over the scene
+
+  // The console in its own window on the experimenter's monitor (run --console-display N).
+  s.fields().console_window = true;
+  s.fields().console_display.set("-1");
+  s.check();
+  EXPECT_FALSE(s.view().can_start);
+  EXPECT_FALSE(s.view().console_display_error.empty());
+  s.fields().console_display.set("0");
+  s.check();
+  EXPECT_TRUE(s.view().can_start) << s.view().console_display_error;
+  EXPECT_EQ(s.choice()->window.console_display, "0");
+  EXPECT_NE(s.view().start_hint.find("the console on display 0"), std::string::npos);
+  s.fields().console_window = false;
+  s.check();
 
   // An edited path is not the loaded protocol until Load.
   s.fields().protocol.set(write("good.toml", kGood) + "x");
@@ -396,8 +411,8 @@ TEST_F(LauncherWindowTest, TypedAndClickedTheSessionRunsAsRunWouldRunIt) {
   data::TrialReader a(db), b(cli_db);
   ASSERT_EQ(a.sessions().size(), 1u);
   ASSERT_EQ(b.sessions().size(), 1u);
-  const auto& sa = a.sessions()[0];
-  const auto& sb = b.sessions()[0];
+  const auto sa = a.sessions().at(0);  // a copy: sessions() returns a temporary
+  const auto sb = b.sessions().at(0);
   EXPECT_EQ(sa.subject, sb.subject);
   EXPECT_EQ(sa.seed, sb.seed);
   EXPECT_EQ(sa.protocol_path, sb.protocol_path);

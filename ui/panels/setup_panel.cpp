@@ -136,6 +136,21 @@ void drawSetupPanel(const SetupView& v, SetupFields& f, SetupActions& actions,
   ImGui::SameLine();
   ImGui::TextDisabled("(0: the first; the subject's monitor)");
   reason(v.display_error);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Console");
+  ImGui::SameLine(kLabelWidth + ImGui::GetStyle().WindowPadding.x);
+  if (ImGui::Checkbox("own window on display", &f.console_window)) actions.edited = true;
+  recordRect(rects, "console_window");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(50);
+  if (ImGui::InputText("##console_display", f.console_display.buf.data(),
+                       f.console_display.buf.size())) {
+    actions.edited = true;
+  }
+  recordRect(rects, "console_display_field");
+  ImGui::SameLine();
+  ImGui::TextDisabled("(the experimenter's monitor; else over the scene, F1 hides it)");
+  reason(v.console_display_error);
   ImGui::Separator();
 
   ImGui::BeginDisabled(!v.can_start);
