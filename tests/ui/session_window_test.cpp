@@ -319,6 +319,11 @@ TEST_F(SessionWindowTest, LatencyCheckPatchAndTheSessionsSoftwareLatencyEstimate
   int moves = 0;
   std::size_t flips = 0;
   std::int64_t samples = 0;
+  // The session ends inside a frame (its advance), before that frame is presented: the
+  // summary then holds the samples of the frames before it, and that frame's flip, if any,
+  // is not logged (the session is over). What the earlier frames had, exactly:
+  std::int64_t samples_at_end = -1;
+  std::size_t flips_at_end = 0;
   {
     const auto store = data::openTrialStore(db_);
     auto win = open(*store, true, kThreshold);
@@ -331,7 +336,14 @@ TEST_F(SessionWindowTest, LatencyCheckPatchAndTheSessionsSoftwareLatencyEstimate
         setAxis(axis);
         ++moves;
       }
-      if (!win->frame()) break;
+      const std::int64_t samples_before = win->inputLatency().samples();
+      const std::size_t flips_before = win->latencyCheck()->latenciesMs().size();
+      const bool more = win->frame();
+      if (win->session().finished() && samples_at_end < 0) {
+        samples_at_end = samples_before;
+        flips_at_end = flips_before;
+      }
+      if (!more) break;
       const auto* patch = win->lastDrawList().find("latency_patch");
       ASSERT_NE(patch, nullptr) << "frame " << frames;
       const ui::Color want = axis > 0 ? ui::palette::kFlashOn : ui::palette::kFlashOff;
@@ -360,13 +372,11 @@ TEST_F(SessionWindowTest, LatencyCheckPatchAndTheSessionsSoftwareLatencyEstimate
       summaries.push_back(nlohmann::json::parse(e.payload_json));
     }
   }
-  // The last move may fall in the frame that ended the session, after the end was logged.
-  EXPECT_GE(patch_events, flips - 1);
-  EXPECT_LE(patch_events, flips);
+  EXPECT_EQ(patch_events, flips_at_end);
   ASSERT_EQ(summaries.size(), 1u);
   std::cout << "software_latency: " << summaries[0].dump() << '\n';  // for the closing notes
   EXPECT_EQ(summaries[0]["device"], "joystick");
-  EXPECT_EQ(summaries[0]["frames_with_input"].get<std::int64_t>(), samples);
+  EXPECT_EQ(summaries[0]["frames_with_input"].get<std::int64_t>(), samples_at_end);
   EXPECT_GT(summaries[0]["p50_ms"].get<double>(), 0.0);
   EXPECT_LE(summaries[0]["p50_ms"].get<double>(), summaries[0]["max_ms"].get<double>());
   EXPECT_EQ(summaries[0]["latency_check"]["threshold"], kThreshold);
