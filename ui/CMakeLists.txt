@@ -12,6 +12,7 @@ target_link_libraries(PkgConfig::IMGUI INTERFACE SDL2::SDL2 ${CMAKE_DL_LIBS})
 
 add_library(balance_ui STATIC
   console.cpp
+  imgui_layer.cpp
   draw_list.cpp
   font_atlas.cpp
   latency_check.cpp

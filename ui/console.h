@@ -10,10 +10,9 @@
 #include <string_view>
 
 #include "ui/console_model.h"
+#include "ui/imgui_layer.h"
 #include "ui/panels/panels.h"
 #include "ui/sdl_window.h"
-
-struct ImGuiContext;
 
 namespace balance::ui {
 
@@ -22,7 +21,6 @@ class Console {
   // The window's GL context must be current. Throws std::runtime_error if the backends
   // cannot start.
   explicit Console(SdlWindow& window);
-  ~Console();
   Console(const Console&) = delete;
   Console& operator=(const Console&) = delete;
 
@@ -39,7 +37,7 @@ class Console {
 
  private:
   SdlWindow& window_;
-  ImGuiContext* ctx_ = nullptr;
+  ImGuiLayer layer_;
   bool visible_ = true;
   ControlRects rects_;
   std::array<char, 256> note_{};  // the session panel's note field

@@ -1,18 +1,17 @@
 #pragma once
 // The set-up screen's window content: Dear ImGui over a cleared window, the one panel of
-// ui/panels/setup_panel.cpp. Its own ImGui context (as ui::Console's), so it lives and dies
-// with its window; the session then opens its own window with its console.
+// ui/panels/setup_panel.cpp. Its own ImGui context (ui/imgui_layer.h, as ui::Console), so it
+// lives and dies with its window; the session then opens its own window with its console.
 
 #include <SDL.h>
 
 #include <optional>
 #include <string_view>
 
+#include "ui/imgui_layer.h"
 #include "ui/panels/panels.h"
 #include "ui/sdl_window.h"
 #include "ui/setup_model.h"
-
-struct ImGuiContext;
 
 namespace balance::ui {
 
@@ -21,7 +20,6 @@ class SetupScreen {
   // The window's GL context must be current. Throws std::runtime_error if the backends
   // cannot start.
   explicit SetupScreen(SdlWindow& window);
-  ~SetupScreen();
   SetupScreen(const SetupScreen&) = delete;
   SetupScreen& operator=(const SetupScreen&) = delete;
 
@@ -35,7 +33,7 @@ class SetupScreen {
 
  private:
   SdlWindow& window_;
-  ImGuiContext* ctx_ = nullptr;
+  ImGuiLayer layer_;
   ControlRects rects_;
   void (*clear_color_)(float, float, float, float) = nullptr;
   void (*clear_)(unsigned) = nullptr;
