@@ -9,6 +9,7 @@ add_library(balance_protocols STATIC
   headless_runner.cpp
   latin_square.cpp
   protocol_parser.cpp
+  protocol_reader.cpp
   schedule.cpp
   script_input.cpp
   session.cpp
