@@ -10,13 +10,16 @@
 namespace balance::app {
 
 void addModelOptions(CLI::App& cmd, TrialOptions& o, ModelOptionSet which) {
-  cmd.add_option("--model", o.model, "paper 000 model code P.S.C (e.g. 1.4.2: ball-beam, torque, delayed)");
-  cmd.add_option("--plant", o.plant, "plant by name (ball-beam, pendulum-cart-beam, stick-cart, reaction-wheel)");
+  cmd.add_option("--model", o.model,
+                 "paper 000 model code P.S.C (e.g. 1.4.2: ball-beam, torque, delayed)");
+  cmd.add_option("--plant", o.plant,
+                 "plant by name (ball-beam, pendulum-cart-beam, stick-cart, reaction-wheel)");
   cmd.add_option("--actuation", o.actuation,
                  "actuation scheme: angle|velocity|acceleration|torque (see-saws), "
                  "position|velocity|acceleration|force (stick), torque (reaction wheel)");
-  cmd.add_option("--delay", o.delay,
-                 "feedback delay tau (s); with --kernel gamma:N the weight's mode (paper 001 eq. 2.3)")
+  cmd.add_option(
+         "--delay", o.delay,
+         "feedback delay tau (s); with --kernel gamma:N the weight's mode (paper 001 eq. 2.3)")
       ->capture_default_str();
   cmd.add_option("--kernel", o.kernel, "delay kernel: discrete, or gamma:N (paper 001 eq. 2.3)")
       ->capture_default_str();
@@ -26,20 +29,26 @@ void addModelOptions(CLI::App& cmd, TrialOptions& o, ModelOptionSet which) {
       ->capture_default_str();
   cmd.add_option("--param", o.params, "plant parameter overrides, e.g. m1=2.5,l1=2");
   if (which.gains) {
-    cmd.add_option("--gains", o.gains, "PD gains by the papers' names, e.g. Px=-20,Dx=-5 (units in simulate --help)");
+    cmd.add_option("--gains", o.gains,
+                   "PD gains by the papers' names, e.g. Px=-20,Dx=-5 (units in simulate --help)");
   }
   if (which.sampling) {
-    cmd.add_option("--sampling", o.sampling,
-                   "digital control: zero-order-hold sampling period T (s); the delays must be whole "
-                   "periods (paper 003 eq. 15-18)")
+    cmd.add_option(
+           "--sampling", o.sampling,
+           "digital control: zero-order-hold sampling period T (s); the delays must be whole "
+           "periods (paper 003 eq. 15-18)")
         ->capture_default_str();
   }
   if (which.nonlinear) {
-    cmd.add_option("--quantum", o.quantum, "quantization step of the mv (mv units, paper 003 eq. 20)")
+    cmd.add_option("--quantum", o.quantum,
+                   "quantization step of the mv (mv units, paper 003 eq. 20)")
         ->capture_default_str();
-    cmd.add_option("--saturation", o.saturation, "saturation of the mv (mv units, paper 003 eq. 19)");
-    cmd.add_option("--init", o.init, "initial state by name (default: phi=0.01, or x=0.01 without phi)");
-    cmd.add_option("--duration", o.duration, "simulated time per grid point (s)")->capture_default_str();
+    cmd.add_option("--saturation", o.saturation,
+                   "saturation of the mv (mv units, paper 003 eq. 19)");
+    cmd.add_option("--init", o.init,
+                   "initial state by name (default: phi=0.01, or x=0.01 without phi)");
+    cmd.add_option("--duration", o.duration, "simulated time per grid point (s)")
+        ->capture_default_str();
   }
 }
 
@@ -82,7 +91,8 @@ AnalysisModel buildAnalysisModel(const TrialOptions& o) {
     const double periods = total / T;
     if (std::abs(periods - std::round(periods)) > 1e-9 * std::max(1.0, periods)) {
       throw UsageError("--sampling", "the total delay " + std::to_string(total) +
-                                         " s is not a whole number of sampling periods of " + std::to_string(T) +
+                                         " s is not a whole number of sampling periods of " +
+                                         std::to_string(T) +
                                          " s; paper 003 uses --delay equal to --sampling");
     }
     m.sampling = sim::Sampling{T, static_cast<int>(std::lround(periods))};
@@ -98,12 +108,14 @@ std::vector<std::string> activeGainNames(const AnalysisModel& m, const sim::Gain
   return sim::activeGains(*m.plant, m.actuation, g, axes);
 }
 
-AxisRange parseAxis(const AnalysisModel& m, const std::string& text, const std::string& option, bool require_range) {
+AxisRange parseAxis(const AnalysisModel& m, const std::string& text, const std::string& option,
+                    bool require_range) {
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (true) {
     const std::size_t colon = text.find(':', start);
-    parts.push_back(text.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+    parts.push_back(
+        text.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
     if (colon == std::string::npos) break;
     start = colon + 1;
   }
@@ -115,10 +127,12 @@ AxisRange parseAxis(const AnalysisModel& m, const std::string& text, const std::
   }
   r.lo = parseNumber(parts[1], option);
   r.hi = parseNumber(parts[2], option);
-  if (!(r.hi > r.lo)) throw UsageError(option, "empty range: HIGH must exceed LOW in '" + text + "'");
+  if (!(r.hi > r.lo))
+    throw UsageError(option, "empty range: HIGH must exceed LOW in '" + text + "'");
   if (parts.size() == 4) {
     const unsigned long long n = parseCount(parts[3], option);
-    if (n < 2 || n > 4000) throw UsageError(option, "POINTS must be from 2 to 4000 in '" + text + "'");
+    if (n < 2 || n > 4000)
+      throw UsageError(option, "POINTS must be from 2 to 4000 in '" + text + "'");
     r.n = static_cast<int>(n);
   }
   return r;
@@ -134,7 +148,8 @@ std::string axisLabel(const sim::Plant& p, sim::Actuation a, const sim::GainAxis
 std::string delayDescription(const AnalysisModel& m) {
   std::string s = m.delay.kernel.kind == sim::DelayKernel::Kind::Discrete
                       ? "discrete delay " + std::to_string(m.delay.tau) + " s"
-                      : sim::formatKernel(m.delay.kernel) + " kernel, mode " + std::to_string(m.delay.tau) + " s";
+                      : sim::formatKernel(m.delay.kernel) + " kernel, mode " +
+                            std::to_string(m.delay.tau) + " s";
   if (m.delay.dead_time > 0.0) s += " + dead time " + std::to_string(m.delay.dead_time) + " s";
   if (m.sampling) s += ", sampled every " + std::to_string(m.sampling->period) + " s";
   return s;

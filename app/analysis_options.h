@@ -34,11 +34,11 @@ struct AnalysisModel {
   sim::TrialConfig config;
   std::shared_ptr<const sim::Plant> plant;
   sim::Actuation actuation = sim::Actuation::Effort;
-  sim::Characteristic characteristic;  // full (characteristic())
-  sim::LoopDelay delay;                // reaction delay + dead time (visual + motor delay)
+  sim::Characteristic characteristic;     // full (characteristic())
+  sim::LoopDelay delay;                   // reaction delay + dead time (visual + motor delay)
   std::optional<sim::Sampling> sampling;  // digital control
-  sim::Gains gains;                    // --gains, physical units
-  std::string label;                   // "model 1.4.2" or "stick-cart, force"
+  sim::Gains gains;                       // --gains, physical units
+  std::string label;                      // "model 1.4.2" or "stick-cart, force"
 };
 
 // Throws UsageError naming the option at fault.

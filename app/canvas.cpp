@@ -17,7 +17,8 @@
 
 namespace balance::app {
 
-Canvas::Canvas(int width, int height, Rgb bg) : w_(width), h_(height), px_(static_cast<std::size_t>(width) * height * 3) {
+Canvas::Canvas(int width, int height, Rgb bg)
+    : w_(width), h_(height), px_(static_cast<std::size_t>(width) * height * 3) {
   for (std::size_t i = 0; i < px_.size(); i += 3) {
     px_[i] = bg.r;
     px_[i + 1] = bg.g;
@@ -55,8 +56,10 @@ void Canvas::line(double x0, double y0, double x1, double y1, Rgb c, double widt
   const double r = 0.5 * width;
   for (int k = 0; k <= steps; ++k) {
     const double x = x0 + (x1 - x0) * k / steps, y = y0 + (y1 - y0) * k / steps;
-    for (int yy = static_cast<int>(std::floor(y - r)); yy <= static_cast<int>(std::ceil(y + r)); ++yy) {
-      for (int xx = static_cast<int>(std::floor(x - r)); xx <= static_cast<int>(std::ceil(x + r)); ++xx) {
+    for (int yy = static_cast<int>(std::floor(y - r)); yy <= static_cast<int>(std::ceil(y + r));
+         ++yy) {
+      for (int xx = static_cast<int>(std::floor(x - r)); xx <= static_cast<int>(std::ceil(x + r));
+           ++xx) {
         if (std::hypot(xx + 0.5 - x, yy + 0.5 - y) <= r) set(xx, yy, c);
       }
     }
@@ -71,14 +74,17 @@ int Canvas::textWidth(const std::string& s, int scale) {
 void Canvas::text(int x, int y, const std::string& s, Rgb c, int scale, bool vertical) {
   std::vector<char> buf(s.size() * 300 + 64);
   std::string copy = s;
-  const int quads = stb_easy_font_print(0, 0, copy.data(), nullptr, buf.data(), static_cast<int>(buf.size()));
+  const int quads =
+      stb_easy_font_print(0, 0, copy.data(), nullptr, buf.data(), static_cast<int>(buf.size()));
   const float* v = reinterpret_cast<const float*>(buf.data());
   for (int q = 0; q < quads; ++q) {
     // Each vertex: x, y, z (floats) and a 4-byte colour: 4 floats; a quad is 4 vertices.
     const float* quad = v + q * 16;
     const float qx0 = quad[0], qy0 = quad[1], qx1 = quad[8], qy1 = quad[9];
-    const int ax0 = static_cast<int>(std::lround(qx0 * scale)), ay0 = static_cast<int>(std::lround(qy0 * scale));
-    const int ax1 = static_cast<int>(std::lround(qx1 * scale)), ay1 = static_cast<int>(std::lround(qy1 * scale));
+    const int ax0 = static_cast<int>(std::lround(qx0 * scale)),
+              ay0 = static_cast<int>(std::lround(qy0 * scale));
+    const int ax1 = static_cast<int>(std::lround(qx1 * scale)),
+              ay1 = static_cast<int>(std::lround(qy1 * scale));
     if (!vertical) {
       fill(x + ax0, y + ay0, x + ax1, y + ay1, c);
     } else {
@@ -99,8 +105,9 @@ void Canvas::savePng(const std::string& path) const {
     throw std::runtime_error("writing PNG '" + path + "' failed");
   }
   png_init_io(png, f);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(w_), static_cast<png_uint_32>(h_), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w_), static_cast<png_uint_32>(h_), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 6);
   png_write_info(png, info);
   for (int y = 0; y < h_; ++y) {
@@ -150,7 +157,8 @@ void drawAxes(Canvas& c, const PlotFrame& f, const std::string& x_label, const s
     const double p = f.py(y);
     c.line(f.left - 6, p, f.left, p, ink, 1.2);
     const std::string t = tickLabel(y, sy);
-    c.text(f.left - 10 - Canvas::textWidth(t), static_cast<int>(p) - Canvas::textHeight() / 2, t, ink);
+    c.text(f.left - 10 - Canvas::textWidth(t), static_cast<int>(p) - Canvas::textHeight() / 2, t,
+           ink);
   }
   c.text((f.left + f.right) / 2 - Canvas::textWidth(x_label) / 2, f.bottom + 34, x_label, ink);
   c.text(18, (f.top + f.bottom) / 2 + Canvas::textWidth(y_label) / 2, y_label, ink, 2, true);

@@ -18,7 +18,8 @@ std::string modelCatalog() {
       o << ' ' << plant->stateName(i) << " [" << plant->stateUnit(i) << "]";
     }
     o << "\n    --param:";
-    for (const auto& p : plant->params()) o << ' ' << p.name << '=' << p.value << " [" << p.unit << "]";
+    for (const auto& p : plant->params())
+      o << ' ' << p.name << '=' << p.value << " [" << p.unit << "]";
     o << '\n';
     for (sim::Actuation a : sim::supportedActuations(kind)) {
       o << "    --actuation " << sim::actuationName(kind, a) << " (mv in "

@@ -26,7 +26,8 @@ PlotFrame frameFor(double x_lo, double x_hi, double y_lo, double y_hi) {
 
 // Cell (i, j) covers half a grid step around its point.
 void cellBox(const PlotFrame& f, int i, int j, int nx, int ny, int* x0, int* y0, int* x1, int* y1) {
-  const double wx = (f.right - f.left) / static_cast<double>(nx), wy = (f.bottom - f.top) / static_cast<double>(ny);
+  const double wx = (f.right - f.left) / static_cast<double>(nx),
+               wy = (f.bottom - f.top) / static_cast<double>(ny);
   *x0 = f.left + static_cast<int>(std::floor(i * wx));
   *x1 = f.left + static_cast<int>(std::floor((i + 1) * wx));
   *y1 = f.bottom - static_cast<int>(std::floor(j * wy));
@@ -37,7 +38,8 @@ Rgb countColour(int unstable, bool certified) {
   if (!certified) return {230, 120, 120};
   if (unstable == 0) return {70, 130, 70};
   if (unstable < 0) return {90, 90, 90};
-  static const Rgb shades[] = {{215, 228, 240}, {190, 205, 225}, {165, 182, 210}, {145, 160, 195}, {125, 140, 180}};
+  static const Rgb shades[] = {
+      {215, 228, 240}, {190, 205, 225}, {165, 182, 210}, {145, 160, 195}, {125, 140, 180}};
   return shades[std::min(unstable - 1, 4)];
 }
 
@@ -59,7 +61,8 @@ void labelRegions(Canvas& c, const PlotFrame& f, int nx, int ny, Value value, Rg
         const int di[] = {1, -1, 0, 0}, dj[] = {0, 0, 1, -1};
         for (int k = 0; k < 4; ++k) {
           const int a = i + di[k], b = j + dj[k];
-          if (a < 0 || b < 0 || a >= nx || b >= ny || seen[b * nx + a] || value(a, b) != v) continue;
+          if (a < 0 || b < 0 || a >= nx || b >= ny || seen[b * nx + a] || value(a, b) != v)
+            continue;
           seen[b * nx + a] = 1;
           stack.push_back({a, b});
         }
@@ -75,17 +78,21 @@ void labelRegions(Canvas& c, const PlotFrame& f, int nx, int ny, Value value, Rg
       cy /= cells.size();
       auto best = cells.front();
       for (auto p : cells) {
-        if (std::hypot(p.first - cx, p.second - cy) < std::hypot(best.first - cx, best.second - cy)) best = p;
+        if (std::hypot(p.first - cx, p.second - cy) < std::hypot(best.first - cx, best.second - cy))
+          best = p;
       }
       int x0, y0, x1, y1;
       cellBox(f, best.first, best.second, nx, ny, &x0, &y0, &x1, &y1);
       const std::string t = text(v);
-      c.text((x0 + x1) / 2 - Canvas::textWidth(t, 3) / 2, (y0 + y1) / 2 - Canvas::textHeight(3) / 2, t, ink, 3);
+      c.text((x0 + x1) / 2 - Canvas::textWidth(t, 3) / 2, (y0 + y1) / 2 - Canvas::textHeight(3) / 2,
+             t, ink, 3);
     }
   }
 }
 
-std::string countText(int v) { return v < 0 ? "inf" : std::to_string(v); }
+std::string countText(int v) {
+  return v < 0 ? "inf" : std::to_string(v);
+}
 
 // Clips the segment to the frame (Liang-Barsky): false if nothing of it is inside. Curves are
 // computed over a window wider than the frame, so lines such as the omega = 0 one have
@@ -118,8 +125,8 @@ bool clipToFrame(const PlotFrame& f, double* ax, double* ay, double* bx, double*
 
 }  // namespace
 
-void writeChartPng(const std::string& path, const sim::ChartResult& chart, const std::vector<sim::DCurve>& curves,
-                   const PictureLabels& labels) {
+void writeChartPng(const std::string& path, const sim::ChartResult& chart,
+                   const std::vector<sim::DCurve>& curves, const PictureLabels& labels) {
   Canvas c(kWidth, kHeight, {255, 255, 255});
   const auto& first = chart.cells.front();
   const auto& last = chart.cells.back();
@@ -134,8 +141,9 @@ void writeChartPng(const std::string& path, const sim::ChartResult& chart, const
       c.fill(x0, y0, x1, y1, countColour(cell.unstable, cell.certified));
     }
   }
-  labelRegions(c, f, chart.x_n, chart.y_n, [&](int i, int j) { return chart.at(i, j).unstable; }, {20, 20, 20},
-               countText);
+  labelRegions(
+      c, f, chart.x_n, chart.y_n, [&](int i, int j) { return chart.at(i, j).unstable; },
+      {20, 20, 20}, countText);
   for (const auto& curve : curves) {
     const Rgb ink = curve.zero_frequency ? Rgb{200, 30, 30} : Rgb{30, 60, 200};
     for (std::size_t k = 1; k < curve.points.size(); ++k) {
@@ -151,12 +159,14 @@ void writeChartPng(const std::string& path, const sim::ChartResult& chart, const
   c.fill(0, 0, f.left, kHeight, {255, 255, 255});
   c.fill(f.right + 1, 0, kWidth, kHeight, {255, 255, 255});
   drawAxes(c, f, labels.x, labels.y, labels.title);
-  c.text(f.left, kHeight - 22, "numbers: unstable roots; dark: stable; blue: D-curves (omega > 0), red: omega = 0",
+  c.text(f.left, kHeight - 22,
+         "numbers: unstable roots; dark: stable; blue: D-curves (omega > 0), red: omega = 0",
          {60, 60, 60}, 1);
   c.savePng(path);
 }
 
-void writeSweepPng(const std::string& path, const sim::SweepResult& sweep, const PictureLabels& labels) {
+void writeSweepPng(const std::string& path, const sim::SweepResult& sweep,
+                   const PictureLabels& labels) {
   Canvas c(kWidth, kHeight, {255, 255, 255});
   const auto& first = sweep.cells.front();
   const auto& last = sweep.cells.back();
@@ -168,10 +178,18 @@ void writeSweepPng(const std::string& path, const sim::SweepResult& sweep, const
       const auto& cell = sweep.at(i, j);
       Rgb col{255, 255, 255};
       switch (cell.cls) {
-        case sim::SweepClass::Rest: col = {40, 120, 60}; break;
-        case sim::SweepClass::Bounded: col = {150, 215, 150}; break;
-        case sim::SweepClass::Transient: col = {170, 170, 170}; break;
-        case sim::SweepClass::Falls: col = {255, 255, 255}; break;
+        case sim::SweepClass::Rest:
+          col = {40, 120, 60};
+          break;
+        case sim::SweepClass::Bounded:
+          col = {150, 215, 150};
+          break;
+        case sim::SweepClass::Transient:
+          col = {170, 170, 170};
+          break;
+        case sim::SweepClass::Falls:
+          col = {255, 255, 255};
+          break;
       }
       int x0, y0, x1, y1;
       cellBox(f, i, j, sweep.x_n, sweep.y_n, &x0, &y0, &x1, &y1);
@@ -185,13 +203,16 @@ void writeSweepPng(const std::string& path, const sim::SweepResult& sweep, const
       const bool s = sweep.at(i, j).radius < 1.0;
       int x0, y0, x1, y1;
       cellBox(f, i, j, sweep.x_n, sweep.y_n, &x0, &y0, &x1, &y1);
-      if (i + 1 < sweep.x_n && (sweep.at(i + 1, j).radius < 1.0) != s) c.line(x1, y0, x1, y1, green, 2.5);
-      if (j + 1 < sweep.y_n && (sweep.at(i, j + 1).radius < 1.0) != s) c.line(x0, y0, x1, y0, green, 2.5);
+      if (i + 1 < sweep.x_n && (sweep.at(i + 1, j).radius < 1.0) != s)
+        c.line(x1, y0, x1, y1, green, 2.5);
+      if (j + 1 < sweep.y_n && (sweep.at(i, j + 1).radius < 1.0) != s)
+        c.line(x0, y0, x1, y0, green, 2.5);
     }
   }
   drawAxes(c, f, labels.x, labels.y, labels.title);
   c.text(f.left, kHeight - 22,
-         "dark green: decays to rest; light green: bounded oscillation; grey: transient stabilization; white: falls; "
+         "dark green: decays to rest; light green: bounded oscillation; grey: transient "
+         "stabilization; white: falls; "
          "line: linear boundary",
          {60, 60, 60}, 1);
   c.savePng(path);

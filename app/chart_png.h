@@ -20,11 +20,12 @@ struct PictureLabels {
 };
 
 // Throws std::runtime_error if the file cannot be written.
-void writeChartPng(const std::string& path, const sim::ChartResult& chart, const std::vector<sim::DCurve>& curves,
-                   const PictureLabels& labels);
+void writeChartPng(const std::string& path, const sim::ChartResult& chart,
+                   const std::vector<sim::DCurve>& curves, const PictureLabels& labels);
 
 // Sweep classes shaded (rest dark green, bounded light green, transient grey, falls white),
 // the linear stability boundary (spectral radius 1) in green.
-void writeSweepPng(const std::string& path, const sim::SweepResult& sweep, const PictureLabels& labels);
+void writeSweepPng(const std::string& path, const sim::SweepResult& sweep,
+                   const PictureLabels& labels);
 
 }  // namespace balance::app

@@ -33,7 +33,8 @@ int run(const Args& a) {
   const AnalysisModel m = buildAnalysisModel(t);
   const AxisRange x = parseAxis(m, a.x, "--x", true), y = parseAxis(m, a.y, "--y", true);
   if (x.gain.coordinate == y.gain.coordinate && x.gain.order == y.gain.order) {
-    throw UsageError("--y", "the two axes are the same gain (" + x.gain.name + ", " + y.gain.name + ")");
+    throw UsageError("--y",
+                     "the two axes are the same gain (" + x.gain.name + ", " + y.gain.name + ")");
   }
   for (const auto* ax : {&x, &y}) {
     if (sim::gainValue(m.gains, ax->gain) != 0.0) {
@@ -61,7 +62,8 @@ int run(const Args& a) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   const sim::ChartResult r = sim::stabilityChart(s);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<sim::DCurve> curves;
   if (!m.sampling && !a.no_dcurves) {
     sim::DCurveSpec d;
@@ -83,12 +85,14 @@ int run(const Args& a) {
   if (!a.out.empty()) {
     FILE* f = std::fopen(a.out.c_str(), "w");
     if (f == nullptr) throw UsageError("--out", "cannot write '" + a.out + "'");
-    std::fprintf(f, "%s,%s,%s,unstable,stable,certified,type,rightmost_re,rightmost_im\n", x.gain.name.c_str(),
-                 y.gain.name.c_str(), r.digital ? "radius" : "abscissa");
+    std::fprintf(f, "%s,%s,%s,unstable,stable,certified,type,rightmost_re,rightmost_im\n",
+                 x.gain.name.c_str(), y.gain.name.c_str(), r.digital ? "radius" : "abscissa");
     for (const auto& c : r.cells) {
-      std::fprintf(f, "%.17g,%.17g,%.17g,%d,%d,%d,%s,%.17g,%.17g\n", c.x, c.y, r.digital ? c.radius : c.abscissa,
-                   c.unstable, c.unstable == 0 && !c.on_boundary ? 1 : 0, c.certified ? 1 : 0,
-                   r.digital ? "map" : sim::delayTypeName(c.type).c_str(), c.rightmost.real(), c.rightmost.imag());
+      std::fprintf(f, "%.17g,%.17g,%.17g,%d,%d,%d,%s,%.17g,%.17g\n", c.x, c.y,
+                   r.digital ? c.radius : c.abscissa, c.unstable,
+                   c.unstable == 0 && !c.on_boundary ? 1 : 0, c.certified ? 1 : 0,
+                   r.digital ? "map" : sim::delayTypeName(c.type).c_str(), c.rightmost.real(),
+                   c.rightmost.imag());
     }
     const bool ok = std::ferror(f) == 0;
     if (std::fclose(f) != 0 || !ok) throw UsageError("--out", "writing '" + a.out + "' failed");
@@ -123,7 +127,8 @@ int run(const Args& a) {
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << m.label << ", " << delayDescription(m) << ": " << points << " points, " << stable << " stable";
+    std::cout << m.label << ", " << delayDescription(m) << ": " << points << " points, " << stable
+              << " stable";
     if (uncertified) std::cout << ", " << uncertified << " not certified";
     if (advanced) std::cout << ", " << advanced << " advanced (infinitely many unstable roots)";
     std::cout << " [" << formatNumber(seconds, 3) << " s on " << s.threads << " thread(s)]\n";
@@ -137,12 +142,14 @@ int run(const Args& a) {
 
 void addAnalyzeChart(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "chart", "Stability chart over two gains (rightmost root / spectral radius and unstable roots per point)");
+  CLI::App* cmd = analyze.add_subcommand("chart",
+                                         "Stability chart over two gains (rightmost root / "
+                                         "spectral radius and unstable roots per point)");
   addModelOptions(*cmd, args->trial, {});
   cmd->add_option("--x", args->x, "x axis: GAIN:LOW:HIGH:POINTS, e.g. Px:-30:0:200")->required();
   cmd->add_option("--y", args->y, "y axis: GAIN:LOW:HIGH:POINTS")->required();
-  cmd->add_option("--fixed", args->fixed, "the other gains, e.g. Ppsi=16,Dpsi=4.4 (same as --gains)");
+  cmd->add_option("--fixed", args->fixed,
+                  "the other gains, e.g. Ppsi=16,Dpsi=4.4 (same as --gains)");
   cmd->add_option("--out", args->out, "CSV, one row per grid point (long format)");
   cmd->add_option("--png", args->png, "picture (PNG)");
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();

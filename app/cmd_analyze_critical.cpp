@@ -35,7 +35,8 @@ std::vector<std::string> retardedGains(const AnalysisModel& m, std::vector<std::
   return out;
 }
 
-nlohmann::ordered_json gainsJson(const AnalysisModel& m, const sim::Gains& g, const std::vector<std::string>& names) {
+nlohmann::ordered_json gainsJson(const AnalysisModel& m, const sim::Gains& g,
+                                 const std::vector<std::string>& names) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [name, value] : sim::listGains(*m.plant, m.actuation, g)) {
     for (const auto& n : names) {
@@ -47,16 +48,17 @@ nlohmann::ordered_json gainsJson(const AnalysisModel& m, const sim::Gains& g, co
 
 std::string gainsText(const nlohmann::ordered_json& j) {
   std::string s;
-  for (const auto& [k, v] : j.items()) s += (s.empty() ? "" : ",") + k + "=" + formatNumber(v.get<double>(), 8);
+  for (const auto& [k, v] : j.items())
+    s += (s.empty() ? "" : ",") + k + "=" + formatNumber(v.get<double>(), 8);
   return s;
 }
 
 int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::string>& names) {
   sim::SearchOptions o;
   o.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
-  const sim::DigitalCritical c = sim::criticalSamplingPeriod(*m.plant, m.actuation, names, 1,
-                                                             parseNumber(a.tau_min, "--tau-min"),
-                                                             parseNumber(a.tau_max, "--tau-max"), o);
+  const sim::DigitalCritical c = sim::criticalSamplingPeriod(
+      *m.plant, m.actuation, names, 1, parseNumber(a.tau_min, "--tau-min"),
+      parseNumber(a.tau_max, "--tau-max"), o);
   nlohmann::ordered_json j;
   j["model"] = m.label;
   j["control"] = "digital, sampling period = delay";
@@ -72,9 +74,10 @@ int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::str
   }
   std::cout << m.label << ", digital control with the delay equal to the sampling period:\n";
   if (c.found) {
-    std::cout << "critical period T = tau = " << formatNumber(c.period_crit, 10) << " s (" << c.method << ")\n"
-              << "best gains at 0.99 T_crit: " << gainsText(j["best_gains_below"]) << ", spectral radius "
-              << formatNumber(c.below.radius, 8) << '\n';
+    std::cout << "critical period T = tau = " << formatNumber(c.period_crit, 10) << " s ("
+              << c.method << ")\n"
+              << "best gains at 0.99 T_crit: " << gainsText(j["best_gains_below"])
+              << ", spectral radius " << formatNumber(c.below.radius, 8) << '\n';
   }
   std::cout << c.note << '\n';
   return 0;
@@ -83,23 +86,28 @@ int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::str
 int run(const Args& a) {
   TrialOptions t = a.trial;
   if (!t.model.empty() && t.model.size() == 5 && t.model[4] == '1') {
-    throw UsageError("--model", "model " + t.model + " has no delay; critical-delay needs the delayed case " +
+    throw UsageError("--model", "model " + t.model +
+                                    " has no delay; critical-delay needs the delayed case " +
                                     t.model.substr(0, 4) + "2");
   }
-  if (t.delay != "0") throw UsageError("--delay", "critical-delay scans the delay; give --tau-min/--tau-max instead");
+  if (t.delay != "0")
+    throw UsageError("--delay", "critical-delay scans the delay; give --tau-min/--tau-max instead");
   t.delay = "1";  // a placeholder for the model checks; the scan sets tau
   const AnalysisModel m = buildAnalysisModel(t);
   std::vector<std::string> excluded;
   const std::vector<std::string> names = retardedGains(m, &excluded);
   if (names.empty()) throw UsageError("--model", "no gain keeps this model retarded");
-  if (m.sampling) throw UsageError("--sampling", "critical-delay scans the delay; use --digital (T = tau, paper 003)");
+  if (m.sampling)
+    throw UsageError("--sampling",
+                     "critical-delay scans the delay; use --digital (T = tau, paper 003)");
   if (a.digital) return digitalRun(a, m, names);
   sim::CriticalDelaySpec s;
   s.kernel = m.delay.kernel;
   s.dead_time = m.delay.dead_time;
   s.tau_min = parseNumber(a.tau_min, "--tau-min");
   s.tau_max = parseNumber(a.tau_max, "--tau-max");
-  if (!(s.tau_min > 0) || !(s.tau_max > s.tau_min)) throw UsageError("--tau-max", "need 0 < tau-min < tau-max");
+  if (!(s.tau_min > 0) || !(s.tau_max > s.tau_min))
+    throw UsageError("--tau-max", "need 0 < tau-min < tau-max");
   s.search.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
   const sim::Characteristic ch = m.characteristic.reduced(names);
   const sim::CriticalDelay c = sim::criticalDelay(ch, s);
@@ -110,7 +118,8 @@ int run(const Args& a) {
   j["gains"] = names;
   j["excluded_gains"] = excluded;
   j["verdict"] = sim::verdictName(c.verdict);
-  j["tau_crit"] = c.verdict == sim::DelayVerdict::Critical ? nlohmann::ordered_json(c.tau_crit) : nlohmann::ordered_json();
+  j["tau_crit"] = c.verdict == sim::DelayVerdict::Critical ? nlohmann::ordered_json(c.tau_crit)
+                                                           : nlohmann::ordered_json();
   j["method"] = c.method;
   const auto best = [&](const sim::BestStability& b) {
     nlohmann::ordered_json o;
@@ -129,7 +138,8 @@ int run(const Args& a) {
     j["above"] = best(c.above);
   }
   j["scan"] = nlohmann::ordered_json::array();
-  for (const auto& p : c.scan) j["scan"].push_back({{"tau", p.tau}, {"abscissa", p.abscissa}, {"verified", p.verified}});
+  for (const auto& p : c.scan)
+    j["scan"].push_back({{"tau", p.tau}, {"abscissa", p.abscissa}, {"verified", p.verified}});
   j["note"] = c.note;
   std::vector<std::pair<double, sim::Robustness>> rob;
   if (a.robustness && c.verdict == sim::DelayVerdict::Critical) {
@@ -139,10 +149,13 @@ int run(const Args& a) {
     for (double f : {0.1, 0.3, 0.5, 0.8, 0.9}) {
       const sim::LoopDelay d{s.kernel, f * c.tau_crit, s.dead_time};
       const sim::BestStability b = sim::bestStability(ch, d, s.search);
-      const sim::Robustness r = sim::gainRobustness(b.gains, axes, [&](const sim::Gains& g) {
-        const sim::ArgumentCount n = sim::countRootsRightOf(sim::closedLoop(ch, g, d));
-        return n.valid && !n.on_line && n.right == 0;
-      }, 16, 1);
+      const sim::Robustness r = sim::gainRobustness(
+          b.gains, axes,
+          [&](const sim::Gains& g) {
+            const sim::ArgumentCount n = sim::countRootsRightOf(sim::closedLoop(ch, g, d));
+            return n.valid && !n.on_line && n.right == 0;
+          },
+          16, 1);
       nlohmann::ordered_json o;
       o["tau_fraction"] = f;
       o["tau"] = f * c.tau_crit;
@@ -151,7 +164,9 @@ int run(const Args& a) {
       o["min_relative_radius"] = r.min_radius;
       o["median_relative_radius"] = r.median_radius;
       o["per_gain"] = nlohmann::ordered_json::array();
-      for (const auto& pg : r.per_gain) o["per_gain"].push_back({{"gain", pg.gain}, {"value", pg.value}, {"lo", pg.lo}, {"hi", pg.hi}});
+      for (const auto& pg : r.per_gain)
+        o["per_gain"].push_back(
+            {{"gain", pg.gain}, {"value", pg.value}, {"lo", pg.lo}, {"hi", pg.hi}});
       j["robustness"].push_back(o);
       rob.emplace_back(f, r);
     }
@@ -171,12 +186,14 @@ int run(const Args& a) {
   }
   if (c.verdict == sim::DelayVerdict::Critical) {
     std::cout << "tau_crit = " << formatNumber(c.tau_crit, 10) << " s (" << c.method << ")\n";
-    std::cout << "best gains at tau = " << formatNumber(c.below.tau, 6) << " s: " << gainsText(j["below"]["gains"])
-              << "\n  rightmost root " << formatNumber(c.below.abscissa, 8) << " 1/s"
-              << (c.below.multiplicity ? " (" + std::to_string(c.below.multiplicity) + "-fold)" : std::string())
+    std::cout << "best gains at tau = " << formatNumber(c.below.tau, 6)
+              << " s: " << gainsText(j["below"]["gains"]) << "\n  rightmost root "
+              << formatNumber(c.below.abscissa, 8) << " 1/s"
+              << (c.below.multiplicity ? " (" + std::to_string(c.below.multiplicity) + "-fold)"
+                                       : std::string())
               << ", unstable roots by the argument principle: " << c.below.unstable << '\n';
-    std::cout << "at tau = " << formatNumber(c.above.tau, 6) << " s the best found is " << formatNumber(c.above.abscissa, 6)
-              << " 1/s (unstable)\n";
+    std::cout << "at tau = " << formatNumber(c.above.tau, 6) << " s the best found is "
+              << formatNumber(c.above.abscissa, 6) << " 1/s (unstable)\n";
   } else {
     std::cout << sim::verdictName(c.verdict) << '\n';
   }
@@ -187,8 +204,11 @@ int run(const Args& a) {
       std::cout << "the optimal gains are not stable in double precision\n";
       continue;
     }
-    std::cout << "smallest destabilizing relative change " << formatNumber(r.min_radius, 3) << "; per gain:";
-    for (const auto& pg : r.per_gain) std::cout << ' ' << pg.gain << " [" << formatNumber(pg.lo, 2) << ", " << formatNumber(pg.hi, 2) << "]";
+    std::cout << "smallest destabilizing relative change " << formatNumber(r.min_radius, 3)
+              << "; per gain:";
+    for (const auto& pg : r.per_gain)
+      std::cout << ' ' << pg.gain << " [" << formatNumber(pg.lo, 2) << ", "
+                << formatNumber(pg.hi, 2) << "]";
     std::cout << '\n';
   }
   return 0;
@@ -199,14 +219,18 @@ int run(const Args& a) {
 void addAnalyzeCriticalDelay(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = analyze.add_subcommand(
-      "critical-delay", "The largest delay for which some gain set is stable (best gains, bisected on tau)");
+      "critical-delay",
+      "The largest delay for which some gain set is stable (best gains, bisected on tau)");
   addModelOptions(*cmd, args->trial, {false, true, false});
   cmd->add_option("--tau-min", args->tau_min, "scan from (s)")->capture_default_str();
   cmd->add_option("--tau-max", args->tau_max, "scan to (s)")->capture_default_str();
-  cmd->add_flag("--digital", args->digital, "digital control with the sampling period equal to the delay (paper 003)");
-  cmd->add_flag("--robustness", args->robustness,
-                "also measure how thin the stable set is around the best gains at 0.1 .. 0.9 tau_crit");
-  cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")->capture_default_str();
+  cmd->add_flag("--digital", args->digital,
+                "digital control with the sampling period equal to the delay (paper 003)");
+  cmd->add_flag(
+      "--robustness", args->robustness,
+      "also measure how thin the stable set is around the best gains at 0.1 .. 0.9 tau_crit");
+  cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -28,7 +28,9 @@ int run(const Args& a) {
   TrialOptions t = a.trial;
   t.gains.insert(t.gains.end(), a.fixed.begin(), a.fixed.end());
   const AnalysisModel m = buildAnalysisModel(t);
-  if (m.sampling) throw UsageError("--sampling", "D-curves are for analogue control; chart the digital map instead");
+  if (m.sampling)
+    throw UsageError("--sampling",
+                     "D-curves are for analogue control; chart the digital map instead");
   const AxisRange x = parseAxis(m, a.x, "--x", false), y = parseAxis(m, a.y, "--y", false);
   if (x.gain.coordinate == y.gain.coordinate && x.gain.order == y.gain.order) {
     throw UsageError("--y", "the two axes are the same gain");
@@ -43,7 +45,8 @@ int run(const Args& a) {
   s.omega_max = parseNumber(a.omega_max, "--omega-max");
   if (s.omega_max < 0) throw UsageError("--omega-max", "must be >= 0 rad/s (0 = automatic)");
   const bool window = x.hi > x.lo && y.hi > y.lo;
-  if ((x.hi > x.lo) != (y.hi > y.lo)) throw UsageError("--y", "give a range for both axes or for neither");
+  if ((x.hi > x.lo) != (y.hi > y.lo))
+    throw UsageError("--y", "give a range for both axes or for neither");
   if (window) {
     s.window = {x.lo, x.hi, y.lo, y.hi};
   } else {
@@ -67,18 +70,22 @@ int run(const Args& a) {
         yh = std::max(yh, p.y);
       }
     }
-    if (!(xh > xl) || !(yh > yl)) throw UsageError("--x/--y", "no D-curve in this frequency range; give ranges");
+    if (!(xh > xl) || !(yh > yl))
+      throw UsageError("--x/--y", "no D-curve in this frequency range; give ranges");
     s.window = {xl, xh, yl, yh};
   }
   const auto curves = sim::dCurves(s);
   if (!a.out.empty()) {
     FILE* f = std::fopen(a.out.c_str(), "w");
     if (f == nullptr) throw UsageError("--out", "cannot write '" + a.out + "'");
-    std::fprintf(f, "branch,zero_frequency,omega_rad_s,%s,%s\n", x.gain.name.c_str(), y.gain.name.c_str());
+    std::fprintf(f, "branch,zero_frequency,omega_rad_s,%s,%s\n", x.gain.name.c_str(),
+                 y.gain.name.c_str());
     for (std::size_t b = 0; b < curves.size(); ++b) {
       for (const auto& p : curves[b].points) {
-        // Points are in physical units internally only through the axis scale: output in axis units.
-        std::fprintf(f, "%zu,%d,%.17g,%.17g,%.17g\n", b, curves[b].zero_frequency ? 1 : 0, p.omega, p.x, p.y);
+        // Points are in physical units internally only through the axis scale: output in axis
+        // units.
+        std::fprintf(f, "%zu,%d,%.17g,%.17g,%.17g\n", b, curves[b].zero_frequency ? 1 : 0, p.omega,
+                     p.x, p.y);
       }
     }
     const bool ok = std::ferror(f) == 0;
@@ -103,15 +110,17 @@ int run(const Args& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  std::cout << m.label << ", " << delayDescription(m) << ": " << curves.size() << " D-curve branch(es) in "
-            << x.gain.name << " [" << formatNumber(s.window.x_lo) << ", " << formatNumber(s.window.x_hi) << "] x "
-            << y.gain.name << " [" << formatNumber(s.window.y_lo) << ", " << formatNumber(s.window.y_hi) << "]\n";
+  std::cout << m.label << ", " << delayDescription(m) << ": " << curves.size()
+            << " D-curve branch(es) in " << x.gain.name << " [" << formatNumber(s.window.x_lo)
+            << ", " << formatNumber(s.window.x_hi) << "] x " << y.gain.name << " ["
+            << formatNumber(s.window.y_lo) << ", " << formatNumber(s.window.y_hi) << "]\n";
   for (const auto& c : curves) {
     if (c.zero_frequency) {
       std::cout << "  omega = 0 (a root at lambda = 0): a line\n";
     } else if (!c.points.empty()) {
-      std::cout << "  omega " << formatNumber(c.points.front().omega) << " .. " << formatNumber(c.points.back().omega)
-                << " rad/s, " << c.points.size() << " points\n";
+      std::cout << "  omega " << formatNumber(c.points.front().omega) << " .. "
+                << formatNumber(c.points.back().omega) << " rad/s, " << c.points.size()
+                << " points\n";
     }
   }
   if (!a.out.empty()) std::cout << "curves: " << a.out << '\n';
@@ -122,13 +131,16 @@ int run(const Args& a) {
 
 void addAnalyzeDCurves(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = analyze.add_subcommand("dcurves", "D-curves: where a root crosses the imaginary axis, in two gains");
+  CLI::App* cmd = analyze.add_subcommand(
+      "dcurves", "D-curves: where a root crosses the imaginary axis, in two gains");
   addModelOptions(*cmd, args->trial, {true, false, false});
   cmd->add_option("--x", args->x, "x gain, optionally with a window: GAIN[:LOW:HIGH]")->required();
   cmd->add_option("--y", args->y, "y gain, optionally with a window: GAIN[:LOW:HIGH]")->required();
   cmd->add_option("--fixed", args->fixed, "the other gains (same as --gains)");
-  cmd->add_option("--omega-max", args->omega_max, "highest frequency (rad/s; 0 = automatic)")->capture_default_str();
-  cmd->add_option("--samples", args->samples, "initial frequency samples (refined where needed)")->capture_default_str();
+  cmd->add_option("--omega-max", args->omega_max, "highest frequency (rad/s; 0 = automatic)")
+      ->capture_default_str();
+  cmd->add_option("--samples", args->samples, "initial frequency samples (refined where needed)")
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "CSV: branch, zero_frequency, omega, x, y");
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });

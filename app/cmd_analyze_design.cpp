@@ -62,7 +62,8 @@ int run(const Args& a) {
     j["method"] = a.root.empty() ? "maximal multiplicity" : "placed multiple root";
     j["root"] = d->s;
     j["multiplicity"] = d->multiplicity;
-    j["dominant"] = a.root.empty() ? sim::designIsDominant(ch, m.delay, *d) : (sp.abscissa <= d->s + 1e-2 * (1 + std::abs(d->s)));
+    j["dominant"] = a.root.empty() ? sim::designIsDominant(ch, m.delay, *d)
+                                   : (sp.abscissa <= d->s + 1e-2 * (1 + std::abs(d->s)));
     j["rightmost_root_re"] = sp.abscissa;
     j["unstable_argument_principle"] = c.valid && !c.on_line ? c.right : -1;
     j["stable"] = c.valid && !c.on_line && c.right == 0;
@@ -81,15 +82,17 @@ int run(const Args& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  std::cout << m.label << ", " << delayDescription(m) << " (" << j["method"].get<std::string>() << "):\n  --gains "
-            << list << '\n';
+  std::cout << m.label << ", " << delayDescription(m) << " (" << j["method"].get<std::string>()
+            << "):\n  --gains " << list << '\n';
   if (m.sampling) {
     std::cout << "  spectral radius " << formatNumber(j["spectral_radius"].get<double>(), 8)
               << (j["proven_optimal"].get<bool>() ? " (the Gauss-Lucas optimum)" : "") << '\n';
   } else {
-    std::cout << "  " << j["multiplicity"].get<int>() << "-fold root at " << formatNumber(j["root"].get<double>(), 10)
-              << " 1/s; " << (j["dominant"].get<bool>() ? "it is the rightmost root" : "NOT the rightmost root")
-              << "; unstable roots (argument principle): " << j["unstable_argument_principle"].get<int>() << '\n';
+    std::cout << "  " << j["multiplicity"].get<int>() << "-fold root at "
+              << formatNumber(j["root"].get<double>(), 10) << " 1/s; "
+              << (j["dominant"].get<bool>() ? "it is the rightmost root" : "NOT the rightmost root")
+              << "; unstable roots (argument principle): "
+              << j["unstable_argument_principle"].get<int>() << '\n';
   }
   return 0;
 }
@@ -98,8 +101,9 @@ int run(const Args& a) {
 
 void addAnalyzeDesign(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "design", "Gains from theory: the root of maximal multiplicity (fastest decay), or a multiple root at --root");
+  CLI::App* cmd = analyze.add_subcommand("design",
+                                         "Gains from theory: the root of maximal multiplicity "
+                                         "(fastest decay), or a multiple root at --root");
   addModelOptions(*cmd, args->trial, {false, true, false});
   cmd->add_option("--root", args->root, "place a multiple root here instead (1/s, e.g. -2)");
   cmd->add_flag("--json", args->json, "print one JSON object");

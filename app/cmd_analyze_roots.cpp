@@ -52,22 +52,27 @@ int digital(const Args& a, const AnalysisModel& m) {
   const std::size_t count = std::min<std::size_t>(parseCount(a.count, "--count"), mu.z.size());
   j["multipliers"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < count; ++i) {
-    j["multipliers"].push_back({{"re", mu.z[i].real()}, {"im", mu.z[i].imag()}, {"abs", std::abs(mu.z[i])}});
+    j["multipliers"].push_back(
+        {{"re", mu.z[i].real()}, {"im", mu.z[i].imag()}, {"abs", std::abs(mu.z[i])}});
   }
   if (a.json) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  std::cout << m.label << ", digital control: T = " << m.sampling->period << " s, delay " << m.sampling->delay_steps
-            << " period(s), map of size " << map.G.rows() << " (paper 003 eq. 16-18)\n";
+  std::cout << m.label << ", digital control: T = " << m.sampling->period << " s, delay "
+            << m.sampling->delay_steps << " period(s), map of size " << map.G.rows()
+            << " (paper 003 eq. 16-18)\n";
   std::cout << "largest multipliers:            re              im             |z|\n";
   for (std::size_t i = 0; i < count; ++i) {
-    std::printf("  %3zu  %16.10g %+15.10g %15.10g\n", i + 1, mu.z[i].real(), mu.z[i].imag(), std::abs(mu.z[i]));
+    std::printf("  %3zu  %16.10g %+15.10g %15.10g\n", i + 1, mu.z[i].real(), mu.z[i].imag(),
+                std::abs(mu.z[i]));
   }
-  std::cout << "spectral radius " << formatNumber(mu.radius, 10) << ": " << (mu.radius < 1.0 ? "stable" : "unstable")
-            << " (" << outside << " outside the unit circle)\n";
+  std::cout << "spectral radius " << formatNumber(mu.radius, 10) << ": "
+            << (mu.radius < 1.0 ? "stable" : "unstable") << " (" << outside
+            << " outside the unit circle)\n";
   if (dropped > 0) {
-    std::cout << dropped << " state component(s) read by no gain set aside (multiplier 1: they drift)\n";
+    std::cout << dropped
+              << " state component(s) read by no gain set aside (multiplier 1: they drift)\n";
   }
   return 0;
 }
@@ -88,19 +93,25 @@ std::string gainsOfDegree(const AnalysisModel& m, const sim::Characteristic& ch,
   return out;
 }
 
-void rejectNonRetarded(const AnalysisModel& m, const sim::Characteristic& ch, const sim::Spectrum& sp) {
+void rejectNonRetarded(const AnalysisModel& m, const sim::Characteristic& ch,
+                       const sim::Spectrum& sp) {
   if (sp.type == sim::DelayType::Advanced) {
     const std::string g = gainsOfDegree(m, ch, true);
-    throw UsageError("--gains", m.label + " is advanced with " + (g.empty() ? "these gains" : g + " != 0") +
-                                    " (the delay acts beyond the highest derivative): infinitely many roots with "
-                                    "arbitrarily large real part, no rightmost roots; set them to 0");
+    throw UsageError(
+        "--gains",
+        m.label + " is advanced with " + (g.empty() ? "these gains" : g + " != 0") +
+            " (the delay acts beyond the highest derivative): infinitely many roots with "
+            "arbitrarily large real part, no rightmost roots; set them to 0");
   }
   if (sp.type == sim::DelayType::Neutral && sp.essential >= 0.0) {
     const std::string g = gainsOfDegree(m, ch, false);
-    throw UsageError("--gains", m.label + " is neutral with " + (g.empty() ? "these gains" : g + " != 0") +
-                                    " (the delay acts on the highest derivative): infinitely many roots accumulate at "
-                                    "Re = " + formatNumber(sp.essential, 6) +
-                                    " 1/s >= 0, so rightmost roots are not defined; set them to 0");
+    throw UsageError(
+        "--gains",
+        m.label + " is neutral with " + (g.empty() ? "these gains" : g + " != 0") +
+            " (the delay acts on the highest derivative): infinitely many roots accumulate at "
+            "Re = " +
+            formatNumber(sp.essential, 6) +
+            " 1/s >= 0, so rightmost roots are not defined; set them to 0");
   }
 }
 
@@ -131,15 +142,16 @@ int run(const Args& a) {
   for (const auto& u : sp.unrefined) unrefined_re = std::max(unrefined_re, u.lambda.real());
   const bool counted = ac.valid && !ac.on_line;
   const bool agree = counted && ac.right == sp.unstable && sp.rejected == 0;
-  const std::string verdict = !agree                                   ? "undetermined"
-                              : sp.unstable > 0                        ? "unstable"
-                              : sp.on_axis || !(sp.abscissa < 0.0)     ? "marginal"
-                              : unrefined_re >= 0.0                    ? "undetermined"
-                                                                       : "stable";
+  const std::string verdict = !agree                               ? "undetermined"
+                              : sp.unstable > 0                    ? "unstable"
+                              : sp.on_axis || !(sp.abscissa < 0.0) ? "marginal"
+                              : unrefined_re >= 0.0                ? "undetermined"
+                                                                   : "stable";
   j["stable"] = verdict == "stable";
   j["verdict"] = verdict;
   j["unstable"] = sp.unstable;
-  j["unstable_argument_principle"] = ac.valid && !ac.on_line ? nlohmann::ordered_json(ac.right) : nlohmann::ordered_json();
+  j["unstable_argument_principle"] =
+      ac.valid && !ac.on_line ? nlohmann::ordered_json(ac.right) : nlohmann::ordered_json();
   j["certified"] = sp.certified;
   j["nodes"] = sp.nodes;
   j["resolved_radius"] = sp.resolved_radius;
@@ -148,54 +160,70 @@ int run(const Args& a) {
   j["roots"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < count; ++i) {
     const auto& r = sp.roots[i];
-    j["roots"].push_back({{"re", r.lambda.real()}, {"im", r.lambda.imag()}, {"residual", r.residual}, {"cluster", r.cluster}});
+    j["roots"].push_back({{"re", r.lambda.real()},
+                          {"im", r.lambda.imag()},
+                          {"residual", r.residual},
+                          {"cluster", r.cluster}});
   }
   j["clusters"] = nlohmann::ordered_json::array();
   for (const auto& c : sp.clusters) {
-    j["clusters"].push_back({{"re", c.center.real()}, {"im", c.center.imag()}, {"radius", c.radius}, {"count", c.count},
+    j["clusters"].push_back({{"re", c.center.real()},
+                             {"im", c.center.imag()},
+                             {"radius", c.radius},
+                             {"count", c.count},
                              {"verified", c.verified}});
   }
   j["unrefined"] = nlohmann::ordered_json::array();
-  for (const auto& u : sp.unrefined) j["unrefined"].push_back({{"re", u.lambda.real()}, {"im", u.lambda.imag()}, {"residual", u.residual}});
+  for (const auto& u : sp.unrefined)
+    j["unrefined"].push_back(
+        {{"re", u.lambda.real()}, {"im", u.lambda.imag()}, {"residual", u.residual}});
   j["note"] = sp.note;
   if (a.json) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  std::cout << m.label << ", " << delayDescription(m) << ": " << sim::delayTypeName(sp.type) << '\n';
+  std::cout << m.label << ", " << delayDescription(m) << ": " << sim::delayTypeName(sp.type)
+            << '\n';
   std::cout << "rightmost roots (1/s):          re              im    residual\n";
   for (std::size_t i = 0; i < count; ++i) {
     const auto& r = sp.roots[i];
-    std::printf("  %3zu  %16.10g %+15.10g %11.2e%s\n", i + 1, r.lambda.real(), r.lambda.imag(), r.residual,
+    std::printf("  %3zu  %16.10g %+15.10g %11.2e%s\n", i + 1, r.lambda.real(), r.lambda.imag(),
+                r.residual,
                 r.cluster > 0 ? ("   cluster " + std::to_string(r.cluster)).c_str() : "");
   }
   for (std::size_t i = 0; i < sp.clusters.size(); ++i) {
     const auto& c = sp.clusters[i];
-    std::cout << "cluster " << i + 1 << ": " << c.count << " roots within " << formatNumber(c.radius, 3) << " of "
-              << formatNumber(c.center.real(), 10) << (c.center.imag() != 0.0 ? " + " + formatNumber(c.center.imag(), 6) + "i" : "")
-              << (c.verified ? " (winding number)" : " (NOT verified)") << " - a multiple root split by rounding\n";
+    std::cout << "cluster " << i + 1 << ": " << c.count << " roots within "
+              << formatNumber(c.radius, 3) << " of " << formatNumber(c.center.real(), 10)
+              << (c.center.imag() != 0.0 ? " + " + formatNumber(c.center.imag(), 6) + "i" : "")
+              << (c.verified ? " (winding number)" : " (NOT verified)")
+              << " - a multiple root split by rounding\n";
   }
-  std::cout << "spectral abscissa " << formatNumber(sp.abscissa, 10) << " 1/s: "
-            << verdict
-            << "; unstable roots " << (sp.unstable < 0 ? std::string("infinitely many") : std::to_string(sp.unstable))
+  std::cout << "spectral abscissa " << formatNumber(sp.abscissa, 10) << " 1/s: " << verdict
+            << "; unstable roots "
+            << (sp.unstable < 0 ? std::string("infinitely many") : std::to_string(sp.unstable))
             << " (argument principle: "
-            << (ac.valid && !ac.on_line ? (ac.right < 0 ? std::string("infinitely many") : std::to_string(ac.right))
-                                        : std::string("undefined, a root on the axis"))
+            << (ac.valid && !ac.on_line
+                    ? (ac.right < 0 ? std::string("infinitely many") : std::to_string(ac.right))
+                    : std::string("undefined, a root on the axis"))
             << ")\n";
   if (sp.nodes > 0) {
-    std::cout << "Chebyshev nodes " << sp.nodes << ", roots resolved for |lambda| < " << formatNumber(sp.resolved_radius, 4)
-              << " 1/s" << (sp.certified ? ", certified" : ", NOT certified") << '\n';
+    std::cout << "Chebyshev nodes " << sp.nodes << ", roots resolved for |lambda| < "
+              << formatNumber(sp.resolved_radius, 4) << " 1/s"
+              << (sp.certified ? ", certified" : ", NOT certified") << '\n';
   }
   if (sp.rejected > 0) {
-    std::cout << sp.rejected << " eigenvalue(s) failed refinement and are not listed as roots: the verdict is "
+    std::cout << sp.rejected
+              << " eigenvalue(s) failed refinement and are not listed as roots: the verdict is "
               << "undetermined\n";
   }
   if (counted && ac.right != sp.unstable) {
-    std::cout << "the argument principle counts " << ac.right << " unstable root(s), the spectrum " << sp.unstable
-              << ": the verdict is undetermined\n";
+    std::cout << "the argument principle counts " << ac.right << " unstable root(s), the spectrum "
+              << sp.unstable << ": the verdict is undetermined\n";
   }
   if (ch.removed_zero_roots > 0) {
-    std::cout << ch.removed_zero_roots << " root(s) at lambda = 0 set aside: coordinates with no gain drift\n";
+    std::cout << ch.removed_zero_roots
+              << " root(s) at lambda = 0 set aside: coordinates with no gain drift\n";
   }
   if (!sp.note.empty()) std::cout << "note: " << sp.note << '\n';
   return 0;
@@ -205,10 +233,12 @@ int run(const Args& a) {
 
 void addAnalyzeRoots(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = analyze.add_subcommand("roots", "Rightmost characteristic roots (re, im, residual) of the closed loop");
+  CLI::App* cmd = analyze.add_subcommand(
+      "roots", "Rightmost characteristic roots (re, im, residual) of the closed loop");
   addModelOptions(*cmd, args->trial, {});
   cmd->add_option("--count", args->count, "number of roots listed")->capture_default_str();
-  cmd->add_option("--nodes", args->nodes, "Chebyshev nodes (0 = chosen from the root bounds)")->capture_default_str();
+  cmd->add_option("--nodes", args->nodes, "Chebyshev nodes (0 = chosen from the root bounds)")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -26,12 +26,14 @@ struct Args {
 int run(const Args& a) {
   sim::StabilizabilityOptions o;
   o.search.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
-  const std::vector<std::string> known = {"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1",
-                                          "1.4.2", "2.1.1", "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2",
-                                          "2.4.1", "2.4.2", "stick", "reaction-wheel"};
+  const std::vector<std::string> known = {
+      "1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1", "1.4.2", "2.1.1",
+      "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2", "stick", "reaction-wheel"};
   for (const auto& m : a.only) {
     if (std::find(known.begin(), known.end(), m) == known.end()) {
-      throw UsageError("--only", "unknown row '" + m + "'; accepted: paper 000 codes 1.1.1 .. 2.4.2, stick, reaction-wheel");
+      throw UsageError("--only",
+                       "unknown row '" + m +
+                           "'; accepted: paper 000 codes 1.1.1 .. 2.4.2, stick, reaction-wheel");
     }
   }
   o.only = a.only;
@@ -58,7 +60,8 @@ int run(const Args& a) {
                                            : nlohmann::ordered_json();
     e["tau"] = r.tau;
     e[r.delay.rfind("digital", 0) == 0 ? "best_spectral_radius" : "best_abscissa"] =
-        std::isinf(r.best) ? nlohmann::ordered_json(r.best > 0 ? "inf" : "-inf") : nlohmann::ordered_json(r.best);
+        std::isinf(r.best) ? nlohmann::ordered_json(r.best > 0 ? "inf" : "-inf")
+                           : nlohmann::ordered_json(r.best);
     e["best_gains"] = nlohmann::ordered_json::object();
     for (const auto& [n, v] : r.best_gains) e["best_gains"][n] = v;
     e["method"] = r.method;
@@ -73,14 +76,16 @@ int run(const Args& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  std::printf("%-15s %-19s %-13s %-13s %-34s %-12s %s\n", "model", "delay", "actuation", "stabilizable", "verdict",
-              "best", "method");
+  std::printf("%-15s %-19s %-13s %-13s %-34s %-12s %s\n", "model", "delay", "actuation",
+              "stabilizable", "verdict", "best", "method");
   for (const auto& r : rows) {
-    std::printf("%-15s %-19s %-13s %-13s %-34s %-12s %s%s\n", r.model.c_str(), r.delay.c_str(), r.actuation.c_str(),
-                r.stabilizable ? "yes" : "no", r.verdict.substr(0, 34).c_str(), formatNumber(r.best, 5).c_str(),
-                r.method.c_str(), r.agrees ? "" : "   <- differs from the paper");
+    std::printf("%-15s %-19s %-13s %-13s %-34s %-12s %s%s\n", r.model.c_str(), r.delay.c_str(),
+                r.actuation.c_str(), r.stabilizable ? "yes" : "no", r.verdict.substr(0, 34).c_str(),
+                formatNumber(r.best, 5).c_str(), r.method.c_str(),
+                r.agrees ? "" : "   <- differs from the paper");
   }
-  std::cout << "(best: spectral abscissa in 1/s at the reported delay; spectral radius for digital; --json for "
+  std::cout << "(best: spectral abscissa in 1/s at the reported delay; spectral radius for "
+               "digital; --json for "
                "gains, proofs and the papers' claims)\n";
   return 0;
 }
@@ -89,13 +94,17 @@ int run(const Args& a) {
 
 void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "stabilizability", "Which paper models can be stabilized, how, and up to which delay (about 10 min; --quick: 1 min)");
-  cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")->capture_default_str();
+  CLI::App* cmd = analyze.add_subcommand("stabilizability",
+                                         "Which paper models can be stabilized, how, and up to "
+                                         "which delay (about 10 min; --quick: 1 min)");
+  cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")
+      ->capture_default_str();
   cmd->add_flag("--quick", args->quick,
-                "smaller numerical searches (2 random starts, 150 evaluations each): same proofs and critical delays, "
+                "smaller numerical searches (2 random starts, 150 evaluations each): same proofs "
+                "and critical delays, "
                 "searched rows' best values from less work");
-  cmd->add_option("--only", args->only, "only these rows, e.g. 1.4.2,stick (default: all)")->delimiter(',');
+  cmd->add_option("--only", args->only, "only these rows, e.g. 1.4.2,stick (default: all)")
+      ->delimiter(',');
   cmd->add_flag("--json", args->json, "print one JSON array");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }

@@ -35,7 +35,8 @@ int run(const Args& a) {
   if (t.duration == "20") t.duration = "90";  // paper 003: up to 90 s
   const bool default_init = t.init.empty();
   const AnalysisModel m = buildAnalysisModel(t);
-  if (!m.sampling) throw UsageError("--sampling", "a sweep simulates digital control: give --sampling (s)");
+  if (!m.sampling)
+    throw UsageError("--sampling", "a sweep simulates digital control: give --sampling (s)");
   const AxisRange x = parseAxis(m, a.x, "--x", true), y = parseAxis(m, a.y, "--y", true);
   if (x.gain.coordinate == y.gain.coordinate && x.gain.order == y.gain.order) {
     throw UsageError("--y", "the two axes are the same gain");
@@ -60,13 +61,16 @@ int run(const Args& a) {
   s.run.transient_after = parseNumber(a.transient_after, "--transient-after");
   s.run.initial = sim::namedState(*m.plant, m.config.initial);
   if (default_init) {
-    const int i = m.plant->stateIndex("phi") >= 0 ? m.plant->stateIndex("phi") : m.plant->stateIndex("x");
+    const int i =
+        m.plant->stateIndex("phi") >= 0 ? m.plant->stateIndex("phi") : m.plant->stateIndex("x");
     s.run.initial[i] = 0.01;
   }
-  if (s.run.initial.cwiseAbs().maxCoeff() == 0.0) throw UsageError("--init", "the initial state is at rest: nothing to classify");
+  if (s.run.initial.cwiseAbs().maxCoeff() == 0.0)
+    throw UsageError("--init", "the initial state is at rest: nothing to classify");
   const auto t0 = std::chrono::steady_clock::now();
   const sim::SweepResult r = sim::sweep(s);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::map<std::string, int> counts;
   int linear_stable = 0, survive_unstable = 0, fall_stable = 0;
   for (const auto& c : r.cells) {
@@ -80,19 +84,22 @@ int run(const Args& a) {
   if (!a.out.empty()) {
     FILE* f = std::fopen(a.out.c_str(), "w");
     if (f == nullptr) throw UsageError("--out", "cannot write '" + a.out + "'");
-    std::fprintf(f, "%s,%s,class,fall_time_s,linear_fall_time_s,final_amplitude,linear_radius\n", x.gain.name.c_str(),
-                 y.gain.name.c_str());
+    std::fprintf(f, "%s,%s,class,fall_time_s,linear_fall_time_s,final_amplitude,linear_radius\n",
+                 x.gain.name.c_str(), y.gain.name.c_str());
     for (const auto& c : r.cells) {
-      std::fprintf(f, "%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g\n", c.x, c.y, sim::sweepClassName(c.cls).c_str(),
-                   c.fall_time, c.linear_fall_time, c.final_amplitude, c.radius);
+      std::fprintf(f, "%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g\n", c.x, c.y,
+                   sim::sweepClassName(c.cls).c_str(), c.fall_time, c.linear_fall_time,
+                   c.final_amplitude, c.radius);
     }
     const bool ok = std::ferror(f) == 0;
     if (std::fclose(f) != 0 || !ok) throw UsageError("--out", "writing '" + a.out + "' failed");
   }
   if (!a.png.empty()) {
     PictureLabels l;
-    l.title = m.label + ", T = " + formatNumber(m.sampling->period, 4) + " s, Q_qs = " + formatNumber(s.run.quantum, 4) +
-              ", Q_max = " + formatNumber(s.run.saturation, 4) + ", " + formatNumber(s.run.duration, 4) + " s";
+    l.title = m.label + ", T = " + formatNumber(m.sampling->period, 4) +
+              " s, Q_qs = " + formatNumber(s.run.quantum, 4) +
+              ", Q_max = " + formatNumber(s.run.saturation, 4) + ", " +
+              formatNumber(s.run.duration, 4) + " s";
     l.x = axisLabel(*m.plant, m.actuation, x.gain);
     l.y = axisLabel(*m.plant, m.actuation, y.gain);
     try {
@@ -106,7 +113,8 @@ int run(const Args& a) {
   j["sampling_period_s"] = m.sampling->period;
   j["delay_periods"] = m.sampling->delay_steps;
   j["quantum"] = s.run.quantum;
-  j["saturation"] = std::isinf(s.run.saturation) ? nlohmann::ordered_json() : nlohmann::ordered_json(s.run.saturation);
+  j["saturation"] = std::isinf(s.run.saturation) ? nlohmann::ordered_json()
+                                                 : nlohmann::ordered_json(s.run.saturation);
   j["duration_s"] = s.run.duration;
   j["points"] = points;
   for (const char* k : {"rest", "bounded", "transient", "falls"}) j[k] = counts[k];
@@ -120,10 +128,12 @@ int run(const Args& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  std::cout << m.label << ": " << points << " points x " << s.run.duration << " s: rest " << counts["rest"] << ", bounded "
-            << counts["bounded"] << ", transient " << counts["transient"] << ", falls " << counts["falls"] << "; linearly stable "
-            << linear_stable << ", survive although linearly unstable " << survive_unstable << ", fall although linearly stable "
-            << fall_stable << " [" << formatNumber(seconds, 3) << " s on " << s.threads << " thread(s)]\n";
+  std::cout << m.label << ": " << points << " points x " << s.run.duration << " s: rest "
+            << counts["rest"] << ", bounded " << counts["bounded"] << ", transient "
+            << counts["transient"] << ", falls " << counts["falls"] << "; linearly stable "
+            << linear_stable << ", survive although linearly unstable " << survive_unstable
+            << ", fall although linearly stable " << fall_stable << " [" << formatNumber(seconds, 3)
+            << " s on " << s.threads << " thread(s)]\n";
   if (!a.out.empty()) std::cout << "sweep: " << a.out << '\n';
   if (!a.png.empty()) std::cout << "picture: " << a.png << '\n';
   return 0;
@@ -133,14 +143,16 @@ int run(const Args& a) {
 
 void addAnalyzeSweep(CLI::App& analyze, int& exit_code) {
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "sweep", "Simulate a gain grid under digital control with quantization/saturation and classify each point");
+  CLI::App* cmd = analyze.add_subcommand("sweep",
+                                         "Simulate a gain grid under digital control with "
+                                         "quantization/saturation and classify each point");
   addModelOptions(*cmd, args->trial, {true, true, true});
   cmd->add_option("--x", args->x, "x axis: GAIN:LOW:HIGH:POINTS")->required();
   cmd->add_option("--y", args->y, "y axis: GAIN:LOW:HIGH:POINTS")->required();
   cmd->add_option("--fixed", args->fixed, "the other gains (same as --gains)");
   cmd->add_option("--transient-after", args->transient_after,
-                  "a fall after this time (s), later than the linear loop explains, is transient stabilization")
+                  "a fall after this time (s), later than the linear loop explains, is transient "
+                  "stabilization")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "CSV, one row per grid point");
   cmd->add_option("--png", args->png, "picture (PNG)");

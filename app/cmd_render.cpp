@@ -13,13 +13,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "app/size_option.h"
 #include "app/frame_renderer.h"
+#include "app/size_option.h"
 #include "app/target_zone.h"
 #include "app/trial_options.h"
 #include "data/trial_config_json.h"
@@ -41,7 +41,7 @@ struct RenderArgs {
   std::string to;  // empty: the trial's end
   std::string target;
   std::string message;
-  std::string db;        // a logged trial: --db DB --trial ID
+  std::string db;  // a logged trial: --db DB --trial ID
   std::string trial_id;
   bool trial_options_given = false;
   bool json = false;
@@ -81,7 +81,9 @@ std::optional<ui::TargetZone> loggedTarget(data::TrialReader& reader, const data
   const char* no_zone = "balancelab render: no target zone drawn: ";
   if (!load.protocol) {
     std::cerr << no_zone << "the session's stored protocol does not parse here ("
-              << (load.diagnostics.empty() ? std::string("?") : protocols::formatDiagnostic(s->protocol_path, load.diagnostics.front()))
+              << (load.diagnostics.empty()
+                      ? std::string("?")
+                      : protocols::formatDiagnostic(s->protocol_path, load.diagnostics.front()))
               << "); give --target LO,HI to draw one\n";
     return std::nullopt;
   }
@@ -101,8 +103,9 @@ int runRender(const RenderArgs& a) {
                      "give both --db DB and --trial ID to render a logged trial");
   }
   if (from_db && a.trial_options_given) {
-    throw UsageError("--db", "a logged trial's physics comes from the database: drop the trial "
-                             "options (--plant, --model, --tau, ...)");
+    throw UsageError("--db",
+                     "a logged trial's physics comes from the database: drop the trial "
+                     "options (--plant, --model, --tau, ...)");
   }
   const double fps = parseNumber(a.fps, "--fps");
   if (fps <= 0 || fps > 1000) throw UsageError("--fps", "must be in (0, 1000] frames per second");
@@ -186,7 +189,8 @@ int runRender(const RenderArgs& a) {
     std::cerr << "balancelab render: " << e.what() << '\n';
     return 1;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const std::int64_t n = frames->frames();
 
   nlohmann::ordered_json j;
@@ -202,8 +206,9 @@ int runRender(const RenderArgs& a) {
   j["from_s"] = from;
   j["to_s"] = n > 0 ? frames->lastFrameTime() : from;
   j["visual_delay_s"] = c.visual_delay;
-  j["target"] = fo.overlay.target ? nlohmann::json::array({fo.overlay.target->lo, fo.overlay.target->hi})
-                                  : nlohmann::json(nullptr);
+  j["target"] = fo.overlay.target
+                    ? nlohmann::json::array({fo.overlay.target->lo, fo.overlay.target->hi})
+                    : nlohmann::json(nullptr);
   j["outcome"] = s.failure() != nullptr ? "fell" : "survived";
   j["survived_s"] = s.failure() != nullptr ? s.failureTime() : s.time();
   j["msaa_samples"] = frames->msaaSamples();
@@ -214,8 +219,8 @@ int runRender(const RenderArgs& a) {
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << "rendered " << n << " frames (" << size.width << "x" << size.height << ", "
-              << fps << " fps of sim time, visual delay " << c.visual_delay << " s"
+    std::cout << "rendered " << n << " frames (" << size.width << "x" << size.height << ", " << fps
+              << " fps of sim time, visual delay " << c.visual_delay << " s"
               << (from_db ? ", trial " + std::to_string(src.trial_id) + " of " + a.db : "")
               << ") into " << a.out << "/\n"
               << "per frame: render + read-back " << j["render_ms_per_frame"].get<double>()
@@ -230,8 +235,9 @@ int runRender(const RenderArgs& a) {
 void addRenderCommand(CLI::App& root, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "render", "Write PNG frames of a trial as the subject saw it (with its visual delay), "
-                "off-screen; frames are scheduled on sim time");
+      "render",
+      "Write PNG frames of a trial as the subject saw it (with its visual delay), "
+      "off-screen; frames are scheduled on sim time");
   addTrialOptions(*cmd, args->trial);
   cmd->add_option("--out", args->out, "directory for frame_NNNNNN.png and frames.csv")->required();
   cmd->add_option("--fps", args->fps, "frames per second of sim time")->capture_default_str();
@@ -247,9 +253,9 @@ void addRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", args->json, "print one JSON object instead of the summary");
   cmd->callback([args, cmd, &exit_code] {
     // Any option but render's own describes a trial (app/trial_options.h).
-    static const std::set<std::string> own{"--out",    "--fps",     "--size", "--from",
-                                           "--to",     "--target",  "--message", "--db",
-                                           "--trial",  "--json",    "--help"};
+    static const std::set<std::string> own{"--out",   "--fps",    "--size",    "--from",
+                                           "--to",    "--target", "--message", "--db",
+                                           "--trial", "--json",   "--help"};
     for (const CLI::Option* o : cmd->get_options()) {
       if (o->count() > 0 && own.count(o->get_name()) == 0) args->trial_options_given = true;
     }

@@ -166,7 +166,7 @@ PreparedRun prepareRun(const RunArgs& a) {
   info.protocol_sha256 = data::sha256Hex(load.text);
   info.seed = seed;
   info.input_source = model ? "model" : a.input;
-  info.input_device_name = model ? "model subject (delayed PD, protocol's model.*)"
+  info.input_device_name = model    ? "model subject (delayed PD, protocol's model.*)"
                            : device ? a.input  // the window fills in the device's own name
                                     : "script";
   info.input_device_id = model || device ? "" : a.input.substr(7);
@@ -204,17 +204,19 @@ PreparedRun prepareRun(const RunArgs& a) {
 }  // namespace
 
 std::optional<std::string> subjectCodeProblem(const std::string& code) {
-  const bool ok = !code.empty() && code.size() <= 32 &&
-                  std::all_of(code.begin(), code.end(), [](char c) {
-                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-                  });
+  const bool ok =
+      !code.empty() && code.size() <= 32 && std::all_of(code.begin(), code.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+      });
   if (ok) return std::nullopt;
   return "'" + code +
          "' is not a subject code: 1-32 letters, digits, _ or - "
          "(a pseudonymous code such as S01, never a name)";
 }
 
-void checkRun(const RunArgs& a) { (void)prepareRun(a); }
+void checkRun(const RunArgs& a) {
+  (void)prepareRun(a);
+}
 
 int runSession(const RunArgs& a, RunOutcome* outcome) {
   const InterruptGuard interrupt;
@@ -262,9 +264,10 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
     std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version
               << ", subject " << a.subject << ", seed " << seed << ", input " << info.input_source
               << ", "
-              << (windowed ? "in the window" : a.realtime ? "real time" : "as fast as possible")
-              << " -> " << a.db
-              << '\n';
+              << (windowed     ? "in the window"
+                  : a.realtime ? "real time"
+                               : "as fast as possible")
+              << " -> " << a.db << '\n';
   }
 
   if (windowed) {
@@ -284,8 +287,8 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
 
   const auto& results = session->results();
   if (outcome != nullptr) {
-    *outcome = RunOutcome{session->sessionId(), session->status(),
-                          static_cast<int>(results.size()), seed};
+    *outcome =
+        RunOutcome{session->sessionId(), session->status(), static_cast<int>(results.size()), seed};
   }
   int succeeded = 0, fell = 0, timed_out = 0, aborted = 0;
   nlohmann::ordered_json trials = nlohmann::ordered_json::array();

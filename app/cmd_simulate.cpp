@@ -10,8 +10,8 @@
 #include "app/catalog.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "app/trial_options.h"
 #include "app/session_provenance.h"
+#include "app/trial_options.h"
 #include "data/digest.h"
 #include "data/trial_config_json.h"
 #include "data/trial_store.h"
@@ -179,7 +179,8 @@ int runSimulate(const SimulateArgs& a) {
 void addSimulateCommand(CLI::App& root, int& exit_code) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "simulate", "Run one trial with the model subject (delayed PD), headless, as fast as possible");
+      "simulate",
+      "Run one trial with the model subject (delayed PD), headless, as fast as possible");
   addTrialOptions(*cmd, args->trial);
   cmd->add_option("--out", args->out,
                   "write the time series CSV (t, input, mv_cmd, mv, state, perceived state)");
@@ -187,7 +188,8 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--db", args->db,
                   "record the run in a balancelab database (created if missing) as a one-trial "
                   "session of study 'simulate'");
-  cmd->add_option("--subject", args->subject, "subject code of that session")->capture_default_str();
+  cmd->add_option("--subject", args->subject, "subject code of that session")
+      ->capture_default_str();
   cmd->add_option("--session", args->session, "session number of that session")
       ->capture_default_str();
   cmd->footer("\n" + modelCatalog());

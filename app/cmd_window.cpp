@@ -3,8 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cstdlib>
 #include <array>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -63,7 +63,8 @@ int runWindow(const WindowArgs& a) {
   o.window.fullscreen = a.fullscreen;
   o.window.display = static_cast<int>(parseCount(a.display, "--display"));
   o.console = !a.no_console;
-  if (!a.latency_check.empty()) o.latency_threshold = parseNumber(a.latency_check, "--latency-check");
+  if (!a.latency_check.empty())
+    o.latency_threshold = parseNumber(a.latency_check, "--latency-check");
   if (!a.target.empty()) {
     const std::size_t c = a.target.find(',');
     if (c == std::string::npos) throw UsageError("--target", "give LO,HI (e.g. -0.1,0.1)");
@@ -74,10 +75,11 @@ int runWindow(const WindowArgs& a) {
   if (o.pacing_hz < 0 || o.pacing_hz > 1000) throw UsageError("--pace", "must be in [0, 1000] Hz");
   const long long frames = static_cast<long long>(parseCount(a.frames, "--frames"));
   const std::array<std::string_view, 5> inputs{"model", "mouse", "mouse-relative", "joystick",
-                                                "keyboard"};
+                                               "keyboard"};
   if (std::find(inputs.begin(), inputs.end(), a.input) == inputs.end()) {
-    throw UsageError("--input", "'" + a.input + "' is not one of model, mouse, mouse-relative, "
-                                "joystick, keyboard");
+    throw UsageError("--input", "'" + a.input +
+                                    "' is not one of model, mouse, mouse-relative, "
+                                    "joystick, keyboard");
   }
 
   std::unique_ptr<WindowApp> app;
@@ -126,9 +128,10 @@ int runWindow(const WindowArgs& a) {
 
 void addWindowCommand(CLI::App& root, int& exit_code) {
   auto args = std::make_shared<WindowArgs>();
-  CLI::App* cmd = root.add_subcommand(
-      "window", "Run one trial in a window in real time, driven by a device or the model "
-                "subject, with the experimenter console (F1 hides it)");
+  CLI::App* cmd =
+      root.add_subcommand("window",
+                          "Run one trial in a window in real time, driven by a device or the model "
+                          "subject, with the experimenter console (F1 hides it)");
   addTrialOptions(*cmd, args->trial);
   cmd->add_option("--input", args->input,
                   "who plays: model, mouse (absolute), mouse-relative, joystick, keyboard (arrows)")

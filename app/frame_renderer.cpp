@@ -39,7 +39,9 @@ double FrameRenderer::frameTime(std::int64_t i) const {
   return opt_.from + static_cast<double>(i) / opt_.fps;
 }
 
-double FrameRenderer::lastFrameTime() const { return frames_ > 0 ? frameTime(frames_ - 1) : -1.0; }
+double FrameRenderer::lastFrameTime() const {
+  return frames_ > 0 ? frameTime(frames_ - 1) : -1.0;
+}
 
 void FrameRenderer::renderDue(const sim::Simulation& s) {
   namespace fs = std::filesystem;

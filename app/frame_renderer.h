@@ -27,9 +27,9 @@ namespace balance::app {
 
 struct FrameRendererOptions {
   PixelSize size{1280, 720};
-  double fps = 60;             // frames per second of sim time
-  double from = 0;             // s, the first frame's sim time
-  double to = 1e300;           // s, no frame after this sim time
+  double fps = 60;    // frames per second of sim time
+  double from = 0;    // s, the first frame's sim time
+  double to = 1e300;  // s, no frame after this sim time
   ui::SceneOverlay overlay;
 };
 
@@ -49,10 +49,10 @@ class FrameRenderer {
   void finish();
 
   std::int64_t frames() const { return frames_; }
-  double renderSeconds() const { return render_s_; }    // render + read-back
-  double pngWaitSeconds() const { return wait_s_; }     // waiting for the PNG writer
+  double renderSeconds() const { return render_s_; }  // render + read-back
+  double pngWaitSeconds() const { return wait_s_; }   // waiting for the PNG writer
   int msaaSamples() const { return renderer_->samples(); }
-  double lastFrameTime() const;                         // s, -1 before the first frame
+  double lastFrameTime() const;  // s, -1 before the first frame
 
  private:
   double frameTime(std::int64_t i) const;

@@ -32,16 +32,20 @@ void FrameSink::sample(const sim::StepRecord& r) {
     if (!o.overlay.target && session_->trialSpec() != nullptr) {
       o.overlay.target = targetZoneOf(*session_->trialSpec(), sim->plant());
     }
-    renderer_ = std::make_unique<FrameRenderer>(
-        sim->plant(), session_->trialInfo()->config.visual_delay,
-        (std::filesystem::path(dir_) / name).string(), o);
+    renderer_ =
+        std::make_unique<FrameRenderer>(sim->plant(), session_->trialInfo()->config.visual_delay,
+                                        (std::filesystem::path(dir_) / name).string(), o);
     // Frame 0 (t = 0) is drawn now: the history holds the state at 0 and after the step.
   }
   renderer_->renderDue(*sim);
 }
 
-void FrameSink::frame(const protocols::FrameRecord& f) { inner_.frame(f); }
-void FrameSink::event(const protocols::EventRecord& e) { inner_.event(e); }
+void FrameSink::frame(const protocols::FrameRecord& f) {
+  inner_.frame(f);
+}
+void FrameSink::event(const protocols::EventRecord& e) {
+  inner_.event(e);
+}
 
 void FrameSink::endTrial(const protocols::TrialResult& r) {
   closeTrial();

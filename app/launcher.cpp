@@ -1,7 +1,7 @@
 #include "app/launcher.h"
 
-#include <CLI/CLI.hpp>
 #include <SDL.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdlib>
 #include <iostream>
@@ -90,8 +90,8 @@ int runLauncher(const LauncherOptions& o) {
       const int code = runSession(*run, &out);
       if (code == 130) return code;  // Ctrl-C: the experimenter ends the program
       summary += "session " + std::to_string(out.session_id) + " " + out.status + ", " +
-                 std::to_string(out.trials) + " trials, seed " + std::to_string(out.seed) +
-                 " -> " + run->db;
+                 std::to_string(out.trials) + " trials, seed " + std::to_string(out.seed) + " -> " +
+                 run->db;
       if (code != 0) summary += " (exit code " + std::to_string(code) + ": see the terminal)";
     } catch (const UsageError& e) {
       summary += std::string("not started: ") + e.what();
@@ -111,7 +111,8 @@ std::function<int()> addLauncher(CLI::App& root) {
   return [options]() -> int {
     const char* x11 = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    const bool display = (x11 != nullptr && *x11 != '\0') || (wayland != nullptr && *wayland != '\0');
+    const bool display =
+        (x11 != nullptr && *x11 != '\0') || (wayland != nullptr && *wayland != '\0');
     const char* kHeadless =
         "; the headless subcommands (run, check, export, render, analyze, ...) need none: see "
         "`balancelab --help`";

@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "app/launcher_state.h"
-#include "ui/setup_screen.h"
 #include "ui/sdl_window.h"
+#include "ui/setup_screen.h"
 
 namespace CLI {
 class App;

@@ -64,7 +64,8 @@ LauncherState::LauncherState(const LauncherOptions& o) : opt_(o) {
   fields_.fullscreen = opt_.window.fullscreen;
   fields_.display.set(opt_.window.display);
   fields_.console_window = !opt_.window.console_display.empty();
-  fields_.console_display.set(opt_.window.console_display.empty() ? "0" : opt_.window.console_display);
+  fields_.console_display.set(opt_.window.console_display.empty() ? "0"
+                                                                  : opt_.window.console_display);
   std::string shown;
   std::vector<fs::path> seen;  // canonical paths: a folder given twice lists its files once
   for (const std::string& dir : opt_.library_dirs) {
@@ -127,7 +128,8 @@ void LauncherState::load() {
       }
       view_.summary = std::to_string(protocol_->blocks.size()) + " block(s), " +
                       std::to_string(trials) + " scheduled trials";
-      if (staircases > 0) view_.summary += " + " + std::to_string(staircases) + " staircase block(s)";
+      if (staircases > 0)
+        view_.summary += " + " + std::to_string(staircases) + " staircase block(s)";
       // One field per declared subject field; a value typed for the same name is kept.
       for (const std::string& name : protocol_->subject_fields) {
         view_.field_names.push_back(name);
@@ -188,8 +190,8 @@ void LauncherState::check() {
   }
   for (std::size_t i = 0; i < view_.field_names.size() && i < fields_.subject_fields.size(); ++i) {
     if (fields_.subject_fields[i].str().empty()) {
-      view_.field_errors[i] = "required: the protocol's [subject] section asks for '" +
-                              view_.field_names[i] + "'";
+      view_.field_errors[i] =
+          "required: the protocol's [subject] section asks for '" + view_.field_names[i] + "'";
     }
   }
   const std::string seed = fields_.seed.str();
@@ -228,11 +230,11 @@ void LauncherState::check() {
     }
   }
 
-  const bool fields_ok =
-      view_.protocol_error.empty() && view_.subject_error.empty() && view_.seed_error.empty() &&
-      view_.db_error.empty() && view_.display_error.empty() && view_.console_display_error.empty() &&
-      std::all_of(view_.field_errors.begin(), view_.field_errors.end(),
-                  [](const std::string& e) { return e.empty(); });
+  const bool fields_ok = view_.protocol_error.empty() && view_.subject_error.empty() &&
+                         view_.seed_error.empty() && view_.db_error.empty() &&
+                         view_.display_error.empty() && view_.console_display_error.empty() &&
+                         std::all_of(view_.field_errors.begin(), view_.field_errors.end(),
+                                     [](const std::string& e) { return e.empty(); });
   if (fields_ok) {
     // The rest is what `run` checks before it opens the database (the model subject's gains,
     // a Latin square's subject number, the fields' names): the same function says it.
@@ -260,12 +262,12 @@ void LauncherState::check() {
   }
   if (view_.can_start) {
     const RunArgs a = args();
-    view_.start_hint = "runs subject " + a.subject + " with " + a.input + ", seed " +
-                       (a.seed.empty() ? std::string("drawn") : a.seed) + ", into " + a.db +
-                       (a.window.fullscreen ? ", full screen on display " + a.window.display : "") +
-                       (a.window.console_display.empty()
-                            ? ""
-                            : ", the console on display " + a.window.console_display);
+    view_.start_hint =
+        "runs subject " + a.subject + " with " + a.input + ", seed " +
+        (a.seed.empty() ? std::string("drawn") : a.seed) + ", into " + a.db +
+        (a.window.fullscreen ? ", full screen on display " + a.window.display : "") +
+        (a.window.console_display.empty() ? ""
+                                          : ", the console on display " + a.window.console_display);
   } else {
     view_.start_hint = "Start needs every field above accepted";
   }

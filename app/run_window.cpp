@@ -59,7 +59,7 @@ void addRunWindowOptions(CLI::App& cmd, RunWindowArgs& w) {
 }
 
 std::unique_ptr<protocols::TrialSink> makeFrameSink(const RunWindowArgs& w,
-                                                     protocols::TrialSink& inner) {
+                                                    protocols::TrialSink& inner) {
   if (w.frames_dir.empty()) return nullptr;
   FrameRendererOptions o;
   o.fps = parseNumber(w.frames_fps, "--frames-fps");
@@ -74,8 +74,9 @@ void setFrameSinkSession(protocols::TrialSink& frame_sink, const protocols::Sess
 void checkRunWindowArgs(const RunWindowArgs& w, const std::string& input) {
   if (!w.frames_dir.empty()) {
     if (w.window) {
-      throw UsageError("--frames", "is for headless sessions; the window's frames are logged in "
-                                   "the frames table (render them with `balancelab render --db`)");
+      throw UsageError("--frames",
+                       "is for headless sessions; the window's frames are logged in "
+                       "the frames table (render them with `balancelab render --db`)");
     }
     const double fps = parseNumber(w.frames_fps, "--frames-fps");
     if (fps <= 0 || fps > 1000) throw UsageError("--frames-fps", "must be in (0, 1000]");
@@ -83,13 +84,14 @@ void checkRunWindowArgs(const RunWindowArgs& w, const std::string& input) {
   }
   if (!w.window) {
     if (!w.latency_check.empty()) {
-      throw UsageError("--latency-check", "needs the windowed session (--window) and a device "
-                                          "input (--input joystick, mouse, keyboard)");
+      throw UsageError("--latency-check",
+                       "needs the windowed session (--window) and a device "
+                       "input (--input joystick, mouse, keyboard)");
     }
     return;
   }
   const std::array<std::string_view, 5> devices{"model", "mouse", "mouse-relative", "joystick",
-                                                 "keyboard"};
+                                                "keyboard"};
   if (std::find(devices.begin(), devices.end(), input) == devices.end() &&
       input.rfind("script:", 0) != 0) {
     throw UsageError("--input", "'" + input +
@@ -105,7 +107,8 @@ void checkRunWindowArgs(const RunWindowArgs& w, const std::string& input) {
   parseCount(w.display, "--display");
   if (!w.console_display.empty()) {
     if (w.no_console) {
-      throw UsageError("--console-display", "asks for the console; --no-console for none: give one");
+      throw UsageError("--console-display",
+                       "asks for the console; --no-console for none: give one");
     }
     parseCount(w.console_display, "--console-display");
     parsePixelSize(w.console_size, "--console-size");
@@ -115,8 +118,9 @@ void checkRunWindowArgs(const RunWindowArgs& w, const std::string& input) {
   parseCount(w.max_frames, "--max-frames");
   if (!w.latency_check.empty()) {
     if (input == "model" || input.rfind("script:", 0) == 0) {
-      throw UsageError("--latency-check", "flashes on the device's input: give --input joystick, "
-                                          "mouse, mouse-relative or keyboard");
+      throw UsageError("--latency-check",
+                       "flashes on the device's input: give --input joystick, "
+                       "mouse, mouse-relative or keyboard");
     }
     const double u = parseNumber(w.latency_check, "--latency-check");
     if (!(u > -1 && u < 1)) throw UsageError("--latency-check", "must be in (-1, 1) (input units)");
@@ -152,7 +156,8 @@ std::unique_ptr<SessionWindow> openRunWindow(const protocols::Protocol& protocol
   }
   o.pacing_hz = parseNumber(w.pace, "--pace");
   o.unattended = w.unattended;
-  if (!w.latency_check.empty()) o.latency_threshold = parseNumber(w.latency_check, "--latency-check");
+  if (!w.latency_check.empty())
+    o.latency_threshold = parseNumber(w.latency_check, "--latency-check");
   return std::make_unique<SessionWindow>(protocol, std::move(info), sink, std::move(options), o);
 }
 
@@ -179,6 +184,8 @@ void runWindowLoop(SessionWindow& win, const RunWindowArgs& w,
   }
 }
 
-const protocols::Session& windowSession(const SessionWindow& win) { return win.session(); }
+const protocols::Session& windowSession(const SessionWindow& win) {
+  return win.session();
+}
 
 }  // namespace balance::app

@@ -50,7 +50,7 @@ void checkRunWindowArgs(const RunWindowArgs& w, const std::string& input);
 
 // --frames DIR (headless): the sink that draws the frames in front of `inner`, or null.
 std::unique_ptr<protocols::TrialSink> makeFrameSink(const RunWindowArgs& w,
-                                                     protocols::TrialSink& inner);
+                                                    protocols::TrialSink& inner);
 void setFrameSinkSession(protocols::TrialSink& frame_sink, const protocols::Session* s);
 
 // Opens the window and makes the session (not run yet). Throws std::runtime_error when there

@@ -76,9 +76,10 @@ SessionWindow::SessionWindow(const protocols::Protocol& protocol, protocols::Ses
   device_ = makeInputDevice(opt_.input, opt_.gamepad, opt_.mouse);
   if (opt_.latency_threshold) {
     if (!device_) {
-      throw std::runtime_error("the latency check needs a device input (joystick, mouse, "
-                               "mouse-relative or keyboard): it flashes when the device's input "
-                               "crosses the threshold");
+      throw std::runtime_error(
+          "the latency check needs a device input (joystick, mouse, "
+          "mouse-relative or keyboard): it flashes when the device's input "
+          "crosses the threshold");
     }
     latency_check_ = std::make_unique<ui::LatencyCheck>(*opt_.latency_threshold);
   }
@@ -179,7 +180,9 @@ double SessionWindow::sessionTimeAt(std::int64_t wall_ns) const {
   return static_cast<double>(wall_ns - origin_ns_ - held) * 1e-9;
 }
 
-double SessionWindow::sessionTime() const { return sessionTimeAt(steadyNowNs()); }
+double SessionWindow::sessionTime() const {
+  return sessionTimeAt(steadyNowNs());
+}
 
 std::int64_t SessionWindow::wallNsOf(double session_t) const {
   return origin_ns_ + held_ns_ + static_cast<std::int64_t>(std::llround(session_t * 1e9));
@@ -188,8 +191,9 @@ std::int64_t SessionWindow::wallNsOf(double session_t) const {
 double SessionWindow::eventTime() const {
   // As protocols::Session: the trial's sim time while a trial is recorded.
   const auto* m = session_->trial();
-  if (m != nullptr && (m->phase() == protocols::TrialPhase::Countdown ||
-                       m->phase() == protocols::TrialPhase::Running) &&
+  if (m != nullptr &&
+      (m->phase() == protocols::TrialPhase::Countdown ||
+       m->phase() == protocols::TrialPhase::Running) &&
       session_->simulation() != nullptr) {
     return session_->simulation()->time();
   }
@@ -293,10 +297,11 @@ void SessionWindow::logLatencyPatch(std::int64_t presented_ns) {
   if (latency_check_->latenciesMs().size() == before || session_->finished()) return;
   // A flip reached the screen: when (session time of the presentation, to align a
   // photodiode or camera recording) and the software part of its latency.
-  event("latency_patch", nlohmann::json{{"on", latency_check_->on()},
-                                        {"present_session_t", sessionTimeAt(presented_ns)},
-                                        {"software_latency_ms", latency_check_->latenciesMs().back()}}
-                             .dump());
+  event("latency_patch",
+        nlohmann::json{{"on", latency_check_->on()},
+                       {"present_session_t", sessionTimeAt(presented_ns)},
+                       {"software_latency_ms", latency_check_->latenciesMs().back()}}
+            .dump());
 }
 
 void SessionWindow::logSoftwareLatency() {
@@ -305,18 +310,25 @@ void SessionWindow::logSoftwareLatency() {
   if (latency_logged_ || !device_) return;
   latency_logged_ = true;
   const Distribution d = input_latency_.summary();
-  nlohmann::json j{{"definition", "per frame with new input: oldest input event (SDL timestamp) "
-                                  "to that frame's presentation; excludes the visual delay"},
+  nlohmann::json j{{"definition",
+                    "per frame with new input: oldest input event (SDL timestamp) "
+                    "to that frame's presentation; excludes the visual delay"},
                    {"device", std::string(device_->kind())},
                    {"frames_with_input", input_latency_.samples()},
-                   {"mean_ms", d.mean}, {"p50_ms", d.p50}, {"p95_ms", d.p95},
-                   {"p99_ms", d.p99},   {"max_ms", d.max}, {"min_ms", d.min},
-                   {"vsync", window_->hasVsync()}, {"frame_period_s", period_s_}};
+                   {"mean_ms", d.mean},
+                   {"p50_ms", d.p50},
+                   {"p95_ms", d.p95},
+                   {"p99_ms", d.p99},
+                   {"max_ms", d.max},
+                   {"min_ms", d.min},
+                   {"vsync", window_->hasVsync()},
+                   {"frame_period_s", period_s_}};
   if (latency_check_) {
     const Distribution c = distribution(latency_check_->latenciesMs());
     j["latency_check"] = {{"threshold", latency_check_->threshold()},
                           {"flips", latency_check_->latenciesMs().size()},
-                          {"p50_ms", c.p50}, {"max_ms", c.max}};
+                          {"p50_ms", c.p50},
+                          {"max_ms", c.max}};
   }
   sink_.event({sessionTime(), "software_latency", j.dump()});
 }
@@ -364,7 +376,8 @@ void SessionWindow::updateScene() {
   target_ = session_->trialSpec() != nullptr ? targetZoneOf(*session_->trialSpec(), sim->plant())
                                              : std::nullopt;
   std::vector<std::string> names;
-  for (int i = 0; i < sim->plant().stateSize(); ++i) names.push_back(sim->plant().stateName(i) + " shown");
+  for (int i = 0; i < sim->plant().stateSize(); ++i)
+    names.push_back(sim->plant().stateName(i) + " shown");
   names.emplace_back("input u");
   names.emplace_back("mv");
   series_ = ui::LiveSeries(names, 1000, 10);
@@ -377,10 +390,11 @@ void SessionWindow::buildOverlay(double now) {
   o.target = target_;
   const protocols::TrialInfo* info = session_->trialInfo();
   const std::string of_n =
-      info == nullptr ? ""
-                      : "trial " + std::to_string(info->index) +
-                            (trials_scheduled_ > 0 ? " of " + std::to_string(trials_scheduled_) : "") +
-                            (info->practice ? " (practice)" : "");
+      info == nullptr
+          ? ""
+          : "trial " + std::to_string(info->index) +
+                (trials_scheduled_ > 0 ? " of " + std::to_string(trials_scheduled_) : "") +
+                (info->practice ? " (practice)" : "");
   switch (session_->phase()) {
     case SessionPhase::NotStarted:
       o.hide_plant = true;
@@ -415,8 +429,8 @@ void SessionWindow::buildOverlay(double now) {
         // Nothing over the plant while the subject balances.
       } else if (p == TrialPhase::Feedback) {
         const protocols::TrialOutcome out = m->outcome();
-        o.message = out == protocols::TrialOutcome::Succeeded ? "well done"
-                    : out == protocols::TrialOutcome::Fell    ? "it fell"
+        o.message = out == protocols::TrialOutcome::Succeeded  ? "well done"
+                    : out == protocols::TrialOutcome::Fell     ? "it fell"
                     : out == protocols::TrialOutcome::TimedOut ? "time is up"
                                                                : "trial stopped";
       } else {
@@ -451,8 +465,8 @@ ui::ConsoleModel SessionWindow::consoleModel() {
     if (info != nullptr && s.phase() == protocols::SessionPhase::Trial) {
       v.phase = "trial " + std::to_string(info->index) +
                 (trials_scheduled_ > 0 ? " of " + std::to_string(trials_scheduled_) : "") + " (" +
-                info->block_name + ", " + info->condition_name + "): " +
-                (tm != nullptr ? protocols::phaseName(tm->phase()) : "");
+                info->block_name + ", " + info->condition_name +
+                "): " + (tm != nullptr ? protocols::phaseName(tm->phase()) : "");
     }
     const SessionWait w = s.waitingFor();
     if (held_) {
@@ -483,8 +497,8 @@ ui::ConsoleModel SessionWindow::consoleModel() {
                                           tm->phase() == protocols::TrialPhase::Running);
     v.can_abort_session = !s.finished();
     for (const auto& r : s.results()) {
-      v.trials.push_back({r.index, r.block_name, r.condition, r.practice, r.attempt, r.outcome,
-                          r.survival_s});
+      v.trials.push_back(
+          {r.index, r.block_name, r.condition, r.practice, r.attempt, r.outcome, r.survival_s});
     }
     v.notes = notes_;
     m.session = &v;
@@ -497,7 +511,7 @@ ui::ConsoleModel SessionWindow::consoleModel() {
   }
   m.trial.input_source = opt_.input;
   m.device.kind = device_ ? std::string(device_->kind()) : opt_.input;
-  m.device.name = device_                   ? device_->name()
+  m.device.name = device_                 ? device_->name()
                   : opt_.input == "model" ? "delayed PD (model subject)"
                                           : "input script";
   m.device.id = device_ ? device_->id() : "";

@@ -91,8 +91,8 @@ class SessionWindow {
 
   // The console's controls (also callable directly). Without the console on screen
   // (--no-console, or hidden with F1), Space or Enter does start().
-  void start();         // acknowledge instructions / "ready", resume a pause or a device hold
-  void pause();         // no further trial until start()
+  void start();  // acknowledge instructions / "ready", resume a pause or a device hold
+  void pause();  // no further trial until start()
   void abortTrial();
   void abortSession(const std::string& reason = "aborted by the experimenter");
   void note(const std::string& text);
@@ -104,7 +104,9 @@ class SessionWindow {
   const std::string& countdown() const { return overlay_.countdown; }
   ui::Console* console() { return console_.get(); }
   ui::SdlWindow& window() { return *window_; }
-  ui::SdlWindow* consoleWindow() { return console_window_.get(); }  // null: the console is in window()
+  ui::SdlWindow* consoleWindow() {
+    return console_window_.get();
+  }  // null: the console is in window()
   const ui::Scene* scene() const { return scene_.get(); }
   const ui::DrawList& lastDrawList() const { return list_; }
   const FrameStats& stats() const { return stats_; }
@@ -138,7 +140,9 @@ class SessionWindow {
   class EndOfSessionSink final : public protocols::TrialSink {
    public:
     EndOfSessionSink(SessionWindow& w, protocols::TrialSink& inner) : w_(w), inner_(inner) {}
-    std::int64_t beginSession(const protocols::SessionInfo& s) override { return inner_.beginSession(s); }
+    std::int64_t beginSession(const protocols::SessionInfo& s) override {
+      return inner_.beginSession(s);
+    }
     std::int64_t beginTrial(const protocols::TrialInfo& t) override { return inner_.beginTrial(t); }
     void sample(const sim::StepRecord& r) override { inner_.sample(r); }
     void frame(const protocols::FrameRecord& f) override { inner_.frame(f); }
@@ -161,7 +165,7 @@ class SessionWindow {
   std::string study_;
   std::unique_ptr<ui::SdlWindow> window_;
   std::unique_ptr<ui::GlRenderer> renderer_;
-  std::unique_ptr<ui::SdlWindow> console_window_;    // the console's own window, if any
+  std::unique_ptr<ui::SdlWindow> console_window_;     // the console's own window, if any
   std::unique_ptr<ui::GlRenderer> console_renderer_;  // clears it
   std::unique_ptr<ui::Console> console_;
   std::unique_ptr<ui::InputDevice> device_;
@@ -191,8 +195,8 @@ class SessionWindow {
   FramePacer pacer_;
   FrameStats stats_;
   double period_s_;
-  std::int64_t origin_ns_ = 0;   // wall time of session time 0
-  std::int64_t held_ns_ = 0;     // wall time spent held, before the current hold
+  std::int64_t origin_ns_ = 0;  // wall time of session time 0
+  std::int64_t held_ns_ = 0;    // wall time spent held, before the current hold
   std::int64_t hold_start_ns_ = 0;
   bool held_ = false;
   bool device_lost_ = false;

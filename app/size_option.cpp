@@ -9,8 +9,9 @@ namespace balance::app {
 PixelSize parsePixelSize(std::string_view text, std::string_view arg) {
   const std::size_t x = text.find('x');
   const auto fail = [&] {
-    return UsageError(arg, "'" + std::string(text) + "' is not a size WxH in pixels (e.g. 1280x720, "
-                           "each 16..8192)");
+    return UsageError(arg, "'" + std::string(text) +
+                               "' is not a size WxH in pixels (e.g. 1280x720, "
+                               "each 16..8192)");
   };
   if (x == std::string_view::npos) throw fail();
   PixelSize s;

@@ -2,7 +2,8 @@
 
 namespace balance::app {
 
-std::optional<ui::TargetZone> targetZoneOf(const protocols::TrialSpec& spec, const sim::Plant& plant) {
+std::optional<ui::TargetZone> targetZoneOf(const protocols::TrialSpec& spec,
+                                           const sim::Plant& plant) {
   if (spec.success.mode != protocols::SuccessCriterion::Mode::Hold) return std::nullopt;
   const std::string first = plant.stateName(0);
   for (const auto& [name, bound] : spec.success.within) {
@@ -14,7 +15,8 @@ std::optional<ui::TargetZone> targetZoneOf(const protocols::TrialSpec& spec, con
 const protocols::TrialSpec* loggedTrialSpec(const protocols::Protocol& protocol, int block,
                                             const std::string& condition) {
   if (block < 1 || block > static_cast<int>(protocol.blocks.size())) return nullptr;
-  for (const protocols::Condition& c : protocol.blocks[static_cast<std::size_t>(block - 1)].conditions) {
+  for (const protocols::Condition& c :
+       protocol.blocks[static_cast<std::size_t>(block - 1)].conditions) {
     if (c.name == condition) return &c.spec;
   }
   return nullptr;

@@ -17,7 +17,8 @@
 namespace balance::app {
 
 // The zone of a hold criterion bounding the plant's first coordinate, else none.
-std::optional<ui::TargetZone> targetZoneOf(const protocols::TrialSpec& spec, const sim::Plant& plant);
+std::optional<ui::TargetZone> targetZoneOf(const protocols::TrialSpec& spec,
+                                           const sim::Plant& plant);
 
 // A logged trial's spec, found again in its session's stored protocol: block `block`
 // (1-based, as the trials table stores it), the condition named `condition`. Null when the

@@ -28,7 +28,8 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
   cmd.add_option("--kernel", o.kernel,
                  "delay kernel: discrete, or gamma:N (paper 001 eq. 2.3, N >= 1)")
       ->capture_default_str();
-  cmd.add_option("--gains", o.gains, "PD gains by the papers' names, e.g. Px=-20,Dx=-5 (units in --help)");
+  cmd.add_option("--gains", o.gains,
+                 "PD gains by the papers' names, e.g. Px=-20,Dx=-5 (units in --help)");
   cmd.add_option("--param", o.params, "plant parameter overrides, e.g. m1=2.5,l1=2");
   cmd.add_option("--init", o.init, "initial state by name, e.g. x=0.1,psi_dot=0 (rest 0)");
   cmd.add_option("--threshold", o.thresholds,
@@ -101,8 +102,10 @@ sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
                                     o.model.substr(0, 4) + "2 or drop --delay");
   }
   if (have_model && delayed_model && c.reaction_delay == 0) {
-    throw UsageError("--delay", "model " + o.model + " is the delayed case; give --delay > 0 "
-                                "(or use " + o.model.substr(0, 4) + "1)");
+    throw UsageError("--delay", "model " + o.model +
+                                    " is the delayed case; give --delay > 0 "
+                                    "(or use " +
+                                    o.model.substr(0, 4) + "1)");
   }
   c.visual_delay = parseNumber(o.visual_delay, "--visual-delay");
   if (c.visual_delay < 0) throw UsageError("--visual-delay", "must be >= 0 s");

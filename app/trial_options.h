@@ -15,10 +15,10 @@ class App;
 namespace balance::app {
 
 struct TrialOptions {
-  std::string model;         // paper 000 code, e.g. 1.4.2
-  std::string plant;         // or plant + actuation by name
+  std::string model;  // paper 000 code, e.g. 1.4.2
+  std::string plant;  // or plant + actuation by name
   std::string actuation;
-  std::string delay = "0";   // s, the model subject's feedback delay (paper's tau)
+  std::string delay = "0";  // s, the model subject's feedback delay (paper's tau)
   std::string visual_delay = "0";
   std::string kernel = "discrete";
   std::vector<std::string> gains;
@@ -30,7 +30,7 @@ struct TrialOptions {
   std::string dt = "0.001";
   std::string sampling = "0";
   std::string quantum = "0";
-  std::string saturation;    // empty = none
+  std::string saturation;  // empty = none
   std::string motor_delay = "0";
   std::string noise = "0";
   std::string noise_period = "0.01";

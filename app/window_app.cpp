@@ -7,15 +7,14 @@
 #include <stdexcept>
 
 #include "app/realtime/clock.h"
-#include "app/window_setup.h"
 #include "app/version.h"
+#include "app/window_setup.h"
 #include "sim/actuation.h"
 #include "sim/plant_registry.h"
 
 namespace balance::app {
 
 namespace {
-
 
 std::string utcNow() {
   const std::time_t t = std::time(nullptr);
@@ -48,10 +47,12 @@ WindowApp::WindowApp(WindowAppOptions options)
   if (model_ != resolved_.spec.model.has_value()) {
     // A device drives the trial: the model subject does not play.
     if (!model_) resolved_.spec.model.reset();
-    if (model_ && !resolved_.spec.model) throw std::runtime_error("--input model needs the model subject");
+    if (model_ && !resolved_.spec.model)
+      throw std::runtime_error("--input model needs the model subject");
   }
   if (opt_.latency_threshold && model_) {
-    throw std::runtime_error("the latency check needs a device input (--input joystick, mouse, keyboard)");
+    throw std::runtime_error(
+        "the latency check needs a device input (--input joystick, mouse, keyboard)");
   }
   device_ = makeInputDevice(opt_.input, opt_.gamepad, opt_.mouse);
   startSdlInput();
@@ -69,7 +70,8 @@ WindowApp::WindowApp(WindowAppOptions options)
   period_s_ = pacedFramePeriodS(opt_.pacing_hz, *window_);
   pacer_ = FramePacer(static_cast<std::int64_t>(std::llround(period_s_ * 1e9)));
   stats_ = FrameStats(period_s_);
-  if (opt_.latency_threshold) latency_ = std::make_unique<ui::LatencyCheck>(*opt_.latency_threshold);
+  if (opt_.latency_threshold)
+    latency_ = std::make_unique<ui::LatencyCheck>(*opt_.latency_threshold);
   scene_ = std::make_unique<ui::Scene>(*resolved_.plant, window_->width(), window_->height());
   series_ = ui::LiveSeries(seriesNames(*resolved_.plant), 1000, 10);
 
@@ -193,7 +195,9 @@ void WindowApp::handleDeviceEvents(std::int64_t now_ns) {
     const std::string name(ui::deviceEventName(d.kind));
     device_log_.push_back(name + ": " + d.detail);
     if (device_log_.size() > kDeviceLogLines) device_log_.erase(device_log_.begin());
-    event(name, nlohmann::json{{"device", d.detail}, {"wall_s", (d.t_ns - trial_start_ns_) * 1e-9}}.dump());
+    event(
+        name,
+        nlohmann::json{{"device", d.detail}, {"wall_s", (d.t_ns - trial_start_ns_) * 1e-9}}.dump());
     if (d.kind == ui::DeviceEvent::Kind::Lost) {
       // Unplugged mid-trial: the trial stops where it is; nothing already logged is lost.
       device_lost_ = true;
@@ -270,10 +274,10 @@ bool WindowApp::frame() {
   FrameReport rep;
 
   // 1. Input.
-  const ui::PumpResult pumped = pump_.drain(device_.get(), timeline_, device_events_,
-                                            [this](const SDL_Event& e) {
-                                              if (console_) console_->handleEvent(e);
-                                            });
+  const ui::PumpResult pumped =
+      pump_.drain(device_.get(), timeline_, device_events_, [this](const SDL_Event& e) {
+        if (console_) console_->handleEvent(e);
+      });
   if (pumped.quit) quit_ = true;
   handleDeviceEvents(start);
   // Before the physics prunes the timeline: every event of this frame is seen.

@@ -45,19 +45,19 @@ struct WindowAppOptions {
   bool console = true;
   std::optional<double> latency_threshold;  // latency-check mode: flash above this input
   std::optional<ui::TargetZone> target;
-  double pacing_hz = 0;                     // 0: the display's refresh rate, else 60 Hz
-  protocols::TrialSink* sink = nullptr;     // where samples, frames and events go (optional)
+  double pacing_hz = 0;                  // 0: the display's refresh rate, else 60 Hz
+  protocols::TrialSink* sink = nullptr;  // where samples, frames and events go (optional)
 };
 
 // What one frame did (for tests and the bench).
 struct FrameReport {
   std::int64_t index = 0;
-  int steps = 0;               // physics steps run this frame
-  double shown_state_t = 0;    // s, sim time of the state shown
-  double wanted_state_t = 0;   // s, (predicted present time - visual delay) in sim time
+  int steps = 0;                   // physics steps run this frame
+  double shown_state_t = 0;        // s, sim time of the state shown
+  double wanted_state_t = 0;       // s, (predicted present time - visual delay) in sim time
   double predicted_present_s = 0;  // s since the trial's start (wall), before rendering
   double predicted_present_t = 0;  // s, the same instant in sim time
-  double present_s = 0;        // s since the trial's start (wall)
+  double present_s = 0;            // s since the trial's start (wall)
   bool dropped = false;
 };
 
@@ -132,7 +132,7 @@ class WindowApp {
   bool device_lost_ = false;
   int trial_index_ = 0;
   std::int64_t trial_start_ns_ = 0;
-  double lead_ns_ = 0;  // smoothed frame start -> presentation
+  double lead_ns_ = 0;     // smoothed frame start -> presentation
   double last_input_ = 0;  // u of the newest physics step
   double max_shortfall_s_ = 0;
   std::vector<float> shortfalls_ms_;

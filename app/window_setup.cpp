@@ -22,8 +22,9 @@ std::unique_ptr<ui::InputDevice> makeInputDevice(const std::string& input,
     m.mode = input == "mouse" ? ui::MouseConfig::Mode::Absolute : ui::MouseConfig::Mode::Relative;
     return std::make_unique<ui::MouseInput>(m);
   }
-  throw std::runtime_error("unknown input '" + input +
-                           "' (accepted: model, script, mouse, mouse-relative, joystick, keyboard)");
+  throw std::runtime_error(
+      "unknown input '" + input +
+      "' (accepted: model, script, mouse, mouse-relative, joystick, keyboard)");
 }
 
 void startSdlInput() {
@@ -34,10 +35,12 @@ void startSdlInput() {
   }
 }
 
-void stopSdlInput() { SDL_QuitSubSystem(kSdlInputSystems); }
+void stopSdlInput() {
+  SDL_QuitSubSystem(kSdlInputSystems);
+}
 
 double pacedFramePeriodS(double pacing_hz, const ui::SdlWindow& window) {
-  const double hz = pacing_hz > 0             ? pacing_hz
+  const double hz = pacing_hz > 0            ? pacing_hz
                     : window.refreshHz() > 0 ? window.refreshHz()
                                              : kDefaultPacingHz;
   return 1.0 / hz;

@@ -19,8 +19,8 @@ namespace balance::app {
 
 inline constexpr double kDefaultPacingHz = 60.0;      // frame rate without vsync or a known refresh
 inline constexpr double kPresentLeadSmoothing = 0.1;  // EMA weight of the newest frame's lead
-inline constexpr std::size_t kRecentFrames = 240;     // frames the console's timing panel summarises
-inline constexpr std::size_t kDeviceLogLines = 6;     // device events the console lists
+inline constexpr std::size_t kRecentFrames = 240;  // frames the console's timing panel summarises
+inline constexpr std::size_t kDeviceLogLines = 6;  // device events the console lists
 
 // The subject's device for --input (joystick, keyboard, mouse, mouse-relative); null for
 // the inputs that are not devices (model, script). Throws std::runtime_error otherwise.

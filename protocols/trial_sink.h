@@ -20,9 +20,9 @@ namespace balance::protocols {
 
 // Provenance of a session, written when it starts.
 struct SessionInfo {
-  std::string study;            // protocol [study] name
-  std::string study_version;    // protocol [study] version
-  std::string subject;          // pseudonymous subject code (no names anywhere)
+  std::string study;          // protocol [study] name
+  std::string study_version;  // protocol [study] version
+  std::string subject;        // pseudonymous subject code (no names anywhere)
   std::vector<std::pair<std::string, std::string>> subject_fields;  // declared by the protocol
   int session_number = 1;       // the subject's session number in this study
   std::string protocol_path;    // as given on the command line
@@ -30,37 +30,37 @@ struct SessionInfo {
   std::string protocol_sha256;  // of protocol_text
   std::string app_version;
   std::string git_revision;
-  std::uint64_t seed = 0;       // the session seed (schedule, randomisation, model noise)
-  std::string schedule_json;    // the trial list as scheduled (order, conditions)
+  std::uint64_t seed = 0;     // the session seed (schedule, randomisation, model noise)
+  std::string schedule_json;  // the trial list as scheduled (order, conditions)
   std::string host;
-  int display_width = 0;        // px, 0 when headless
+  int display_width = 0;  // px, 0 when headless
   int display_height = 0;
-  double refresh_hz = 0.0;      // 0 when headless
-  std::string input_source;     // "model", "script:<file>", "joystick", "mouse", "keyboard"
+  double refresh_hz = 0.0;   // 0 when headless
+  std::string input_source;  // "model", "script:<file>", "joystick", "mouse", "keyboard"
   std::string input_device_name;
   std::string input_device_id;
-  std::string mode;             // "headless" or "window"
-  std::string started_utc;      // ISO 8601, e.g. 2026-12-13T20:29:46Z
+  std::string mode;         // "headless" or "window"
+  std::string started_utc;  // ISO 8601, e.g. 2026-12-13T20:29:46Z
 };
 
 // A trial, written when it starts (before its first sample).
 struct TrialInfo {
-  int index = 0;                // 1-based position in the session
-  int block = 0;                // 1-based block index
+  int index = 0;  // 1-based position in the session
+  int block = 0;  // 1-based block index
   std::string block_name;
   bool practice = false;
   int repetition = 0;
-  std::string condition_name;   // the protocol's label for the condition, may be empty
-  std::string condition_json;   // the condition as the protocol wrote it (overrides of defaults)
-  sim::TrialConfig config;      // the full physics of the trial (plant, delays, gains, seed...)
+  std::string condition_name;  // the protocol's label for the condition, may be empty
+  std::string condition_json;  // the condition as the protocol wrote it (overrides of defaults)
+  sim::TrialConfig config;     // the full physics of the trial (plant, delays, gains, seed...)
   std::string started_utc;
 };
 
 // How a trial ended.
 struct TrialResult {
-  std::string outcome;          // "fell", "succeeded", "timed_out", "aborted"
-  double survival_s = 0.0;      // sim time until the fall, or the trial's length
-  std::string reason;           // e.g. "ball left the beam", "aborted by experimenter"
+  std::string outcome;      // "fell", "succeeded", "timed_out", "aborted"
+  double survival_s = 0.0;  // sim time until the fall, or the trial's length
+  std::string reason;       // e.g. "ball left the beam", "aborted by experimenter"
   std::string ended_utc;
 };
 
@@ -76,9 +76,9 @@ struct FrameRecord {
 // Something that happened: countdown, start, fall, success, abort, pause, resume,
 // device_lost, device_back, note, queue_overflow...
 struct EventRecord {
-  double t = 0.0;               // sim time of the current trial (s), or session time between trials
+  double t = 0.0;  // sim time of the current trial (s), or session time between trials
   std::string kind;
-  std::string payload_json;     // "{}" when there is nothing to add
+  std::string payload_json;  // "{}" when there is nothing to add
 };
 
 class TrialSink {

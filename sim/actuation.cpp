@@ -5,25 +5,35 @@
 namespace balance::sim {
 
 namespace {
-bool drivesAngle(PlantKind p) { return p != PlantKind::StickCart; }
+bool drivesAngle(PlantKind p) {
+  return p != PlantKind::StickCart;
+}
 }  // namespace
 
 int kinematicOrder(Actuation a) {
   switch (a) {
-    case Actuation::Position: return 0;
-    case Actuation::Velocity: return 1;
-    case Actuation::Acceleration: return 2;
-    case Actuation::Effort: return -1;
+    case Actuation::Position:
+      return 0;
+    case Actuation::Velocity:
+      return 1;
+    case Actuation::Acceleration:
+      return 2;
+    case Actuation::Effort:
+      return -1;
   }
   return -1;
 }
 
 std::string_view actuationName(PlantKind plant, Actuation a) {
   switch (a) {
-    case Actuation::Position: return drivesAngle(plant) ? "angle" : "position";
-    case Actuation::Velocity: return "velocity";
-    case Actuation::Acceleration: return "acceleration";
-    case Actuation::Effort: return drivesAngle(plant) ? "torque" : "force";
+    case Actuation::Position:
+      return drivesAngle(plant) ? "angle" : "position";
+    case Actuation::Velocity:
+      return "velocity";
+    case Actuation::Acceleration:
+      return "acceleration";
+    case Actuation::Effort:
+      return drivesAngle(plant) ? "torque" : "force";
   }
   return "?";
 }
@@ -40,17 +50,21 @@ Actuation parseActuation(PlantKind plant, std::string_view name) {
     if (!accepted.empty()) accepted += ", ";
     accepted += actuationName(plant, a);
   }
-  throw SpecError("unknown actuation '" + std::string(name) + "' for this plant; accepted: " +
-                  accepted);
+  throw SpecError("unknown actuation '" + std::string(name) +
+                  "' for this plant; accepted: " + accepted);
 }
 
 std::string manipulatedUnit(PlantKind plant, Actuation a) {
   const std::string base = drivesAngle(plant) ? "rad" : "m";
   switch (a) {
-    case Actuation::Position: return base;
-    case Actuation::Velocity: return base + "/s";
-    case Actuation::Acceleration: return base + "/s^2";
-    case Actuation::Effort: return drivesAngle(plant) ? "N m" : "N";
+    case Actuation::Position:
+      return base;
+    case Actuation::Velocity:
+      return base + "/s";
+    case Actuation::Acceleration:
+      return base + "/s^2";
+    case Actuation::Effort:
+      return drivesAngle(plant) ? "N m" : "N";
   }
   return "?";
 }

@@ -13,7 +13,9 @@ constexpr std::array<CoordinateInfo, 2> kCoords{{
 
 BallBeam::BallBeam(const Params& p) : p_(p), theta1_(p.m1 * p.l1 * p.l1 / 12.0) {}
 
-std::span<const CoordinateInfo> BallBeam::coordinates() const { return kCoords; }
+std::span<const CoordinateInfo> BallBeam::coordinates() const {
+  return kCoords;
+}
 
 DofMat BallBeam::massMatrix(const DofVec& q) const {
   DofMat M = DofMat::Zero(2, 2);
@@ -28,7 +30,9 @@ void BallBeam::massMatrixDerivatives(const DofVec& q, DofMat* dM) const {
   dM[1] = DofMat::Zero(2, 2);
 }
 
-double BallBeam::potential(const DofVec& q) const { return p_.m2 * p_.g * q[0] * std::sin(q[1]); }
+double BallBeam::potential(const DofVec& q) const {
+  return p_.m2 * p_.g * q[0] * std::sin(q[1]);
+}
 
 DofVec BallBeam::potentialGradient(const DofVec& q) const {
   DofVec g(2);

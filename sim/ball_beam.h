@@ -23,12 +23,12 @@ namespace balance::sim {
 class BallBeam final : public Plant {
  public:
   struct Params {
-    double m1 = 2.0;  // kg, see-saw (beam) mass (paper 000 sec. 3.4)
-    double l1 = 2.0;  // m, see-saw length; pivot at its centre (paper 000 sec. 3.4)
-    double m2 = 1.0;  // kg, ball mass (paper 000 sec. 3.4)
-    double rolling = 0.0;  // 1, ball inertia J/(m2 r^2): 0 point mass (paper), 0.4 sphere
-    double g = 9.81;       // m/s^2, gravitational acceleration
-    double x_max = 1.0;    // m, failure when |x| exceeds it (default l1/2: off the beam)
+    double m1 = 2.0;          // kg, see-saw (beam) mass (paper 000 sec. 3.4)
+    double l1 = 2.0;          // m, see-saw length; pivot at its centre (paper 000 sec. 3.4)
+    double m2 = 1.0;          // kg, ball mass (paper 000 sec. 3.4)
+    double rolling = 0.0;     // 1, ball inertia J/(m2 r^2): 0 point mass (paper), 0.4 sphere
+    double g = 9.81;          // m/s^2, gravitational acceleration
+    double x_max = 1.0;       // m, failure when |x| exceeds it (default l1/2: off the beam)
     double psi_max = 0.5236;  // rad, see-saw mechanical stop (30 deg): failure beyond it
   };
 

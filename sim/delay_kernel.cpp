@@ -4,7 +4,8 @@
 
 namespace balance::sim {
 
-std::complex<double> kernelTransform(const DelayKernel& k, double tau, std::complex<double> lambda) {
+std::complex<double> kernelTransform(const DelayKernel& k, double tau,
+                                     std::complex<double> lambda) {
   if (k.kind == DelayKernel::Kind::Discrete) return std::exp(-lambda * tau);
   const double n = k.n;
   return std::pow(1.0 + lambda * (tau / n), -(n + 1.0));

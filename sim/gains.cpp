@@ -15,10 +15,20 @@ std::string gainUnit(PlantKind plant, Actuation a, std::string_view coord_unit, 
   std::string num;
   int time_exp = order;  // D gains carry one extra power of s
   switch (a) {
-    case Actuation::Position: num = angle ? "rad" : "m"; break;
-    case Actuation::Velocity: num = angle ? "rad" : "m"; time_exp -= 1; break;
-    case Actuation::Acceleration: num = angle ? "rad" : "m"; time_exp -= 2; break;
-    case Actuation::Effort: num = angle ? "N m" : "N"; break;
+    case Actuation::Position:
+      num = angle ? "rad" : "m";
+      break;
+    case Actuation::Velocity:
+      num = angle ? "rad" : "m";
+      time_exp -= 1;
+      break;
+    case Actuation::Acceleration:
+      num = angle ? "rad" : "m";
+      time_exp -= 2;
+      break;
+    case Actuation::Effort:
+      num = angle ? "N m" : "N";
+      break;
   }
   if (time_exp > 0) num += " s";
   std::string den(coord_unit);

@@ -27,12 +27,12 @@ struct Gains {
 };
 
 struct GainInfo {
-  std::string name;     // as written in gain lists: "Px"
-  int coordinate;       // index into q
-  int order;            // 0 proportional (P), 1 derivative (D)
-  double scale;         // physical gain = scale * value (1, or l^2 m_d + J_A for scaled names)
-  std::string unit;     // of the value as written
-  bool alias;           // another name of a gain listed before it
+  std::string name;  // as written in gain lists: "Px"
+  int coordinate;    // index into q
+  int order;         // 0 proportional (P), 1 derivative (D)
+  double scale;      // physical gain = scale * value (1, or l^2 m_d + J_A for scaled names)
+  std::string unit;  // of the value as written
+  bool alias;        // another name of a gain listed before it
 };
 
 // Every name accepted for this plant and scheme, primary names first.

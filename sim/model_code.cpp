@@ -27,10 +27,14 @@ std::string formatModelCode(const ModelCode& m) {
   std::string s = m.plant == PlantKind::BallBeam ? "1." : "2.";
   s += static_cast<char>('1' + [&] {
     switch (m.actuation) {
-      case Actuation::Position: return 0;
-      case Actuation::Velocity: return 1;
-      case Actuation::Acceleration: return 2;
-      case Actuation::Effort: return 3;
+      case Actuation::Position:
+        return 0;
+      case Actuation::Velocity:
+        return 1;
+      case Actuation::Acceleration:
+        return 2;
+      case Actuation::Effort:
+        return 3;
     }
     return 0;
   }());

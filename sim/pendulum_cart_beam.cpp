@@ -13,10 +13,11 @@ constexpr std::array<CoordinateInfo, 3> kCoords{{
 }};
 }  // namespace
 
-PendulumCartBeam::PendulumCartBeam(const Params& p)
-    : p_(p), theta1_(p.m1 * p.l1 * p.l1 / 12.0) {}
+PendulumCartBeam::PendulumCartBeam(const Params& p) : p_(p), theta1_(p.m1 * p.l1 * p.l1 / 12.0) {}
 
-std::span<const CoordinateInfo> PendulumCartBeam::coordinates() const { return kCoords; }
+std::span<const CoordinateInfo> PendulumCartBeam::coordinates() const {
+  return kCoords;
+}
 
 DofMat PendulumCartBeam::massMatrix(const DofVec& q) const {
   const double x = q[0], phi = q[2];
@@ -112,11 +113,11 @@ LinearPlant PendulumCartBeam::linearization() const {
   const double m1 = p_.m1, m2 = p_.m2, m3 = p_.m3, l1 = p_.l1, l3 = p_.l3, g = p_.g;
   LinearPlant lin;
   lin.M0.resize(3, 3);
-  lin.M0 << m2 + m3, -l3 * m3 / 2, -l3 * m3 / 2,                          //
+  lin.M0 << m2 + m3, -l3 * m3 / 2, -l3 * m3 / 2,                               //
       -l3 * m3 / 2, (l1 * l1 * m1 + 4 * l3 * l3 * m3) / 12, l3 * l3 * m3 / 3,  //
       -l3 * m3 / 2, l3 * l3 * m3 / 3, l3 * l3 * m3 / 3;
   lin.S0.resize(3, 3);
-  lin.S0 << 0, g * (m2 + m3), 0,                             //
+  lin.S0 << 0, g * (m2 + m3), 0,                              //
       g * (m2 + m3), -0.5 * g * l3 * m3, -0.5 * g * l3 * m3,  //
       0, -0.5 * g * l3 * m3, -0.5 * g * l3 * m3;
   lin.b = effortDirection();

@@ -23,12 +23,12 @@ namespace balance::sim {
 class PendulumCartBeam final : public Plant {
  public:
   struct Params {
-    double m1 = 2.0;   // kg, see-saw mass (paper 000 sec. 3.4 / 4.1)
-    double l1 = 2.0;   // m, see-saw length, pivot at its centre
-    double m2 = 1.0;   // kg, cart mass
-    double m3 = 0.1;   // kg, pendulum (uniform rod) mass (paper 000 sec. 4.1)
-    double l3 = 1.0;   // m, pendulum length (paper 000 sec. 4.1)
-    double g = 9.81;   // m/s^2
+    double m1 = 2.0;          // kg, see-saw mass (paper 000 sec. 3.4 / 4.1)
+    double l1 = 2.0;          // m, see-saw length, pivot at its centre
+    double m2 = 1.0;          // kg, cart mass
+    double m3 = 0.1;          // kg, pendulum (uniform rod) mass (paper 000 sec. 4.1)
+    double l3 = 1.0;          // m, pendulum length (paper 000 sec. 4.1)
+    double g = 9.81;          // m/s^2
     double x_max = 1.0;       // m, failure when |x| exceeds it (default l1/2: off the beam)
     double psi_max = 0.5236;  // rad, see-saw mechanical stop (30 deg)
     double phi_max = 0.5236;  // rad, failure when the pendulum's tilt |psi + phi| exceeds it

@@ -38,8 +38,8 @@ void apply(P& p, const std::array<Field<P>, N>& fields, const ParamOverrides& ov
                       "; accepted: " + accepted);
     }
     if (!std::isfinite(value) || (f->positive ? value <= 0.0 : value < 0.0)) {
-      throw SpecError("parameter " + name + " = " + std::to_string(value) + " is out of range; it must be " +
-                      (f->positive ? "> 0" : ">= 0"));
+      throw SpecError("parameter " + name + " = " + std::to_string(value) +
+                      " is out of range; it must be " + (f->positive ? "> 0" : ">= 0"));
     }
     p.*(f->member) = value;
   }
@@ -56,15 +56,21 @@ bool overridden(const ParamOverrides& o, std::string_view name) {
 
 std::string_view plantName(PlantKind kind) {
   switch (kind) {
-    case PlantKind::BallBeam: return "ball-beam";
-    case PlantKind::PendulumCartBeam: return "pendulum-cart-beam";
-    case PlantKind::StickCart: return "stick-cart";
-    case PlantKind::ReactionWheel: return "reaction-wheel";
+    case PlantKind::BallBeam:
+      return "ball-beam";
+    case PlantKind::PendulumCartBeam:
+      return "pendulum-cart-beam";
+    case PlantKind::StickCart:
+      return "stick-cart";
+    case PlantKind::ReactionWheel:
+      return "reaction-wheel";
   }
   return "?";
 }
 
-std::span<const PlantKind> allPlants() { return kPlants; }
+std::span<const PlantKind> allPlants() {
+  return kPlants;
+}
 
 PlantKind parsePlantName(std::string_view name) {
   std::string accepted;

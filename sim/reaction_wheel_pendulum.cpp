@@ -12,7 +12,9 @@ constexpr std::array<CoordinateInfo, 2> kCoords{{
 }};
 }  // namespace
 
-std::span<const CoordinateInfo> ReactionWheelPendulum::coordinates() const { return kCoords; }
+std::span<const CoordinateInfo> ReactionWheelPendulum::coordinates() const {
+  return kCoords;
+}
 
 DofMat ReactionWheelPendulum::massMatrix(const DofVec& /*q*/) const {
   DofMat M = DofMat::Zero(2, 2);

@@ -15,13 +15,13 @@ namespace balance::sim {
 class ReactionWheelPendulum final : public Plant {
  public:
   struct Params {
-    double l = 0.3;          // m, pivot to wheel axle (paper 003 sec. 2.1)
-    double L = 0.2015;       // m, pivot to the body's centre of mass
-    double J_A = 0.033;      // kg m^2, body inertia about the pivot A
-    double J_d = 0.0044546;  // kg m^2, wheel inertia about its axle
-    double m = 0.64;         // kg, body mass
-    double m_d = 0.23;       // kg, wheel mass
-    double g = 9.81;         // m/s^2
+    double l = 0.3;             // m, pivot to wheel axle (paper 003 sec. 2.1)
+    double L = 0.2015;          // m, pivot to the body's centre of mass
+    double J_A = 0.033;         // kg m^2, body inertia about the pivot A
+    double J_d = 0.0044546;     // kg m^2, wheel inertia about its axle
+    double m = 0.64;            // kg, body mass
+    double m_d = 0.23;          // kg, wheel mass
+    double g = 9.81;            // m/s^2
     double phi_max = 0.349066;  // rad, failure beyond 20 deg (paper 003 sec. 4)
   };
 

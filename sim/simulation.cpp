@@ -16,8 +16,8 @@ constexpr double kExtraHistorySeconds = 0.5;
 
 void requireFinite(double v, double lo, const char* what, const char* unit) {
   if (!std::isfinite(v) || v < lo) {
-    throw SpecError(std::string(what) + " must be a finite number >= " + std::to_string(lo) +
-                    " " + unit);
+    throw SpecError(std::string(what) + " must be a finite number >= " + std::to_string(lo) + " " +
+                    unit);
   }
 }
 

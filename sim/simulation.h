@@ -36,10 +36,10 @@ struct SimulationSpec {
   double dt = 1e-3;           // s, physics step (1 kHz)
   double visual_delay = 0.0;  // s, between the plant and what is displayed
   Interpolation visual_interpolation = Interpolation::Linear;
-  InputMapping mapping;       // device input -> commanded mv
-  ActuatorSpec actuator;      // quantization, saturation, sampling, motor delay
+  InputMapping mapping;                   // device input -> commanded mv
+  ActuatorSpec actuator;                  // quantization, saturation, sampling, motor delay
   std::optional<SubjectModelSpec> model;  // the model subject, if it plays
-  State initial;              // state at t = 0 (and before); empty = all zero
+  State initial;                          // state at t = 0 (and before); empty = all zero
 };
 
 struct StepRecord {
@@ -90,10 +90,10 @@ class Simulation {
 
   std::shared_ptr<const Plant> plant_;
   SimulationSpec spec_;
-  int n_;        // dof
-  int order_;    // kinematic order, -1 for effort
-  int driven_;   // driven coordinate, -1 for effort
-  DofVec b_;     // effort direction
+  int n_;       // dof
+  int order_;   // kinematic order, -1 for effort
+  int driven_;  // driven coordinate, -1 for effort
+  DofVec b_;    // effort direction
   ActuatorPath actuator_;
   DelayLine history_;
   double visual_steps_;    // visual delay in steps

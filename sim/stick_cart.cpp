@@ -12,7 +12,9 @@ constexpr std::array<CoordinateInfo, 2> kCoords{{
 }};
 }  // namespace
 
-std::span<const CoordinateInfo> StickCart::coordinates() const { return kCoords; }
+std::span<const CoordinateInfo> StickCart::coordinates() const {
+  return kCoords;
+}
 
 DofMat StickCart::massMatrix(const DofVec& q) const {
   DofMat M(2, 2);

@@ -17,9 +17,9 @@ namespace balance::sim {
 class StickCart final : public Plant {
  public:
   struct Params {
-    double m = 0.1;   // kg, stick mass (paper 001, Fig. 3 caption)
-    double l = 0.3;   // m, stick length (paper 001, Fig. 3 caption)
-    double g = 9.81;  // m/s^2
+    double m = 0.1;           // kg, stick mass (paper 001, Fig. 3 caption)
+    double l = 0.3;           // m, stick length (paper 001, Fig. 3 caption)
+    double g = 9.81;          // m/s^2
     double phi_max = 0.5236;  // rad, failure when |phi| exceeds it (30 deg)
     double x_max = 1e9;       // m, failure when the base leaves |x| <= x_max (default: no track)
   };

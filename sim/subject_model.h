@@ -20,13 +20,13 @@
 namespace balance::sim {
 
 struct SubjectModelSpec {
-  Gains gains;                 // physical units (sim/gains.h)
-  double reaction_delay = 0;   // s, the kernel's tau (discrete delay, or the gamma mode)
-  DelayKernel kernel;          // discrete or gamma:n
+  Gains gains;                // physical units (sim/gains.h)
+  double reaction_delay = 0;  // s, the kernel's tau (discrete delay, or the gamma mode)
+  DelayKernel kernel;         // discrete or gamma:n
   std::array<double, kMaxState> threshold{};  // per state component, state units; 0 = none
-  double motor_noise = 0;      // mv units, standard deviation of the motor noise
-  double noise_period = 0.01;  // s, noise redrawn every period (a multiple of dt)
-  std::uint64_t seed = 1;      // seeds the motor noise
+  double motor_noise = 0;                     // mv units, standard deviation of the motor noise
+  double noise_period = 0.01;                 // s, noise redrawn every period (a multiple of dt)
+  std::uint64_t seed = 1;                     // seeds the motor noise
 };
 
 // The PD law applied to a perceived state, after the perception threshold.

@@ -21,25 +21,25 @@ using NamedValues = std::vector<std::pair<std::string, double>>;
 
 struct TrialConfig {
   PlantKind plant = PlantKind::StickCart;
-  ParamOverrides params;          // plant parameter overrides by name (m1, l, ...)
+  ParamOverrides params;  // plant parameter overrides by name (m1, l, ...)
   Actuation actuation = Actuation::Effort;
-  double dt = 1e-3;               // s
-  double duration = 20.0;         // s, trial length if the plant does not fail first
-  double visual_delay = 0.0;      // s
+  double dt = 1e-3;           // s
+  double duration = 20.0;     // s, trial length if the plant does not fail first
+  double visual_delay = 0.0;  // s
   Interpolation visual_interpolation = Interpolation::Linear;
   InputMapping mapping;
   ActuatorSpec actuator;
 
-  bool model_subject = true;      // the model subject plays (else a device or script)
-  NamedValues gains;              // by the papers' names (sim/gains.h)
-  double reaction_delay = 0.0;    // s, the model subject's own delay (kernel tau)
-  DelayKernel kernel;             // discrete or gamma:n
-  NamedValues thresholds;         // perception thresholds by state name (phi, phi_dot, ...)
-  double motor_noise = 0.0;       // mv units
-  double noise_period = 0.01;     // s
-  std::uint64_t seed = 1;         // seeds the model's noise
+  bool model_subject = true;    // the model subject plays (else a device or script)
+  NamedValues gains;            // by the papers' names (sim/gains.h)
+  double reaction_delay = 0.0;  // s, the model subject's own delay (kernel tau)
+  DelayKernel kernel;           // discrete or gamma:n
+  NamedValues thresholds;       // perception thresholds by state name (phi, phi_dot, ...)
+  double motor_noise = 0.0;     // mv units
+  double noise_period = 0.01;   // s
+  std::uint64_t seed = 1;       // seeds the model's noise
 
-  NamedValues initial;            // initial state by state name (x, psi_dot, ...); rest zero
+  NamedValues initial;  // initial state by state name (x, psi_dot, ...); rest zero
 };
 
 struct ResolvedTrial {

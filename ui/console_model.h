@@ -12,51 +12,51 @@
 namespace balance::ui {
 
 struct TrialView {
-  std::string plant;        // "ball-beam", ...
+  std::string plant;  // "ball-beam", ...
   std::string actuation;
-  std::string input_source; // "model", "joystick", ...
+  std::string input_source;  // "model", "joystick", ...
   double sim_time_s = 0;
   double visual_delay_s = 0;
-  std::string status;       // "running", "paused", "fell: ball left the beam", ...
+  std::string status;  // "running", "paused", "fell: ball left the beam", ...
   bool paused = false;
   bool can_resume = false;  // false while the device is lost or after a fall
 };
 
 struct DeviceView {
-  std::string kind;         // "joystick", "mouse", "keyboard", "model"
+  std::string kind;  // "joystick", "mouse", "keyboard", "model"
   std::string name;
   std::string id;
-  std::string state;        // "connected", "lost", "waiting"
-  double input = 0;         // current normalized input u
+  std::string state;             // "connected", "lost", "waiting"
+  double input = 0;              // current normalized input u
   std::vector<std::string> log;  // recent device events, newest last
 };
 
 struct TimingView {
   std::int64_t frames = 0;
-  std::int64_t dropped = 0;      // intervals > 1.5 periods
-  double period_ms = 0;          // the target frame period
-  bool vsync = false;            // false: the loop paces frames itself
+  std::int64_t dropped = 0;  // intervals > 1.5 periods
+  double period_ms = 0;      // the target frame period
+  bool vsync = false;        // false: the loop paces frames itself
   double last_interval_ms = 0;
   double cpu_p50_ms = 0, cpu_p99_ms = 0;  // loop CPU per frame, recent frames
-  double lead_ms = 0;            // frame start to presentation (predicted)
-  int resyncs = 0;               // physics re-synchronisations after stalls
+  double lead_ms = 0;                     // frame start to presentation (predicted)
+  int resyncs = 0;                        // physics re-synchronisations after stalls
   std::span<const float> recent_intervals_ms;
 };
 
 // A protocol session (balancelab run --window): what the session panel shows.
 struct SessionTrialRow {
-  int index = 0;            // 1-based in the session
-  std::string block;        // block name
+  int index = 0;      // 1-based in the session
+  std::string block;  // block name
   std::string condition;
   bool practice = false;
-  int attempt = 0;          // 0 as scheduled, 1, 2... when repeated after an abort
-  std::string outcome;      // fell, succeeded, timed_out, aborted
+  int attempt = 0;      // 0 as scheduled, 1, 2... when repeated after an abort
+  std::string outcome;  // fell, succeeded, timed_out, aborted
   double survival_s = 0;
 };
 
 struct SessionView {
-  std::string protocol;     // path as given
-  std::string study;        // name and version
+  std::string protocol;  // path as given
+  std::string study;     // name and version
   std::string subject;
   std::uint64_t seed = 0;
   std::string phase;        // "instructions", "trial 3 of 20: running", "paused", ...
@@ -86,10 +86,10 @@ struct ConsoleActions {
   bool restart = false;
   bool quit = false;
   // Session panel (balancelab run --window):
-  bool start = false;          // acknowledge / resume
+  bool start = false;  // acknowledge / resume
   bool abort_trial = false;
   bool abort_session = false;
-  std::string note;            // a note to log (non-empty when "Log note" was pressed)
+  std::string note;  // a note to log (non-empty when "Log note" was pressed)
 };
 
 // A control's rectangle on screen (px, window coordinates), recorded each frame so tests can

@@ -69,7 +69,9 @@ class DrawList {
   void add(std::string tag, Space space, Polygon p) {
     shapes_.push_back({std::move(tag), space, std::move(p)});
   }
-  void add(std::string tag, Space space, Circle c) { shapes_.push_back({std::move(tag), space, c}); }
+  void add(std::string tag, Space space, Circle c) {
+    shapes_.push_back({std::move(tag), space, c});
+  }
   void add(std::string tag, Space space, Segment s) {
     shapes_.push_back({std::move(tag), space, s});
   }

@@ -15,9 +15,9 @@ namespace {
 // program pin the GL libraries (RTLD_NODELETE) before main, as the window tests do
 // (tests/ui/keep_gl_loaded.h). Absent ones are skipped.
 __attribute__((constructor)) void pinGlLibraries() {
-  for (const char* lib : {"libGL.so.1", "libGLX.so.0", "libGLX_mesa.so.0", "libGLdispatch.so.0",
-                          "libgallium_dri.so", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so",
-                          "libLLVM-15.so.1"}) {
+  for (const char* lib :
+       {"libGL.so.1", "libGLX.so.0", "libGLX_mesa.so.0", "libGLdispatch.so.0", "libgallium_dri.so",
+        "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", "libLLVM-15.so.1"}) {
     ::dlopen(lib, RTLD_NOW | RTLD_GLOBAL | RTLD_NODELETE);
   }
 }
@@ -43,4 +43,6 @@ extern "C" const char* __lsan_default_suppressions() {
 // The matched-suppressions summary goes to stderr at exit: the CLI tests read the program's
 // stderr line by line (one line per error), and a sanitizer build must say what a normal one
 // says. The leaks themselves are still checked; only the summary of the suppressed is quiet.
-extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+extern "C" const char* __lsan_default_options() {
+  return "print_suppressions=0";
+}

@@ -17,7 +17,9 @@ struct OsMesaSurface::Context {
 
 namespace {
 
-GlProc osmesaProc(const char* name) { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
+GlProc osmesaProc(const char* name) {
+  return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
+}
 
 }  // namespace
 
@@ -27,12 +29,22 @@ OsMesaSurface::OsMesaSurface(int width, int height)
     throw std::runtime_error("off-screen size " + std::to_string(width) + "x" +
                              std::to_string(height) + " is out of range (1..16384)");
   }
-  const int attribs[] = {OSMESA_FORMAT,         OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                         OSMESA_STENCIL_BITS,   0,           OSMESA_PROFILE,    OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, 3,    OSMESA_CONTEXT_MINOR_VERSION, 3,
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
                          0};
   ctx_->handle = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (ctx_->handle == nullptr) throw std::runtime_error("OSMesa could not create a GL 3.3 core context");
+  if (ctx_->handle == nullptr)
+    throw std::runtime_error("OSMesa could not create a GL 3.3 core context");
   buffer_.resize(std::size_t(width) * height * 4);
   makeCurrent();
   ctx_->finish = reinterpret_cast<PFNGLFINISHPROC>(OSMesaGetProcAddress("glFinish"));
@@ -42,7 +54,9 @@ OsMesaSurface::~OsMesaSurface() {
   if (ctx_->handle != nullptr) OSMesaDestroyContext(ctx_->handle);
 }
 
-GetProcAddressFn OsMesaSurface::procAddress() const { return &osmesaProc; }
+GetProcAddressFn OsMesaSurface::procAddress() const {
+  return &osmesaProc;
+}
 
 void OsMesaSurface::makeCurrent() {
   if (!OSMesaMakeCurrent(ctx_->handle, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {

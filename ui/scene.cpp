@@ -26,12 +26,18 @@ void addOverlayText(const SceneOverlay& overlay, double width_px, double height_
     if (end == std::string::npos) end = overlay.message.size();
     const double y = kMessageBaseline * h + (1 + kLineSpacing * line) * kMessageSize * h;
     out.add(line == 0 ? "message" : "message_line", Text{overlay.message.substr(begin, end - begin),
-            {0.5 * width_px, y}, kMessageSize * h, palette::kText, Align::Centre});
+                                                         {0.5 * width_px, y},
+                                                         kMessageSize * h,
+                                                         palette::kText,
+                                                         Align::Centre});
     begin = end + 1;
   }
   if (!overlay.countdown.empty()) {
-    out.add("countdown", Text{overlay.countdown, {0.5 * width_px, 0.5 * h + 0.35 * kCountdownSize * h},
-                              kCountdownSize * h, palette::kText, Align::Centre});
+    out.add("countdown", Text{overlay.countdown,
+                              {0.5 * width_px, 0.5 * h + 0.35 * kCountdownSize * h},
+                              kCountdownSize * h,
+                              palette::kText,
+                              Align::Centre});
   }
 }
 

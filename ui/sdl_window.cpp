@@ -7,7 +7,9 @@ namespace balance::ui {
 
 namespace {
 
-GlProc sdlProc(const char* name) { return reinterpret_cast<GlProc>(SDL_GL_GetProcAddress(name)); }
+GlProc sdlProc(const char* name) {
+  return reinterpret_cast<GlProc>(SDL_GL_GetProcAddress(name));
+}
 
 [[noreturn]] void fail(const std::string& what) {
   throw std::runtime_error(what + ": " + SDL_GetError());
@@ -17,7 +19,8 @@ GlProc sdlProc(const char* name) { return reinterpret_cast<GlProc>(SDL_GL_GetPro
 
 SdlWindow::SdlWindow(const WindowConfig& c) {
   const bool driver_chosen = std::getenv("SDL_VIDEODRIVER") != nullptr;
-  if (!driver_chosen && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
+  if (!driver_chosen && std::getenv("DISPLAY") == nullptr &&
+      std::getenv("WAYLAND_DISPLAY") == nullptr) {
     // No X or Wayland session: only the console's direct rendering (KMS/DRM) can show a
     // window; probing the others would print their own complaints.
     SDL_SetHint(SDL_HINT_VIDEODRIVER, "kmsdrm");
@@ -30,9 +33,10 @@ SdlWindow::SdlWindow(const WindowConfig& c) {
   const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
   if ((driver == "offscreen" || driver == "dummy") && !driver_chosen) {
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
-    throw std::runtime_error("cannot open a window: no display found (set DISPLAY; "
-                             "SDL_VIDEODRIVER=offscreen runs invisibly on purpose; "
-                             "`balancelab render` needs no display)");
+    throw std::runtime_error(
+        "cannot open a window: no display found (set DISPLAY; "
+        "SDL_VIDEODRIVER=offscreen runs invisibly on purpose; "
+        "`balancelab render` needs no display)");
   }
   if (c.display < 0 || c.display >= SDL_GetNumVideoDisplays()) {
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
@@ -49,8 +53,10 @@ SdlWindow::SdlWindow(const WindowConfig& c) {
   if (c.fullscreen) flags |= SDL_WINDOW_FULLSCREEN_DESKTOP;
   SDL_Rect bounds{};
   SDL_GetDisplayBounds(c.display, &bounds);
-  const int x = c.x < 0 || c.fullscreen ? SDL_WINDOWPOS_CENTERED_DISPLAY(c.display) : bounds.x + c.x;
-  const int y = c.y < 0 || c.fullscreen ? SDL_WINDOWPOS_CENTERED_DISPLAY(c.display) : bounds.y + c.y;
+  const int x =
+      c.x < 0 || c.fullscreen ? SDL_WINDOWPOS_CENTERED_DISPLAY(c.display) : bounds.x + c.x;
+  const int y =
+      c.y < 0 || c.fullscreen ? SDL_WINDOWPOS_CENTERED_DISPLAY(c.display) : bounds.y + c.y;
   window_ = SDL_CreateWindow(c.title.c_str(), x, y, c.width, c.height, flags);
   if (window_ == nullptr) {
     const std::string why = SDL_GetError();
@@ -92,7 +98,9 @@ int SdlWindow::height() const {
   return h;
 }
 
-GetProcAddressFn SdlWindow::procAddress() const { return &sdlProc; }
+GetProcAddressFn SdlWindow::procAddress() const {
+  return &sdlProc;
+}
 
 void SdlWindow::makeCurrent() {
   if (SDL_GL_MakeCurrent(window_, gl_) != 0) fail("SDL_GL_MakeCurrent failed");

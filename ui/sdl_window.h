@@ -15,12 +15,12 @@ namespace balance::ui {
 
 struct WindowConfig {
   std::string title = "balancelab";
-  int width = 1280;   // px (ignored in full screen: the display's size)
-  int height = 720;   // px
+  int width = 1280;  // px (ignored in full screen: the display's size)
+  int height = 720;  // px
   bool fullscreen = false;
-  int display = 0;    // index of the display (monitor) to open on
+  int display = 0;     // index of the display (monitor) to open on
   int x = -1, y = -1;  // px from the display's top-left corner; -1: centred on the display
-  bool vsync = true;  // request vsync (swap interval 1)
+  bool vsync = true;   // request vsync (swap interval 1)
 };
 
 class SdlWindow final : public Surface {
@@ -33,7 +33,7 @@ class SdlWindow final : public Surface {
   SdlWindow(const SdlWindow&) = delete;
   SdlWindow& operator=(const SdlWindow&) = delete;
 
-  int width() const override;   // drawable size (px)
+  int width() const override;  // drawable size (px)
   int height() const override;
   GetProcAddressFn procAddress() const override;
   void makeCurrent() override;

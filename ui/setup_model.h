@@ -24,14 +24,14 @@ struct TextField {
 // What the experimenter edits: kept between frames, and between sessions (the subject is
 // cleared after each session, the rest stays).
 struct SetupFields {
-  TextField protocol;  // path of the protocol file
-  TextField subject;   // pseudonymous code
+  TextField protocol;                     // path of the protocol file
+  TextField subject;                      // pseudonymous code
   std::vector<TextField> subject_fields;  // one per field the protocol declares ([subject])
-  TextField seed;      // empty: drawn at random and logged
-  TextField db;        // trial database path
-  int input = 0;       // index into SetupView::inputs
-  bool fullscreen = false;  // the session's window full screen on `display`
-  TextField display;        // display (monitor) index, "0" the first
+  TextField seed;                         // empty: drawn at random and logged
+  TextField db;                           // trial database path
+  int input = 0;                          // index into SetupView::inputs
+  bool fullscreen = false;                // the session's window full screen on `display`
+  TextField display;                      // display (monitor) index, "0" the first
   bool console_window = false;  // the session's console in its own window on console_display
   TextField console_display;    // the experimenter's monitor
 };
@@ -41,12 +41,12 @@ struct SetupView {
   std::string library_dir;           // where they were found (shown)
   // The protocol: after Load, either the study or every problem.
   bool loaded = false;
-  std::string protocol_error;             // one line: what is wrong, how to fix it
-  std::vector<std::string> diagnostics;   // "file:line:column: message", one per problem
-  std::string study;                      // "name v1"
-  std::string summary;                    // "3 blocks, 20 scheduled trials"
-  std::vector<std::string> blocks;        // one line per block
-  std::vector<std::string> field_names;   // the protocol's [subject] fields
+  std::string protocol_error;            // one line: what is wrong, how to fix it
+  std::vector<std::string> diagnostics;  // "file:line:column: message", one per problem
+  std::string study;                     // "name v1"
+  std::string summary;                   // "3 blocks, 20 scheduled trials"
+  std::vector<std::string> blocks;       // one line per block
+  std::vector<std::string> field_names;  // the protocol's [subject] fields
   // One-line reasons next to the fields (empty: accepted).
   std::string subject_error;
   std::vector<std::string> field_errors;  // per subject field
@@ -62,9 +62,9 @@ struct SetupView {
 };
 
 struct SetupActions {
-  bool edited = false;   // a field changed (the app checks the values again)
-  bool load = false;     // Load pressed
-  int pick = -1;         // a bundled protocol picked (index into SetupView::library)
+  bool edited = false;  // a field changed (the app checks the values again)
+  bool load = false;    // Load pressed
+  int pick = -1;        // a bundled protocol picked (index into SetupView::library)
   bool start = false;
   bool quit = false;
 };

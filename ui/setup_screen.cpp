@@ -16,7 +16,9 @@ SetupScreen::SetupScreen(SdlWindow& window) : window_(window), layer_(window, "t
   }
 }
 
-void SetupScreen::handleEvent(const SDL_Event& e) { layer_.handleEvent(e); }
+void SetupScreen::handleEvent(const SDL_Event& e) {
+  layer_.handleEvent(e);
+}
 
 SetupActions SetupScreen::draw(const SetupView& v, SetupFields& f) {
   viewport_(0, 0, window_.width(), window_.height());

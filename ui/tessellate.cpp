@@ -57,7 +57,8 @@ struct Emitter {
       inner[i] = {p.x - m.x, p.y - m.y};
       outer[i] = {p.x + m.x, p.y + m.y};
     }
-    for (std::size_t i = 1; i + 1 < n; ++i) tri(inner[0], solid, inner[i], solid, inner[i + 1], solid);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      tri(inner[0], solid, inner[i], solid, inner[i + 1], solid);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t j = (i + 1) % n;
       tri(inner[i], solid, outer[i], clear, outer[j], clear);
@@ -116,8 +117,10 @@ void segment(const Segment& s, double px_per_unit, Emitter& e) {
   const double h = 0.5 * s.width;
   if (!s.round_caps) {
     const Vec2 n{-dy / len * h, dx / len * h};
-    e.convex({{s.a.x + n.x, s.a.y + n.y}, {s.b.x + n.x, s.b.y + n.y},
-              {s.b.x - n.x, s.b.y - n.y}, {s.a.x - n.x, s.a.y - n.y}},
+    e.convex({{s.a.x + n.x, s.a.y + n.y},
+              {s.b.x + n.x, s.b.y + n.y},
+              {s.b.x - n.x, s.b.y - n.y},
+              {s.a.x - n.x, s.a.y - n.y}},
              s.color);
     return;
   }

@@ -24,8 +24,8 @@ inline constexpr double kMaxChordPx = 3.0;  // px, longest straight piece of a d
 inline constexpr double kFringePx = 1.0;    // px, width of the anti-aliasing ramp
 
 struct Vertex {
-  float x = 0, y = 0;   // m (world batch) or px (screen batch)
-  float u = -1, v = -1; // font atlas coordinates; u < 0 means untextured
+  float x = 0, y = 0;      // m (world batch) or px (screen batch)
+  float u = -1, v = -1;    // font atlas coordinates; u < 0 means untextured
   std::uint32_t rgba = 0;  // 8 bits per channel, R in the lowest byte
 };
 

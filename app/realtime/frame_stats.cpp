@@ -8,7 +8,8 @@ namespace balance::app {
 
 FrameStats::FrameStats(double period_s) : period_s_(period_s) {}
 
-FrameTiming FrameStats::add(std::int64_t present_ns, std::int64_t cpu_ns, std::int64_t core_cpu_ns) {
+FrameTiming FrameStats::add(std::int64_t present_ns, std::int64_t cpu_ns,
+                            std::int64_t core_cpu_ns) {
   FrameTiming f;
   f.index = frames_;
   if (frames_ > 0) {
@@ -30,7 +31,8 @@ Distribution distribution(std::vector<float> v) {
   std::sort(v.begin(), v.end());
   // Nearest-rank percentiles.
   const auto pct = [&](double p) {
-    const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
+    const auto rank =
+        static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
     return static_cast<double>(v[std::clamp<std::size_t>(rank, 1, v.size()) - 1]);
   };
   d.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());

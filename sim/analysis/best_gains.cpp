@@ -31,7 +31,8 @@ std::vector<double> gainScales(const Characteristic& ch, const LoopDelay& d) {
   return s;
 }
 
-Gains gainsFromSearch(const Characteristic& ch, const std::vector<double>& scales, const std::vector<double>& x) {
+Gains gainsFromSearch(const Characteristic& ch, const std::vector<double>& scales,
+                      const std::vector<double>& x) {
   Gains g;
   for (std::size_t i = 0; i < ch.terms.size(); ++i) {
     const auto& t = ch.terms[i];
@@ -40,7 +41,8 @@ Gains gainsFromSearch(const Characteristic& ch, const std::vector<double>& scale
   return g;
 }
 
-std::vector<double> searchFromGains(const Characteristic& ch, const std::vector<double>& scales, const Gains& g) {
+std::vector<double> searchFromGains(const Characteristic& ch, const std::vector<double>& scales,
+                                    const Gains& g) {
   std::vector<double> x;
   for (std::size_t i = 0; i < ch.terms.size(); ++i) {
     const auto& t = ch.terms[i];
@@ -49,8 +51,8 @@ std::vector<double> searchFromGains(const Characteristic& ch, const std::vector<
   return x;
 }
 
-double abscissaObjective(const Characteristic& ch, const LoopDelay& d, const std::vector<double>& scales,
-                         const std::vector<double>& x) {
+double abscissaObjective(const Characteristic& ch, const LoopDelay& d,
+                         const std::vector<double>& scales, const std::vector<double>& x) {
   const QuasiPolynomial f = closedLoop(ch, gainsFromSearch(ch, scales, x), d);
   SpectrumOptions o;
   o.clusters = false;
@@ -70,7 +72,8 @@ double abscissaObjective(const Characteristic& ch, const LoopDelay& d, const std
   return std::isfinite(a) ? a : kInf;
 }
 
-bool designIsDominant(const Characteristic& ch, const LoopDelay& d, const MultipleRootDesign& design) {
+bool designIsDominant(const Characteristic& ch, const LoopDelay& d,
+                      const MultipleRootDesign& design) {
   const QuasiPolynomial f = closedLoop(ch, design.gains, d);
   const Spectrum sp = rightmostRoots(f);
   if (!sp.certified) return false;
@@ -83,7 +86,8 @@ bool designIsDominant(const Characteristic& ch, const LoopDelay& d, const Multip
   if (cluster == nullptr) return false;
   // Every root outside the cluster lies left of it, and nothing is right of the cluster.
   for (const auto& r : sp.roots) {
-    if (std::abs(r.lambda - cluster->center) > cluster->radius && r.lambda.real() >= s) return false;
+    if (std::abs(r.lambda - cluster->center) > cluster->radius && r.lambda.real() >= s)
+      return false;
   }
   const ArgumentCount right = countRootsRightOf(f, s + cluster->radius);
   return right.valid && !right.on_line && right.right == 0;

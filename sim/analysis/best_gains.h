@@ -22,18 +22,19 @@
 namespace balance::sim {
 
 struct BestStability {
-  double tau = 0.0;        // s, the kernel's tau
-  Gains gains;             // physical units
-  double abscissa = 0.0;   // 1/s, rightmost root at the gains (for the design: its s)
-  std::string method;      // "maximal multiplicity" or "numerical search"
-  bool structured = false; // a maximal-multiplicity design exists at this delay
-  double design_s = 0.0;   // 1/s, its root (if structured)
-  int multiplicity = 0;    // m + 1 (if structured)
-  bool dominant = false;   // the design's root verified rightmost
+  double tau = 0.0;             // s, the kernel's tau
+  Gains gains;                  // physical units
+  double abscissa = 0.0;        // 1/s, rightmost root at the gains (for the design: its s)
+  std::string method;           // "maximal multiplicity" or "numerical search"
+  bool structured = false;      // a maximal-multiplicity design exists at this delay
+  double design_s = 0.0;        // 1/s, its root (if structured)
+  int multiplicity = 0;         // m + 1 (if structured)
+  bool dominant = false;        // the design's root verified rightmost
   double lower_bound = -1e300;  // 1/s, a proven bound on every gain set (Gauss-Lucas), if any
-  bool proven = false;     // lower_bound is proven and attained by `gains`
-  int unstable = -1;       // roots right of 0 at the gains, by the argument principle (-1: unknown/infinite)
-  int evaluations = 0;     // spectra computed by the numerical search
+  bool proven = false;          // lower_bound is proven and attained by `gains`
+  int unstable =
+      -1;  // roots right of 0 at the gains, by the argument principle (-1: unknown/infinite)
+  int evaluations = 0;  // spectra computed by the numerical search
 };
 
 // Typical size of each active gain (physical units per unit search coordinate): the gain
@@ -43,19 +44,20 @@ std::vector<double> gainScales(const Characteristic& reduced, const LoopDelay& d
 // Rightmost root's real part for gains x (search coordinates) of the reduced function;
 // +infinity for an advanced function, the chain's asymptote for a strongly unstable neutral
 // one (so a search is pushed back towards strong stability).
-double abscissaObjective(const Characteristic& reduced, const LoopDelay& d, const std::vector<double>& scales,
-                         const std::vector<double>& x);
+double abscissaObjective(const Characteristic& reduced, const LoopDelay& d,
+                         const std::vector<double>& scales, const std::vector<double>& x);
 
 // Verifies a maximal-multiplicity design (see above).
-bool designIsDominant(const Characteristic& reduced, const LoopDelay& d, const MultipleRootDesign& design);
+bool designIsDominant(const Characteristic& reduced, const LoopDelay& d,
+                      const MultipleRootDesign& design);
 
-BestStability bestStability(const Characteristic& reduced, const LoopDelay& d, const SearchOptions& o,
-                            bool search_even_if_dominant = false);
+BestStability bestStability(const Characteristic& reduced, const LoopDelay& d,
+                            const SearchOptions& o, bool search_even_if_dominant = false);
 
 // Gains from search coordinates and back.
 Gains gainsFromSearch(const Characteristic& reduced, const std::vector<double>& scales,
                       const std::vector<double>& x);
-std::vector<double> searchFromGains(const Characteristic& reduced, const std::vector<double>& scales,
-                                    const Gains& g);
+std::vector<double> searchFromGains(const Characteristic& reduced,
+                                    const std::vector<double>& scales, const Gains& g);
 
 }  // namespace balance::sim

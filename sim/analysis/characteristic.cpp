@@ -132,7 +132,8 @@ Characteristic characteristic(const Plant& plant, Actuation a) {
   }
   for (const auto& info : gainTable(plant, a)) {
     if (info.alias) continue;
-    const Polynomial B = info.order == 0 ? W[info.coordinate] : W[info.coordinate] * Polynomial{0.0, 1.0};
+    const Polynomial B =
+        info.order == 0 ? W[info.coordinate] : W[info.coordinate] * Polynomial{0.0, 1.0};
     ch.terms.push_back({info.name, info.coordinate, info.order, B});
   }
   return ch;
@@ -140,9 +141,12 @@ Characteristic characteristic(const Plant& plant, Actuation a) {
 
 std::string delayTypeName(DelayType t) {
   switch (t) {
-    case DelayType::Retarded: return "retarded";
-    case DelayType::Neutral: return "neutral";
-    case DelayType::Advanced: return "advanced";
+    case DelayType::Retarded:
+      return "retarded";
+    case DelayType::Neutral:
+      return "neutral";
+    case DelayType::Advanced:
+      return "advanced";
   }
   return "?";
 }

@@ -31,8 +31,8 @@ namespace balance::sim {
 struct CharacteristicTerm {
   std::string gain;  // primary gain name (sim/gains.h)
   int coordinate;
-  int order;         // 0 for P, 1 for D
-  Polynomial B;      // includes the lambda of a D gain
+  int order;     // 0 for P, 1 for D
+  Polynomial B;  // includes the lambda of a D gain
 };
 
 enum class DelayType { Retarded, Neutral, Advanced };

@@ -6,7 +6,9 @@ namespace balance::sim {
 
 namespace {
 
-LoopDelay delayAt(const CriticalDelaySpec& s, double tau) { return LoopDelay{s.kernel, tau, s.dead_time}; }
+LoopDelay delayAt(const CriticalDelaySpec& s, double tau) {
+  return LoopDelay{s.kernel, tau, s.dead_time};
+}
 
 // The design's root at tau, if the design exists and is dominant there.
 std::optional<double> designRoot(const Characteristic& ch, const CriticalDelaySpec& s, double tau) {
@@ -19,9 +21,12 @@ std::optional<double> designRoot(const Characteristic& ch, const CriticalDelaySp
 
 std::string verdictName(DelayVerdict v) {
   switch (v) {
-    case DelayVerdict::Critical: return "critical delay";
-    case DelayVerdict::AlwaysStable: return "stabilizable at every scanned delay";
-    case DelayVerdict::NeverStable: return "not stabilizable at any scanned delay";
+    case DelayVerdict::Critical:
+      return "critical delay";
+    case DelayVerdict::AlwaysStable:
+      return "stabilizable at every scanned delay";
+    case DelayVerdict::NeverStable:
+      return "not stabilizable at any scanned delay";
   }
   return "?";
 }
@@ -30,7 +35,8 @@ CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s
   CriticalDelay out;
   std::vector<double> taus;
   for (int i = 0; i < s.scan_points; ++i) {
-    taus.push_back(s.tau_min * std::pow(s.tau_max / s.tau_min, static_cast<double>(i) / (s.scan_points - 1)));
+    taus.push_back(s.tau_min *
+                   std::pow(s.tau_max / s.tau_min, static_cast<double>(i) / (s.scan_points - 1)));
   }
   // Structured: the design exists along the scan (its dominance is checked where it is
   // stable, and required just below tau_crit, where the claim rests on it).
@@ -52,7 +58,8 @@ CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s
   }
   const auto fillScan = [&] {
     out.scan.clear();
-    for (std::size_t i = 0; i < taus.size(); ++i) out.scan.push_back({taus[i], best[i], verified[i]});
+    for (std::size_t i = 0; i < taus.size(); ++i)
+      out.scan.push_back({taus[i], best[i], verified[i]});
   };
   fillScan();
 
@@ -66,13 +73,15 @@ CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s
   if (first_bad == taus.size()) {
     out.verdict = DelayVerdict::AlwaysStable;
     out.method = structured ? "maximal multiplicity" : "numerical search";
-    out.note = "a stable gain set exists at every scanned delay up to " + std::to_string(s.tau_max) + " s";
+    out.note =
+        "a stable gain set exists at every scanned delay up to " + std::to_string(s.tau_max) + " s";
     return out;
   }
   if (first_bad == 0) {
     out.verdict = DelayVerdict::NeverStable;
     out.method = structured ? "maximal multiplicity" : "numerical search";
-    out.note = "no stable gain set found at any scanned delay down to " + std::to_string(s.tau_min) + " s";
+    out.note =
+        "no stable gain set found at any scanned delay down to " + std::to_string(s.tau_min) + " s";
     return out;
   }
   out.verdict = DelayVerdict::Critical;
@@ -121,12 +130,16 @@ CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s
   local.random_starts = std::min(local.random_starts, 4);
   out.above = bestStability(ch, delayAt(s, out.tau_crit * (1 + 1e-3)), local, true);
   if (structured) {
-    out.note = "the maximal-multiplicity root reaches 0 at tau_crit; verified dominant and stable (argument "
-               "principle) just below it; above it a numerical search from it found nothing stable";
-    if (out.above.abscissa < 0.0) out.note = "verification FAILED: a stable gain set was found above tau_crit";
+    out.note =
+        "the maximal-multiplicity root reaches 0 at tau_crit; verified dominant and stable "
+        "(argument "
+        "principle) just below it; above it a numerical search from it found nothing stable";
+    if (out.above.abscissa < 0.0)
+      out.note = "verification FAILED: a stable gain set was found above tau_crit";
   } else {
-    out.note = "numerical search: a stable gain set was found below tau_crit; a lower bound on the true "
-               "critical delay";
+    out.note =
+        "numerical search: a stable gain set was found below tau_crit; a lower bound on the true "
+        "critical delay";
   }
   return out;
 }

@@ -26,10 +26,10 @@ enum class DelayVerdict {
 
 struct CriticalDelay {
   DelayVerdict verdict = DelayVerdict::NeverStable;
-  double tau_crit = 0.0;    // s (Critical)
-  std::string method;       // "maximal multiplicity" or "numerical search"
-  BestStability below;      // just below tau_crit: the best gains there (see `below_margin`)
-  BestStability above;      // at tau_crit (1 + 1e-3)
+  double tau_crit = 0.0;      // s (Critical)
+  std::string method;         // "maximal multiplicity" or "numerical search"
+  BestStability below;        // just below tau_crit: the best gains there (see `below_margin`)
+  BestStability above;        // at tau_crit (1 + 1e-3)
   double below_margin = 0.0;  // `below` is at tau_crit (1 - below_margin): the closest of 1e-3,
                               // 1e-2, 0.05, 0.1, 0.2, 0.5 at which the design's stability
                               // survives rounding (near tau_crit the (m+1)-fold root splits by

@@ -11,7 +11,7 @@ namespace {
 using C = std::complex<double>;
 
 struct Terms {
-  Polynomial rest;  // c with the axes' gains set to zero
+  Polynomial rest;    // c with the axes' gains set to zero
   Polynomial Bx, By;  // per unit of the axis value (scale included)
 };
 
@@ -122,7 +122,8 @@ std::vector<DCurve> dCurves(const DCurveSpec& s) {
           mids.push_back(*pm);
         }
       }
-      std::sort(mids.begin(), mids.end(), [](const auto& a, const auto& b) { return a.omega < b.omega; });
+      std::sort(mids.begin(), mids.end(),
+                [](const auto& a, const auto& b) { return a.omega < b.omega; });
       for (const auto& m : mids) pts.emplace_back(m);
     }
     pts.push_back(p);

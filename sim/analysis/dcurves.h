@@ -24,12 +24,12 @@ struct Window {
 };
 
 struct DCurvePoint {
-  double omega = 0.0;  // rad/s
+  double omega = 0.0;       // rad/s
   double x = 0.0, y = 0.0;  // axis units
 };
 
 struct DCurve {
-  bool zero_frequency = false;  // the omega = 0 line
+  bool zero_frequency = false;      // the omega = 0 line
   std::vector<DCurvePoint> points;  // one connected branch, omega ascending
 };
 
@@ -38,7 +38,7 @@ struct DCurveSpec {
   Gains fixed;        // the other gains (physical units); the axes' entries are ignored
   GainAxis x, y;
   LoopDelay delay;
-  Window window;      // points are kept within the window widened by half its size
+  Window window;           // points are kept within the window widened by half its size
   double omega_max = 0.0;  // rad/s; 0 = the bound above
   int samples = 4000;      // initial uniform samples in (0, omega_max], refined where needed
 };

@@ -38,13 +38,15 @@ double radiusAt(const Setup& st, const Plant& plant, const Gains& g, const Sampl
 }  // namespace
 
 DigitalCharacteristic digitalCharacteristic(const Plant& plant, Actuation a,
-                                            const std::vector<std::string>& active, const Sampling& s) {
+                                            const std::vector<std::string>& active,
+                                            const Sampling& s) {
   const Setup st = setupFor(plant, a, active);
   DigitalCharacteristic dc;
   dc.gains = st.gains;
   dc.dropped = stateSpace(plant, a).size() - st.ss.size();
   const auto charpoly = [&](const Gains& g) {
-    return characteristicPolynomial(sampledMap(st.ss, feedbackRow(st.ss, plant, g), s.period, s.delay_steps).G);
+    return characteristicPolynomial(
+        sampledMap(st.ss, feedbackRow(st.ss, plant, g), s.period, s.delay_steps).G);
   };
   dc.p0 = charpoly(Gains{});
   for (const auto& ax : st.gains) {
@@ -121,8 +123,9 @@ DigitalBest bestDigital(const Plant& plant, Actuation a, const std::vector<std::
     for (int i = 0; i < m; ++i) x[i] = gainValue(best.gains, st.gains[i]) / scales[i];
     seeds.push_back(x);
   }
-  const SearchResult r = multiStart([&](const std::vector<double>& x) { return radiusAt(st, plant, toGains(x), s); },
-                                    seeds, m, o);
+  const SearchResult r =
+      multiStart([&](const std::vector<double>& x) { return radiusAt(st, plant, toGains(x), s); },
+                 seeds, m, o);
   if (!best.structured || r.value < best.radius) {
     best.gains = toGains(r.x);
     best.radius = r.value;
@@ -131,8 +134,9 @@ DigitalBest bestDigital(const Plant& plant, Actuation a, const std::vector<std::
   return best;
 }
 
-DigitalCritical criticalSamplingPeriod(const Plant& plant, Actuation a, const std::vector<std::string>& active,
-                                       int d, double T_min, double T_max, const SearchOptions& o) {
+DigitalCritical criticalSamplingPeriod(const Plant& plant, Actuation a,
+                                       const std::vector<std::string>& active, int d, double T_min,
+                                       double T_max, const SearchOptions& o) {
   DigitalCritical out;
   const auto radius = [&](double T) {
     // A proven optimum is judged by its bound: the computed (m+1)-fold multiplier is split by
@@ -161,8 +165,9 @@ DigitalCritical criticalSamplingPeriod(const Plant& plant, Actuation a, const st
       out.period_crit = 0.5 * (lo + hi);
       out.below = radius(out.period_crit * (1 - 1e-2));
       out.method = out.below.method;
-      out.note = out.below.proven ? "the Gauss-Lucas bound (proven) reaches 1 at the critical period"
-                                  : "numerical search: a lower bound on the critical period";
+      out.note = out.below.proven
+                     ? "the Gauss-Lucas bound (proven) reaches 1 at the critical period"
+                     : "numerical search: a lower bound on the critical period";
       return out;
     }
     prev = T;

@@ -25,22 +25,23 @@
 namespace balance::sim {
 
 struct DigitalCharacteristic {
-  Polynomial p0;                 // det(z I - G(0))
-  std::vector<Polynomial> b;     // per active gain (physical unit)
-  std::vector<GainAxis> gains;   // the active gains, in the order of b
-  int dropped = 0;               // unobserved components set aside (multipliers at 1)
+  Polynomial p0;                // det(z I - G(0))
+  std::vector<Polynomial> b;    // per active gain (physical unit)
+  std::vector<GainAxis> gains;  // the active gains, in the order of b
+  int dropped = 0;              // unobserved components set aside (multipliers at 1)
 };
 
 DigitalCharacteristic digitalCharacteristic(const Plant& plant, Actuation a,
-                                            const std::vector<std::string>& active, const Sampling& s);
+                                            const std::vector<std::string>& active,
+                                            const Sampling& s);
 
 struct DigitalBest {
   Gains gains;
-  double radius = 0.0;       // spectral radius at the gains
-  double bound = 0.0;        // Gauss-Lucas bound rho(p0^(m)) (structured), else 0
+  double radius = 0.0;  // spectral radius at the gains
+  double bound = 0.0;   // Gauss-Lucas bound rho(p0^(m)) (structured), else 0
   bool structured = false;
-  bool proven = false;       // the bound is attained (within 1e-6)
-  std::string method;        // "maximal multiplicity" or "numerical search"
+  bool proven = false;  // the bound is attained (within 1e-6)
+  std::string method;   // "maximal multiplicity" or "numerical search"
 };
 
 DigitalBest bestDigital(const Plant& plant, Actuation a, const std::vector<std::string>& active,
@@ -56,7 +57,8 @@ struct DigitalCritical {
 
 // Scans the sampling period T (the delay d T with d fixed) and bisects where the best
 // spectral radius reaches 1.
-DigitalCritical criticalSamplingPeriod(const Plant& plant, Actuation a, const std::vector<std::string>& active,
-                                       int delay_steps, double T_min, double T_max, const SearchOptions& o);
+DigitalCritical criticalSamplingPeriod(const Plant& plant, Actuation a,
+                                       const std::vector<std::string>& active, int delay_steps,
+                                       double T_min, double T_max, const SearchOptions& o);
 
 }  // namespace balance::sim

@@ -10,10 +10,10 @@
 namespace balance::sim {
 
 struct GainAxis {
-  std::string name;   // as written: "Px", "pphi"
+  std::string name;  // as written: "Px", "pphi"
   int coordinate = 0;
-  int order = 0;      // 0 P, 1 D
-  double scale = 1.0; // physical gain = scale * value
+  int order = 0;       // 0 P, 1 D
+  double scale = 1.0;  // physical gain = scale * value
 };
 
 // The axis for a gain name of this plant and scheme. Throws SpecError for an unknown name.

@@ -13,7 +13,9 @@ namespace balance::sim {
 
 namespace {
 
-double safe(double v) { return std::isnan(v) ? std::numeric_limits<double>::infinity() : v; }
+double safe(double v) {
+  return std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
+}
 
 }  // namespace
 
@@ -39,7 +41,8 @@ SearchResult nelderMead(const Objective& f, std::vector<double> x0, double step,
   };
   while (evals < max_evals) {
     std::iota(idx.begin(), idx.end(), 0);
-    std::sort(idx.begin(), idx.end(), [&](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); });
+    std::sort(idx.begin(), idx.end(),
+              [&](int a, int b) { return v[a] < v[b] || (v[a] == v[b] && a < b); });
     const int best = idx[0], worst = idx[n], second = idx[n - 1];
     // Converged: the simplex has collapsed.
     double size = 0.0;

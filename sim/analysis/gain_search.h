@@ -19,10 +19,10 @@ namespace balance::sim {
 using Objective = std::function<double(const std::vector<double>&)>;
 
 struct SearchOptions {
-  int random_starts = 16;   // besides the given seeds
-  double spread = 2.0;      // standard deviation of the random starts (search coordinates)
-  double step = 0.25;       // initial simplex size (search coordinates)
-  int evaluations = 400;    // per start
+  int random_starts = 16;  // besides the given seeds
+  double spread = 2.0;     // standard deviation of the random starts (search coordinates)
+  double step = 0.25;      // initial simplex size (search coordinates)
+  int evaluations = 400;   // per start
   std::uint64_t seed = 1;
   int threads = 1;
 };
@@ -34,7 +34,8 @@ struct SearchResult {
   int best_start = -1;  // index into seeds, then the random starts
 };
 
-SearchResult nelderMead(const Objective& f, std::vector<double> x0, double step, int max_evaluations);
+SearchResult nelderMead(const Objective& f, std::vector<double> x0, double step,
+                        int max_evaluations);
 
 SearchResult multiStart(const Objective& f, const std::vector<std::vector<double>>& seeds, int dim,
                         const SearchOptions& o);

@@ -64,13 +64,15 @@ std::string multipleRootObstacle(const Characteristic& ch) {
   if (m == 0) return "no active gains";
   for (const auto& t : ch.terms) {
     if (t.B.degree() >= m) {
-      return "the delayed term has degree " + std::to_string(t.B.degree()) + " >= the number of gains " +
-             std::to_string(m) + ": the gains cannot make it an arbitrary polynomial";
+      return "the delayed term has degree " + std::to_string(t.B.degree()) +
+             " >= the number of gains " + std::to_string(m) +
+             ": the gains cannot make it an arbitrary polynomial";
     }
   }
   if (ch.P0.degree() < m) return "the delayed term's degree reaches P0's (not retarded)";
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(coefficientMatrix(basisOf(ch)));
-  if (lu.rank() < m) return "the gains do not span every polynomial of degree < " + std::to_string(m);
+  if (lu.rank() < m)
+    return "the gains do not span every polynomial of degree < " + std::to_string(m);
   return {};
 }
 
@@ -83,7 +85,8 @@ std::vector<double> maximalMultiplicityRoots(const Polynomial& H, double h, int 
 }
 
 std::optional<std::vector<double>> placeMultipleRoot(const Polynomial& H, double h,
-                                                     const std::vector<Polynomial>& basis, double s) {
+                                                     const std::vector<Polynomial>& basis,
+                                                     double s) {
   const int m = static_cast<int>(basis.size());
   if (m == 0 || !std::isfinite(s)) return std::nullopt;
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(coefficientMatrix(basis));
@@ -106,7 +109,8 @@ std::optional<std::vector<double>> placeMultipleRoot(const Polynomial& H, double
   return std::vector<double>(x.data(), x.data() + m);
 }
 
-std::optional<MultipleRootDesign> maximalMultiplicityDesign(const Characteristic& ch, const LoopDelay& d) {
+std::optional<MultipleRootDesign> maximalMultiplicityDesign(const Characteristic& ch,
+                                                            const LoopDelay& d) {
   if (!multipleRootObstacle(ch).empty()) return std::nullopt;
   if (d.kernel.kind == DelayKernel::Kind::Gamma ? !(d.tau > 0.0) : !(d.discreteDelay() > 0.0)) {
     return std::nullopt;
@@ -129,7 +133,8 @@ std::optional<MultipleRootDesign> maximalMultiplicityDesign(const Characteristic
 
 std::optional<MultipleRootDesign> multipleRootDesignAt(const Characteristic& ch, const LoopDelay& d,
                                                        double s) {
-  if (!multipleRootObstacle(ch).empty() || !(d.tau >= 0.0) || !(d.dead_time >= 0.0)) return std::nullopt;
+  if (!multipleRootObstacle(ch).empty() || !(d.tau >= 0.0) || !(d.dead_time >= 0.0))
+    return std::nullopt;
   Polynomial H;
   double h = 0.0;
   plantSide(ch, d, &H, &h);
@@ -142,7 +147,8 @@ std::optional<MultipleRootDesign> multipleRootDesignAt(const Characteristic& ch,
   return design;
 }
 
-std::optional<MultipleRootDesign> multipleRootDesignAt(const Characteristic& ch, double tau, double s) {
+std::optional<MultipleRootDesign> multipleRootDesignAt(const Characteristic& ch, double tau,
+                                                       double s) {
   return multipleRootDesignAt(ch, LoopDelay{DelayKernel{}, tau, 0.0}, s);
 }
 

@@ -33,9 +33,9 @@
 namespace balance::sim {
 
 struct MultipleRootDesign {
-  double s = 0.0;       // 1/s, the multiple root
-  int multiplicity = 0; // m + 1 (maximal) or m (placed)
-  Gains gains;          // physical units
+  double s = 0.0;        // 1/s, the multiple root
+  int multiplicity = 0;  // m + 1 (maximal) or m (placed)
+  Gains gains;           // physical units
 };
 
 // Why a design does not exist for these active gains, or an empty string if it does.
@@ -43,7 +43,8 @@ std::string multipleRootObstacle(const Characteristic& reduced);
 
 // The design at discrete delay tau (> 0), or nothing if an obstacle exists or no real s
 // solves the condition. `reduced` must hold exactly the active gains (Characteristic::reduced).
-std::optional<MultipleRootDesign> maximalMultiplicityDesign(const Characteristic& reduced, double tau);
+std::optional<MultipleRootDesign> maximalMultiplicityDesign(const Characteristic& reduced,
+                                                            double tau);
 // The same for any kernel and dead time (tau > 0 for a gamma kernel).
 std::optional<MultipleRootDesign> maximalMultiplicityDesign(const Characteristic& reduced,
                                                             const LoopDelay& d);
@@ -69,6 +70,7 @@ std::vector<std::complex<double>> multiplicityConditionRoots(const Polynomial& H
 // Gain values x_g with g + sum x_g B_g having a root of multiplicity m at s, or nothing if
 // the basis does not span the polynomials of degree < m.
 std::optional<std::vector<double>> placeMultipleRoot(const Polynomial& H, double h,
-                                                     const std::vector<Polynomial>& basis, double s);
+                                                     const std::vector<Polynomial>& basis,
+                                                     double s);
 
 }  // namespace balance::sim

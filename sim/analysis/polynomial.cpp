@@ -18,11 +18,14 @@ void Polynomial::trim() {
 
 Polynomial Polynomial::operator+(const Polynomial& o) const {
   std::vector<double> c(std::max(c_.size(), o.c_.size()), 0.0);
-  for (std::size_t i = 0; i < c.size(); ++i) c[i] = (*this)[static_cast<int>(i)] + o[static_cast<int>(i)];
+  for (std::size_t i = 0; i < c.size(); ++i)
+    c[i] = (*this)[static_cast<int>(i)] + o[static_cast<int>(i)];
   return Polynomial(std::move(c));
 }
 
-Polynomial Polynomial::operator-(const Polynomial& o) const { return *this + o * -1.0; }
+Polynomial Polynomial::operator-(const Polynomial& o) const {
+  return *this + o * -1.0;
+}
 
 Polynomial Polynomial::operator*(const Polynomial& o) const {
   if (isZero() || o.isZero()) return {};

@@ -33,7 +33,8 @@ struct Affine {
 double proportional(const std::vector<double>& a, const std::vector<double>& b) {
   double c = std::nan("");
   double scale = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) scale = std::max({scale, std::abs(a[i]), std::abs(b[i])});
+  for (std::size_t i = 0; i < a.size(); ++i)
+    scale = std::max({scale, std::abs(a[i]), std::abs(b[i])});
   if (scale == 0.0) return c;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (std::abs(a[i]) > 1e-12 * scale) {
@@ -61,7 +62,8 @@ std::string term(const Characteristic& ch, const Affine& a, int k) {
   }
   for (std::size_t g = 0; g < a.beta.size(); ++g) {
     if (a.beta[g] == 0.0) continue;
-    std::snprintf(buf, sizeof buf, "%s%.4g %s", first ? "" : " + ", a.beta[g], ch.terms[g].gain.c_str());
+    std::snprintf(buf, sizeof buf, "%s%.4g %s", first ? "" : " + ", a.beta[g],
+                  ch.terms[g].gain.c_str());
     s += buf;
     first = false;
   }

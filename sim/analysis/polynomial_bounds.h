@@ -24,8 +24,8 @@ namespace balance::sim {
 
 struct NoDelayBound {
   bool applies = false;
-  int m = 0;             // the gains reach coefficients below m
-  double bound = 0.0;    // 1/s, max Re of the roots of P0^(m)
+  int m = 0;           // the gains reach coefficients below m
+  double bound = 0.0;  // 1/s, max Re of the roots of P0^(m)
 };
 
 NoDelayBound gaussLucasBound(const Characteristic& reduced);

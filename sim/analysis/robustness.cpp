@@ -28,8 +28,8 @@ double firstLoss(const std::function<bool(double)>& stable) {
 
 }  // namespace
 
-Robustness gainRobustness(const Gains& g, const std::vector<GainAxis>& gains, const StabilityTest& stable,
-                          int directions, std::uint64_t seed) {
+Robustness gainRobustness(const Gains& g, const std::vector<GainAxis>& gains,
+                          const StabilityTest& stable, int directions, std::uint64_t seed) {
   Robustness r;
   r.stable = stable(g);
   if (!r.stable) return r;
@@ -60,7 +60,8 @@ Robustness gainRobustness(const Gains& g, const std::vector<GainAxis>& gains, co
     for (double& x : u) x /= std::sqrt(n2);
     radii.push_back(firstLoss([&](double s) {
       Gains p = g;
-      for (std::size_t i = 0; i < gains.size(); ++i) gainRef(p, gains[i]) = gainValue(g, gains[i]) * (1.0 + s * u[i]);
+      for (std::size_t i = 0; i < gains.size(); ++i)
+        gainRef(p, gains[i]) = gainValue(g, gains[i]) * (1.0 + s * u[i]);
       return stable(p);
     }));
   }

@@ -22,20 +22,20 @@ using StabilityTest = std::function<bool(const Gains&)>;
 
 struct GainTolerance {
   std::string gain;
-  double value = 0.0;   // physical
-  double lo = 0.0;      // relative change (< 0) down to which stability holds
-  double hi = 0.0;      // relative change (> 0) up to which it holds
+  double value = 0.0;  // physical
+  double lo = 0.0;     // relative change (< 0) down to which stability holds
+  double hi = 0.0;     // relative change (> 0) up to which it holds
 };
 
 struct Robustness {
-  bool stable = false;            // the gain set itself
+  bool stable = false;  // the gain set itself
   std::vector<GainTolerance> per_gain;
-  double min_radius = 0.0;        // smallest destabilizing |t| over the directions
+  double min_radius = 0.0;  // smallest destabilizing |t| over the directions
   double median_radius = 0.0;
   int directions = 0;
 };
 
-Robustness gainRobustness(const Gains& g, const std::vector<GainAxis>& gains, const StabilityTest& stable,
-                          int directions, std::uint64_t seed);
+Robustness gainRobustness(const Gains& g, const std::vector<GainAxis>& gains,
+                          const StabilityTest& stable, int directions, std::uint64_t seed);
 
 }  // namespace balance::sim

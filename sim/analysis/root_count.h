@@ -15,8 +15,8 @@
 namespace balance::sim {
 
 struct RootCount {
-  int unstable = 0;           // roots with Re > 0 (of the reduced characteristic function)
-  bool on_axis = false;       // a root sits on the imaginary axis (to the sampling tolerance)
+  int unstable = 0;      // roots with Re > 0 (of the reduced characteristic function)
+  bool on_axis = false;  // a root sits on the imaginary axis (to the sampling tolerance)
 };
 
 // nullopt if the function is not retarded for these gains (neutral/advanced).

@@ -18,7 +18,8 @@ SampledMap sampledMap(const StateSpace& ss, const Eigen::RowVectorXd& K, double 
   m.plant_size = n;
   m.delay_steps = d;
   m.tracks_previous = ss.jumps();
-  const Eigen::VectorXd PJ = m.tracks_previous ? Eigen::VectorXd(m.Phi * ss.J) : Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd PJ =
+      m.tracks_previous ? Eigen::VectorXd(m.Phi * ss.J) : Eigen::VectorXd::Zero(n);
   const int size = n + d + (m.tracks_previous ? 1 : 0);
   const int prev = n + d;  // index of v_{i-1} when tracked
   m.G = Eigen::MatrixXd::Zero(size, size);

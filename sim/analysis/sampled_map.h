@@ -26,13 +26,14 @@ struct SampledMap {
   Eigen::MatrixXd G;
   Eigen::MatrixXd Phi;
   Eigen::VectorXd Gamma;
-  int plant_size = 0;   // x's size (the first components of z)
-  int delay_steps = 0;  // d
+  int plant_size = 0;            // x's size (the first components of z)
+  int delay_steps = 0;           // d
   bool tracks_previous = false;  // z ends with v_{i-1}
 };
 
 // period T > 0 (s), delay_steps d >= 0.
-SampledMap sampledMap(const StateSpace& ss, const Eigen::RowVectorXd& K, double period, int delay_steps);
+SampledMap sampledMap(const StateSpace& ss, const Eigen::RowVectorXd& K, double period,
+                      int delay_steps);
 
 struct Multipliers {
   std::vector<std::complex<double>> z;  // eigenvalues of G, largest modulus first

@@ -107,7 +107,9 @@ double residualOf(const QuasiPolynomial& f, C z) {
   return sc > 0.0 ? std::abs(f(z)) / sc : std::abs(f(z));
 }
 
-bool sameRoot(C a, C b) { return std::abs(a - b) <= 1e-11 * (1.0 + std::abs(a)); }
+bool sameRoot(C a, C b) {
+  return std::abs(a - b) <= 1e-11 * (1.0 + std::abs(a));
+}
 
 void sortRightmostFirst(std::vector<CharacteristicRoot>& r) {
   std::sort(r.begin(), r.end(), [](const CharacteristicRoot& a, const CharacteristicRoot& b) {
@@ -178,7 +180,9 @@ void findClusters(const QuasiPolynomial& f, Spectrum& sp) {
       }
       for (int k = 0; k < c.count; ++k) {
         CharacteristicRoot r;
-        r.lambda = center.imag() == 0.0 || std::abs(center.imag()) > c.radius ? center : C(center.real(), 0.0);
+        r.lambda = center.imag() == 0.0 || std::abs(center.imag()) > c.radius
+                       ? center
+                       : C(center.real(), 0.0);
         r.residual = residualOf(f, r.lambda);
         r.cluster = -2;  // placeholder, numbered below
         sp.roots.push_back(r);
@@ -469,8 +473,9 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
   if (sp.type == DelayType::Advanced) {
     sp.abscissa = kInf;
     sp.unstable = -1;
-    sp.note = "advanced: the highest derivative carries the delay; infinitely many roots with "
-              "arbitrarily large real part, unstable for every delay";
+    sp.note =
+        "advanced: the highest derivative carries the delay; infinitely many roots with "
+        "arbitrarily large real part, unstable for every delay";
     return sp;
   }
   if (f.polynomial()) {
@@ -483,8 +488,9 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
     if (o.clusters) findClusters(poly, sp);
     sp.certified = rootsReproduce(p, sp.roots);
     if (!sp.certified) {
-      sp.note = "the refined roots do not reproduce the polynomial's coefficients (a root refined onto "
-                "another, or one failed): not every root was found";
+      sp.note =
+          "the refined roots do not reproduce the polynomial's coefficients (a root refined onto "
+          "another, or one failed): not every root was found";
     }
     summarize(sp);
     return sp;
@@ -511,7 +517,8 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
     collect(f, generatorEigenvalues(f, N), sp.resolved_radius, o, true, sp);
     summarize(sp);
     if (sp.type == DelayType::Neutral) sp.abscissa = std::max(sp.abscissa, sp.essential);
-    const double need = std::max(r0, std::isfinite(sp.abscissa) ? rootRadiusBound(f, sp.abscissa) : kInf);
+    const double need =
+        std::max(r0, std::isfinite(sp.abscissa) ? rootRadiusBound(f, sp.abscissa) : kInf);
     sp.certified = need <= sp.resolved_radius && !sp.roots.empty();
     if (sp.certified || o.nodes > 0 || N >= o.max_nodes) break;
     N = nodesFor(need, f.h, o);
@@ -522,8 +529,9 @@ Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o) {
               " 1/s) does not cover every root that could lie right of the rightmost one found";
   }
   if (sp.type == DelayType::Neutral && sp.note.empty()) {
-    sp.note = "neutral: a chain of infinitely many roots towards Re = " + std::to_string(sp.essential) +
-              " 1/s; only the roots in the resolved disk are listed";
+    sp.note =
+        "neutral: a chain of infinitely many roots towards Re = " + std::to_string(sp.essential) +
+        " 1/s; only the roots in the resolved disk are listed";
   }
   if (o.clusters) {
     findClusters(f, sp);

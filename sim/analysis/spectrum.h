@@ -48,17 +48,17 @@ struct CharacteristicRoot {
 struct RootCluster {
   std::complex<double> center;
   double radius = 0.0;
-  int count = 0;      // roots inside the circle (winding number of Delta)
+  int count = 0;  // roots inside the circle (winding number of Delta)
   bool verified = false;
   bool merged = false;  // more roots had been refined into it than it holds: `count` copies of
                         // the centre replace them
 };
 
 struct SpectrumOptions {
-  int nodes = 0;          // Chebyshev nodes N; 0 = chosen from the bounds (see above)
+  int nodes = 0;  // Chebyshev nodes N; 0 = chosen from the bounds (see above)
   int max_nodes = 200;
   double residual_tol = 1e-9;
-  bool clusters = true;   // detect and verify multiple roots (costs a few evaluations)
+  bool clusters = true;  // detect and verify multiple roots (costs a few evaluations)
 };
 
 struct Spectrum {
@@ -67,17 +67,17 @@ struct Spectrum {
   // disk are listed; further left ones are not claimed.
   std::vector<CharacteristicRoot> roots;
   std::vector<RootCluster> clusters;
-  double abscissa = 0.0;   // 1/s, max Re over the roots (neutral: at least the chain's)
-  int unstable = 0;        // roots with Re > 0 (with multiplicity); -1: infinitely many
-  bool on_axis = false;    // a root within 1e-9 (1 + |lambda|) of the imaginary axis
-  bool certified = false;  // the resolved disk covers r(0) and r(abscissa)
-  int nodes = 0;           // Chebyshev nodes used (0: polynomial, solved exactly)
+  double abscissa = 0.0;         // 1/s, max Re over the roots (neutral: at least the chain's)
+  int unstable = 0;              // roots with Re > 0 (with multiplicity); -1: infinitely many
+  bool on_axis = false;          // a root within 1e-9 (1 + |lambda|) of the imaginary axis
+  bool certified = false;        // the resolved disk covers r(0) and r(abscissa)
+  int nodes = 0;                 // Chebyshev nodes used (0: polynomial, solved exactly)
   double resolved_radius = 0.0;  // 1/s
-  int rejected = 0;        // eigenvalues in the disk whose refinement failed
+  int rejected = 0;              // eigenvalues in the disk whose refinement failed
   std::vector<CharacteristicRoot> unrefined;  // those eigenvalues (Im >= 0), with the residual
                                               // their refinement reached: not roots, reported
-  double essential = 0.0;  // neutral: ln(ratio) / h, the chain's asymptote (1/s)
-  std::string note;        // why the analysis stopped or what to beware of
+  double essential = 0.0;                     // neutral: ln(ratio) / h, the chain's asymptote (1/s)
+  std::string note;                           // why the analysis stopped or what to beware of
 };
 
 Spectrum rightmostRoots(const QuasiPolynomial& f, const SpectrumOptions& o = {});

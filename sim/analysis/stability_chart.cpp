@@ -16,7 +16,8 @@ std::vector<std::string> activeGains(const Plant& plant, Actuation a, const Gain
   for (const auto& info : gainTable(plant, a)) {
     if (info.alias) continue;
     bool active = (info.order == 0 ? fixed.P : fixed.D)[info.coordinate] != 0.0;
-    for (const auto& ax : axes) active = active || (ax.coordinate == info.coordinate && ax.order == info.order);
+    for (const auto& ax : axes)
+      active = active || (ax.coordinate == info.coordinate && ax.order == info.order);
     if (active) out.push_back(info.name);
   }
   return out;
@@ -62,7 +63,8 @@ ChartResult stabilityChart(const ChartSpec& s) {
     }
   }
   if (s.plant == nullptr) throw SpecError("stability chart: no plant");
-  const std::vector<std::string> active = activeGains(*s.plant, s.actuation, s.fixed, {s.x.gain, s.y.gain});
+  const std::vector<std::string> active =
+      activeGains(*s.plant, s.actuation, s.fixed, {s.x.gain, s.y.gain});
   r.reduced = s.ch.reduced(active);
   r.removed_zero_roots = r.reduced.removed_zero_roots;
 
@@ -73,7 +75,8 @@ ChartResult stabilityChart(const ChartSpec& s) {
   if (r.digital) {
     T = s.sampling->period;
     d = s.sampling->delay_steps;
-    if (!(T > 0.0) || d < 0) throw SpecError("sampling period must be > 0 and the delay >= 0 periods");
+    if (!(T > 0.0) || d < 0)
+      throw SpecError("sampling period must be > 0 and the delay >= 0 periods");
     ss = stateSpace(*s.plant, s.actuation);
     Gains pattern = s.fixed;  // which components any grid point reads
     gainRef(pattern, s.x.gain) = 1.0;

@@ -32,22 +32,23 @@ struct Sampling {
 };
 
 struct ChartCell {
-  double x = 0.0, y = 0.0;       // axis units
-  double abscissa = 0.0;         // 1/s: max Re lambda (analogue), or ln(spectral radius) / T
-  double radius = 0.0;           // digital: spectral radius of G (1); analogue: unused
-  int unstable = 0;              // roots (multipliers) right of the axis (outside the circle); -1 = infinitely many
-  bool certified = true;         // analogue: sim/analysis/spectrum.h's certificate
-  bool on_boundary = false;      // a root on the axis (a multiplier on the circle) to 1e-9
+  double x = 0.0, y = 0.0;  // axis units
+  double abscissa = 0.0;    // 1/s: max Re lambda (analogue), or ln(spectral radius) / T
+  double radius = 0.0;      // digital: spectral radius of G (1); analogue: unused
+  int unstable =
+      0;  // roots (multipliers) right of the axis (outside the circle); -1 = infinitely many
+  bool certified = true;     // analogue: sim/analysis/spectrum.h's certificate
+  bool on_boundary = false;  // a root on the axis (a multiplier on the circle) to 1e-9
   DelayType type = DelayType::Retarded;
   std::complex<double> rightmost;  // the rightmost root (largest multiplier)
   int rejected = 0;
 };
 
 struct ChartSpec {
-  Characteristic ch;  // the full characteristic function (characteristic())
+  Characteristic ch;             // the full characteristic function (characteristic())
   const Plant* plant = nullptr;  // needed for digital control (its state space)
   Actuation actuation = Actuation::Effort;
-  Gains fixed;        // physical units; the axes' entries are ignored
+  Gains fixed;  // physical units; the axes' entries are ignored
   ChartAxis x, y;
   LoopDelay delay;
   std::optional<Sampling> sampling;
@@ -59,7 +60,7 @@ struct ChartResult {
   std::vector<ChartCell> cells;  // row-major: y outer, x inner
   int removed_zero_roots = 0;    // roots at 0 (analogue) / multipliers at 1 (digital) set aside
   bool digital = false;
-  Characteristic reduced;        // the characteristic function the chart analysed
+  Characteristic reduced;  // the characteristic function the chart analysed
   const ChartCell& at(int i, int j) const { return cells[static_cast<std::size_t>(j) * x_n + i]; }
   int x_n = 0, y_n = 0;
 };

@@ -49,11 +49,17 @@ std::string paperClaim(const std::string& code, bool* stabilizable) {
   const char s = code[2], c = code[4];
   const bool ball = code[0] == '1';
   *stabilizable = (ball && (s == '1' || s == '4')) || (!ball && s == '4');
-  if (ball && s == '1') return c == '1' ? "stabilizable" : "stabilizable for every delay (sec. 3.1)";
+  if (ball && s == '1')
+    return c == '1' ? "stabilizable" : "stabilizable for every delay (sec. 3.1)";
   if (ball && (s == '2' || s == '3')) return "cannot be stabilized (sec. 3.2, 3.3)";
-  if (ball && s == '4') return c == '1' ? "stabilizable" : "stabilizable for tau < 0.32 s (sec. 3.4)";
-  if (s == '1') return c == '1' ? "not stabilizable (Fig. 15)" : "advanced: always unstable, infinitely many unstable roots (sec. 4.1)";
-  if (s == '2') return c == '1' ? "not stabilizable (Fig. 15)" : "neutral: unstable for any gains and delays (sec. 4.2)";
+  if (ball && s == '4')
+    return c == '1' ? "stabilizable" : "stabilizable for tau < 0.32 s (sec. 3.4)";
+  if (s == '1')
+    return c == '1' ? "not stabilizable (Fig. 15)"
+                    : "advanced: always unstable, infinitely many unstable roots (sec. 4.1)";
+  if (s == '2')
+    return c == '1' ? "not stabilizable (Fig. 15)"
+                    : "neutral: unstable for any gains and delays (sec. 4.2)";
   if (s == '3') return "fails Kalman's controllability test (sec. 4.3)";
   return c == '1' ? "stabilizable" : "stabilizable for tau < 0.05 s (sec. 4.4)";
 }
@@ -77,8 +83,8 @@ void analyseUndelayed(const Plant& p, Actuation a, StabilizabilityRow& r) {
   if (multipleRootObstacle(ch).empty() && static_cast<int>(ch.terms.size()) == n) {
     r.stabilizable = true;
     r.method = "any spectrum";
-    r.detail = "the " + std::to_string(n) + " gains set every coefficient below lambda^" + std::to_string(n) +
-               ": any root set can be placed (here: all at -1 1/s)";
+    r.detail = "the " + std::to_string(n) + " gains set every coefficient below lambda^" +
+               std::to_string(n) + ": any root set can be placed (here: all at -1 1/s)";
     const auto d = multipleRootDesignAt(ch, LoopDelay{}, -1.0);
     r.best = -kInf;
     if (d) r.best_gains = named(p, a, d->gains, active);
@@ -89,8 +95,9 @@ void analyseUndelayed(const Plant& p, Actuation a, StabilizabilityRow& r) {
   if (gl.applies && gl.bound >= -1e-12) {
     r.method = "Gauss-Lucas";
     r.best = gl.bound;
-    r.detail = "the gains reach only the coefficients below lambda^" + std::to_string(gl.m) + "; the roots of P0^(" +
-               std::to_string(gl.m) + ") (rightmost " + fmt(gl.bound) + " 1/s) bound every gain set";
+    r.detail = "the gains reach only the coefficients below lambda^" + std::to_string(gl.m) +
+               "; the roots of P0^(" + std::to_string(gl.m) + ") (rightmost " + fmt(gl.bound) +
+               " 1/s) bound every gain set";
     r.verdict = "not stabilizable (proof)";
     return;
   }
@@ -132,8 +139,8 @@ GainClasses classify(const Plant& p, Actuation a) {
 void analyseDelayedGains(const Plant& p, Actuation a, DelayKernel kernel, const GainClasses& cls,
                          const StabilizabilityOptions& o, StabilizabilityRow& r);
 
-void analyseDelayed(const Plant& p, Actuation a, DelayKernel kernel, const StabilizabilityOptions& o,
-                    StabilizabilityRow& r) {
+void analyseDelayed(const Plant& p, Actuation a, DelayKernel kernel,
+                    const StabilizabilityOptions& o, StabilizabilityRow& r) {
   analyseDelayedGains(p, a, kernel, classify(p, a), o, r);
 }
 
@@ -161,7 +168,8 @@ void analyseDelayedGains(const Plant& p, Actuation a, DelayKernel kernel, const 
       r.method = "maximal multiplicity";
       r.stabilizable = c.verdict != DelayVerdict::NeverStable;
       r.tau_crit = c.verdict == DelayVerdict::Critical ? c.tau_crit : (r.stabilizable ? kInf : 0.0);
-      r.verdict = c.verdict == DelayVerdict::Critical ? "stabilizable for tau < " + fmt(c.tau_crit) + " s"
+      r.verdict = c.verdict == DelayVerdict::Critical
+                      ? "stabilizable for tau < " + fmt(c.tau_crit) + " s"
                   : c.verdict == DelayVerdict::AlwaysStable ? "stabilizable for every delay"
                                                             : "not stabilizable";
       r.detail = c.note;
@@ -187,13 +195,14 @@ void analyseDelayedGains(const Plant& p, Actuation a, DelayKernel kernel, const 
     if (b.abscissa < 0.0 && b.unstable == 0) r.stabilizable = true;
     best = std::min(best, b.abscissa * tau);  // scale-free comparison
   }
-  const BestStability design = bestStability(ret, LoopDelay{kernel, o.report_delay, 0.0}, SearchOptions{0, 0, 0, 1, 1, 1});
+  const BestStability design =
+      bestStability(ret, LoopDelay{kernel, o.report_delay, 0.0}, SearchOptions{0, 0, 0, 1, 1, 1});
   r.verdict = r.stabilizable ? "stabilizable (found by search)" : "no stable gain set found";
-  r.detail = "searched at tau = 0.01, " + fmt(o.report_delay) + ", 1 s (" + std::to_string(evaluations) +
-             " spectra); best tau * abscissa " + fmt(best);
+  r.detail = "searched at tau = 0.01, " + fmt(o.report_delay) + ", 1 s (" +
+             std::to_string(evaluations) + " spectra); best tau * abscissa " + fmt(best);
   if (design.structured && !design.dominant) {
-    r.detail += "; the maximal-multiplicity root (" + fmt(design.design_s) + " 1/s at " + fmt(o.report_delay) +
-                " s) is not the rightmost root";
+    r.detail += "; the maximal-multiplicity root (" + fmt(design.design_s) + " 1/s at " +
+                fmt(o.report_delay) + " s) is not the rightmost root";
   }
 }
 
@@ -204,8 +213,9 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
   const auto wanted = [&](const std::string& model) {
     return o.only.empty() || std::find(o.only.begin(), o.only.end(), model) != o.only.end();
   };
-  for (const char* code : {"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1", "1.4.2", "2.1.1",
-                           "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2"}) {
+  for (const char* code :
+       {"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1", "1.4.2", "2.1.1", "2.1.2",
+        "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2"}) {
     if (!wanted(code)) continue;
     const ModelCode m = parseModelCode(code);
     const auto plant = makePlant(m.plant);
@@ -224,7 +234,9 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     r.paper = paperClaim(code, &claim);
     r.agrees = claim == r.stabilizable;
     // The paper's critical delays (sec. 3.4: 0.32 s; sec. 4.4: about 0.05 s) must match too.
-    const double paper_tau = std::string(code) == "1.4.2" ? 0.32 : std::string(code) == "2.4.2" ? 0.05 : 0.0;
+    const double paper_tau = std::string(code) == "1.4.2"   ? 0.32
+                             : std::string(code) == "2.4.2" ? 0.05
+                                                            : 0.0;
     if (paper_tau > 0.0) r.agrees = r.agrees && std::abs(r.tau_crit - paper_tau) < 0.1 * paper_tau;
     rows.push_back(r);
   }
@@ -240,8 +252,9 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     StabilizabilityOptions so = o;
     so.report_delay = 0.05;
     analyseDelayedGains(*stick, Actuation::Effort, k, GainClasses{{"P", "D"}, {}, {}}, so, r);
-    r.paper = k.kind == DelayKernel::Kind::Discrete ? "tau_crit = sqrt(l/(3g)) = 0.101 s (eq. 5.1)"
-                                                    : "tau_crit = sqrt(2l/(3g)) = 0.143 s (eq. 5.2)";
+    r.paper = k.kind == DelayKernel::Kind::Discrete
+                  ? "tau_crit = sqrt(l/(3g)) = 0.101 s (eq. 5.1)"
+                  : "tau_crit = sqrt(2l/(3g)) = 0.143 s (eq. 5.2)";
     r.agrees = k.kind == DelayKernel::Kind::Discrete ? std::abs(r.tau_crit - 0.1009637555) < 1e-6
                                                      : std::abs(r.tau_crit - 0.1428571) < 1e-3;
     rows.push_back(r);
@@ -256,7 +269,8 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     fillControllability(*wheel, Actuation::Effort, r);
     StabilizabilityOptions so = o;
     so.report_delay = 0.04;
-    analyseDelayedGains(*wheel, Actuation::Effort, DelayKernel{}, GainClasses{{"Pphi", "Dphi", "Dpsi"}, {}, {}}, so, r);
+    analyseDelayedGains(*wheel, Actuation::Effort, DelayKernel{},
+                        GainClasses{{"Pphi", "Dphi", "Dpsi"}, {}, {}}, so, r);
     r.paper = "stable at tau = 0.04 s (experiment); no critical delay given";
     r.agrees = r.stabilizable;
     rows.push_back(r);
@@ -270,14 +284,15 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     r.gains = "Pphi, Dphi, Dpsi";
     r.type = "sampled-data map";
     fillControllability(*wheel, Actuation::Effort, r);
-    const DigitalCritical c =
-        criticalSamplingPeriod(*wheel, Actuation::Effort, {"Pphi", "Dphi", "Dpsi"}, 1, 1e-3, 1.0, o.search);
+    const DigitalCritical c = criticalSamplingPeriod(
+        *wheel, Actuation::Effort, {"Pphi", "Dphi", "Dpsi"}, 1, 1e-3, 1.0, o.search);
     r.stabilizable = c.found || c.note.find("every") != std::string::npos;
     r.tau_crit = c.found ? c.period_crit : 0.0;
     r.method = c.below.proven ? "Gauss-Lucas (multipliers)" : "numerical search";
     r.verdict = c.found ? "stabilizable for T = tau < " + fmt(c.period_crit) + " s" : c.note;
     r.detail = c.note;
-    const DigitalBest b = bestDigital(*wheel, Actuation::Effort, {"Pphi", "Dphi", "Dpsi"}, Sampling{0.04, 1}, o.search);
+    const DigitalBest b = bestDigital(*wheel, Actuation::Effort, {"Pphi", "Dphi", "Dpsi"},
+                                      Sampling{0.04, 1}, o.search);
     r.tau = 0.04;
     r.best = b.proven ? b.bound : b.radius;
     r.best_gains = named(*wheel, Actuation::Effort, b.gains, {"Pphi", "Dphi", "Dpsi"});

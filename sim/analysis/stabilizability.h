@@ -23,24 +23,24 @@
 namespace balance::sim {
 
 struct StabilizabilityRow {
-  std::string model;        // "1.4.2", "stick", "reaction-wheel"
-  std::string plant;        // plant name
-  std::string actuation;    // scheme name
-  std::string delay;        // "none", "discrete", "gamma:2", "digital (T = tau)"
-  std::string gains;        // the gains analysed ("Px, Dx, ...")
-  std::string type;         // retarded / neutral / advanced, and which gains make it so
+  std::string model;      // "1.4.2", "stick", "reaction-wheel"
+  std::string plant;      // plant name
+  std::string actuation;  // scheme name
+  std::string delay;      // "none", "discrete", "gamma:2", "digital (T = tau)"
+  std::string gains;      // the gains analysed ("Px, Dx, ...")
+  std::string type;       // retarded / neutral / advanced, and which gains make it so
   bool stabilizable = false;
-  std::string verdict;      // one line
-  double tau_crit = 0.0;    // s; +inf: every delay; 0: none
-  double tau = 0.0;         // s, delay of `best`
-  double best = 0.0;        // best spectral abscissa (1/s), or spectral radius (digital)
+  std::string verdict;    // one line
+  double tau_crit = 0.0;  // s; +inf: every delay; 0: none
+  double tau = 0.0;       // s, delay of `best`
+  double best = 0.0;      // best spectral abscissa (1/s), or spectral radius (digital)
   std::vector<std::pair<std::string, double>> best_gains;  // at `tau`, by name
   std::string method;
-  std::string detail;       // the proof or the search's extent
+  std::string detail;  // the proof or the search's extent
   int controllability_rank = 0;
   int state_size = 0;
-  std::string paper;        // the paper's claim
-  bool agrees = true;       // with the paper's claim
+  std::string paper;   // the paper's claim
+  bool agrees = true;  // with the paper's claim
 };
 
 struct StabilizabilityOptions {

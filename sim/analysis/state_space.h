@@ -33,10 +33,10 @@ namespace balance::sim {
 struct StateSpace {
   Eigen::MatrixXd A;
   Eigen::VectorXd B;
-  Eigen::VectorXd J;            // jump per unit change of the held u (zero if none)
-  std::vector<int> plant_state; // plant State index ([q, qdot]) of each component
-  int driven = -1;              // driven coordinate under a kinematic scheme, else -1
-  int order = -1;               // kinematic order r, -1 for effort
+  Eigen::VectorXd J;             // jump per unit change of the held u (zero if none)
+  std::vector<int> plant_state;  // plant State index ([q, qdot]) of each component
+  int driven = -1;               // driven coordinate under a kinematic scheme, else -1
+  int order = -1;                // kinematic order r, -1 for effort
 
   int size() const { return static_cast<int>(A.rows()); }
   bool jumps() const { return J.size() > 0 && J.lpNorm<Eigen::Infinity>() > 0.0; }

@@ -12,10 +12,14 @@ namespace balance::sim {
 
 std::string sweepClassName(SweepClass c) {
   switch (c) {
-    case SweepClass::Rest: return "rest";
-    case SweepClass::Bounded: return "bounded";
-    case SweepClass::Transient: return "transient";
-    case SweepClass::Falls: return "falls";
+    case SweepClass::Rest:
+      return "rest";
+    case SweepClass::Bounded:
+      return "bounded";
+    case SweepClass::Transient:
+      return "transient";
+    case SweepClass::Falls:
+      return "falls";
   }
   return "?";
 }
@@ -39,12 +43,14 @@ Prepared prepare(const Plant& plant, Actuation a, const Gains& pattern, double T
   const int n = plant.dof();
   for (int j = 0; j < p.ss.size(); ++j) {
     const int i = p.ss.plant_state[j];
-    if ((i < n && pattern.P[i] != 0.0) || (i >= n && pattern.D[i - n] != 0.0)) p.watched.push_back(j);
+    if ((i < n && pattern.P[i] != 0.0) || (i >= n && pattern.D[i - n] != 0.0))
+      p.watched.push_back(j);
   }
   return p;
 }
 
-SampledRun simulate(const Prepared& pr, const Plant& plant, const Eigen::RowVectorXd& K, const SampledRunSpec& s) {
+SampledRun simulate(const Prepared& pr, const Plant& plant, const Eigen::RowVectorXd& K,
+                    const SampledRunSpec& s) {
   const int n = pr.ss.size();
   const int d = s.delay_steps;
   ActuatorSpec act;
@@ -57,7 +63,8 @@ SampledRun simulate(const Prepared& pr, const Plant& plant, const Eigen::RowVect
   if (pr.ss.order == 0) prev = s.initial[pr.ss.driven];
   if (pr.ss.order == 1) prev = s.initial[plant.dof() + pr.ss.driven];
   // Inputs already decided: v_0 .. v_{d-1} come from the constant history x_0.
-  std::vector<double> queue(static_cast<std::size_t>(std::max(d, 1)), quantizeSaturate(act, K.dot(x)));
+  std::vector<double> queue(static_cast<std::size_t>(std::max(d, 1)),
+                            quantizeSaturate(act, K.dot(x)));
   std::size_t head = 0;
   double initial_size = 0.0;
   for (int j : pr.watched) initial_size = std::max(initial_size, std::abs(x[j]));
@@ -85,11 +92,14 @@ SampledRun simulate(const Prepared& pr, const Plant& plant, const Eigen::RowVect
       for (int j : pr.watched) r.final_amplitude = std::max(r.final_amplitude, std::abs(x[j]));
     }
   }
-  if (!r.fell) r.cls = r.final_amplitude <= s.rest_fraction * initial_size ? SweepClass::Rest : SweepClass::Bounded;
+  if (!r.fell)
+    r.cls = r.final_amplitude <= s.rest_fraction * initial_size ? SweepClass::Rest
+                                                                : SweepClass::Bounded;
   return r;
 }
 
-SampledRun run(const Prepared& pr, const Plant& plant, const Eigen::RowVectorXd& K, const SampledRunSpec& s) {
+SampledRun run(const Prepared& pr, const Plant& plant, const Eigen::RowVectorXd& K,
+               const SampledRunSpec& s) {
   SampledRun r = simulate(pr, plant, K, s);
   if (!r.fell) return r;
   SampledRunSpec linear = s;
@@ -104,9 +114,11 @@ SampledRun run(const Prepared& pr, const Plant& plant, const Eigen::RowVectorXd&
 }
 
 void check(const SampledRunSpec& s, const Plant& plant) {
-  if (!(s.period > 0.0) || s.delay_steps < 0) throw SpecError("sweep: sampling period must be > 0, delay >= 0 periods");
+  if (!(s.period > 0.0) || s.delay_steps < 0)
+    throw SpecError("sweep: sampling period must be > 0, delay >= 0 periods");
   if (!(s.duration > 0.0)) throw SpecError("sweep: duration must be > 0 s");
-  if (s.initial.size() != plant.stateSize()) throw SpecError("sweep: the initial state has the wrong size");
+  if (s.initial.size() != plant.stateSize())
+    throw SpecError("sweep: the initial state has the wrong size");
 }
 
 }  // namespace
@@ -150,7 +162,9 @@ SweepResult sweep(const SweepSpec& s) {
         c.linear_fall_time = out.linear_fall_time;
         c.final_amplitude = out.final_amplitude;
         c.radius = multipliers(sampledMap(reduced, feedbackRow(reduced, *s.plant, g), s.run.period,
-                                          s.run.delay_steps).G).radius;
+                                          s.run.delay_steps)
+                                   .G)
+                       .radius;
       }
     }
   };

@@ -40,19 +40,19 @@ enum class SweepClass { Rest, Bounded, Transient, Falls };
 std::string sweepClassName(SweepClass c);
 
 struct SampledRunSpec {
-  double period = 0.04;          // s
+  double period = 0.04;  // s
   int delay_steps = 1;
-  double quantum = 0.0;          // mv units (Q_qs), 0 = none
+  double quantum = 0.0;                                         // mv units (Q_qs), 0 = none
   double saturation = std::numeric_limits<double>::infinity();  // mv units (Q_max)
-  double duration = 90.0;        // s
-  double transient_after = 10.0; // s
+  double duration = 90.0;                                       // s
+  double transient_after = 10.0;                                // s
   double rest_fraction = 1e-3;
-  State initial;                 // plant state at t = 0 (and before)
+  State initial;  // plant state at t = 0 (and before)
 };
 
 struct SampledRun {
   bool fell = false;
-  double fall_time = std::numeric_limits<double>::quiet_NaN();  // s
+  double fall_time = std::numeric_limits<double>::quiet_NaN();         // s
   double linear_fall_time = std::numeric_limits<double>::quiet_NaN();  // s, without Q_qs, Q_max
   double final_amplitude = 0.0;  // max over the last tenth of |fed-back signals|
   SweepClass cls = SweepClass::Rest;
@@ -71,12 +71,12 @@ struct SweepSpec {
 };
 
 struct SweepCell {
-  double x = 0.0, y = 0.0;       // axis units
+  double x = 0.0, y = 0.0;  // axis units
   SweepClass cls = SweepClass::Rest;
   double fall_time = std::numeric_limits<double>::quiet_NaN();
   double linear_fall_time = std::numeric_limits<double>::quiet_NaN();
   double final_amplitude = 0.0;
-  double radius = 0.0;           // the linear (unquantized, unsaturated) map's spectral radius
+  double radius = 0.0;  // the linear (unquantized, unsaturated) map's spectral radius
 };
 
 struct SweepResult {

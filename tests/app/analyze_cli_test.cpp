@@ -41,7 +41,9 @@ struct Csv {
     ADD_FAILURE() << "no column " << name;
     return 0;
   }
-  double number(std::size_t row, const std::string& name) const { return std::stod(rows[row][column(name)]); }
+  double number(std::size_t row, const std::string& name) const {
+    return std::stod(rows[row][column(name)]);
+  }
 };
 
 Csv readCsv(const std::string& path) {
@@ -88,7 +90,8 @@ TEST(AnalyzeCli, DesignedGainsGiveTheirMultipleRootAsRightmostRoot) {
     std::snprintf(b, sizeof b, "%s=%.17g", k.c_str(), v.get<double>());
     gains += (gains.empty() ? "" : ",") + std::string(b);
   }
-  const auto r = runBalancelab("analyze roots --model 1.4.2 --delay 0.08 --count 8 --json --gains " + gains);
+  const auto r =
+      runBalancelab("analyze roots --model 1.4.2 --delay 0.08 --count 8 --json --gains " + gains);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["type"], "retarded");
@@ -98,7 +101,8 @@ TEST(AnalyzeCli, DesignedGainsGiveTheirMultipleRootAsRightmostRoot) {
   // A 5-fold root is split by rounding by about |s| eps^(1/5) ~ 3e-3 |s|: 1e-2 relative.
   EXPECT_NEAR(j["abscissa"].get<double>(), s, 1e-2 * std::abs(s));
   ASSERT_GE(j["roots"].size(), 5u);
-  for (const auto& root : j["roots"]) EXPECT_LT(root["residual"].get<double>(), 1e-8) << root.dump();
+  for (const auto& root : j["roots"])
+    EXPECT_LT(root["residual"].get<double>(), 1e-8) << root.dump();
 }
 
 // On the stick's D-curve (paper 001, P and D) the tip of the first branch (largest P within
@@ -106,11 +110,13 @@ TEST(AnalyzeCli, DesignedGainsGiveTheirMultipleRootAsRightmostRoot) {
 // rightmost root is i omega itself: real part zero to 1e-9, imaginary part omega.
 TEST(AnalyzeCli, RightmostRootOnTheDCurveIsOnTheImaginaryAxis) {
   const std::string path = tempPath("dcurves.csv");
-  const auto d = runBalancelab("analyze dcurves " + kStick + " --delay 0.05 --x P --y D --out " + path);
+  const auto d =
+      runBalancelab("analyze dcurves " + kStick + " --delay 0.05 --x P --y D --out " + path);
   ASSERT_EQ(d.exit_code, 0) << d.err;
   const Csv c = readCsv(path);
   std::remove(path.c_str());
-  ASSERT_EQ(c.header, (std::vector<std::string>{"branch", "zero_frequency", "omega_rad_s", "P", "D"}));
+  ASSERT_EQ(c.header,
+            (std::vector<std::string>{"branch", "zero_frequency", "omega_rad_s", "P", "D"}));
   std::size_t tip = 0;
   double tip_p = -1e300;
   for (std::size_t i = 0; i < c.rows.size(); ++i) {
@@ -127,8 +133,9 @@ TEST(AnalyzeCli, RightmostRootOnTheDCurveIsOnTheImaginaryAxis) {
   }
   ASSERT_GT(tip_p, kStickM * kG);
   const double omega = c.number(tip, "omega_rad_s");
-  const auto r = runBalancelab("analyze roots " + kStick + " --delay 0.05 --json --gains P=" + c.rows[tip][3] +
-                               ",D=" + c.rows[tip][4]);
+  const auto r =
+      runBalancelab("analyze roots " + kStick + " --delay 0.05 --json --gains P=" + c.rows[tip][3] +
+                    ",D=" + c.rows[tip][4]);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& first = j["roots"][0];
@@ -141,8 +148,9 @@ TEST(AnalyzeCli, RightmostRootOnTheDCurveIsOnTheImaginaryAxis) {
 // the CSV are those the JSON summary counts; the picture is a small PNG.
 TEST(AnalyzeCli, ChartCsvJsonAndPictureAgree) {
   const std::string csv = tempPath("chart.csv"), png = tempPath("chart.png");
-  const auto r = runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:0.75:1.75:21 --y D:0:0.2:11 --out " +
-                               csv + " --png " + png + " --json");
+  const auto r = runBalancelab("analyze chart " + kStick +
+                               " --delay 0.05 --x P:0.75:1.75:21 --y D:0:0.2:11 --out " + csv +
+                               " --png " + png + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["points"], 231);
@@ -191,7 +199,8 @@ TEST(AnalyzeCli, CriticalDelayOfTheStickIsTheClosedForm) {
 // tests/sim/analysis/sampled_map_test.cpp).
 TEST(AnalyzeCli, ExperimentalPointOfPaper003IsStable) {
   const auto r = runBalancelab(
-      "analyze roots --plant reaction-wheel --sampling 0.04 --delay 0.04 --gains pphi=79.3,dphi=12.96,dpsi=0.2 --json");
+      "analyze roots --plant reaction-wheel --sampling 0.04 --delay 0.04 --gains "
+      "pphi=79.3,dphi=12.96,dpsi=0.2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const double radius = j["spectral_radius"].get<double>();
@@ -199,8 +208,9 @@ TEST(AnalyzeCli, ExperimentalPointOfPaper003IsStable) {
   EXPECT_TRUE(j["stable"].get<bool>());
   EXPECT_EQ(j["multipliers_outside_unit_circle"], 0);
   EXPECT_LT(radius, 1.0);
-  EXPECT_DOUBLE_EQ(std::hypot(j["multipliers"][0]["re"].get<double>(), j["multipliers"][0]["im"].get<double>()),
-                   radius);
+  EXPECT_DOUBLE_EQ(
+      std::hypot(j["multipliers"][0]["re"].get<double>(), j["multipliers"][0]["im"].get<double>()),
+      radius);
 }
 
 // The sweep at the experimental point (with the quantization and saturation of paper 003
@@ -208,12 +218,16 @@ TEST(AnalyzeCli, ExperimentalPointOfPaper003IsStable) {
 TEST(AnalyzeCli, SweepClassifiesEveryPoint) {
   const std::string csv = tempPath("sweep.csv");
   const auto r = runBalancelab(
-      "analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:79.3:150:3 --y dphi:0:12.96:3 "
-      "--fixed dpsi=0.2 --quantum 0.000537 --saturation 0.0537 --duration 20 --out " + csv + " --json");
+      "analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:79.3:150:3 --y "
+      "dphi:0:12.96:3 "
+      "--fixed dpsi=0.2 --quantum 0.000537 --saturation 0.0537 --duration 20 --out " +
+      csv + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["points"], 9);
-  EXPECT_EQ(j["rest"].get<int>() + j["bounded"].get<int>() + j["transient"].get<int>() + j["falls"].get<int>(), 9);
+  EXPECT_EQ(j["rest"].get<int>() + j["bounded"].get<int>() + j["transient"].get<int>() +
+                j["falls"].get<int>(),
+            9);
   const Csv c = readCsv(csv);
   std::remove(csv.c_str());
   ASSERT_EQ(c.rows.size(), 9u);
@@ -230,9 +244,11 @@ TEST(AnalyzeCli, SweepClassifiesEveryPoint) {
   const std::string k = c.rows[at][c.column("class")];
   EXPECT_TRUE(k == "rest" || k == "bounded") << k;
   const auto roots = runBalancelab(
-      "analyze roots --plant reaction-wheel --sampling 0.04 --delay 0.04 --gains pphi=79.3,dphi=12.96,dpsi=0.2 --json");
+      "analyze roots --plant reaction-wheel --sampling 0.04 --delay 0.04 --gains "
+      "pphi=79.3,dphi=12.96,dpsi=0.2 --json");
   ASSERT_EQ(roots.exit_code, 0) << roots.err;
-  EXPECT_NEAR(c.number(at, "linear_radius"), nlohmann::json::parse(roots.out)["spectral_radius"].get<double>(), 1e-12);
+  EXPECT_NEAR(c.number(at, "linear_radius"),
+              nlohmann::json::parse(roots.out)["spectral_radius"].get<double>(), 1e-12);
 }
 
 // `simulate` integrates the nonlinear plant (RK4, 1 kHz) at an amplitude where sin phi = phi to
@@ -244,8 +260,9 @@ TEST(AnalyzeCli, SimulatedTrajectoryFollowsTheRightmostRoot) {
   constexpr double kTau = 0.05, kDt = 0.001;
   for (const char* gains : {"P=0.9,D=0.1", "P=1.02,D=0.1"}) {
     const std::string series = tempPath("series.csv");
-    const auto s = runBalancelab("simulate " + kStick + " --delay 0.05 --gains " + std::string(gains) +
-                                 " --init phi=1e-6 --duration 5 --out " + series);
+    const auto s =
+        runBalancelab("simulate " + kStick + " --delay 0.05 --gains " + std::string(gains) +
+                      " --init phi=1e-6 --duration 5 --out " + series);
     ASSERT_EQ(s.exit_code, 0) << s.err;
     const Csv c = readCsv(series);
     std::remove(series.c_str());
@@ -256,7 +273,8 @@ TEST(AnalyzeCli, SimulatedTrajectoryFollowsTheRightmostRoot) {
     const auto rightmost = [&](double tau) {
       char d[32];
       std::snprintf(d, sizeof d, "%.17g", tau);
-      const auto r = runBalancelab("analyze roots " + kStick + " --delay " + d + " --json --gains " + gains);
+      const auto r =
+          runBalancelab("analyze roots " + kStick + " --delay " + d + " --json --gains " + gains);
       EXPECT_EQ(r.exit_code, 0) << r.err;
       const auto j = nlohmann::json::parse(r.out);
       EXPECT_EQ(j["roots"][0]["im"].get<double>(), 0.0);
@@ -273,14 +291,16 @@ TEST(AnalyzeCli, SimulatedTrajectoryFollowsTheRightmostRoot) {
 // the documented fields, the closed-form critical delays (paper 001 eq. 5.1; n = 2 derived;
 // 1.4.2), the verdicts of the mechanics.
 TEST(AnalyzeCli, StabilizabilityTable) {
-  const auto r = runBalancelab("analyze stabilizability --quick --only 1.1.1,1.1.2,1.2.1,1.4.2,2.3.1,stick --json");
+  const auto r = runBalancelab(
+      "analyze stabilizability --quick --only 1.1.1,1.1.2,1.2.1,1.4.2,2.3.1,stick --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 7u);
   int stabilizable = 0;
   for (const auto& row : j) {
-    for (const char* k : {"model", "delay", "gains", "type", "stabilizable", "verdict", "method", "detail",
-                          "controllability_rank", "state_size", "paper", "agrees_with_paper"}) {
+    for (const char* k :
+         {"model", "delay", "gains", "type", "stabilizable", "verdict", "method", "detail",
+          "controllability_rank", "state_size", "paper", "agrees_with_paper"}) {
       EXPECT_TRUE(row.contains(k)) << k << " in " << row.dump();
     }
     stabilizable += row["stabilizable"].get<bool>();
@@ -293,7 +313,8 @@ TEST(AnalyzeCli, StabilizabilityTable) {
       EXPECT_NEAR(row["tau_crit"].get<double>(), std::sqrt(2 * kStickL / (9 * kG)), 1e-7);
     }
     if (model == "1.4.2") {
-      EXPECT_NEAR(row["tau_crit"].get<double>(), std::pow(24 * (2.0 / 3.0) / (kG * kG), 0.25), 1e-6);
+      EXPECT_NEAR(row["tau_crit"].get<double>(), std::pow(24 * (2.0 / 3.0) / (kG * kG), 0.25),
+                  1e-6);
     }
     if (model == "1.1.2") {
       EXPECT_EQ(row["tau_crit"], "inf");
@@ -305,47 +326,63 @@ TEST(AnalyzeCli, StabilizabilityTable) {
 }
 
 TEST(AnalyzeCli, RejectsAGainTheModelLacks) {
-  expectUsageError(runBalancelab("analyze roots --model 1.4.2 --delay 0.08 --gains Pphi=1"), "--gains");
-  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x Q:1:2:10 --y D:0:0.2:10"), "--x");
+  expectUsageError(runBalancelab("analyze roots --model 1.4.2 --delay 0.08 --gains Pphi=1"),
+                   "--gains");
+  expectUsageError(
+      runBalancelab("analyze chart " + kStick + " --delay 0.05 --x Q:1:2:10 --y D:0:0.2:10"),
+      "--x");
 }
 
 TEST(AnalyzeCli, RejectsAnEmptyRange) {
-  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:1:10 --y D:0:0.2:10"), "--x");
-  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:10 --y D:0.2:0:10"), "--y");
-  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:0 --y D:0:0.2:10"), "--x");
+  expectUsageError(
+      runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:1:10 --y D:0:0.2:10"),
+      "--x");
+  expectUsageError(
+      runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:10 --y D:0.2:0:10"),
+      "--y");
+  expectUsageError(
+      runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:0 --y D:0:0.2:10"), "--x");
 }
 
 TEST(AnalyzeCli, RejectsAGridTooLarge) {
-  expectUsageError(runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:3000 --y D:0:0.2:3000"),
-                   "grid too large");
-  expectUsageError(runBalancelab("analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:0:150:3000 "
-                                 "--y dphi:0:25:3000 --fixed dpsi=0.2"),
-                   "grid too large");
+  expectUsageError(
+      runBalancelab("analyze chart " + kStick + " --delay 0.05 --x P:1:2:3000 --y D:0:0.2:3000"),
+      "grid too large");
+  expectUsageError(
+      runBalancelab(
+          "analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:0:150:3000 "
+          "--y dphi:0:25:3000 --fixed dpsi=0.2"),
+      "grid too large");
 }
 
 // Models 2.1.2 and 2.2.2 of paper 000: the delay reaches the highest derivative. Advanced, or
 // neutral with the chain of roots at Re >= 0: no finite set of rightmost roots exists, and
 // asking for them is an error that says why.
 TEST(AnalyzeCli, RejectsRootsOfNeutralAndAdvancedLoops) {
-  const auto neutral = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=1");
+  const auto neutral =
+      runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=1");
   expectUsageError(neutral, "neutral");
   EXPECT_NE(neutral.err.find("Dphi"), std::string::npos) << neutral.err;
-  expectUsageError(runBalancelab("analyze roots --model 2.1.2 --delay 0.1 --gains Pphi=1,Dphi=1"), "advanced");
+  expectUsageError(runBalancelab("analyze roots --model 2.1.2 --delay 0.1 --gains Pphi=1,Dphi=1"),
+                   "advanced");
   // A smaller Dphi moves the chain left of the axis (|r_n / q_n| < 1): strongly stable
   // neutral, analysed, with the chain's asymptote in the output.
-  const auto strongly = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=0.3 --json");
+  const auto strongly = runBalancelab(
+      "analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=0.3 --json");
   ASSERT_EQ(strongly.exit_code, 0) << strongly.err;
   const auto sj = nlohmann::json::parse(strongly.out);
   EXPECT_EQ(sj["type"], "neutral");
   EXPECT_LT(sj["essential_spectrum_re"].get<double>(), 0.0);
   // Without the gain on the highest derivative the same model is retarded and analysed.
-  const auto retarded = runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1 --json");
+  const auto retarded =
+      runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1 --json");
   ASSERT_EQ(retarded.exit_code, 0) << retarded.err;
   EXPECT_EQ(nlohmann::json::parse(retarded.out)["type"], "retarded");
 }
 
 TEST(AnalyzeCli, EverySubcommandHasHelp) {
-  for (const char* sub : {"roots", "chart", "dcurves", "critical-delay", "stabilizability", "sweep", "design"}) {
+  for (const char* sub :
+       {"roots", "chart", "dcurves", "critical-delay", "stabilizability", "sweep", "design"}) {
     const auto r = runBalancelab(std::string("analyze ") + sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.out.find("--json"), std::string::npos) << sub;

@@ -3,8 +3,8 @@
 // database can be unusable (exit code 3, one line) or an argument wrong (exit code 2).
 
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,9 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-#include <nlohmann/json.hpp>
 
 #include "tests/app/run_command.h"
 #include "tests/data/csv_reader.h"

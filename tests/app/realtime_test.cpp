@@ -120,8 +120,8 @@ TEST(FrameStats, DroppedIsAnIntervalOverOneAndAHalfPeriods) {
   FrameStats s(0.010);
   std::int64_t t = 0;
   s.add(t, 1 * kMs);
-  for (std::int64_t interval : std::initializer_list<std::int64_t>{10 * kMs, 14'900'000, 15'100'000, 10 * kMs,
-                                                      30 * kMs}) {
+  for (std::int64_t interval :
+       std::initializer_list<std::int64_t>{10 * kMs, 14'900'000, 15'100'000, 10 * kMs, 30 * kMs}) {
     t += interval;
     s.add(t, 2 * kMs);
   }
@@ -142,7 +142,7 @@ TEST(InputLatency, OldestEventOfAFrameToItsPresentation) {
   l.presented(5 * kMs);  // no input yet
   EXPECT_EQ(l.samples(), 0);
   l.arrived(10 * kMs);
-  l.arrived(8 * kMs);   // stamped earlier, drained in the same frame (out of order)
+  l.arrived(8 * kMs);  // stamped earlier, drained in the same frame (out of order)
   l.arrived(12 * kMs);
   l.presented(20 * kMs);  // 20 - 8
   l.presented(36 * kMs);  // nothing new

@@ -28,9 +28,8 @@ inline std::string readFile(const std::string& path) {
 // `args` is appended to the binary's path as shell words (quote as needed).
 inline CommandResult runBalancelab(const std::string& args) {
   static int counter = 0;
-  const std::string err_path =
-      ::testing::TempDir() + "balancelab_stderr_" + std::to_string(::getpid()) + "_" +
-      std::to_string(counter++);
+  const std::string err_path = ::testing::TempDir() + "balancelab_stderr_" +
+                               std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const std::string cmd = std::string(BALANCELAB_BIN) + " " + args + " 2>" + err_path;
   CommandResult r;
   FILE* p = ::popen(cmd.c_str(), "r");

@@ -47,7 +47,8 @@ TEST(SimulateCli, SameSeedSameHash) {
 TEST(SimulateCli, ReportsAFall) {
   // The same gains at twice the delay are unstable (tests/sim/closed_loop_test.cpp).
   const auto r = runBalancelab(
-      "simulate --model 1.4.2 --delay 0.16 --gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983 "
+      "simulate --model 1.4.2 --delay 0.16 --gains "
+      "Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983 "
       "--init x=0.1 --duration 60 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -57,7 +58,8 @@ TEST(SimulateCli, ReportsAFall) {
 }
 
 TEST(SimulateCli, WritesTheTimeSeries) {
-  const std::string path = ::testing::TempDir() + "balancelab_series_" + std::to_string(::getpid()) + ".csv";
+  const std::string path =
+      ::testing::TempDir() + "balancelab_series_" + std::to_string(::getpid()) + ".csv";
   const auto r = runBalancelab(kBallTorqueNoDuration + " --duration 0.01 --out " + path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = testing::readFile(path);
@@ -90,30 +92,38 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"simulate --model 1.4.2 --delay 0.1 --gains Pphi=1",
                  "--gains: unknown gain 'Pphi' for this model; accepted: Px, Ppsi, Dx, Dpsi"},
         BadInput{"simulate --model 1.4.2 --delay -0.1 --gains Px=1", "--delay: must be >= 0 s"},
-        BadInput{"simulate --model 1.4.2 --delay 0.1 --gains Px=nan", "--gains: 'nan' is not a finite number"},
-        BadInput{"simulate --model 1.4.2 --delay x --gains Px=1", "--delay: 'x' is not a finite number"},
+        BadInput{"simulate --model 1.4.2 --delay 0.1 --gains Px=nan",
+                 "--gains: 'nan' is not a finite number"},
+        BadInput{"simulate --model 1.4.2 --delay x --gains Px=1",
+                 "--delay: 'x' is not a finite number"},
         BadInput{"simulate --model 1.4.2 --delay 0.1 --gains Px=1 --param m9=1",
                  "--param: unknown parameter 'm9' for plant ball-beam; accepted: m1, l1, m2"},
-        BadInput{"simulate --plant bicycle", "--plant: unknown plant 'bicycle'; accepted: ball-beam"},
+        BadInput{"simulate --plant bicycle",
+                 "--plant: unknown plant 'bicycle'; accepted: ball-beam"},
         BadInput{"simulate --plant stick-cart --actuation torque --gains P=1",
                  "--actuation: unknown actuation 'torque' for this plant; accepted: position, "
                  "velocity, acceleration, force"},
         BadInput{"simulate --model 1.4.1 --delay 0.1", "model 1.4.1 has no feedback delay"},
         BadInput{"simulate --plant stick-cart --gains P=1",
-                 "--actuation: required for stick-cart; accepted: position, velocity, acceleration, force"},
-        BadInput{"simulate --plant stick-cart --actuation force --delay 0.1 --kernel gamma:0 --gains P=1",
+                 "--actuation: required for stick-cart; accepted: position, velocity, "
+                 "acceleration, force"},
+        BadInput{"simulate --plant stick-cart --actuation force --delay 0.1 --kernel gamma:0 "
+                 "--gains P=1",
                  "--kernel: unknown kernel 'gamma:0'"},
-        BadInput{"simulate --plant stick-cart --actuation force --delay 0.1 --gains P=1 --sampling 0.0025",
+        BadInput{"simulate --plant stick-cart --actuation force --delay 0.1 --gains P=1 --sampling "
+                 "0.0025",
                  "sampling period = 0.002500 s is not a whole number of physics steps"},
-        BadInput{"simulate --plant stick-cart --actuation force --delay 0.1 --gains P=1 --init theta=1",
-                 "--init: unknown state variable 'theta' for plant stick-cart; accepted: x, phi, x_dot, phi_dot"}));
+        BadInput{
+            "simulate --plant stick-cart --actuation force --delay 0.1 --gains P=1 --init theta=1",
+            "--init: unknown state variable 'theta' for plant stick-cart; accepted: x, phi, x_dot, "
+            "phi_dot"}));
 
 TEST(SimulateCli, HelpListsEveryPlantActuationParameterAndGain) {
   const auto r = runBalancelab("simulate --help");
   ASSERT_EQ(r.exit_code, 0);
   for (const char* s : {"ball-beam", "pendulum-cart-beam", "stick-cart", "reaction-wheel", "angle",
-                        "torque", "force", "position", "m1=2 [kg]", "J_A=0.033 [kg m^2]", "Ppsi [N m/rad]",
-                        "pphi [1/s^2]", "not its mean"}) {
+                        "torque", "force", "position", "m1=2 [kg]", "J_A=0.033 [kg m^2]",
+                        "Ppsi [N m/rad]", "pphi [1/s^2]", "not its mean"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   }
 }

@@ -60,7 +60,11 @@ void BM_StickChart(benchmark::State& st) {
   }
   st.counters["points"] = static_cast<double>(st.range(0) * st.range(0));
 }
-BENCHMARK(BM_StickChart)->Args({50, 1})->Args({200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StickChart)
+    ->Args({50, 1})
+    ->Args({200, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_Fig8Sweep(benchmark::State& st) {
   static const auto wheel = makePlant(PlantKind::ReactionWheel);

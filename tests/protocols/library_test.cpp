@@ -106,7 +106,8 @@ TEST(ProtocolLibrary, TheEveryKeyExampleOfTheReadmeIsValid) {
   // Every trial key of the table appears in the example.
   for (const auto& k : trialKeys()) {
     const std::string path(k.path);
-    const std::string leaf = path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
+    const std::string leaf =
+        path.substr(path.rfind('.') == std::string::npos ? 0 : path.rfind('.') + 1);
     EXPECT_NE(example.find(leaf), std::string::npos) << path;
   }
 }

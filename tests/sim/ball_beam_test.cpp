@@ -76,8 +76,9 @@ TEST(BallBeam, FreePlantConservesEnergy) {
   State x0(4);
   x0 << 0.2, 0.05, 0.0, 0.1;
   EXPECT_LT(testing::relativeEnergyDrift(makePlant(PlantKind::BallBeam), x0, 2.0), 1e-9);
-  EXPECT_LT(testing::relativeEnergyDrift(makePlant(PlantKind::BallBeam, {{"rolling", 0.4}}), x0, 2.0),
-            1e-9);
+  EXPECT_LT(
+      testing::relativeEnergyDrift(makePlant(PlantKind::BallBeam, {{"rolling", 0.4}}), x0, 2.0),
+      1e-9);
 }
 
 // The free linear plant has characteristic equation m2 theta1 lambda^4 - m2^2 g^2 = 0:

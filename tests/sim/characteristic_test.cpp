@@ -21,7 +21,9 @@ using C = std::complex<double>;
 constexpr double g = 9.81;
 const double tau = 0.08;
 
-C E(C lambda) { return std::exp(-lambda * tau); }
+C E(C lambda) {
+  return std::exp(-lambda * tau);
+}
 
 // ours(lambda) / paper(lambda) is the same constant at every test point.
 void expectProportional(const Characteristic& ch, const Gains& gains,
@@ -43,8 +45,9 @@ TEST(Characteristic, Model112IsEquation3) {
   const auto p = makePlant(PlantKind::BallBeam);
   const double Px = 0.7, Dx = 0.3;
   const auto ch = characteristic(*p, Actuation::Position);
-  expectProportional(ch, gainsOf(*p, Actuation::Position, {{"Px", Px}, {"Dx", Dx}}),
-                     [&](C l) { return l * l + g * E(l) * (Dx * l + Px); }, 1.0);
+  expectProportional(
+      ch, gainsOf(*p, Actuation::Position, {{"Px", Px}, {"Dx", Dx}}),
+      [&](C l) { return l * l + g * E(l) * (Dx * l + Px); }, 1.0);
 }
 
 // Model 1.2.2: paper eq. 8 prints a second-order equation, but differentiating eq. 1 with
@@ -55,8 +58,9 @@ TEST(Characteristic, Model122IsThirdOrderNotEquation8AsPrinted) {
   const double Px = 0.7, Dx = 0.3;
   const auto ch = characteristic(*p, Actuation::Velocity);
   EXPECT_EQ(ch.P0.degree(), 3);
-  expectProportional(ch, gainsOf(*p, Actuation::Velocity, {{"Px", Px}, {"Dx", Dx}}),
-                     [&](C l) { return l * l * l + g * E(l) * (Dx * l + Px); }, 1.0);
+  expectProportional(
+      ch, gainsOf(*p, Actuation::Velocity, {{"Px", Px}, {"Dx", Dx}}),
+      [&](C l) { return l * l * l + g * E(l) * (Dx * l + Px); }, 1.0);
 }
 
 // Paper 000 eq. 13 (model 1.3.2): lambda^4 + g E (Dx lambda + Px).
@@ -64,8 +68,9 @@ TEST(Characteristic, Model132IsEquation13) {
   const auto p = makePlant(PlantKind::BallBeam);
   const double Px = 0.7, Dx = 0.3;
   const auto ch = characteristic(*p, Actuation::Acceleration);
-  expectProportional(ch, gainsOf(*p, Actuation::Acceleration, {{"Px", Px}, {"Dx", Dx}}),
-                     [&](C l) { return std::pow(l, 4) + g * E(l) * (Dx * l + Px); }, 1.0);
+  expectProportional(
+      ch, gainsOf(*p, Actuation::Acceleration, {{"Px", Px}, {"Dx", Dx}}),
+      [&](C l) { return std::pow(l, 4) + g * E(l) * (Dx * l + Px); }, 1.0);
 }
 
 // Model 1.4.2: the D-curves of paper 000 eq. 19-21 must be roots of our function at
@@ -75,9 +80,12 @@ TEST(Characteristic, Model142DCurvesOfEquations19To21AreRoots) {
   const auto ch = characteristic(*p, Actuation::Effort);
   const double m2 = 1.0, theta1 = 2.0 / 3.0, Ppsi = 12.0, Dpsi = 2.5;
   for (double w : {0.5, 1.3, 4.0, 9.7}) {
-    const double Px = std::cos(w * tau) / g * (theta1 * std::pow(w, 4) - m2 * g * g) - Ppsi * w * w / g;
-    const double Dx = std::sin(w * tau) / (g * w) * (theta1 * std::pow(w, 4) - m2 * g * g) - Dpsi * w * w / g;
-    const Gains k = gainsOf(*p, Actuation::Effort, {{"Px", Px}, {"Dx", Dx}, {"Ppsi", Ppsi}, {"Dpsi", Dpsi}});
+    const double Px =
+        std::cos(w * tau) / g * (theta1 * std::pow(w, 4) - m2 * g * g) - Ppsi * w * w / g;
+    const double Dx =
+        std::sin(w * tau) / (g * w) * (theta1 * std::pow(w, 4) - m2 * g * g) - Dpsi * w * w / g;
+    const Gains k =
+        gainsOf(*p, Actuation::Effort, {{"Px", Px}, {"Dx", Dx}, {"Ppsi", Ppsi}, {"Dpsi", Dpsi}});
     const C lam(0.0, w);
     EXPECT_NEAR(std::abs(ch(lam, k, E(lam))), 0.0, 1e-9 * (1 + std::pow(w, 4))) << "omega " << w;
   }
@@ -95,12 +103,14 @@ TEST(Characteristic, Model212IsEquation25) {
   const auto ch = characteristic(*p, Actuation::Position);
   const auto paper = [&](C l) {
     const C e = E(l);
-    return Dp * std::pow(l, 5) * e + (Pp * e + 1.0) * std::pow(l, 4) + (a + g) * Dx * std::pow(l, 3) * e +
-           ((a + g) * Px * e - b) * l * l - b * g * Dx * l * e - b * g * Px * e;
+    return Dp * std::pow(l, 5) * e + (Pp * e + 1.0) * std::pow(l, 4) +
+           (a + g) * Dx * std::pow(l, 3) * e + ((a + g) * Px * e - b) * l * l - b * g * Dx * l * e -
+           b * g * Px * e;
   };
   // Scale: det of the free block's mass matrix, (m2 + m3) J3 - c^2.
   const double c = m3 * l3 / 2, J3 = m3 * l3 * l3 / 3;
-  const Gains k = gainsOf(*p, Actuation::Position, {{"Px", Px}, {"Dx", Dx}, {"Pphi", Pp}, {"Dphi", Dp}});
+  const Gains k =
+      gainsOf(*p, Actuation::Position, {{"Px", Px}, {"Dx", Dx}, {"Pphi", Pp}, {"Dphi", Dp}});
   expectProportional(ch, k, paper, (m2 + m3) * J3 - c * c);
   EXPECT_EQ(ch.type(k), DelayType::Advanced);
 }
@@ -118,7 +128,8 @@ TEST(Characteristic, Model222IsEquation29) {
            ((a + g) * l * l - b * g) * (Px + l * Dx) * e;
   };
   const double c = m3 * l3 / 2, J3 = m3 * l3 * l3 / 3;
-  const Gains k = gainsOf(*p, Actuation::Velocity, {{"Px", Px}, {"Dx", Dx}, {"Pphi", Pp}, {"Dphi", Dp}});
+  const Gains k =
+      gainsOf(*p, Actuation::Velocity, {{"Px", Px}, {"Dx", Dx}, {"Pphi", Pp}, {"Dphi", Dp}});
   expectProportional(ch, k, paper, (m2 + m3) * J3 - c * c);
   EXPECT_EQ(ch.type(k), DelayType::Neutral);
 }
@@ -131,11 +142,9 @@ TEST(Characteristic, StickIsEquation3_5AfterEliminatingTheBase) {
   const auto ch = full.reduced({"P", "D"});
   EXPECT_EQ(ch.removed_zero_roots, 2);
   const Gains k = gainsOf(*p, Actuation::Effort, {{"P", P}, {"D", D}});
-  expectProportional(ch, k,
-                     [&](C lam) {
-                       return lam * lam - 6 * g / l + 6 / (m * l) * (D * lam + P) * E(lam);
-                     },
-                     m * m * l * l / 12);
+  expectProportional(
+      ch, k, [&](C lam) { return lam * lam - 6 * g / l + 6 / (m * l) * (D * lam + P) * E(lam); },
+      m * m * l * l / 12);
   EXPECT_EQ(ch.type(k), DelayType::Retarded);
 }
 
@@ -153,14 +162,16 @@ TEST(Characteristic, StickGammaKernelPolynomialCorrectsEquation3_9) {
   const Gains k = gainsOf(*p, Actuation::Effort, {{"P", P}, {"D", D}});
   // Our polynomial: (lambda + 2/t)^3 * Delta / (m^2 l^2 / 12), expanded numerically.
   const Polynomial cube = Polynomial{2 / t, 1.0} * Polynomial{2 / t, 1.0} * Polynomial{2 / t, 1.0};
-  const Polynomial ours = (ch.P0 * cube + ch.delayedPolynomial(k) * (8 / (t * t * t))) * (12 / (m * m * l * l));
+  const Polynomial ours =
+      (ch.P0 * cube + ch.delayedPolynomial(k) * (8 / (t * t * t))) * (12 / (m * m * l * l));
   const double want[6] = {48 / (m * l * t * t * t) * (P - m * g),
                           48 / (m * l * t * t * t) * (D - 1.5 * m * g * t),
                           8 / (t * t * t) - 36 * g / (l * t),
                           12 / (t * t) - 6 * g / l,
                           6 / t,
                           1.0};
-  for (int j = 0; j < 6; ++j) EXPECT_NEAR(ours[j], want[j], 1e-9 * std::abs(want[j])) << "lambda^" << j;
+  for (int j = 0; j < 6; ++j)
+    EXPECT_NEAR(ours[j], want[j], 1e-9 * std::abs(want[j])) << "lambda^" << j;
   const double printed_a2 = 12 * g / (l * t * t * t) * (2 * l / (3 * g) - t * t);
   EXPECT_GT(std::abs(ours[2] - printed_a2), 1e3);  // the paper's slip is not a rounding issue
   // The printed lambda^3 coefficient, 6g/(l tau^2) (2 l/g - tau^2), is right.
@@ -177,13 +188,13 @@ TEST(Characteristic, ReactionWheelIsEquation12) {
   const auto ch = characteristic(*p, Actuation::Effort).reduced({"Pphi", "Dphi", "Dpsi"});
   EXPECT_EQ(ch.removed_zero_roots, 1);
   const Gains gains = gainsOf(*p, Actuation::Effort, {{"pphi", pp}, {"dphi", dp}, {"dpsi", dpsi}});
-  expectProportional(ch, gains,
-                     [&](C l) {
-                       const C e = E(l);
-                       return a2 * dpsi * k * e + l * (pp * e - a2) + l * l * e * (dp - dpsi * k) +
-                              l * l * l;
-                     },
-                     rw.bodyInertia() * rw.parameters().J_d);
+  expectProportional(
+      ch, gains,
+      [&](C l) {
+        const C e = E(l);
+        return a2 * dpsi * k * e + l * (pp * e - a2) + l * l * e * (dp - dpsi * k) + l * l * l;
+      },
+      rw.bodyInertia() * rw.parameters().J_d);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ constexpr double g = 9.81;
 
 struct Outcome {
   bool fell;
-  double t;        // failure time or duration
+  double t;  // failure time or duration
   State final_state;
 };
 

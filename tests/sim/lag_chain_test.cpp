@@ -60,7 +60,8 @@ TEST(LagChain, RampIsDelayedByTheMean) {
       chain.step(u0, u1);
     }
     const double t = steps * dt;
-    EXPECT_NEAR(chain.output()[0], t - kernelMean(DelayKernel{DelayKernel::Kind::Gamma, n}, tau), 1e-10)
+    EXPECT_NEAR(chain.output()[0], t - kernelMean(DelayKernel{DelayKernel::Kind::Gamma, n}, tau),
+                1e-10)
         << "n " << n;
   }
 }

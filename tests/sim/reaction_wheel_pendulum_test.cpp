@@ -14,8 +14,7 @@
 namespace balance::sim {
 namespace {
 
-constexpr double g = 9.81, l = 0.3, L = 0.2015, J_A = 0.033, J_d = 0.0044546, m = 0.64,
-                 m_d = 0.23;
+constexpr double g = 9.81, l = 0.3, L = 0.2015, J_A = 0.033, J_d = 0.0044546, m = 0.64, m_d = 0.23;
 
 // Paper 003 eq. 1-2: (l^2 m_d + J_A) phidd - g (L m + l m_d) phi = -Q, J_d psidd = Q.
 TEST(ReactionWheelPendulum, LinearizationIsPaperEquations1And2) {
@@ -37,7 +36,8 @@ TEST(ReactionWheelPendulum, DerivedConstantsAreEquation5) {
 }
 
 TEST(ReactionWheelPendulum, LinearizationMatchesNumericJacobian) {
-  testing::expectLinearizationMatchesJacobian(ReactionWheelPendulum{ReactionWheelPendulum::Params{}});
+  testing::expectLinearizationMatchesJacobian(
+      ReactionWheelPendulum{ReactionWheelPendulum::Params{}});
 }
 
 TEST(ReactionWheelPendulum, FreePlantConservesEnergy) {
@@ -64,11 +64,13 @@ TEST(ReactionWheelPendulum, HangingPendulumHasTheAnalyticPeriod) {
 TEST(ReactionWheelPendulum, ScaledGainsAreEquations6And7) {
   const auto p = makePlant(PlantKind::ReactionWheel);
   const double inertia = l * l * m_d + J_A;
-  const Gains a = makeGains(*p, Actuation::Effort, {{"pphi", 79.3}, {"dphi", 12.96}, {"dpsi", 0.2}});
+  const Gains a =
+      makeGains(*p, Actuation::Effort, {{"pphi", 79.3}, {"dphi", 12.96}, {"dpsi", 0.2}});
   EXPECT_DOUBLE_EQ(a.P[0], 79.3 * inertia);
   EXPECT_DOUBLE_EQ(a.D[0], 12.96 * inertia);
   EXPECT_DOUBLE_EQ(a.D[1], 0.2 * inertia);
-  EXPECT_THROW(makeGains(*p, Actuation::Effort, {{"pphi", 1.0}, {"Pphi", 2.0}}), std::invalid_argument);
+  EXPECT_THROW(makeGains(*p, Actuation::Effort, {{"pphi", 1.0}, {"Pphi", 2.0}}),
+               std::invalid_argument);
 }
 
 }  // namespace

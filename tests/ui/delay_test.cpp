@@ -25,10 +25,10 @@ namespace balance::ui {
 namespace {
 
 constexpr int kW = 320, kH = 180;
-constexpr double kDt = 1e-3;         // s, physics step
-constexpr double kT0 = 0.300;        // s, input step time (a step boundary)
-constexpr double kGrid = kDt / 8;    // s, frame spacing around the expected crossing
-constexpr double kAngle = 0.2;       // rad, beam angle after the step (input gain)
+constexpr double kDt = 1e-3;       // s, physics step
+constexpr double kT0 = 0.300;      // s, input step time (a step boundary)
+constexpr double kGrid = kDt / 8;  // s, frame spacing around the expected crossing
+constexpr double kAngle = 0.2;     // rad, beam angle after the step (input gain)
 
 testing::Offscreen& offscreen() {
   static testing::Offscreen o(kW, kH);
@@ -115,9 +115,10 @@ TEST(VisualDelay, InputStepAppearsOnScreenExactlyTauLater) {
   for (double tau : {0.040, 0.0425, 0.1, 0.2137, 0.5}) {
     const Crossing c = measure(tau);
     ASSERT_FALSE(std::isnan(c.t)) << "tau = " << tau;
-    std::printf("tau = %.4f s: step shown at %.6f s, %.6f s after the undelayed display "
-                "(error %+.1f us)\n",
-                tau, c.t, c.t - ref.t, 1e6 * (c.t - ref.t - tau));
+    std::printf(
+        "tau = %.4f s: step shown at %.6f s, %.6f s after the undelayed display "
+        "(error %+.1f us)\n",
+        tau, c.t, c.t - ref.t, 1e6 * (c.t - ref.t - tau));
     EXPECT_NEAR(c.t - ref.t, tau, kDt) << "tau = " << tau;
     EXPECT_NEAR(c.t, kT0 + tau + 0.5 * kDt, kDt) << "tau = " << tau;
     EXPECT_LT(c.moved_early, 0.5) << "the step showed before t0 + tau (tau = " << tau << ")";

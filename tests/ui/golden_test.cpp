@@ -79,7 +79,10 @@ struct Case {
 };
 
 const Case kCases[] = {
-    {"ball_beam", sim::PlantKind::BallBeam, {0.4, 0.12}, {TargetZone{-0.2, 0.2}, "trial 4 of 20", ""}},
+    {"ball_beam",
+     sim::PlantKind::BallBeam,
+     {0.4, 0.12},
+     {TargetZone{-0.2, 0.2}, "trial 4 of 20", ""}},
     {"ball_beam_countdown", sim::PlantKind::BallBeam, {0.0, 0.0}, {std::nullopt, "get ready", "3"}},
     {"pendulum_cart_beam", sim::PlantKind::PendulumCartBeam, {-0.3, -0.08, 0.2}, {}},
     {"stick_cart", sim::PlantKind::StickCart, {0.15, 0.25}, {TargetZone{-0.1, 0.1}, "", ""}},

@@ -157,7 +157,7 @@ TEST(KeyboardInput, ArrowsHoldPlusMinusLevel) {
   EXPECT_DOUBLE_EQ(tl.valueAt(3 * kMs), -0.5);
   const std::size_t n = tl.size();
   k.handle(key(true, SDLK_LEFT, true), 4 * kMs, tl, ev);  // repeat: ignored
-  k.handle(key(true, SDLK_SPACE), 5 * kMs, tl, ev);      // not an input key
+  k.handle(key(true, SDLK_SPACE), 5 * kMs, tl, ev);       // not an input key
   EXPECT_EQ(tl.size(), n);
 }
 
@@ -172,8 +172,8 @@ TEST(EventClock, ADelayBetweenTheTwoReadsNeverMakesEventsEarly) {
   // larger steady - ticks, which the minimum ignores.
   const std::int64_t start = 7'000'000'000;  // SDL's tick 0 on the steady clock
   EventClock c;
-  c.calibrate(start + 10 * kMs + 200'000, 10);       // prompt reading, 0.2 ms into tick 10
-  c.calibrate(start + 20 * kMs + 3'000'000, 17);     // preempted for 3 ms after reading tick 17
+  c.calibrate(start + 10 * kMs + 200'000, 10);    // prompt reading, 0.2 ms into tick 10
+  c.calibrate(start + 20 * kMs + 3'000'000, 17);  // preempted for 3 ms after reading tick 17
   // An event stamped 20 ms happened before start + 21 ms.
   EXPECT_GE(c.toSteady(20), start + 21 * kMs);
   EXPECT_LE(c.toSteady(20), start + 22 * kMs + 200'000);

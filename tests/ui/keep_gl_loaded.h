@@ -9,9 +9,9 @@
 namespace balance::testing {
 
 inline void keepGlLibrariesLoaded() {
-  for (const char* lib : {"libGL.so.1", "libGLX.so.0", "libGLX_mesa.so.0", "libGLdispatch.so.0",
-                          "libgallium_dri.so", "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so",
-                          "libLLVM-15.so.1"}) {
+  for (const char* lib :
+       {"libGL.so.1", "libGLX.so.0", "libGLX_mesa.so.0", "libGLdispatch.so.0", "libgallium_dri.so",
+        "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", "libLLVM-15.so.1"}) {
     ::dlopen(lib, RTLD_NOW | RTLD_GLOBAL | RTLD_NODELETE);  // absent ones are skipped
   }
 }

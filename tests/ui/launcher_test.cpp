@@ -132,7 +132,8 @@ TEST(LauncherState, AProtocolWithErrorsListsEveryProblemWithItsLineAndStartStays
   s.fields().protocol.set("/nonexistent/p.toml");
   s.load();
   ASSERT_EQ(s.view().diagnostics.size(), 1u);
-  EXPECT_EQ(s.view().diagnostics[0].rfind("/nonexistent/p.toml: ", 0), 0u) << s.view().diagnostics[0];
+  EXPECT_EQ(s.view().diagnostics[0].rfind("/nonexistent/p.toml: ", 0), 0u)
+      << s.view().diagnostics[0];
   EXPECT_FALSE(s.view().can_start);
 }
 
@@ -276,9 +277,8 @@ TEST(LauncherState, ListsTheBundledProtocols) {
   LauncherState s(LauncherOptions{});
   const auto& lib = s.view().library;
   const auto has = [&](const std::string& name) {
-    return std::any_of(lib.begin(), lib.end(), [&](const std::string& p) {
-      return fs::path(p).filename() == name;
-    });
+    return std::any_of(lib.begin(), lib.end(),
+                       [&](const std::string& p) { return fs::path(p).filename() == name; });
   };
   for (const char* name : {"quickstart.toml", "seesaw-ball.toml", "stick-length.toml"}) {
     EXPECT_TRUE(has(name)) << name;
@@ -405,8 +405,9 @@ TEST_F(LauncherWindowTest, TypedAndClickedTheSessionRunsAsRunWouldRunIt) {
   EXPECT_EQ(out.seed, 5u);
 
   // The command line's session with the same values.
-  const auto r = testing::runBalancelab("run " + protocol + " --subject S01 --seed 5 --db " + cli_db +
-                                        " --window --unattended --size 640x360 --input model --quiet");
+  const auto r =
+      testing::runBalancelab("run " + protocol + " --subject S01 --seed 5 --db " + cli_db +
+                             " --window --unattended --size 640x360 --input model --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   data::TrialReader a(db), b(cli_db);
   ASSERT_EQ(a.sessions().size(), 1u);

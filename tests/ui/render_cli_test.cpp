@@ -30,7 +30,8 @@ std::string frame(const std::string& dir, int i) {
 
 // The ball on the see-saw with no control at all (every gain 0): its motion does not depend
 // on any delay, so a delayed rendering must be the undelayed one shifted in time.
-const std::string kFreeBall = "render --model 1.4.1 --init x=0.1 --duration 0.5 --fps 50 --size 320x180";
+const std::string kFreeBall =
+    "render --model 1.4.1 --init x=0.1 --duration 0.5 --fps 50 --size 320x180";
 
 TEST(RenderCli, WritesOneFramePerPeriodOfSimTimeWithAnIndex) {
   const std::string dir = tempDir("count");
@@ -92,14 +93,14 @@ TEST_P(RenderBadInput, OneLineErrorNamingTheArgumentExit2) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, RenderBadInput,
-    ::testing::Values(BadInput{"render --model 1.4.1 --size 1280", "--size"},
-                      BadInput{"render --model 1.4.1 --size 10x10", "--size"},
-                      BadInput{"render --model 1.4.1 --fps 0", "--fps"},
-                      BadInput{"render --model 1.4.1 --from 2 --to 1", "--to"},
-                      BadInput{"render --model 1.4.1 --target 0.2", "--target"},
-                      BadInput{"render --model 9.9.9", "--model"}));
+INSTANTIATE_TEST_SUITE_P(Cases, RenderBadInput,
+                         ::testing::Values(BadInput{"render --model 1.4.1 --size 1280", "--size"},
+                                           BadInput{"render --model 1.4.1 --size 10x10", "--size"},
+                                           BadInput{"render --model 1.4.1 --fps 0", "--fps"},
+                                           BadInput{"render --model 1.4.1 --from 2 --to 1", "--to"},
+                                           BadInput{"render --model 1.4.1 --target 0.2",
+                                                    "--target"},
+                                           BadInput{"render --model 9.9.9", "--model"}));
 
 TEST(RenderCli, OutIsRequired) {
   const auto r = runBalancelab("render --model 1.4.1");

@@ -19,7 +19,8 @@ using testing::runBalancelab;
 namespace fs = std::filesystem;
 
 std::string tempPath(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "render_db_" + name + "_" + std::to_string(::getpid());
+  const std::string d =
+      ::testing::TempDir() + "render_db_" + name + "_" + std::to_string(::getpid());
   fs::remove_all(d);
   for (const char* s : {"-wal", "-shm", ".lock"}) fs::remove(d + s);
   return d;
@@ -54,7 +55,8 @@ TEST(RenderDb, ALoggedTrialRendersAsTheSameTrialFromItsOptions) {
   const auto sim = runBalancelab("simulate " + kTrial + " --db " + db);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const std::string a = tempPath("from_db"), b = tempPath("from_options");
-  const auto ra = runBalancelab("render --db " + db + " --trial 1 --fps 30 --size 320x180 --json --out " + a);
+  const auto ra =
+      runBalancelab("render --db " + db + " --trial 1 --fps 30 --size 320x180 --json --out " + a);
   ASSERT_EQ(ra.exit_code, 0) << ra.err;
   const auto rb = runBalancelab("render " + kTrial + " --fps 30 --size 320x180 --json --out " + b);
   ASSERT_EQ(rb.exit_code, 0) << rb.err;
@@ -72,21 +74,24 @@ TEST(RenderDb, ALoggedTrialRendersAsTheSameTrialFromItsOptions) {
 TEST(RenderDb, FramesDrawnDuringAHeadlessSessionEqualTheRenderOfItsDatabase) {
   const std::string db = tempPath("script") + ".db";
   const std::string live = tempPath("live"), later = tempPath("later");
-  const std::string protocol = std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
+  const std::string protocol =
+      std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
   const std::string script = std::string(BALANCE_SOURCE_DIR) + "/data/scripts/sine-0.5hz.csv";
-  const auto run = runBalancelab("run " + protocol + " --subject S01 --seed 3 --quiet --json --db " +
-                                 db + " --input script:" + script + " --frames " + live +
-                                 " --frames-fps 10 --frames-size 320x180");
+  const auto run = runBalancelab(
+      "run " + protocol + " --subject S01 --seed 3 --quiet --json --db " + db +
+      " --input script:" + script + " --frames " + live + " --frames-fps 10 --frames-size 320x180");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["trials"].size(), 5u);
   // The second trial has an imposed delay (the first block is "no delay").
-  const auto r = runBalancelab("render --db " + db + " --trial 2 --fps 10 --size 320x180 --json --out " + later);
+  const auto r = runBalancelab("render --db " + db +
+                               " --trial 2 --fps 10 --size 320x180 --json --out " + later);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto jr = nlohmann::json::parse(r.out);
   EXPECT_GT(jr["visual_delay_s"].get<double>(), 0.0);
   const int n = jr["frames"].get<int>();
-  EXPECT_EQ(n, static_cast<int>(std::floor(j["trials"][1]["survival_s"].get<double>() * 10 + 1e-9)) + 1);
+  EXPECT_EQ(
+      n, static_cast<int>(std::floor(j["trials"][1]["survival_s"].get<double>() * 10 + 1e-9)) + 1);
   expectSameFrames(live + "/trial_0002", later, n);
 }
 
@@ -95,11 +100,14 @@ TEST(RenderDb, FramesDrawnDuringAHeadlessSessionEqualTheRenderOfItsDatabase) {
 // protocol text (the trials table keeps the block and condition).
 TEST(RenderDb, ALoggedTrialDrawsItsProtocolsTargetZone) {
   const std::string db = tempPath("zone") + ".db";
-  const std::string protocol = std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
-  const auto run = runBalancelab("run " + protocol + " --subject S02 --seed 5 --quiet --input model --db " + db);
+  const std::string protocol =
+      std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
+  const auto run =
+      runBalancelab("run " + protocol + " --subject S02 --seed 5 --quiet --input model --db " + db);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string own = tempPath("own"), given = tempPath("given"), none = tempPath("none");
-  const std::string common = "render --db " + db + " --trial 1 --fps 5 --size 320x180 --to 1 --json --out ";
+  const std::string common =
+      "render --db " + db + " --trial 1 --fps 5 --size 320x180 --to 1 --json --out ";
   const auto r_own = runBalancelab(common + own);
   ASSERT_EQ(r_own.exit_code, 0) << r_own.err;
   EXPECT_EQ(r_own.err.find("target zone"), std::string::npos) << r_own.err;
@@ -115,13 +123,15 @@ TEST(RenderDb, ALoggedTrialDrawsItsProtocolsTargetZone) {
   // The protocol's zone is the zone given by hand, pixel for pixel, and it is visible.
   expectSameFrames(own, given, n);
   for (int i = 0; i < n; ++i) {
-    EXPECT_FALSE(ui::readPng(frame(own, i)).rgba == ui::readPng(frame(none, i)).rgba) << "frame " << i;
+    EXPECT_FALSE(ui::readPng(frame(own, i)).rgba == ui::readPng(frame(none, i)).rgba)
+        << "frame " << i;
   }
   // A trial without a protocol (simulate) has no zone, and says nothing about it.
   const std::string sim_db = tempPath("zone_sim") + ".db";
   ASSERT_EQ(runBalancelab("simulate " + kTrial + " --db " + sim_db).exit_code, 0);
-  const auto r_sim = runBalancelab("render --db " + sim_db + " --trial 1 --fps 5 --size 320x180 --json --out " +
-                                   tempPath("sim_out"));
+  const auto r_sim =
+      runBalancelab("render --db " + sim_db + " --trial 1 --fps 5 --size 320x180 --json --out " +
+                    tempPath("sim_out"));
   ASSERT_EQ(r_sim.exit_code, 0) << r_sim.err;
   EXPECT_TRUE(nlohmann::json::parse(r_sim.out)["target"].is_null());
   EXPECT_EQ(r_sim.err.find("target zone"), std::string::npos) << r_sim.err;
@@ -136,10 +146,12 @@ TEST(RenderDb, BadArgumentsSayWhatToFix) {
   const auto missing = runBalancelab("render --db " + db + " --trial 9 --out " + tempPath("y"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("no trial 9"), std::string::npos) << missing.err;
-  const auto zone = runBalancelab("render --db " + db + " --trial 1 --target 0.1 --out " + tempPath("w"));
+  const auto zone =
+      runBalancelab("render --db " + db + " --trial 1 --target 0.1 --out " + tempPath("w"));
   EXPECT_EQ(zone.exit_code, 2);
   EXPECT_NE(zone.err.find("LO,HI"), std::string::npos) << zone.err;
-  const auto both = runBalancelab("render --db " + db + " --trial 1 --model 1.4.2 --out " + tempPath("z"));
+  const auto both =
+      runBalancelab("render --db " + db + " --trial 1 --model 1.4.2 --out " + tempPath("z"));
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.err.find("from the database"), std::string::npos) << both.err;
 }

@@ -23,7 +23,8 @@ using testing::runBalancelab;
 namespace fs = std::filesystem;
 
 std::string temp(const std::string& name) {
-  const std::string p = ::testing::TempDir() + "run_window_" + name + "_" + std::to_string(::getpid());
+  const std::string p =
+      ::testing::TempDir() + "run_window_" + name + "_" + std::to_string(::getpid());
   fs::remove_all(p);
   for (const char* s : {"-wal", "-shm", ".lock"}) fs::remove(p + s);
   return p;
@@ -63,8 +64,8 @@ class RunWindowBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(RunWindowBadInput, OneLineErrorNamingTheArgumentExit2NoDatabase) {
   const std::string db = temp("bad") + ".db";
-  const auto r = runBalancelab("run " + shortProtocol() + " --subject S01 --db " + db + " " +
-                               GetParam().args);
+  const auto r =
+      runBalancelab("run " + shortProtocol() + " --subject S01 --db " + db + " " + GetParam().args);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -102,9 +103,9 @@ TEST(RunWindowCli, ScriptedSessionRunsUnattendedInTheWindowUnderXvfb) {
   testing::XvfbServer xvfb;
   const std::string db = temp("ok") + ".db", shot = temp("shot") + ".png";
   const std::string script = std::string(BALANCE_SOURCE_DIR) + "/data/scripts/sine-0.5hz.csv";
-  const auto r = runBalancelab("run " + shortProtocol() + " --subject S01 --seed 4 --quiet --json --db " +
-                               db + " --window --unattended --size 640x360 --input script:" + script +
-                               " --screenshot " + shot);
+  const auto r = runBalancelab(
+      "run " + shortProtocol() + " --subject S01 --seed 4 --quiet --json --db " + db +
+      " --window --unattended --size 640x360 --input script:" + script + " --screenshot " + shot);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "completed");

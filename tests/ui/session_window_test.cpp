@@ -190,7 +190,8 @@ class SessionWindowTest : public ::testing::Test {
     o.window.width = 1280;  // the default size: the console's panels leave the scene free
     o.window.height = 720;
     o.unattended = unattended;
-    return std::make_unique<SessionWindow>(protocol(), info(), sink, protocols::SessionOptions{}, o);
+    return std::make_unique<SessionWindow>(protocol(), info(), sink, protocols::SessionOptions{},
+                                           o);
   }
 
   // Frames until `done` (at most `limit` frames); false if it never was.
@@ -303,7 +304,8 @@ TEST_F(SessionWindowTest, VirtualJoystickPlaysAShortSessionIntoTheDatabase) {
   }
   const auto events = reader.events(sessions[0].id);
   const auto count = [&](const std::string& kind) {
-    return std::count_if(events.begin(), events.end(), [&](const auto& e) { return e.kind == kind; });
+    return std::count_if(events.begin(), events.end(),
+                         [&](const auto& e) { return e.kind == kind; });
   };
   EXPECT_EQ(count("start"), 3);
   EXPECT_EQ(count("frame_pacing"), 1);
@@ -353,7 +355,7 @@ TEST_F(SessionWindowTest, LatencyCheckPatchAndTheSessionsSoftwareLatencyEstimate
     flips = win->latencyCheck()->latenciesMs().size();
     samples = win->inputLatency().samples();
     for (float ms : win->inputLatency().latenciesMs()) {
-      EXPECT_GE(ms, 0.0f);    // presented after the event
+      EXPECT_GE(ms, 0.0f);     // presented after the event
       EXPECT_LT(ms, 1000.0f);  // and in the frame that drained it
     }
     store->flush();
@@ -389,7 +391,8 @@ TEST_F(SessionWindowTest, TheConsoleInItsOwnWindowLeavesTheSubjectsViewAlone) {
   const auto store = data::openTrialStore(db_);
   auto win = open(*store, false, std::nullopt, true);
   ASSERT_NE(win->consoleWindow(), nullptr);
-  EXPECT_NE(SDL_GetWindowID(win->consoleWindow()->handle()), SDL_GetWindowID(win->window().handle()));
+  EXPECT_NE(SDL_GetWindowID(win->consoleWindow()->handle()),
+            SDL_GetWindowID(win->window().handle()));
   for (int i = 0; i < 5; ++i) win->frame();
   ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Instructions);
   const auto start = win->console()->controlRect("start");
@@ -409,7 +412,8 @@ TEST_F(SessionWindowTest, TheConsoleInItsOwnWindowLeavesTheSubjectsViewAlone) {
   click(*win, "start");  // "Continue", in the console's window
   ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Trial);
   click(*win, "start");  // the trial
-  ASSERT_TRUE(until(*win, [&] { return running(*win) && win->session().simulation()->time() > 0.3; }));
+  ASSERT_TRUE(
+      until(*win, [&] { return running(*win) && win->session().simulation()->time() > 0.3; }));
   win->frame();
   const XShot shot = grab(win->window().handle());
   const auto* item = win->lastDrawList().find("ball");
@@ -456,7 +460,8 @@ TEST_F(SessionWindowTest, InjectedClicksStartAbortPauseAndEndTheSession) {
     click(*win, "pause");
     EXPECT_TRUE(win->session().pausePending() ||
                 win->session().phase() == protocols::SessionPhase::Paused);
-    ASSERT_TRUE(until(*win, [&] { return win->session().phase() == protocols::SessionPhase::Paused; }));
+    ASSERT_TRUE(
+        until(*win, [&] { return win->session().phase() == protocols::SessionPhase::Paused; }));
     for (int i = 0; i < 30; ++i) win->frame();
     EXPECT_EQ(win->session().phase(), protocols::SessionPhase::Paused);
     click(*win, "abort_session");
@@ -511,9 +516,8 @@ TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing
     const auto store = data::openTrialStore(db_);
     auto win = open(*store, true);
     setAxis(8000);
-    ASSERT_TRUE(until(*win, [&] {
-      return running(*win) && win->session().simulation()->time() > 0.4;
-    }));
+    ASSERT_TRUE(
+        until(*win, [&] { return running(*win) && win->session().simulation()->time() > 0.4; }));
     detach();
     win->frame();
     win->frame();
@@ -529,7 +533,8 @@ TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing
     EXPECT_TRUE(win->held());
     attach();
     setAxis(-6000);
-    ASSERT_TRUE(until(*win, [&] { return win->deviceBack(); }, 20));
+    ASSERT_TRUE(until(
+        *win, [&] { return win->deviceBack(); }, 20));
     for (int i = 0; i < 5; ++i) win->frame();
     EXPECT_EQ(win->session().simulation()->stepIndex(), frozen) << "resumed without Resume";
     click(*win, "start");  // "Resume"
@@ -551,8 +556,9 @@ TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing
   EXPECT_EQ(*lost->trial_id, trials[0].id);
   EXPECT_NEAR(lost->t, frozen * kDt, 1e-9);  // at the sim time the trial stopped
   for (const char* kind : {"device_back", "device_resume"}) {
-    EXPECT_TRUE(std::any_of(events.begin(), events.end(), [&](const auto& e) { return e.kind == kind; }))
-        << kind;
+    EXPECT_TRUE(std::any_of(events.begin(), events.end(), [&](const auto& e) {
+      return e.kind == kind;
+    })) << kind;
   }
   // Nothing lost: the interrupted trial has every step, before and after the hold, in order,
   // and ran to its end; the input after the hold is the replugged stick's.

@@ -200,7 +200,9 @@ TEST_F(VirtualJoystickWindow, ScriptedAxisDrivesTheTrialWithTheLatestEventRule) 
   for (std::size_t k = 1; k < samples.size(); ++k) {
     if (samples[k].input == samples[k - 1].input) continue;
     while (seg + 1 < moved_at.size() &&
-           std::abs(samples[k].input - std::min(1.0, script[seg + 1] / (script[seg + 1] < 0 ? 32768.0 : 32767.0))) > 1e-12) {
+           std::abs(samples[k].input -
+                    std::min(1.0, script[seg + 1] / (script[seg + 1] < 0 ? 32768.0 : 32767.0))) >
+               1e-12) {
       ++seg;
     }
     ++seg;

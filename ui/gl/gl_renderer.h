@@ -5,8 +5,9 @@
 // Anti-aliasing: geometric, by the tessellation's one-pixel alpha fringe (ui/tessellate.h);
 // text is anti-aliased by the font rasterizer. Multisampling can be added on top
 // (msaa_samples > 1: drawn into a multisampled framebuffer resolved by glBlitFramebuffer),
-// but costs ~20x the render time on llvmpipe, so it is off by default. Blending keeps the destination's alpha at 1
-// over the opaque background (the ImGui OpenGL2 trap of TOOLCHAIN.md does not arise).
+// but costs ~20x the render time on llvmpipe, so it is off by default. Blending keeps the
+// destination's alpha at 1 over the opaque background (the ImGui OpenGL2 trap of TOOLCHAIN.md does
+// not arise).
 
 #include <cstdint>
 #include <memory>

@@ -13,10 +13,10 @@
 namespace balance::ui {
 
 struct AxisCalibration {
-  double centre = 0.0;               // raw units, the reading at rest
-  double negative_range = 32768.0;   // raw units from centre to full deflection below it
-  double positive_range = 32767.0;   // raw units from centre to full deflection above it
-  double dead_zone = 0.0;            // 1, fraction of the range read as 0
+  double centre = 0.0;              // raw units, the reading at rest
+  double negative_range = 32768.0;  // raw units from centre to full deflection below it
+  double positive_range = 32767.0;  // raw units from centre to full deflection above it
+  double dead_zone = 0.0;           // 1, fraction of the range read as 0
   bool invert = false;
 
   double normalize(double raw) const;

@@ -35,7 +35,7 @@ class EventClock {
   std::array<std::int64_t, kWindow> offsets_{};
   int count_ = 0;
   int next_ = 0;
-  std::int64_t offset_ = 0;      // ns, steady - ticks, smallest in the window
+  std::int64_t offset_ = 0;       // ns, steady - ticks, smallest in the window
   std::uint64_t last_ticks_ = 0;  // ms, for unwrapping 32-bit stamps
 };
 

@@ -36,7 +36,8 @@ PumpResult EventPump::drain(InputDevice* device, InputTimeline& timeline,
   SDL_PumpEvents();
   batch_.clear();
   SDL_Event e;
-  while (SDL_PeepEvents(&e, 1, SDL_GETEVENT, SDL_FIRSTEVENT, SDL_LASTEVENT) > 0) batch_.push_back(e);
+  while (SDL_PeepEvents(&e, 1, SDL_GETEVENT, SDL_FIRSTEVENT, SDL_LASTEVENT) > 0)
+    batch_.push_back(e);
   const std::int64_t drained = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                    std::chrono::steady_clock::now().time_since_epoch())
                                    .count();

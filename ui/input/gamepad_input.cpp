@@ -19,7 +19,9 @@ GamepadInput::~GamepadInput() {
   if (pad_ != nullptr) SDL_GameControllerClose(pad_);
 }
 
-int GamepadInput::raw() const { return pad_ ? SDL_GameControllerGetAxis(pad_, axis_) : 0; }
+int GamepadInput::raw() const {
+  return pad_ ? SDL_GameControllerGetAxis(pad_, axis_) : 0;
+}
 
 bool GamepadInput::tryOpen(int device_index, std::int64_t t_ns, InputTimeline& out,
                            std::vector<DeviceEvent>& events) {

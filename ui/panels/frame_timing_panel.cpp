@@ -22,7 +22,8 @@ void drawFrameTimingPanel(const TimingView& t, float top) {
   if (!t.recent_intervals_ms.empty()) {
     ImGui::PlotLines("##intervals", t.recent_intervals_ms.data(),
                      static_cast<int>(t.recent_intervals_ms.size()), 0, "intervals (ms)", 0.0f,
-                     static_cast<float>(3.0 * t.period_ms), ImVec2(std::max(60.0f, ImGui::GetContentRegionAvail().x), 60));
+                     static_cast<float>(3.0 * t.period_ms),
+                     ImVec2(std::max(60.0f, ImGui::GetContentRegionAvail().x), 60));
   }
   ImGui::End();
 }

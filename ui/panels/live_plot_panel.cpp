@@ -27,7 +27,8 @@ void drawLivePlotPanel(const LiveSeries& s) {
     }
     const float pad = std::max(1e-6f, 0.1f * (hi - lo));
     char label[96];
-    std::snprintf(label, sizeof label, "%s %+.4f", s.name(c).c_str(), pts.empty() ? 0.f : pts.back());
+    std::snprintf(label, sizeof label, "%s %+.4f", s.name(c).c_str(),
+                  pts.empty() ? 0.f : pts.back());
     ImGui::PlotLines(("##" + s.name(c)).c_str(), pts.data(), static_cast<int>(pts.size()), 0, label,
                      lo - pad, hi + pad, ImVec2(width, 40));
   }

@@ -10,8 +10,7 @@ namespace balance::ui {
 
 namespace {
 
-
-constexpr float kListHeight = 120.0f;   // px: about six trial rows, then it scrolls
+constexpr float kListHeight = 120.0f;  // px: about six trial rows, then it scrolls
 
 void recordRect(ControlRects& rects, const char* id) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -36,8 +35,7 @@ void drawSessionPanel(const SessionView& s, ConsoleActions& actions, ControlRect
   ImGui::Begin("Session");
   ImGui::Text("%s", s.study.c_str());
   ImGui::TextDisabled("%s", s.protocol.c_str());
-  ImGui::Text("subject %s   seed %llu", s.subject.c_str(),
-              static_cast<unsigned long long>(s.seed));
+  ImGui::Text("subject %s   seed %llu", s.subject.c_str(), static_cast<unsigned long long>(s.seed));
   ImGui::Text("%s", s.phase.c_str());
   ImGui::TextWrapped("%s", s.status.c_str());
 
@@ -50,7 +48,8 @@ void drawSessionPanel(const SessionView& s, ConsoleActions& actions, ControlRect
     actions.pause = true;
   }
   ImGui::SameLine();
-  if (button("Abort trial", "abort_trial", s.can_abort_trial, 90, rects)) actions.abort_trial = true;
+  if (button("Abort trial", "abort_trial", s.can_abort_trial, 90, rects))
+    actions.abort_trial = true;
   ImGui::SameLine();
   if (button("Abort session", "abort_session", s.can_abort_session, 100, rects)) {
     actions.abort_session = true;
@@ -58,7 +57,8 @@ void drawSessionPanel(const SessionView& s, ConsoleActions& actions, ControlRect
 
   ImGui::Separator();
   ImGui::BeginChild("trials", ImVec2(0, kListHeight), true);
-  if (ImGui::BeginTable("trial_list", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+  if (ImGui::BeginTable("trial_list", 4,
+                        ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("#");
     ImGui::TableSetupColumn("condition");
     ImGui::TableSetupColumn("outcome");
@@ -78,7 +78,8 @@ void drawSessionPanel(const SessionView& s, ConsoleActions& actions, ControlRect
       ImGui::TableNextColumn();
       ImGui::Text("%.2f", r.survival_s);
     }
-    if (!s.trials.empty() && ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);
+    if (!s.trials.empty() && ImGui::GetScrollY() >= ImGui::GetScrollMaxY())
+      ImGui::SetScrollHereY(1.0f);
     ImGui::EndTable();
   }
   ImGui::EndChild();

@@ -27,8 +27,8 @@ void reason(const std::string& text) {
 }
 
 // A labelled text field; true when edited this frame.
-bool field(const char* label, const std::string& id, TextField& f, float width,
-           ControlRects& rects, const char* hint = "") {
+bool field(const char* label, const std::string& id, TextField& f, float width, ControlRects& rects,
+           const char* hint = "") {
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted(label);
   ImGui::SameLine(kLabelWidth + ImGui::GetStyle().WindowPadding.x);
@@ -52,7 +52,8 @@ void drawSetupPanel(const SetupView& v, SetupFields& f, SetupActions& actions,
   const float wide = ImGui::GetContentRegionAvail().x - kLabelWidth - 90;
 
   // Protocol: a path, or one of the bundled protocols.
-  if (field("Protocol", "protocol_field", f.protocol, wide, rects, "path of a protocol file (.toml)")) {
+  if (field("Protocol", "protocol_field", f.protocol, wide, rects,
+            "path of a protocol file (.toml)")) {
     actions.edited = true;
   }
   ImGui::SameLine();

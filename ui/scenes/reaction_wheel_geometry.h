@@ -14,8 +14,8 @@ struct ReactionWheelGeometry {
   double body_width;    // m
   double stand_height;  // m
 
-  Vec2 axle(double phi) const;               // m
-  Vec2 marker(double phi, double psi) const; // m, the rim marker's centre
+  Vec2 axle(double phi) const;                // m
+  Vec2 marker(double phi, double psi) const;  // m, the rim marker's centre
 };
 
 }  // namespace balance::ui

@@ -28,7 +28,9 @@ ReactionWheelGeometry::ReactionWheelGeometry(double l_, double J_d, double m_d)
       body_width(0.06 * l_),
       stand_height(0.25 * l_) {}
 
-Vec2 ReactionWheelGeometry::axle(double phi) const { return scale(up(phi), l); }
+Vec2 ReactionWheelGeometry::axle(double phi) const {
+  return scale(up(phi), l);
+}
 
 Vec2 ReactionWheelGeometry::marker(double phi, double psi) const {
   return add(axle(phi), scale(up(psi), 0.8 * wheel_radius));
@@ -51,8 +53,11 @@ class ReactionWheelScene final : public PlantScene {
     const double phi = s[0], psi = s[1];
     const double reach = g_.l + g_.wheel_radius;
     out.add("ground", Space::World,
-            Segment{{-reach, -g_.stand_height}, {reach, -g_.stand_height}, 0.02 * g_.l,
-                    palette::kGround, false});
+            Segment{{-reach, -g_.stand_height},
+                    {reach, -g_.stand_height},
+                    0.02 * g_.l,
+                    palette::kGround,
+                    false});
     out.add("stand", Space::World,
             Polygon{{{0, 0}, {-0.15 * g_.l, -g_.stand_height}, {0.15 * g_.l, -g_.stand_height}},
                     palette::kPivot});

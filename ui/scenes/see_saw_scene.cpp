@@ -30,8 +30,8 @@ SeeSawGeometry::SeeSawGeometry(double l1_, double psi_max)
       cart_width(0.10 * l1_),
       cart_height(0.05 * l1_),
       // The support is tall enough that the beam's end clears the ground at the stop.
-      support_height(0.5 * l1_ * std::sin(std::min(psi_max, std::numbers::pi / 3)) +
-                     0.03 * l1_ + 0.02 * l1_),
+      support_height(0.5 * l1_ * std::sin(std::min(psi_max, std::numbers::pi / 3)) + 0.03 * l1_ +
+                     0.02 * l1_),
       psi_limit(std::min(psi_max, std::numbers::pi / 3)) {}
 
 Vec2 SeeSawGeometry::onTop(double x, double psi, double height) const {
@@ -43,8 +43,11 @@ void SeeSawGeometry::drawBeam(double psi, const std::optional<TargetZone>& targe
   const Vec2 o{0, 0};
   // Ground and the triangular support under the pivot.
   out.add("ground", Space::World,
-          Segment{{-0.6 * l1, -support_height}, {0.6 * l1, -support_height}, 0.01 * l1,
-                  palette::kGround, false});
+          Segment{{-0.6 * l1, -support_height},
+                  {0.6 * l1, -support_height},
+                  0.01 * l1,
+                  palette::kGround,
+                  false});
   out.add("support", Space::World,
           Polygon{{{0, 0}, {-0.08 * l1, -support_height}, {0.08 * l1, -support_height}},
                   palette::kPivot});
@@ -102,8 +105,8 @@ class PendulumCartBeamScene final : public PlantScene {
     const double x = s[0], psi = s[1], phi = s[2];
     g_.drawBeam(psi, target, out);
     out.add("cart", Space::World,
-            rect(g_.onTop(x, psi, 0), dir(psi), up(psi), -0.5 * g_.cart_width,
-                 0.5 * g_.cart_width, 0, g_.cart_height, palette::kCart));
+            rect(g_.onTop(x, psi, 0), dir(psi), up(psi), -0.5 * g_.cart_width, 0.5 * g_.cart_width,
+                 0, g_.cart_height, palette::kCart));
     const Vec2 pin = g_.onTop(x, psi, g_.cart_height);
     const Vec2 tip = add(pin, scale(up(psi + phi), l3_));
     out.add("pendulum", Space::World,

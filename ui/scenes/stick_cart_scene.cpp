@@ -40,16 +40,19 @@ class StickCartScene final : public PlantScene {
     const double x = s[0], phi = s[1];
     const double track_y = -g_.cart_height;
     out.add("track", Space::World,
-            Segment{{-g_.half_span, track_y}, {g_.half_span, track_y}, 0.02 * g_.l,
-                    palette::kGround, false});
+            Segment{{-g_.half_span, track_y},
+                    {g_.half_span, track_y},
+                    0.02 * g_.l,
+                    palette::kGround,
+                    false});
     if (target) {
       out.add("target", Space::World,
               rect({0, track_y}, {1, 0}, {0, 1}, target->lo, target->hi, 0, 0.6 * g_.cart_height,
                    palette::kTarget));
     }
     out.add("base", Space::World,
-            rect({x, 0}, {1, 0}, {0, 1}, -0.5 * g_.cart_width, 0.5 * g_.cart_width,
-                 -g_.cart_height, 0, palette::kCart));
+            rect({x, 0}, {1, 0}, {0, 1}, -0.5 * g_.cart_width, 0.5 * g_.cart_width, -g_.cart_height,
+                 0, palette::kCart));
     const Vec2 tip{x + g_.l * std::sin(phi), g_.l * std::cos(phi)};
     out.add("stick", Space::World, Segment{{x, 0}, tip, g_.stick_width, palette::kRod, true});
   }

@@ -61,8 +61,8 @@ TEST(ArgumentCount, FirstOrderDelayEquationCrossings) {
 // the small-delay limit; with |d| >= 1, infinitely many.
 TEST(ArgumentCount, NeutralStronglyStableAndNot) {
   QuasiPolynomial f;
-  f.Q = Polynomial{1.0, 1.0};   // lambda + 1
-  f.R = Polynomial{0.0, 0.3};   // 0.3 lambda e^(-lambda h)
+  f.Q = Polynomial{1.0, 1.0};  // lambda + 1
+  f.R = Polynomial{0.0, 0.3};  // 0.3 lambda e^(-lambda h)
   f.h = 0.2;
   EXPECT_EQ(countRootsRightOf(f).right, 0);
   f.Q = Polynomial{-1.0, 1.0};  // lambda - 1: one real positive root stays

@@ -39,7 +39,8 @@ CriticalDelaySpec spec(DelayKernel kernel = {}) {
 // Paper 001 eq. 5.1: the engine maximizes stability over (P, D) for each tau and bisects.
 TEST(CriticalDelay, StickDiscreteDelayIsEquation5_1) {
   const double l = 0.3;
-  const CriticalDelay c = criticalDelay(reducedFor(PlantKind::StickCart, Actuation::Effort, {"P", "D"}), spec());
+  const CriticalDelay c =
+      criticalDelay(reducedFor(PlantKind::StickCart, Actuation::Effort, {"P", "D"}), spec());
   ASSERT_EQ(c.verdict, DelayVerdict::Critical);
   EXPECT_EQ(c.method, "maximal multiplicity");
   EXPECT_NEAR(c.tau_crit, std::sqrt(l / (3 * g)), 1e-6 * std::sqrt(l / (3 * g)));
@@ -93,8 +94,9 @@ TEST(CriticalDelay, BallTorqueModel142) {
   EXPECT_NEAR(want, 0.6386, 1e-4);
   EXPECT_TRUE(c.below.dominant);
   EXPECT_EQ(c.below.unstable, 0);
-  const CriticalDelay half = criticalDelay(
-      reducedFor(PlantKind::BallBeam, Actuation::Effort, {"Px", "Dx", "Ppsi", "Dpsi"}, {{"l1", 0.5}}), spec());
+  const CriticalDelay half = criticalDelay(reducedFor(PlantKind::BallBeam, Actuation::Effort,
+                                                      {"Px", "Dx", "Ppsi", "Dpsi"}, {{"l1", 0.5}}),
+                                           spec());
   EXPECT_NEAR(half.tau_crit, 0.3193, 1e-4);
 }
 
@@ -104,8 +106,8 @@ TEST(CriticalDelay, BallTorqueModel142) {
 TEST(CriticalDelay, ReactionWheelAnalogue) {
   const auto p = makePlant(PlantKind::ReactionWheel);
   const double alpha = std::sqrt(static_cast<const ReactionWheelPendulum&>(*p).alpha2());
-  const CriticalDelay c =
-      criticalDelay(characteristic(*p, Actuation::Effort).reduced({"Pphi", "Dphi", "Dpsi"}), spec());
+  const CriticalDelay c = criticalDelay(
+      characteristic(*p, Actuation::Effort).reduced({"Pphi", "Dphi", "Dpsi"}), spec());
   ASSERT_EQ(c.verdict, DelayVerdict::Critical);
   EXPECT_NEAR(c.tau_crit, std::sqrt(2.0) / alpha, 1e-6 * c.tau_crit);
   // The experimental delay 0.04 s is far inside.
@@ -115,7 +117,8 @@ TEST(CriticalDelay, ReactionWheelAnalogue) {
 // Model 1.1.2: the triple root s = -(2 - sqrt 2)/tau is negative for every tau (paper 000:
 // "delay-independently stable").
 TEST(CriticalDelay, Model112IsStabilizableForEveryDelay) {
-  const CriticalDelay c = criticalDelay(reducedFor(PlantKind::BallBeam, Actuation::Position, {"Px", "Dx"}), spec());
+  const CriticalDelay c =
+      criticalDelay(reducedFor(PlantKind::BallBeam, Actuation::Position, {"Px", "Dx"}), spec());
   EXPECT_EQ(c.verdict, DelayVerdict::AlwaysStable);
   for (const auto& p : c.scan) {
     EXPECT_NEAR(p.abscissa, -(2 - std::sqrt(2.0)) / p.tau, 1e-9 / p.tau);
@@ -126,7 +129,8 @@ TEST(CriticalDelay, Model112IsStabilizableForEveryDelay) {
 // The maximal-multiplicity design is locally optimal: a numerical search started from
 // perturbations of it never finds a smaller rightmost root.
 TEST(BestStability, SearchCannotBeatTheVerifiedDesign) {
-  const Characteristic ch = reducedFor(PlantKind::BallBeam, Actuation::Effort, {"Px", "Dx", "Ppsi", "Dpsi"});
+  const Characteristic ch =
+      reducedFor(PlantKind::BallBeam, Actuation::Effort, {"Px", "Dx", "Ppsi", "Dpsi"});
   const LoopDelay d{DelayKernel{}, 0.3, 0.0};
   SearchOptions o;
   o.random_starts = 3;

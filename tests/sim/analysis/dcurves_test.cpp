@@ -46,7 +46,8 @@ Spectrum spectrumAt(const DCurveSpec& s, const DCurvePoint& q) {
 TEST(DCurves, Model112IsEquations4And5) {
   const auto p = makePlant(PlantKind::BallBeam);
   const double tau = 1.0;
-  const DCurveSpec s = specFor(*p, Actuation::Position, Gains{}, "Px", "Dx", tau, {-0.3, 0.3, -0.2, 0.4});
+  const DCurveSpec s =
+      specFor(*p, Actuation::Position, Gains{}, "Px", "Dx", tau, {-0.3, 0.3, -0.2, 0.4});
   const auto curves = dCurves(s);
   int zero = 0, checked = 0;
   for (const auto& c : curves) {
@@ -86,7 +87,8 @@ TEST(DCurves, Model142IsEquations19To21) {
       }
       const double w = q.omega, k = theta1 * std::pow(w, 4) - m2 * g * g;
       EXPECT_NEAR(q.x, std::cos(w * tau) / g * k - Ppsi * w * w / g, 1e-9 * (1 + std::abs(k)));
-      EXPECT_NEAR(q.y, std::sin(w * tau) / (g * w) * k - Dpsi * w * w / g, 1e-9 * (1 + std::abs(k)));
+      EXPECT_NEAR(q.y, std::sin(w * tau) / (g * w) * k - Dpsi * w * w / g,
+                  1e-9 * (1 + std::abs(k)));
       ++n;
     }
   }
@@ -108,7 +110,8 @@ TEST(DCurves, ReactionWheelIsEquations13And14) {
     for (const auto& q : c.points) {
       const double w = q.omega;
       EXPECT_NEAR(q.x, (a2 + w * w) * std::cos(tau * w), 1e-9 * (a2 + w * w));
-      EXPECT_NEAR(q.y, (a2 + w * w) * (dpsi * k + w * std::sin(tau * w)) / (w * w), 1e-9 * (1 + q.y));
+      EXPECT_NEAR(q.y, (a2 + w * w) * (dpsi * k + w * std::sin(tau * w)) / (w * w),
+                  1e-9 * (1 + q.y));
       if (q.x >= 0 && q.x <= 150 && q.y >= 0 && q.y <= 25 && n++ % 7 == 0) {
         const Spectrum sp = spectrumAt(s, q);
         EXPECT_NEAR(sp.abscissa, 0.0, 1e-9) << "omega " << w;

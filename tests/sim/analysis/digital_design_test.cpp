@@ -37,7 +37,8 @@ TEST(DigitalDesign, ReactionWheelCriticalPeriod) {
   const double alpha = std::sqrt(static_cast<const ReactionWheelPendulum&>(*p).alpha2());
   SearchOptions o;
   o.random_starts = 2;
-  const DigitalCritical c = criticalSamplingPeriod(*p, Actuation::Effort, kWheelGains, 1, 1e-3, 1.0, o);
+  const DigitalCritical c =
+      criticalSamplingPeriod(*p, Actuation::Effort, kWheelGains, 1, 1e-3, 1.0, o);
   ASSERT_TRUE(c.found);
   EXPECT_NEAR(c.period_crit, std::acosh(1.5) / alpha, 1e-9);
   EXPECT_TRUE(c.below.proven);

@@ -22,7 +22,8 @@ const C kPoints[] = {{0.3, 1.7}, {-2.1, 0.4}, {1.2, -3.3}, {-0.5, 8.0}, {4.0, 0.
 TEST(QuasiPolynomial, EqualsTheCharacteristicFunctionTimesTheKernelDenominator) {
   const auto p = makePlant(PlantKind::BallBeam);
   const auto ch = characteristic(*p, Actuation::Effort);
-  const Gains k = makeGains(*p, Actuation::Effort, {{"Px", -12}, {"Dx", -3.8}, {"Ppsi", 16}, {"Dpsi", 4.4}});
+  const Gains k =
+      makeGains(*p, Actuation::Effort, {{"Px", -12}, {"Dx", -3.8}, {"Ppsi", 16}, {"Dpsi", 4.4}});
   const LoopDelay delays[] = {{DelayKernel{}, 0.08, 0.0},
                               {DelayKernel{}, 0.08, 0.03},
                               {DelayKernel{DelayKernel::Kind::Gamma, 2}, 0.08, 0.0},
@@ -34,7 +35,8 @@ TEST(QuasiPolynomial, EqualsTheCharacteristicFunctionTimesTheKernelDenominator) 
     for (C lam : kPoints) {
       const C want = ch(lam, k, d.transform(lam)) * L(lam);
       EXPECT_NEAR(std::abs(f(lam) - want), 0.0, 1e-12 * (std::abs(want) + f.scale(lam)))
-          << "kernel " << d.kernel.n << " tau " << d.tau << " dead " << d.dead_time << " at " << lam;
+          << "kernel " << d.kernel.n << " tau " << d.tau << " dead " << d.dead_time << " at "
+          << lam;
     }
   }
 }
@@ -43,10 +45,12 @@ TEST(QuasiPolynomial, GammaKernelAloneIsAPolynomialAndADeadTimeMakesItRetarded) 
   const auto p = makePlant(PlantKind::StickCart);
   const auto ch = characteristic(*p, Actuation::Effort).reduced({"P", "D"});
   const Gains k = makeGains(*p, Actuation::Effort, {{"P", 1.2}, {"D", 0.11}});
-  const QuasiPolynomial poly = closedLoop(ch, k, {DelayKernel{DelayKernel::Kind::Gamma, 2}, 0.05, 0.0});
+  const QuasiPolynomial poly =
+      closedLoop(ch, k, {DelayKernel{DelayKernel::Kind::Gamma, 2}, 0.05, 0.0});
   EXPECT_TRUE(poly.polynomial());
   EXPECT_EQ(poly.Q.degree(), 5);
-  const QuasiPolynomial mixed = closedLoop(ch, k, {DelayKernel{DelayKernel::Kind::Gamma, 2}, 0.05, 0.02});
+  const QuasiPolynomial mixed =
+      closedLoop(ch, k, {DelayKernel{DelayKernel::Kind::Gamma, 2}, 0.05, 0.02});
   EXPECT_FALSE(mixed.polynomial());
   EXPECT_EQ(mixed.type(), DelayType::Retarded);
   EXPECT_DOUBLE_EQ(mixed.h, 0.02);
@@ -58,12 +62,15 @@ TEST(QuasiPolynomial, StickGammaTwoIsCorrectedEquation3_9) {
   const double m = 0.1, l = 0.3, P = 1.2, D = 0.11, t = 0.05;
   const auto p = makePlant(PlantKind::StickCart);
   const auto ch = characteristic(*p, Actuation::Effort).reduced({"P", "D"});
-  const QuasiPolynomial f =
-      closedLoop(ch, makeGains(*p, Actuation::Effort, {{"P", P}, {"D", D}}),
-                 {DelayKernel{DelayKernel::Kind::Gamma, 2}, t, 0.0});
+  const QuasiPolynomial f = closedLoop(ch, makeGains(*p, Actuation::Effort, {{"P", P}, {"D", D}}),
+                                       {DelayKernel{DelayKernel::Kind::Gamma, 2}, t, 0.0});
   const double lead = f.Q[5];
-  const double want[6] = {48 / (m * l * t * t * t) * (P - m * g), 48 / (m * l * t * t * t) * (D - 1.5 * m * g * t),
-                          8 / (t * t * t) - 36 * g / (l * t), 12 / (t * t) - 6 * g / l, 6 / t, 1.0};
+  const double want[6] = {48 / (m * l * t * t * t) * (P - m * g),
+                          48 / (m * l * t * t * t) * (D - 1.5 * m * g * t),
+                          8 / (t * t * t) - 36 * g / (l * t),
+                          12 / (t * t) - 6 * g / l,
+                          6 / t,
+                          1.0};
   for (int j = 0; j < 6; ++j) EXPECT_NEAR(f.Q[j] / lead, want[j], 1e-9 * std::abs(want[j])) << j;
 }
 
@@ -102,8 +109,9 @@ TEST(QuasiPolynomial, TypesAsInPaper000) {
   const auto all = [&](Actuation a) {
     return makeGains(*p, a, {{"Px", 0.4}, {"Dx", 0.2}, {"Pphi", 0.5}, {"Dphi", 0.35}});
   };
-  EXPECT_EQ(closedLoop(angle, all(Actuation::Position), d).type(), DelayType::Advanced);   // eq. 25
-  EXPECT_EQ(closedLoop(velocity, all(Actuation::Velocity), d).type(), DelayType::Neutral);  // eq. 29
+  EXPECT_EQ(closedLoop(angle, all(Actuation::Position), d).type(), DelayType::Advanced);  // eq. 25
+  EXPECT_EQ(closedLoop(velocity, all(Actuation::Velocity), d).type(),
+            DelayType::Neutral);  // eq. 29
   // Eq. 29's neutral part is D_phi lambda^5 against lambda^5: the ratio is |D_phi|.
   EXPECT_NEAR(closedLoop(velocity, all(Actuation::Velocity), d).neutralRatio(), 0.35, 1e-12);
 }

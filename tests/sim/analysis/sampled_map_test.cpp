@@ -29,8 +29,8 @@ Eigen::Matrix4d paperG(double alpha, double k, double T, double pphi, double dph
   const double ch = std::cosh(alpha * T), sh = std::sinh(alpha * T);
   Eigen::Matrix4d G;
   G << ch, sh / alpha, 0, (ch - 1) / (alpha * alpha),  //
-      alpha * sh, ch, 0, sh / alpha,                     //
-      0, 0, 1, -k * T,                                   //
+      alpha * sh, ch, 0, sh / alpha,                   //
+      0, 0, 1, -k * T,                                 //
       -pphi, -dphi, -dpsi, 0;
   return G;
 }
@@ -38,8 +38,9 @@ Eigen::Matrix4d paperG(double alpha, double k, double T, double pphi, double dph
 TEST(SampledMap, ReactionWheelIsEquation18) {
   const Wheel w;
   const double alpha = std::sqrt(w.rw.alpha2()), k = w.rw.k(), inertia = w.rw.bodyInertia();
-  for (const auto& [T, pp, dp, ds] : {std::tuple{0.04, 79.3, 12.96, 0.2}, std::tuple{0.02, 60.0, 8.0, 0.5},
-                                      std::tuple{0.06, 120.0, 20.0, 0.05}}) {
+  for (const auto& [T, pp, dp, ds] :
+       {std::tuple{0.04, 79.3, 12.96, 0.2}, std::tuple{0.02, 60.0, 8.0, 0.5},
+        std::tuple{0.06, 120.0, 20.0, 0.05}}) {
     StateSpace ss = stateSpace(*w.plant, Actuation::Effort);
     Eigen::RowVectorXd K = feedbackRow(ss, *w.plant, w.gains(pp, dp, ds));
     ASSERT_EQ(dropUnobserved(ss, K), 1);
@@ -107,7 +108,8 @@ TEST(SampledMap, MatchesTheSimulatorAtTheSamplingInstants) {
 TEST(SampledMap, VelocitySchemeJumpsMatchTheSimulator) {
   const auto plant = makePlant(PlantKind::PendulumCartBeam);
   const Actuation a = Actuation::Velocity;
-  const Gains gains = makeGains(*plant, a, {{"Px", 0.3}, {"Dx", 0.5}, {"Pphi", 1.5}, {"Dphi", 0.2}});
+  const Gains gains =
+      makeGains(*plant, a, {{"Px", 0.3}, {"Dx", 0.5}, {"Pphi", 1.5}, {"Dphi", 0.2}});
   const double T = 0.02;
   SimulationSpec spec;
   spec.actuation = a;

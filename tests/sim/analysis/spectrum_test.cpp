@@ -95,11 +95,13 @@ TEST(Spectrum, UnstableCountAgreesWithTheArgumentPrinciple) {
 TEST(Spectrum, GammaKernelRootsAreTheLagChainSystemsEigenvalues) {
   const auto p = makePlant(PlantKind::BallBeam);
   const Actuation a = Actuation::Effort;
-  const Gains k = makeGains(*p, a, {{"Px", -12.1845}, {"Dx", -3.86346}, {"Ppsi", 16.3059}, {"Dpsi", 4.41983}});
+  const Gains k =
+      makeGains(*p, a, {{"Px", -12.1845}, {"Dx", -3.86346}, {"Ppsi", 16.3059}, {"Dpsi", 4.41983}});
   const int n = 3;
   const double tau = 0.05;
   const auto ch = characteristic(*p, a).reduced({"Px", "Dx", "Ppsi", "Dpsi"});
-  const Spectrum sp = rightmostRoots(closedLoop(ch, k, {DelayKernel{DelayKernel::Kind::Gamma, n}, tau, 0.0}));
+  const Spectrum sp =
+      rightmostRoots(closedLoop(ch, k, {DelayKernel{DelayKernel::Kind::Gamma, n}, tau, 0.0}));
   ASSERT_TRUE(sp.certified);
   const StateSpace ss = stateSpace(*p, a);
   const Eigen::RowVectorXd K = feedbackRow(ss, *p, k);
@@ -145,7 +147,9 @@ TEST(Spectrum, NeutralChainIsReported) {
   const auto p = makePlant(PlantKind::PendulumCartBeam);
   const auto ch = characteristic(*p, Actuation::Velocity);
   const auto f = [&](double Dphi) {
-    return closedLoop(ch, makeGains(*p, Actuation::Velocity, {{"Px", 0.4}, {"Dx", 0.2}, {"Pphi", 0.5}, {"Dphi", Dphi}}),
+    return closedLoop(ch,
+                      makeGains(*p, Actuation::Velocity,
+                                {{"Px", 0.4}, {"Dx", 0.2}, {"Pphi", 0.5}, {"Dphi", Dphi}}),
                       {DelayKernel{}, 0.01, 0.0});
   };
   const Spectrum strong = rightmostRoots(f(1.5));
@@ -162,8 +166,9 @@ TEST(Spectrum, NeutralChainIsReported) {
 TEST(Spectrum, AdvancedIsNotAnalysed) {
   const auto p = makePlant(PlantKind::PendulumCartBeam);
   const auto ch = characteristic(*p, Actuation::Position);
-  const Spectrum sp = rightmostRoots(closedLoop(
-      ch, makeGains(*p, Actuation::Position, {{"Px", 0.4}, {"Dphi", 0.35}}), {DelayKernel{}, 0.01, 0.0}));
+  const Spectrum sp = rightmostRoots(
+      closedLoop(ch, makeGains(*p, Actuation::Position, {{"Px", 0.4}, {"Dphi", 0.35}}),
+                 {DelayKernel{}, 0.01, 0.0}));
   EXPECT_EQ(sp.type, DelayType::Advanced);
   EXPECT_EQ(sp.unstable, -1);
   EXPECT_TRUE(sp.roots.empty());

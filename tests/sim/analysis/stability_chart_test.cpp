@@ -88,7 +88,8 @@ TEST(StabilityChart, DigitalChartIsTheSampledMapsSpectralRadius) {
   EXPECT_EQ(mid.unstable, 0);
   for (const auto& c : r.cells) {
     StateSpace ss = stateSpace(*p, Actuation::Effort);
-    Eigen::RowVectorXd K = feedbackRow(ss, *p, makeGains(*p, Actuation::Effort, {{"pphi", c.x}, {"dphi", c.y}, {"dpsi", 0.2}}));
+    Eigen::RowVectorXd K = feedbackRow(
+        ss, *p, makeGains(*p, Actuation::Effort, {{"pphi", c.x}, {"dphi", c.y}, {"dpsi", 0.2}}));
     dropUnobserved(ss, K);
     const Multipliers m = multipliers(sampledMap(ss, K, 0.04, 1).G);
     EXPECT_NEAR(c.radius, m.radius, 1e-14);

@@ -45,7 +45,9 @@ std::vector<StabilizabilityRow> computeRows(const std::vector<std::string>& only
   return stabilizabilityTable(o);
 }
 
-const std::vector<StabilizabilityRow>& table() { return *g_rows; }
+const std::vector<StabilizabilityRow>& table() {
+  return *g_rows;
+}
 
 const StabilizabilityRow& row(const std::string& model, const std::string& delay) {
   for (const auto& r : table()) {
@@ -67,9 +69,9 @@ void checkEveryModelIsListedOnce(std::size_t rows) {
 // stick and the wheel. Not: ball with velocity/acceleration, pendulum-cart with
 // angle/velocity/acceleration (delayed or not).
 void checkVerdictsAreThoseOfTheMechanics() {
-  const std::map<std::string, bool> want = {
-      {"1.1", true},  {"1.2", false}, {"1.3", false}, {"1.4", true},
-      {"2.1", false}, {"2.2", false}, {"2.3", false}, {"2.4", true}};
+  const std::map<std::string, bool> want = {{"1.1", true},  {"1.2", false}, {"1.3", false},
+                                            {"1.4", true},  {"2.1", false}, {"2.2", false},
+                                            {"2.3", false}, {"2.4", true}};
   for (const auto& r : table()) {
     if (r.model.size() != 5 || r.model[1] != '.') continue;
     EXPECT_EQ(r.stabilizable, want.at(r.model.substr(0, 3))) << r.model << ": " << r.verdict;
@@ -87,7 +89,8 @@ void checkNoStableValueBehindANegativeVerdict() {
   for (const auto& r : table()) {
     if (r.stabilizable || r.delay.rfind("digital", 0) == 0) continue;
     std::string gains;
-    for (const auto& [name, value] : r.best_gains) gains += name + "=" + std::to_string(value) + " ";
+    for (const auto& [name, value] : r.best_gains)
+      gains += name + "=" + std::to_string(value) + " ";
     EXPECT_GE(r.best, -1e-6) << r.model << " " << r.delay << ": " << r.method << " at " << gains;
   }
   for (const auto& r : table()) {
@@ -107,7 +110,8 @@ void checkNoDelayProofsBall() {
 
 void checkNoDelayProofsPendulumCart() {
   EXPECT_EQ(row("2.4.1", "none").method, "any spectrum");
-  for (const char* m : {"2.1.1", "2.2.1", "2.3.1"}) EXPECT_EQ(row(m, "none").method, "Hurwitz sign") << m;
+  for (const char* m : {"2.1.1", "2.2.1", "2.3.1"})
+    EXPECT_EQ(row(m, "none").method, "Hurwitz sign") << m;
 }
 
 void checkCriticalDelaysAreTheClosedForms() {
@@ -157,14 +161,16 @@ void checkModel23IsControllable() {
 // 2.1.2 (advanced) and 2.2.2 (neutral): recognised as such from the gains on the highest
 // derivative, not analysed as retarded.
 void checkNeutralAndAdvancedModelsAreRecognised() {
-  EXPECT_NE(row("2.1.2", "discrete").type.find("advanced"), std::string::npos) << row("2.1.2", "discrete").type;
-  EXPECT_NE(row("2.2.2", "discrete").type.find("neutral"), std::string::npos) << row("2.2.2", "discrete").type;
+  EXPECT_NE(row("2.1.2", "discrete").type.find("advanced"), std::string::npos)
+      << row("2.1.2", "discrete").type;
+  EXPECT_NE(row("2.2.2", "discrete").type.find("neutral"), std::string::npos)
+      << row("2.2.2", "discrete").type;
 }
 
 // Ball on the see-saw (1.x.y), the stick and the reaction wheel: 8 + 2 + 2 rows.
 TEST(Stabilizability, BallStickAndWheelAgreeWithTheMechanics) {
-  const auto rows = computeRows({"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1", "1.4.2", "stick",
-                                 "reaction-wheel"});
+  const auto rows = computeRows({"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1",
+                                 "1.4.2", "stick", "reaction-wheel"});
   g_rows = &rows;
   checkEveryModelIsListedOnce(12);
   {
@@ -187,7 +193,8 @@ TEST(Stabilizability, BallStickAndWheelAgreeWithTheMechanics) {
 
 // Pendulum-cart on the see-saw (2.x.y): 8 rows.
 TEST(Stabilizability, PendulumCartAgreesWithTheMechanics) {
-  const auto rows = computeRows({"2.1.1", "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2"});
+  const auto rows =
+      computeRows({"2.1.1", "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2"});
   g_rows = &rows;
   checkEveryModelIsListedOnce(8);
   {

@@ -47,7 +47,10 @@ TEST(StateSpace, ClosedLoopPolynomialIsTheCharacteristicFunction) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 4 + 2 + 2 + 1);  // ball: all four; cart: torque, acceleration; stick: force, acceleration; wheel
+  EXPECT_EQ(
+      checked,
+      4 + 2 + 2 +
+          1);  // ball: all four; cart: torque, acceleration; stick: force, acceleration; wheel
 }
 
 int pbhRank(const StateSpace& ss, std::complex<double> lambda) {
@@ -98,7 +101,8 @@ TEST(StateSpace, EveryPlantAndSchemeIsControllable) {
     const auto plant = makePlant(kind);
     for (Actuation a : supportedActuations(kind)) {
       const StateSpace ss = stateSpace(*plant, a);
-      EXPECT_EQ(controllabilityRank(ss), ss.size()) << plantName(kind) << " " << actuationName(kind, a);
+      EXPECT_EQ(controllabilityRank(ss), ss.size())
+          << plantName(kind) << " " << actuationName(kind, a);
     }
   }
 }
@@ -116,7 +120,8 @@ TEST(StateSpace, UnobservedIntegratorsAreDropped) {
   EXPECT_EQ(ss.size(), 2);
   const auto wheel = makePlant(PlantKind::ReactionWheel);
   StateSpace sw = stateSpace(*wheel, Actuation::Effort);
-  const Gains kw = makeGains(*wheel, Actuation::Effort, {{"pphi", 79.3}, {"dphi", 12.96}, {"dpsi", 0.2}});
+  const Gains kw =
+      makeGains(*wheel, Actuation::Effort, {{"pphi", 79.3}, {"dphi", 12.96}, {"dpsi", 0.2}});
   Eigen::RowVectorXd Kw = feedbackRow(sw, *wheel, kw);
   EXPECT_EQ(dropUnobserved(sw, Kw), 1);
   EXPECT_EQ(sw.size(), 3);  // phi, phi_dot, psi_dot: paper 003 eq. 11

@@ -86,7 +86,8 @@ TEST(Sweep, ExactMapMatchesTheNonlinearSimulator) {
   for (const auto& [pp, dp] : {std::pair{79.3, 12.96}, std::pair{79.3, 5.0}, std::pair{30.0, 12.0},
                                std::pair{140.0, 12.0}}) {
     const Gains g = w.gains(pp, dp);
-    const SampledRun lin = runSampled(*w.plant, Actuation::Effort, g, w.run(0.01, 0.000537, 0.0537));
+    const SampledRun lin =
+        runSampled(*w.plant, Actuation::Effort, g, w.run(0.01, 0.000537, 0.0537));
     const double fall = simulatedFall(w, g, 0.01, 90.0);
     EXPECT_EQ(lin.fell, !std::isnan(fall)) << pp << " " << dp;
     if (lin.fell && !std::isnan(fall)) {
@@ -98,7 +99,8 @@ TEST(Sweep, ExactMapMatchesTheNonlinearSimulator) {
 // Paper 003 sec. 4: the experimental point survives quantization and saturation.
 TEST(Sweep, ExperimentalPointSurvivesQuantizationAndSaturation) {
   const Wheel w;
-  const SampledRun r = runSampled(*w.plant, Actuation::Effort, w.gains(79.3, 12.96), w.run(0.01, 0.000537, 0.0537));
+  const SampledRun r =
+      runSampled(*w.plant, Actuation::Effort, w.gains(79.3, 12.96), w.run(0.01, 0.000537, 0.0537));
   EXPECT_FALSE(r.fell);
   // The quantizer's dead band (rounding toward zero) leaves a small motion, never rest.
   EXPECT_EQ(r.cls, SweepClass::Bounded);
@@ -122,10 +124,13 @@ TEST(Robustness, StableSetThinsTowardsTheCriticalDelay) {
     const LoopDelay d{DelayKernel{}, f * tau_crit, 0.0};
     const auto design = maximalMultiplicityDesign(ch, d);
     ASSERT_TRUE(design.has_value());
-    const Robustness r = gainRobustness(design->gains, axes, [&](const Gains& g) {
-      const ArgumentCount c = countRootsRightOf(closedLoop(ch, g, d));
-      return c.valid && !c.on_line && c.right == 0;
-    }, 8, 1);
+    const Robustness r = gainRobustness(
+        design->gains, axes,
+        [&](const Gains& g) {
+          const ArgumentCount c = countRootsRightOf(closedLoop(ch, g, d));
+          return c.valid && !c.on_line && c.right == 0;
+        },
+        8, 1);
     ASSERT_TRUE(r.stable) << f;
     const double px = std::min(-r.per_gain[0].lo, r.per_gain[0].hi);
     EXPECT_LT(px, previous / 10) << "tau / tau_crit " << f;
