@@ -34,3 +34,12 @@ endif()
 if(BALANCE_BUILD_UI)
   add_subdirectory(ui)
 endif()
+
+# The manual: every relative link of README.md, docs/ and protocols/README.md resolves
+# (tests/docs/check_links.py), and the checker itself finds a broken file and anchor.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.links COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/check_links.py
+                                 ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.links_self_test COMMAND Python3::Interpreter
+                                           ${PROJECT_SOURCE_DIR}/tests/docs/check_links.py --self-test)
+set_tests_properties(docs.links docs.links_self_test PROPERTIES LABELS docs)
