@@ -50,8 +50,10 @@ void FrameRenderer::renderDue(const sim::Simulation& s) {
     if (t > opt_.to + 1e-9 || t > s.time() + kTimeSlack) return;
     if (s.failure() != nullptr && t > s.failureTime() + kTimeSlack) return;
     const auto t0 = std::chrono::steady_clock::now();
-    scene_->build(s.displayedAt(t), opt_.overlay, list_);
-    renderer_->render(list_, scene_->view());
+    if (!camera_) camera_.emplace(s, scene_->cameraRate());
+    const ui::View view =
+        scene_->build(s.displayedAt(t), camera_->aimAt(s, t), opt_.overlay, list_);
+    renderer_->render(list_, view);
     surface_->present();
     ui::Image img = surface_->capture();
     const auto t1 = std::chrono::steady_clock::now();

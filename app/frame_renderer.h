@@ -14,10 +14,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/size_option.h"
 #include "sim/simulation.h"
+#include "ui/follow_camera.h"
 #include "ui/gl/gl_renderer.h"
 #include "ui/osmesa_surface.h"
 #include "ui/png_queue.h"
@@ -63,6 +65,7 @@ class FrameRenderer {
   std::unique_ptr<ui::OsMesaSurface> surface_;
   std::unique_ptr<ui::GlRenderer> renderer_;
   std::unique_ptr<ui::Scene> scene_;
+  std::optional<ui::FollowCamera> camera_;  // made at the first renderDue: one per trial
   ui::PngQueue pngs_;
   ui::DrawList list_;
   std::FILE* index_ = nullptr;

@@ -371,6 +371,7 @@ void SessionWindow::updateScene() {
   if (sim == nullptr || t == nullptr) return;
   if (scene_ && scene_trial_ == t && scene_index_ == t->index) return;
   scene_ = std::make_unique<ui::Scene>(sim->plant(), window_->width(), window_->height());
+  camera_.emplace(*sim, scene_->cameraRate());
   scene_trial_ = t;
   scene_index_ = t->index;
   target_ = session_->trialSpec() != nullptr ? targetZoneOf(*session_->trialSpec(), sim->plant())
@@ -583,6 +584,7 @@ bool SessionWindow::frame() {
   const sim::Simulation* sim = session_->simulation();
   const bool running = session_->acceptsSteps() && !held_;
   double shown_t = 0;
+  ui::View view = textView();
   if (sim != nullptr && scene_) {
     const double tau_v = session_->trialInfo()->config.visual_delay;
     double t_read = 0;
@@ -595,7 +597,7 @@ bool SessionWindow::frame() {
       t_read = sim->time();  // after the trial: what the last frames showed
     }
     shown_t = t_read - tau_v;
-    scene_->build(sim->displayedAt(t_read), overlay_, list_);
+    view = scene_->build(sim->displayedAt(t_read), camera_->aimAt(*sim, t_read), overlay_, list_);
   } else {
     // Between trials (instructions, the end): the text alone.
     list_.clear(ui::palette::kBackground);
@@ -604,7 +606,7 @@ bool SessionWindow::frame() {
   if (latency_check_) latency_check_->draw(textView(), list_);  // screen space: any view
   const std::int64_t core_cpu = threadCpuNs() - cpu0;
   window_->makeCurrent();
-  renderer_->render(list_, scene_ && sim != nullptr ? scene_->view() : textView());
+  renderer_->render(list_, view);
   ui::ConsoleActions actions;
   if (console_ && !console_window_) actions = console_->draw(consoleModel());
   if (capture_) {

@@ -41,6 +41,7 @@
 #include "protocols/script_input.h"
 #include "protocols/session.h"
 #include "ui/console.h"
+#include "ui/follow_camera.h"
 #include "ui/gl/gl_renderer.h"
 #include "ui/input/event_pump.h"
 #include "ui/input/gamepad_input.h"
@@ -178,6 +179,7 @@ class SessionWindow {
 
   // The scene of the current trial (remade when a trial's plant changes).
   std::unique_ptr<ui::Scene> scene_;
+  std::optional<ui::FollowCamera> camera_;  // the trial's, made with scene_ (updateScene)
   const protocols::TrialInfo* scene_trial_ = nullptr;
   int scene_index_ = 0;
   std::optional<ui::TargetZone> target_;

@@ -109,10 +109,12 @@ void WindowApp::warmUp() {
   // second frame) before the trial's clock starts: shader compilation and the first
   // swap's setup take tens of ms and must not count as the trial's first frame.
   sim::Simulation probe(resolved_.plant, resolved_.spec);
-  scene_->build(probe.displayedAt(0.0), {}, list_);
+  const ui::View view =
+      scene_->build(probe.displayedAt(0.0),
+                    ui::FollowCamera(probe, scene_->cameraRate()).aimAt(probe, 0.0), {}, list_);
   for (int i = 0; i < 2; ++i) {
     window_->makeCurrent();
-    renderer_->render(list_, scene_->view());
+    renderer_->render(list_, view);
     if (console_) {
       sim_ = std::make_unique<sim::Simulation>(resolved_.plant, resolved_.spec);
       console_->draw(consoleModel());
@@ -139,6 +141,7 @@ void WindowApp::event(const std::string& kind, const std::string& payload_json) 
 
 void WindowApp::startTrial(std::int64_t now_ns) {
   sim_ = std::make_unique<sim::Simulation>(resolved_.plant, resolved_.spec);
+  camera_.emplace(*sim_, scene_->cameraRate());
   series_.clear();
   ++trial_index_;
   trial_over_ = false;
@@ -305,11 +308,12 @@ bool WindowApp::frame() {
   ui::SceneOverlay overlay;
   overlay.target = opt_.target;
   if (trial_over_) overlay.message = status_;
-  scene_->build(sim_->displayedAt(t_read), overlay, list_);
-  if (latency_) latency_->draw(scene_->view(), list_);
+  const ui::View view =
+      scene_->build(sim_->displayedAt(t_read), camera_->aimAt(*sim_, t_read), overlay, list_);
+  if (latency_) latency_->draw(view, list_);
   const std::int64_t core_cpu = threadCpuNs() - cpu0;
   window_->makeCurrent();
-  renderer_->render(list_, scene_->view());
+  renderer_->render(list_, view);
   if (console_) {
     const ui::ConsoleActions a = console_->draw(consoleModel());
     if (a.pause) pause();

@@ -25,6 +25,7 @@
 #include "sim/simulation.h"
 #include "sim/trial_config.h"
 #include "ui/console.h"
+#include "ui/follow_camera.h"
 #include "ui/gl/gl_renderer.h"
 #include "ui/input/event_pump.h"
 #include "ui/input/gamepad_input.h"
@@ -114,6 +115,7 @@ class WindowApp {
   std::unique_ptr<ui::GlRenderer> renderer_;
   std::unique_ptr<ui::Console> console_;
   std::unique_ptr<ui::Scene> scene_;
+  std::optional<ui::FollowCamera> camera_;  // the trial's (startTrial)
   std::unique_ptr<ui::InputDevice> device_;
   std::unique_ptr<ui::LatencyCheck> latency_;
   ui::EventPump pump_;

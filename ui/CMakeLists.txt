@@ -14,6 +14,7 @@ add_library(balance_ui STATIC
   console.cpp
   imgui_layer.cpp
   draw_list.cpp
+  follow_camera.cpp
   font_atlas.cpp
   latency_check.cpp
   osmesa_surface.cpp

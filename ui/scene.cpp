@@ -44,10 +44,24 @@ void addOverlayText(const SceneOverlay& overlay, double width_px, double height_
 Scene::Scene(const sim::Plant& plant, int width_px, int height_px)
     : plant_(makePlantScene(plant)), view_(fitView(plant_->bounds(), width_px, height_px)) {}
 
-void Scene::build(const sim::State& shown, const SceneOverlay& overlay, DrawList& out) const {
+Vec2 PlantScene::viewCentre(const sim::State& /*shown*/, const CameraAim& /*aim*/) const {
+  const WorldBox b = bounds();
+  return {0.5 * (b.x_min + b.x_max), 0.5 * (b.y_min + b.y_max)};
+}
+
+View Scene::viewAt(const sim::State& shown, const CameraAim& aim) const {
+  View v = view_;
+  v.centre = plant_->viewCentre(shown, aim);
+  return v;
+}
+
+View Scene::build(const sim::State& shown, const CameraAim& aim, const SceneOverlay& overlay,
+                  DrawList& out) const {
+  const View v = viewAt(shown, aim);
   out.clear(palette::kBackground);
-  if (!overlay.hide_plant) plant_->draw(shown, overlay.target, out);
-  addOverlayText(overlay, view_.width_px, view_.height_px, out);
+  if (!overlay.hide_plant) plant_->draw(shown, overlay.target, v, out);
+  addOverlayText(overlay, v.width_px, v.height_px, out);
+  return v;
 }
 
 }  // namespace balance::ui

@@ -31,6 +31,13 @@ struct View {
   double pixels(double metres) const { return metres * px_per_m; }
 };
 
+// What a following view aims at, from the displayed history (ui/follow_camera.h): the world
+// x (m) the view would centre on. A scene with a fixed view ignores it; a following scene
+// may move its centre away from it to keep the plant in view (ui/scenes/stick_cart_scene.cpp).
+struct CameraAim {
+  double x = 0;  // m
+};
+
 // The largest scale at which `box` fits in width x height with `margin` (a fraction of each
 // side) left free, centred.
 View fitView(const WorldBox& box, int width_px, int height_px, double margin = 0.05);

@@ -69,8 +69,9 @@ void BM_BuildScene(benchmark::State& st) {
   SceneOverlay o;
   o.message = "trial 4 of 20";
   for (auto _ : st) {
-    scene.build(s, o, d);
+    const View v = scene.build(s, {}, o, d);
     benchmark::DoNotOptimize(d.shapes().data());
+    benchmark::DoNotOptimize(v.centre.x);
   }
 }
 BENCHMARK(BM_BuildScene);
@@ -79,11 +80,11 @@ void BM_Tessellate(benchmark::State& st) {
   const auto plant = sim::makePlant(sim::PlantKind::ReactionWheel);
   const Scene scene(*plant, kW, kH);
   DrawList d;
-  scene.build(sampleState(*plant), {}, d);
+  const View v = scene.build(sampleState(*plant), {}, {}, d);
   Mesh m;
   for (auto _ : st) {
     m.clear();
-    tessellate(d, scene.view(), m);
+    tessellate(d, v, m);
     benchmark::DoNotOptimize(m.world.data());
   }
 }
@@ -93,10 +94,10 @@ void BM_Render(benchmark::State& st) {
   const auto plant = sim::makePlant(sim::PlantKind::PendulumCartBeam);
   const Scene scene(*plant, kW, kH);
   DrawList d;
-  scene.build(sampleState(*plant), {}, d);
+  const View v = scene.build(sampleState(*plant), {}, {}, d);
   GlRenderer& r = fixture().get(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    r.render(d, scene.view());
+    r.render(d, v);
     r.finish();
   }
 }
@@ -115,9 +116,9 @@ void BM_EncodePng(benchmark::State& st) {
   const auto plant = sim::makePlant(sim::PlantKind::BallBeam);
   const Scene scene(*plant, kW, kH);
   DrawList d;
-  scene.build(sampleState(*plant), {}, d);
+  const View v = scene.build(sampleState(*plant), {}, {}, d);
   GlRenderer& r = fixture().get(4);
-  r.render(d, scene.view());
+  r.render(d, v);
   const Image img = r.readPixels(kW, kH);
   for (auto _ : st) writePng("/dev/null", img, static_cast<int>(st.range(0)));
 }

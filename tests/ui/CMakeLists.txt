@@ -1,5 +1,6 @@
 # ui/ tests. Off-screen ones use OSMesa; windowed ones start their own Xvfb (xvfb_server.h).
 balance_test(ui_scene_test SOURCES scene_test.cpp tessellate_test.cpp latency_check_test.cpp
+             follow_camera_test.cpp
              LIBS balance_ui)
 balance_test(ui_golden_test SOURCES golden_test.cpp LIBS balance_ui)
 target_compile_definitions(ui_golden_test PRIVATE
@@ -13,6 +14,15 @@ balance_test(ui_render_db_test SOURCES render_db_test.cpp LIBS balance_ui nlohma
 target_compile_definitions(ui_render_db_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
                            BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(ui_render_db_test balancelab)
+# Issue 19: every frame of every trial of model sessions of the stick protocols shows the
+# stick (render --db); the _slow_ one runs more seeds (ctest -L slow).
+foreach(t ui_stick_in_view_test ui_stick_in_view_slow_test)
+  balance_test(${t} SOURCES stick_in_view_test.cpp LIBS balance_ui nlohmann_json::nlohmann_json)
+  target_compile_definitions(${t} PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
+                             BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${t} balancelab)
+endforeach()
+target_compile_definitions(ui_stick_in_view_slow_test PRIVATE BALANCE_STICK_IN_VIEW_SLOW)
 balance_test(ui_run_window_cli_test SOURCES run_window_cli_test.cpp
              LIBS balance_ui balance_data nlohmann_json::nlohmann_json)
 target_compile_definitions(ui_run_window_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
@@ -34,6 +44,7 @@ add_dependencies(ui_launcher_test balancelab)
 
 if(BALANCE_SANITIZE)
   foreach(t ui_scene_test ui_golden_test ui_delay_test ui_render_cli_test ui_render_db_test
+            ui_stick_in_view_test ui_stick_in_view_slow_test
             ui_window_cli_test ui_run_window_cli_test
             ui_input_test ui_window_test ui_session_window_test ui_launcher_test)
     target_link_libraries(${t} PRIVATE balance_lsan_suppressions)

@@ -72,8 +72,8 @@ Crossing measure(double tau) {
   const auto frameAt = [&](double t) {
     while (s.time() < t - 1e-12) s.step(input(s.time()));
     DrawList d;
-    scene.build(s.displayedAt(t), {}, d);
-    return beamRow(offscreen().render(d, scene.view()), col);
+    const View v = scene.build(s.displayedAt(t), {}, {}, d);
+    return beamRow(offscreen().render(d, v), col);
   };
   const double before = frameAt(0.0);
   Crossing c;
@@ -87,8 +87,8 @@ Crossing measure(double tau) {
   const double after = [&] {
     while (probe.time() < kT0 + tau + 0.01) probe.step(input(probe.time()));
     DrawList d;
-    scene.build(probe.displayedAt(kT0 + tau + 0.005), {}, d);
-    return beamRow(offscreen().render(d, scene.view()), col);
+    const View v = scene.build(probe.displayedAt(kT0 + tau + 0.005), {}, {}, d);
+    return beamRow(offscreen().render(d, v), col);
   }();
   const double half = 0.5 * (before + after);
   double t_prev = kT0 + tau - 2 * kDt;

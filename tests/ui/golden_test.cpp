@@ -76,6 +76,8 @@ struct Case {
   sim::PlantKind plant;
   std::initializer_list<double> q;
   SceneOverlay overlay;
+  sim::ParamOverrides params = {};
+  CameraAim aim = {};
 };
 
 const Case kCases[] = {
@@ -86,6 +88,11 @@ const Case kCases[] = {
     {"ball_beam_countdown", sim::PlantKind::BallBeam, {0.0, 0.0}, {std::nullopt, "get ready", "3"}},
     {"pendulum_cart_beam", sim::PlantKind::PendulumCartBeam, {-0.3, -0.08, 0.2}, {}},
     {"stick_cart", sim::PlantKind::StickCart, {0.15, 0.25}, {TargetZone{-0.1, 0.1}, "", ""}},
+    // The bundled protocols' 1 m stick with its base drifted 37.6 m out (no track), the
+    // camera 0.4 m behind it (the lag 2 v / w of a 0.3 m/s drift): ticks every metre.
+    {"stick_cart_far", sim::PlantKind::StickCart, {37.6, -0.15}, {}, {{"l", 1.0}}, {37.2}},
+    // A 0.5 m track (fixed view): the base near the right wall.
+    {"stick_cart_track", sim::PlantKind::StickCart, {0.42, 0.2}, {}, {{"x_max", 0.5}}, {}},
     {"reaction_wheel", sim::PlantKind::ReactionWheel, {0.15, 1.0}, {TargetZone{-0.1, 0.1}, "", ""}},
 };
 
@@ -93,9 +100,9 @@ class Golden : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Golden, MatchesTheReference) {
   const Case& c = GetParam();
-  const auto plant = sim::makePlant(c.plant);
+  const auto plant = sim::makePlant(c.plant, c.params);
   const Scene scene(*plant, kW, kH);
-  const Image img = offscreen().render(scene, state(*plant, c.q), c.overlay);
+  const Image img = offscreen().render(scene, state(*plant, c.q), c.overlay, c.aim);
   const std::string ref = std::string(BALANCE_GOLDEN_DIR) + "/" + c.name + ".png";
   if (std::getenv("BALANCE_UPDATE_GOLDEN") != nullptr) {
     writePng(ref, img, 9);
@@ -134,9 +141,9 @@ TEST(RenderedPixels, BallCentroidIsWhereTheStateSays) {
   const Scene scene(*plant, kW, kH);
   for (const auto& q : {std::pair{0.0, 0.0}, std::pair{0.4, 0.12}, std::pair{-0.7, -0.3}}) {
     DrawList d;
-    scene.build(state(*plant, {q.first, q.second}), {}, d);
-    const Image img = offscreen().render(d, scene.view());
-    const Vec2 want = scene.view().toPixel(std::get<Circle>(d.find("ball")->geometry).centre);
+    const View v = scene.build(state(*plant, {q.first, q.second}), {}, {}, d);
+    const Image img = offscreen().render(d, v);
+    const Vec2 want = v.toPixel(std::get<Circle>(d.find("ball")->geometry).centre);
     const testing::Blob blob = testing::colourBlob(img, palette::kBall);
     ASSERT_GT(blob.count, 100);
     EXPECT_NEAR(blob.x, want.x, 0.25) << "x = " << q.first << ", psi = " << q.second;
@@ -148,9 +155,9 @@ TEST(RenderedPixels, WheelMarkerAndStickTipAreWhereTheStateSays) {
   const auto wheel = sim::makePlant(sim::PlantKind::ReactionWheel);
   const Scene ws(*wheel, kW, kH);
   DrawList d;
-  ws.build(state(*wheel, {0.15, 2.0}), {}, d);
-  Image img = offscreen().render(d, ws.view());
-  Vec2 want = ws.view().toPixel(std::get<Circle>(d.find("wheel_marker")->geometry).centre);
+  const View wv = ws.build(state(*wheel, {0.15, 2.0}), {}, {}, d);
+  Image img = offscreen().render(d, wv);
+  Vec2 want = wv.toPixel(std::get<Circle>(d.find("wheel_marker")->geometry).centre);
   testing::Blob blob = testing::colourBlob(img, palette::kMarker, 30);
   ASSERT_GT(blob.count, 10);
   EXPECT_NEAR(blob.x, want.x, 0.5);
@@ -159,11 +166,11 @@ TEST(RenderedPixels, WheelMarkerAndStickTipAreWhereTheStateSays) {
   const auto stick = sim::makePlant(sim::PlantKind::StickCart);
   const Scene ss(*stick, kW, kH);
   DrawList s;
-  ss.build(state(*stick, {0.1, 0.3}), {}, s);
-  img = offscreen().render(s, ss.view());
+  const View sv = ss.build(state(*stick, {0.1, 0.3}), {}, {}, s);
+  img = offscreen().render(s, sv);
   // The stick is the only light-grey body: its pixel centroid is the stick's midpoint.
   const auto& seg = std::get<Segment>(s.find("stick")->geometry);
-  want = ss.view().toPixel({0.5 * (seg.a.x + seg.b.x), 0.5 * (seg.a.y + seg.b.y)});
+  want = sv.toPixel({0.5 * (seg.a.x + seg.b.x), 0.5 * (seg.a.y + seg.b.y)});
   blob = testing::colourBlob(img, palette::kRod, 30);
   ASSERT_GT(blob.count, 100);
   EXPECT_NEAR(blob.x, want.x, 0.5);
@@ -181,11 +188,11 @@ TEST(Renderer, EdgesAreAntiAliasedWithTheRightCoverage) {
   int partial = 0;
   for (double shift : {0.0, 0.25, 0.5, 0.75}) {
     DrawList d;
-    scene.build(state(*plant, {0.3 + shift * px, 0.0}), {}, d);
-    const Image img = offscreen().render(d, scene.view());
+    const View v = scene.build(state(*plant, {0.3 + shift * px, 0.0}), {}, {}, d);
+    const Image img = offscreen().render(d, v);
     const auto& ball = std::get<Circle>(d.find("ball")->geometry);
-    const Vec2 c = scene.view().toPixel(ball.centre);
-    const double r = scene.view().pixels(ball.radius);
+    const Vec2 c = v.toPixel(ball.centre);
+    const double r = v.pixels(ball.radius);
     const int y = static_cast<int>(c.y);
     const double dy = (y + 0.5) - c.y;
     const double edge = c.x + std::sqrt(r * r - dy * dy);

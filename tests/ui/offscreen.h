@@ -21,10 +21,11 @@ class Offscreen {
     surface_.present();
     return surface_.capture();
   }
-  ui::Image render(const ui::Scene& scene, const sim::State& s, const ui::SceneOverlay& o = {}) {
+  ui::Image render(const ui::Scene& scene, const sim::State& s, const ui::SceneOverlay& o = {},
+                   const ui::CameraAim& aim = {}) {
     ui::DrawList list;
-    scene.build(s, o, list);
-    return render(list, scene.view());
+    const ui::View view = scene.build(s, aim, o, list);
+    return render(list, view);
   }
   ui::GlRenderer& renderer() { return renderer_; }
   ui::OsMesaSurface& surface() { return surface_; }

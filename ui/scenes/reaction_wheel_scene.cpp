@@ -48,7 +48,7 @@ class ReactionWheelScene final : public PlantScene {
     return {-reach, reach, -g_.stand_height - 0.02 * g_.l, reach + 0.05 * g_.l};
   }
 
-  void draw(const sim::State& s, const std::optional<TargetZone>& target,
+  void draw(const sim::State& s, const std::optional<TargetZone>& target, const View& /*view*/,
             DrawList& out) const override {
     const double phi = s[0], psi = s[1];
     const double reach = g_.l + g_.wheel_radius;

@@ -78,7 +78,7 @@ class BallBeamScene final : public PlantScene {
             g_.topOfBeamReach() + 2.0 * g_.ball_radius};
   }
 
-  void draw(const sim::State& s, const std::optional<TargetZone>& target,
+  void draw(const sim::State& s, const std::optional<TargetZone>& target, const View& /*view*/,
             DrawList& out) const override {
     const double x = s[0], psi = s[1];
     g_.drawBeam(psi, target, out);
@@ -100,7 +100,7 @@ class PendulumCartBeamScene final : public PlantScene {
             g_.topOfBeamReach() + g_.cart_height + 1.05 * l3_};
   }
 
-  void draw(const sim::State& s, const std::optional<TargetZone>& target,
+  void draw(const sim::State& s, const std::optional<TargetZone>& target, const View& /*view*/,
             DrawList& out) const override {
     const double x = s[0], psi = s[1], phi = s[2];
     g_.drawBeam(psi, target, out);
