@@ -6,9 +6,8 @@
 // as tall as most of the stick leaning at the failure angle.
 //
 // Cheap enough for the sanitizer suite: small frames at 0.5 frames per second of sim time
-// and two seeds per protocol (StickInView, ui_stick_in_view_test); four more seeds per
-// protocol in ui_stick_in_view_slow_test (StickInViewSlow: `ctest -L slow` runs it,
-// `ctest -LE slow` leaves it out).
+// and two seeds per protocol (ui_stick_in_view_test); four more seeds per protocol in
+// ui_stick_in_view_slow_test (`ctest -L slow` runs it, `ctest -LE slow` leaves it out).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -18,6 +17,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tests/app/run_command.h"
@@ -81,12 +81,12 @@ struct Session {
   int seed;
 };
 
-std::string caseName(const ::testing::TestParamInfo<Session>& info) {
-  std::string n = info.param.protocol;
+std::string caseName(const char* protocol, int seed) {
+  std::string n = protocol;
   for (char& ch : n) {
     if (ch == '-') ch = '_';
   }
-  return n + "_seed" + std::to_string(info.param.seed);
+  return n + "_seed" + std::to_string(seed);
 }
 
 void expectEveryFrameShowsTheStick(const Session& c) {
@@ -140,31 +140,23 @@ void expectEveryFrameShowsTheStick(const Session& c) {
   fs::remove(db);
 }
 
-#ifndef BALANCE_STICK_IN_VIEW_SLOW
-class StickInView : public ::testing::TestWithParam<Session> {};
-TEST_P(StickInView, EveryFrameOfEveryTrialShowsTheWholeStick) {
-  expectEveryFrameShowsTheStick(GetParam());
-}
-INSTANTIATE_TEST_SUITE_P(Protocols, StickInView,
-                         ::testing::Values(Session{"stick-critical-delay", 1},
-                                           Session{"stick-critical-delay", 2},
-                                           Session{"stick-length", 1}, Session{"stick-length", 2}),
-                         caseName);
+// Two seeds per protocol here; four more in ui_stick_in_view_slow_test (the same file with
+// BALANCE_STICK_IN_VIEW_SLOW: ctest -L slow runs it, ctest -LE slow leaves it out).
+#ifdef BALANCE_STICK_IN_VIEW_SLOW
+constexpr int kSeeds[] = {3, 4, 5, 6};
 #else
-// More seeds: the executable ui_stick_in_view_slow_test (ctest -L slow; -LE slow leaves it).
-class StickInViewSlow : public ::testing::TestWithParam<Session> {};
-TEST_P(StickInViewSlow, EveryFrameOfEveryTrialShowsTheWholeStick) {
-  expectEveryFrameShowsTheStick(GetParam());
-}
-INSTANTIATE_TEST_SUITE_P(Protocols, StickInViewSlow,
-                         ::testing::Values(Session{"stick-critical-delay", 3},
-                                           Session{"stick-critical-delay", 4},
-                                           Session{"stick-critical-delay", 5},
-                                           Session{"stick-critical-delay", 6},
-                                           Session{"stick-length", 3}, Session{"stick-length", 4},
-                                           Session{"stick-length", 5}, Session{"stick-length", 6}),
-                         caseName);
+constexpr int kSeeds[] = {1, 2};
 #endif
+
+class StickInView : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
+TEST_P(StickInView, EveryFrameOfEveryTrialShowsTheWholeStick) {
+  expectEveryFrameShowsTheStick({std::get<0>(GetParam()), std::get<1>(GetParam())});
+}
+INSTANTIATE_TEST_SUITE_P(
+    Protocols, StickInView,
+    ::testing::Combine(::testing::Values("stick-critical-delay", "stick-length"),
+                       ::testing::ValuesIn(kSeeds)),
+    [](const auto& info) { return caseName(std::get<0>(info.param), std::get<1>(info.param)); });
 
 }  // namespace
 }  // namespace balance
