@@ -30,7 +30,19 @@ struct SimulateArgs {
   std::string db;                 // record the run as a one-trial session
   std::string subject = "model";  // its subject code
   std::string session = "1";      // and session number
+  std::string noise_tau = "0";    // s, coloured motor noise (sim/subject_model.h)
+  std::string output_lag = "0";   // s, the model subject's output lag
 };
+
+// --noise-tau and --output-lag on top of the shared trial options.
+sim::TrialConfig simulateConfig(const SimulateArgs& a) {
+  sim::TrialConfig c = buildTrialConfig(a.trial);
+  c.noise_tau = parseNumber(a.noise_tau, "--noise-tau");
+  if (!(c.noise_tau >= 0)) throw UsageError("--noise-tau", "must be >= 0 s");
+  c.output_lag = parseNumber(a.output_lag, "--output-lag");
+  if (!(c.output_lag >= 0)) throw UsageError("--output-lag", "must be >= 0 s");
+  return c;
+}
 
 // The run as a one-trial session of study "simulate" (provenance: the command line).
 std::unique_ptr<data::TrialStore> openSession(const SimulateArgs& a, const sim::TrialConfig& c,
@@ -90,7 +102,7 @@ class SeriesCsv {
 };
 
 int runSimulate(const SimulateArgs& a) {
-  const sim::TrialConfig c = buildTrialConfig(a.trial);
+  const sim::TrialConfig c = simulateConfig(a);
   const sim::ResolvedTrial r = sim::resolve(c);
   sim::Simulation s(r.plant, r.spec);
   const sim::Plant& p = s.plant();
@@ -182,6 +194,15 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
       "simulate",
       "Run one trial with the model subject (delayed PD), headless, as fast as possible");
   addTrialOptions(*cmd, args->trial);
+  cmd->add_option("--noise-tau", args->noise_tau,
+                  "coloured motor noise: time constant (s) of a first-order low-pass "
+                  "(Ornstein-Uhlenbeck) process of standard deviation --noise, stepped every "
+                  "physics step (--noise-period is then not used); 0 = white, held noise")
+      ->capture_default_str();
+  cmd->add_option("--output-lag", args->output_lag,
+                  "first-order lag (time constant, s) on the model subject's command, noise "
+                  "included (a neuromuscular lag); 0 = none")
+      ->capture_default_str();
   cmd->add_option("--out", args->out,
                   "write the time series CSV (t, input, mv_cmd, mv, state, perceived state)");
   cmd->add_flag("--json", args->json, "print one JSON object instead of the summary");

@@ -100,6 +100,8 @@ std::string trialConfigToJson(const sim::TrialConfig& c) {
   j["thresholds"] = namedValues(c.thresholds);
   j["motor_noise"] = number(c.motor_noise);
   j["noise_period"] = number(c.noise_period);
+  j["noise_tau"] = number(c.noise_tau);
+  j["output_lag"] = number(c.output_lag);
   j["seed"] = c.seed;
   j["initial"] = namedValues(c.initial);
   return j.dump();
@@ -124,7 +126,7 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
   members(j, "the trial config",
           {"plant", "params", "actuation", "dt", "duration", "visual_delay", "visual_interpolation",
            "mapping", "actuator", "model_subject", "gains", "reaction_delay", "kernel",
-           "thresholds", "motor_noise", "noise_period", "seed", "initial"},
+           "thresholds", "motor_noise", "noise_period", "noise_tau", "output_lag", "seed", "initial"},
           [&](const std::string& k, const Json& v) {
             try {
               if (k == "params") c.params = toNamedValues(v, k);
@@ -141,6 +143,8 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
               if (k == "thresholds") c.thresholds = toNamedValues(v, k);
               if (k == "motor_noise") c.motor_noise = toNumber(v, k);
               if (k == "noise_period") c.noise_period = toNumber(v, k);
+              if (k == "noise_tau") c.noise_tau = toNumber(v, k);
+              if (k == "output_lag") c.output_lag = toNumber(v, k);
               if (k == "initial") c.initial = toNamedValues(v, k);
               if (k == "seed") {
                 if (!v.is_number_unsigned()) {

@@ -12,7 +12,7 @@
 //    "actuator": {"saturation": "inf", "quantum": 0, "sampling_period": 0, "motor_delay": 0},
 //    "model_subject": true, "gains": [["Px", -12.18]], "reaction_delay": 0.08,
 //    "kernel": "discrete", "thresholds": [], "motor_noise": 0, "noise_period": 0.01,
-//    "seed": 1, "initial": [["x", 0.1]]}
+//    "noise_tau": 0, "output_lag": 0, "seed": 1, "initial": [["x", 0.1]]}
 // Non-finite numbers, which JSON lacks, are the strings "inf", "-inf", "nan".
 // An unknown key is an error (a misspelt key must not silently mean "default").
 

@@ -38,6 +38,11 @@ add_library(balance_sim STATIC
   analysis/sweep.cpp
   analysis/polynomial_bounds.cpp
   analysis/stabilizability.cpp
+  analysis/ar_noise.cpp
+  analysis/identify.cpp
+  analysis/identify_bootstrap.cpp
+  analysis/identify_fit.cpp
+  analysis/identify_terms.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

@@ -65,7 +65,8 @@ Simulation::Simulation(std::shared_ptr<const Plant> plant, const SimulationSpec&
     requireFinite(m.reaction_delay, 0.0, "reaction delay", "s");
     requireFinite(m.motor_noise, 0.0, "motor noise", "(mv units)");
     for (double th : m.threshold) requireFinite(th, 0.0, "perception threshold", "");
-    if (m.motor_noise > 0.0) {
+    motor_.emplace(m, spec_.dt);  // checks noise_tau and output_lag
+    if (m.motor_noise > 0.0 && !(m.noise_tau > 0.0)) {
       const double steps = m.noise_period / spec_.dt;
       if (!std::isfinite(steps) || steps < 0.5 || std::abs(steps - std::round(steps)) > 1e-6) {
         throw SpecError("noise period must be a positive multiple of the physics step");
@@ -126,9 +127,14 @@ double Simulation::modelCommand() {
   }
   double mv = pdLaw(m, y, n_);
   if (m.motor_noise > 0.0) {
-    if (k_ % noise_steps_ == 0) noise_ = m.motor_noise * rng_.normal();
+    if (m.noise_tau > 0.0) {
+      noise_ = motor_->colouredNoise(rng_.normal());
+    } else if (k_ % noise_steps_ == 0) {
+      noise_ = m.motor_noise * rng_.normal();
+    }
     mv += noise_;
   }
+  if (m.output_lag > 0.0) mv = motor_->lag(mv);
   return mv;
 }
 

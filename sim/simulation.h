@@ -104,6 +104,8 @@ class Simulation {
 
   // Gamma kernel of the model subject: a lag chain fed by the displayed state.
   std::optional<LagChain> chain_;
+  // Coloured noise and output lag of the model subject (sim/subject_model.h), if any.
+  std::optional<MotorPath> motor_;
 
   std::int64_t k_ = 0;
   State x_;

@@ -60,6 +60,8 @@ ResolvedTrial resolve(const TrialConfig& c) {
     }
     m.motor_noise = c.motor_noise;
     m.noise_period = c.noise_period;
+    m.noise_tau = c.noise_tau;
+    m.output_lag = c.output_lag;
     m.seed = c.seed;
     s.model = m;
   }

@@ -22,3 +22,13 @@ balance_warnings(session_bench)
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE balance_sim benchmark::benchmark)
 balance_warnings(analysis_bench)
+
+# Subject identification: speed (Google Benchmark) and the validation table (a plain program).
+add_executable(identify_bench identify_bench.cpp)
+target_link_libraries(identify_bench PRIVATE balance_sim benchmark::benchmark)
+target_include_directories(identify_bench PRIVATE ${PROJECT_SOURCE_DIR})
+balance_warnings(identify_bench)
+add_executable(identify_validation identify_validation.cpp)
+target_link_libraries(identify_validation PRIVATE balance_sim Threads::Threads)
+target_include_directories(identify_validation PRIVATE ${PROJECT_SOURCE_DIR})
+balance_warnings(identify_validation)

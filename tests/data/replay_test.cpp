@@ -95,6 +95,28 @@ TEST(Replay, AModelTrialReplaysBitForBit) {
   EXPECT_EQ(replayTrial(reader, 1).drive, "model");
 }
 
+// Coloured motor noise and an output lag (sim/subject_model.h) come back from the config JSON:
+// the replay is bit for bit, and another noise time constant is found.
+TEST(Replay, ColouredNoiseAndOutputLagReplayBitForBit) {
+  sim::TrialConfig c = everythingModel();
+  c.noise_tau = 0.1;
+  c.output_lag = 0.05;
+  const std::string path = logTrial("replay_coloured", c, 3000, false);
+  TrialReader reader(path);
+  ASSERT_GT(reader.trial(1)->n_samples.value_or(0), 1000) << "the stick fell: the test covers less";
+  const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
+  EXPECT_EQ(r.steps_compared, r.steps_logged);
+  EXPECT_TRUE(r.bit_identical);
+  EXPECT_EQ(r.max_mv_cmd_diff, 0.0);
+  tamper(path,
+         "UPDATE trials SET config_json = replace(config_json, '\"noise_tau\":0.1', "
+         "'\"noise_tau\":0.2')");
+  TrialReader changed(path);
+  const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
+  EXPECT_FALSE(rc.bit_identical);
+  EXPECT_GT(rc.max_mv_cmd_diff, 0.0);
+}
+
 TEST(Replay, ADeviceTrialReplaysFromItsLoggedInput) {
   const std::string path = logTrial("replay_device", deviceTrial(), 2000, true);
   TrialReader reader(path);

@@ -48,6 +48,8 @@ void expectSame(const sim::TrialConfig& a, const sim::TrialConfig& b) {
   expectSame(a.thresholds, b.thresholds, "thresholds");
   EXPECT_TRUE(sameBits(a.motor_noise, b.motor_noise));
   EXPECT_TRUE(sameBits(a.noise_period, b.noise_period));
+  EXPECT_TRUE(sameBits(a.noise_tau, b.noise_tau));
+  EXPECT_TRUE(sameBits(a.output_lag, b.output_lag));
   EXPECT_EQ(a.seed, b.seed);
   expectSame(a.initial, b.initial, "initial");
 }
@@ -55,7 +57,7 @@ void expectSame(const sim::TrialConfig& a, const sim::TrialConfig& b) {
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 // A field added to sim::TrialConfig changes its size: add it to data/trial_config_json.cpp
 // and to expectSame above, then update this number.
-static_assert(sizeof(sim::TrialConfig) == 240, "sim::TrialConfig changed: update the JSON");
+static_assert(sizeof(sim::TrialConfig) == 256, "sim::TrialConfig changed: update the JSON");
 #endif
 
 // Every field away from its default, with doubles that have no short decimal form.
@@ -81,6 +83,8 @@ sim::TrialConfig everythingSet() {
   c.thresholds = {{"phi", 0.002}, {"phi_dot", 1e-9}};
   c.motor_noise = 0.07;
   c.noise_period = 0.02;
+  c.noise_tau = 0.1 + 0.2;
+  c.output_lag = 1.0 / 7.0;
   c.seed = std::numeric_limits<std::uint64_t>::max();
   c.initial = {{"x", 0.1}, {"phi_dot", -M_PI}};
   return c;

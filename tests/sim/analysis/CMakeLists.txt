@@ -11,3 +11,6 @@ balance_test(sim_analysis_digital_test SOURCES digital_design_test.cpp sweep_tes
 # this machine: close to ctest's 600 s, and the longest cases of the suite (started first).
 balance_test(sim_analysis_stabilizability_test SOURCES stabilizability_test.cpp LIBS balance_sim
              TIMEOUT 1800 COST 400)
+# Subject identification on synthetic trials (a few seeds; the full table is
+# tests/bench/identify_validation.cpp).
+balance_test(sim_analysis_identify_test SOURCES identify_test.cpp LIBS balance_sim)
