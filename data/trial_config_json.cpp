@@ -124,9 +124,26 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
     }
   }
   members(j, "the trial config",
-          {"plant", "params", "actuation", "dt", "duration", "visual_delay", "visual_interpolation",
-           "mapping", "actuator", "model_subject", "gains", "reaction_delay", "kernel",
-           "thresholds", "motor_noise", "noise_period", "noise_tau", "output_lag", "seed", "initial"},
+          {"plant",
+           "params",
+           "actuation",
+           "dt",
+           "duration",
+           "visual_delay",
+           "visual_interpolation",
+           "mapping",
+           "actuator",
+           "model_subject",
+           "gains",
+           "reaction_delay",
+           "kernel",
+           "thresholds",
+           "motor_noise",
+           "noise_period",
+           "noise_tau",
+           "output_lag",
+           "seed",
+           "initial"},
           [&](const std::string& k, const Json& v) {
             try {
               if (k == "params") c.params = toNamedValues(v, k);

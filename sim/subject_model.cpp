@@ -26,7 +26,8 @@ MotorPath::MotorPath(const SubjectModelSpec& m, double dt) : sd_(m.motor_noise) 
   }
   if (m.noise_tau > 0.0) {
     a_ = std::exp(-dt / m.noise_tau);
-    b_ = sd_ * std::sqrt(-std::expm1(-2.0 * dt / m.noise_tau));  // sd sqrt(1 - a^2), no cancellation
+    b_ =
+        sd_ * std::sqrt(-std::expm1(-2.0 * dt / m.noise_tau));  // sd sqrt(1 - a^2), no cancellation
   }
   if (m.output_lag > 0.0) c_ = std::exp(-dt / m.output_lag);
 }

@@ -39,7 +39,7 @@ struct SubjectModelSpec {
                                // used when noise_tau > 0
   double noise_tau = 0.0;      // s, time constant of coloured (OU) noise; 0 = white and held
   double output_lag = 0.0;     // s, first-order lag on the commanded mv; 0 = none
-  std::uint64_t seed = 1;                     // seeds the motor noise
+  std::uint64_t seed = 1;      // seeds the motor noise
 };
 
 // The PD law applied to a perceived state, after the perception threshold.

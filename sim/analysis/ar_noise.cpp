@@ -19,8 +19,7 @@ Eigen::MatrixXd laggedProducts(const Eigen::VectorXd& x, long k0, long k1, int p
   for (int j = 0; j <= p; ++j) R(0, j) = x.segment(k0, L).dot(x.segment(k0 - j, L));
   for (int i = 0; i < p; ++i) {
     for (int j = i; j < p; ++j) {
-      R(i + 1, j + 1) =
-          R(i, j) + x[k0 - 1 - i] * x[k0 - 1 - j] - x[k1 - 1 - i] * x[k1 - 1 - j];
+      R(i + 1, j + 1) = R(i, j) + x[k0 - 1 - i] * x[k0 - 1 - j] - x[k1 - 1 - i] * x[k1 - 1 - j];
     }
   }
   for (int i = 0; i <= p; ++i) {

@@ -13,8 +13,8 @@
 namespace balance::sim {
 
 struct ArNoise {
-  Eigen::VectorXd a;              // a_1 .. a_p (empty: white noise)
-  double innovation_var = 0.0;    // sigma_w^2 (residual units^2)
+  Eigen::VectorXd a;            // a_1 .. a_p (empty: white noise)
+  double innovation_var = 0.0;  // sigma_w^2 (residual units^2)
   int order() const { return static_cast<int>(a.size()); }
 };
 

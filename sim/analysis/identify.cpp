@@ -49,8 +49,8 @@ double vaf(const Eigen::VectorXd& y, const Eigen::VectorXd& pred, long k0, long 
 }
 
 // The one-step predictor's VAF over [k0, k1): the innovations A(q)(y - law).
-double vafOneStep(const Eigen::VectorXd& y, const Eigen::VectorXd& law, const ArNoise& ar,
-                  long k0, long k1) {
+double vafOneStep(const Eigen::VectorXd& y, const Eigen::VectorXd& law, const ArNoise& ar, long k0,
+                  long k1) {
   const Eigen::VectorXd w = whiten(ar, Eigen::VectorXd(y - law));
   const Eigen::VectorXd seg = y.segment(k0, k1 - k0);
   return 1.0 - w.segment(k0, k1 - k0).squaredNorm() / static_cast<double>(k1 - k0) / variance(seg);
@@ -186,17 +186,26 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
   r.lag = fit.lag;
   r.noise = fit.noise;
   r.noise_sd = std::sqrt(stationaryVariance(fit.noise));
+  const Eigen::VectorXd se = identify_detail::gainStandardErrors(s, S, fit);
   for (std::size_t j = 0; j < terms.size(); ++j) {
     const Term& t = terms[j];
-    r.gains.push_back({t.name, t.unit, fit.theta[static_cast<long>(j)] / t.scale, {},
-                       t.coordinate, t.order, t.scale});
+    const auto i = static_cast<long>(j);
+    r.gains.push_back({t.name,
+                       t.unit,
+                       fit.theta[i] / t.scale,
+                       se[i] / t.scale,
+                       {},
+                       t.coordinate,
+                       t.order,
+                       t.scale});
   }
 
   // Fit quality over the window, then on the held-out end after a refit without it.
   const Eigen::VectorXd law = identify_detail::lawOutput(s, S, fit);
   r.samples_fitted = L;
   r.vaf = vaf(mv, law, k0, n);
-  r.vaf_one_step = 1.0 - fit.J / static_cast<double>(L) / variance(Eigen::VectorXd(mv.segment(k0, L)));
+  r.vaf_one_step =
+      1.0 - fit.J / static_cast<double>(L) / variance(Eigen::VectorXd(mv.segment(k0, L)));
   r.parameters = static_cast<int>(terms.size()) + 1 + fit.noise.order() + 1 +
                  (o.model.form == ControllerForm::PDLag ? 1 : 0);
   const double sigma2 = fit.J / static_cast<double>(L);
@@ -225,8 +234,8 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
   if (fit.tau >= o.tau_max - edge || (o.tau_min > 0.0 && fit.tau <= o.tau_min + edge)) {
     return withoutEstimates(r, IdentifyQuality::DelayAtBound,
                             "the delay estimate " + fmt("%.4f", fit.tau) +
-                                " s sits at the end of its search range [" +
-                                fmt("%g", o.tau_min) + ", " + fmt("%g", o.tau_max) +
+                                " s sits at the end of its search range [" + fmt("%g", o.tau_min) +
+                                ", " + fmt("%g", o.tau_max) +
                                 "] s: widen the range, or the trial is not a delayed law");
   }
 
@@ -251,8 +260,8 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
     for (const GainEstimate& g : r.gains) {
       if (info.coordinate != g.coordinate || info.order != g.order || info.name == g.name) continue;
       const double k = g.scale / info.scale;
-      GainEstimate a{info.name, info.unit, g.value * k, {g.ci.lo * k, g.ci.hi * k},
-                     g.coordinate, g.order, info.scale};
+      GainEstimate a{info.name,    info.unit, g.value * k, g.se * k, {g.ci.lo * k, g.ci.hi * k},
+                     g.coordinate, g.order,   info.scale};
       r.aliases.push_back(a);
     }
   }

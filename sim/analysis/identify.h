@@ -118,6 +118,7 @@ struct GainEstimate {
   std::string name;  // the papers' name (sim/gains.h), "A"+coordinate for pda
   std::string unit;
   double value = 0.0;  // in the name's units (scaled names divided by their scale)
+  double se = 0.0;     // asymptotic standard error (delay and noise model held)
   Interval ci;         // bootstrap 95 %
   int coordinate = 0, order = 0;
   double scale = 1.0;  // physical = scale * value
@@ -131,25 +132,25 @@ struct IdentifyResult {
   // Estimates (meaningful only when quality == Ok).
   double tau_s = std::numeric_limits<double>::quiet_NaN();      // s, the subject's own delay
   double tau_total = std::numeric_limits<double>::quiet_NaN();  // s, tau_s + visual delay
-  Interval tau_ci;       // bootstrap 95 %
-  Interval tau_profile;  // profile likelihood 95 %
+  Interval tau_ci;                                              // bootstrap 95 %
+  Interval tau_profile;                                         // profile likelihood 95 %
   std::vector<GainEstimate> gains;
   std::vector<GainEstimate> aliases;  // the same gains under their other names (pphi, ...)
   double lag = 0.0;                   // s, pd-lag's time constant
   Interval lag_ci;
-  ArNoise noise;           // the residual's AR model (innovation variance: mv units^2)
-  double noise_sd = 0.0;   // stationary standard deviation of v (mv units)
+  ArNoise noise;          // the residual's AR model (innovation variance: mv units^2)
+  double noise_sd = 0.0;  // stationary standard deviation of v (mv units)
 
   // Fit quality.
-  double vaf = 0.0;               // 1 - var(mv - law) / var(mv) over the fitted window
-  double vaf_one_step = 0.0;      // 1 - var(w) / var(mv)
-  double holdout_vaf = 0.0;       // the law refitted on the first part, on the held-out end
+  double vaf = 0.0;           // 1 - var(mv - law) / var(mv) over the fitted window
+  double vaf_one_step = 0.0;  // 1 - var(w) / var(mv)
+  double holdout_vaf = 0.0;   // the law refitted on the first part, on the held-out end
   double holdout_vaf_one_step = 0.0;
   double log_likelihood = 0.0, aic = 0.0, bic = 0.0;
-  int parameters = 0;        // counted by AIC and BIC
-  long samples_fitted = 0;   // L, the window
-  int replicates = 0;        // bootstrap replicates refitted
-  int replicates_failed = 0; // fell too early or could not be refitted
+  int parameters = 0;         // counted by AIC and BIC
+  long samples_fitted = 0;    // L, the window
+  int replicates = 0;         // bootstrap replicates refitted
+  int replicates_failed = 0;  // fell too early or could not be refitted
 };
 
 // Identifies the subject's controller; throws SpecError for options the plant lacks (unknown

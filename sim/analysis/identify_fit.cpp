@@ -71,9 +71,7 @@ double goldenMin(F&& f, double a, double b, double tol, double& fmin) {
 // J(steps) = min_theta sum_{k in window} (v_k - theta' W(k - steps))^2.
 class ShiftSearch {
   // W's rows k - m and v's rows k for k in the window.
-  MatrixXd::ConstRowsBlockXpr block(long m) const {
-    return W_.middleRows(w_.k0 - m, w_.length());
-  }
+  MatrixXd::ConstRowsBlockXpr block(long m) const { return W_.middleRows(w_.k0 - m, w_.length()); }
   VectorXd::ConstSegmentReturnType target() const { return v_.segment(w_.k0, w_.length()); }
 
  public:
@@ -409,6 +407,17 @@ VectorXd lawOutput(const FitSetup& s, const MatrixXd& S, const Fit& f) {
     return regressors(s, lagFilter(S, f.lag, s.dt), f.tau) * f.theta;
   }
   return regressors(s, S, f.tau) * f.theta;
+}
+
+VectorXd gainStandardErrors(const FitSetup& s, const MatrixXd& S, const Fit& f) {
+  const MatrixXd SL =
+      s.model.form == ControllerForm::PDLag && f.lag > 0 ? lagFilter(S, f.lag, s.dt) : S;
+  const MatrixXd X = whiten(f.noise, regressors(s, SL, f.tau));
+  const auto Xw = X.middleRows(s.window.k0, s.window.length());
+  const MatrixXd G = Xw.transpose() * Xw;
+  const double sigma2 = f.J / static_cast<double>(s.window.length());
+  const MatrixXd inv = G.ldlt().solve(MatrixXd::Identity(G.rows(), G.cols()));
+  return (sigma2 * inv.diagonal()).cwiseSqrt();
 }
 
 Interval delayProfile(const FitSetup& s, const MatrixXd& S, const VectorXd& mv, const Fit& f) {

@@ -59,8 +59,8 @@ struct FitSetup {
 };
 
 struct Fit {
-  double tau = 0.0;  // s
-  double lag = 0.0;  // s (pd-lag)
+  double tau = 0.0;       // s
+  double lag = 0.0;       // s (pd-lag)
   Eigen::VectorXd theta;  // physical gains, one per term
   ArNoise noise;
   double J = std::numeric_limits<double>::infinity();  // sum of squared one-step errors
@@ -74,6 +74,11 @@ Fit fitController(const FitSetup& s, const Eigen::MatrixXd& S, const Eigen::Vect
 
 // The law's output (no noise) at every sample for a fit.
 Eigen::VectorXd lawOutput(const FitSetup& s, const Eigen::MatrixXd& S, const Fit& f);
+
+// Asymptotic standard errors of the gains (physical units): sqrt of the diagonal of
+// sigma_w^2 (X' X)^-1, X the whitened delayed regressors at the fit (the delay, lag and noise
+// model held; the Cramer-Rao bound of the gains given those).
+Eigen::VectorXd gainStandardErrors(const FitSetup& s, const Eigen::MatrixXd& S, const Fit& f);
 
 // Profile-likelihood 95 % interval of the delay: gains re-solved at each tau, the noise model
 // and the lag held at the fit.

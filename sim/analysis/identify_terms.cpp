@@ -91,7 +91,8 @@ std::vector<Term> resolveTerms(const Plant& plant, Actuation a, const IdentifyOp
       const bool plain = t.name == "P" || t.name == "D";
       const std::string coord(plant.coordinates()[t.coordinate].name);
       std::string unit = "(" + t.unit + ") s" + (t.order == 0 ? "^2" : "");
-      std::string name = plain ? "A" : std::string(t.name[0] == 'p' || t.name[0] == 'd' ? "a" : "A") + coord;
+      std::string name =
+          plain ? "A" : std::string(t.name[0] == 'p' || t.name[0] == 'd' ? "a" : "A") + coord;
       terms.push_back({name, unit, t.coordinate, 2, t.scale});
     }
   }

@@ -44,7 +44,9 @@ double percentile(std::vector<double> x, double q) {
   return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
 }
 
-bool covers(const Interval& i, double truth) { return i.lo <= truth && truth <= i.hi; }
+bool covers(const Interval& i, double truth) {
+  return i.lo <= truth && truth <= i.hi;
+}
 
 std::map<std::string, testing::IdentifyCase> allCases() {
   return {{"stick60", testing::stickCase(60)},
@@ -143,12 +145,18 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     const char* v = argv[i + 1];
-    if (a == "--trials") trials = std::atoi(v);
-    else if (a == "--replicates") replicates = std::atoi(v);
-    else if (a == "--coverage-trials") coverage = std::atoi(v);
-    else if (a == "--threads") threads = std::atoi(v);
-    else if (a == "--seed") seed = std::strtoull(v, nullptr, 10);
-    else if (a == "--cases") cases = v;
+    if (a == "--trials")
+      trials = std::atoi(v);
+    else if (a == "--replicates")
+      replicates = std::atoi(v);
+    else if (a == "--coverage-trials")
+      coverage = std::atoi(v);
+    else if (a == "--threads")
+      threads = std::atoi(v);
+    else if (a == "--seed")
+      seed = std::strtoull(v, nullptr, 10);
+    else if (a == "--cases")
+      cases = v;
     else {
       std::fprintf(stderr, "identify_validation: unknown option %s\n", a.c_str());
       return 2;
