@@ -95,6 +95,9 @@ inline IdentifyCase slowNoiseCase(double duration) {
 // An unmodelled 50 ms output lag, fitted by `pd-lag` (or, to show the bias, by `pd`).
 inline IdentifyCase lagCase(double duration, ControllerForm form) {
   IdentifyCase k = stickCase(duration);
+  // The lag costs phase like ~50 ms more delay: a shorter own delay keeps the loop stable.
+  k.truth.reaction_delay = 0.0207;
+  k.tau = k.truth.reaction_delay;
   k.truth.output_lag = 0.05;
   k.options.model.form = form;
   k.name = std::string("stick, 50 ms output lag, fitted by ") +
