@@ -1,27 +1,33 @@
-# GoogleTest suites, mirroring the source tree. Each test file is its own executable so a
-# crash in one suite does not hide the others; gtest_discover_tests registers each case.
+# GoogleTest suites, mirroring the source tree: one executable per folder (fewer sanitizer
+# builds and links, docs/development.md "How fast the tests are"). gtest_discover_tests
+# registers every case as its own ctest test, run in its own process, so a crash in one case
+# hides no other.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# balance_test(<name> SOURCES ... LIBS ... [TIMEOUT seconds] [COST seconds])
-# TIMEOUT overrides ctest's --timeout for this suite's cases (a case that is slow only under
-# the sanitizers, with the reason stated where it is used). COST: about how long a case runs;
-# `ctest -j` starts the costliest first, so on a clean clone (no timing history) a long case
-# runs beside the many short ones instead of after them.
+# balance_test(<name> SOURCES ... LIBS ... [SLOW <gtest filter>] [SLOW_TIMEOUT seconds])
+# SLOW names the cases (a gtest filter, `:`-separated) that belong to the slow suite: they
+# carry the label `slow`, which ./scripts/test.sh leaves out and .ci/run runs
+# (`ctest -L slow`); SLOW_TIMEOUT overrides ctest's --timeout for them, and they are marked
+# costly so that `ctest -j` starts them first, beside the many short ones.
 function(balance_test name)
-  cmake_parse_arguments(T "" "TIMEOUT;COST" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "SLOW;SLOW_TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   balance_warnings(${name})
-  set(props LABELS "${name}")
-  if(T_TIMEOUT)
-    list(APPEND props TIMEOUT ${T_TIMEOUT})
+  if(NOT T_SLOW)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+    return()
   endif()
-  if(T_COST)
-    list(APPEND props COST ${T_COST})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${T_SLOW}"
+                       PROPERTIES LABELS ${name})
+  set(slow_props LABELS slow COST 1000)
+  if(T_SLOW_TIMEOUT)
+    list(APPEND slow_props TIMEOUT ${T_SLOW_TIMEOUT})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${T_SLOW}"
+                       PROPERTIES ${slow_props})
 endfunction()
 
 add_subdirectory(sim)

@@ -31,7 +31,9 @@ constexpr double g = 9.81;
 
 // The rows of the group under test. The whole table takes ~50 s to compute (critical-delay
 // bisections, searches), ~10 min under the sanitizers: it is computed in two groups, one test
-// case each (ctest runs them as two processes, in parallel), each group once.
+// case each (ctest runs them as two processes, in parallel), each group once. Those two cases
+// are the slow suite (`ctest -L slow`, tests/sim/analysis/CMakeLists.txt); the default suite
+// runs the last case, the rows that proofs and closed forms decide (about 15 s).
 const std::vector<StabilizabilityRow>* g_rows = nullptr;
 
 std::vector<StabilizabilityRow> computeRows(const std::vector<std::string>& only) {
@@ -220,6 +222,36 @@ TEST(Stabilizability, PendulumCartAgreesWithTheMechanics) {
   {
     SCOPED_TRACE("NeutralAndAdvancedModelsAreRecognised");
     checkNeutralAndAdvancedModelsAreRecognised();
+  }
+}
+
+// The rows without a numerical search (proofs without delay, closed-form critical delays, the
+// wheel's analogue and digital rows): the default suite's share of the two cases above, which
+// assert these rows again beside the searched ones (1.2.2, 1.3.2, 2.x.2).
+TEST(Stabilizability, ProofsAndClosedFormsAgreeWithTheMechanics) {
+  const auto rows = computeRows({"1.1.1", "1.1.2", "1.2.1", "1.3.1", "1.4.1", "1.4.2", "2.1.1",
+                                 "2.2.1", "2.3.1", "2.4.1", "stick", "reaction-wheel"});
+  g_rows = &rows;
+  checkEveryModelIsListedOnce(14);
+  {
+    SCOPED_TRACE("VerdictsAreThoseOfTheMechanics");
+    checkVerdictsAreThoseOfTheMechanics();
+  }
+  {
+    SCOPED_TRACE("NoStableValueBehindANegativeVerdict");
+    checkNoStableValueBehindANegativeVerdict();
+  }
+  {
+    SCOPED_TRACE("NoDelayProofsBall");
+    checkNoDelayProofsBall();
+  }
+  {
+    SCOPED_TRACE("NoDelayProofsPendulumCart");
+    checkNoDelayProofsPendulumCart();
+  }
+  {
+    SCOPED_TRACE("CriticalDelaysAreTheClosedForms");
+    checkCriticalDelaysAreTheClosedForms();
   }
 }
 
