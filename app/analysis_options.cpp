@@ -6,6 +6,7 @@
 #include "app/cli_util.h"
 #include "sim/gains.h"
 #include "sim/spec_error.h"
+#include "sim/trial_budget.h"
 
 namespace balance::app {
 
@@ -71,6 +72,9 @@ AnalysisModel buildAnalysisModel(const TrialOptions& o) {
   // The trial checks need a sampling period that is a whole number of physics steps; the
   // analysis itself is exact, so check against a fine step.
   checked.dt = "0.0001";
+  // Only a sweep simulates (--duration per grid point, in steps of the sampling period):
+  // its cost is checked below, not against the fine step.
+  checked.duration = "1";
   m.config = buildTrialConfig(checked);
   m.plant = sim::makePlant(m.config.plant, m.config.params);
   m.actuation = m.config.actuation;
@@ -96,6 +100,14 @@ AnalysisModel buildAnalysisModel(const TrialOptions& o) {
                                          " s; paper 003 uses --delay equal to --sampling");
     }
     m.sampling = sim::Sampling{T, static_cast<int>(std::lround(periods))};
+  }
+  m.config.duration = parseNumber(o.duration, "--duration");
+  if (m.config.duration <= 0) throw UsageError("--duration", "must be > 0 s");
+  if (T > 0.0 && m.config.duration / T > sim::kMaxTrialSteps) {
+    throw UsageError("--duration",
+                     o.duration + " s makes " + std::to_string(m.config.duration / T) +
+                         " sampling periods per grid point; the limit is " +
+                         std::to_string(sim::kMaxTrialSteps) + ": choose a shorter duration");
   }
   if (m.delay.kernel.kind == sim::DelayKernel::Kind::Gamma && !(m.delay.tau > 0.0)) {
     throw UsageError("--kernel", "a gamma kernel needs --delay > 0 (its mode)");

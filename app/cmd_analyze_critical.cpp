@@ -11,6 +11,7 @@
 #include "sim/analysis/critical_delay.h"
 #include "sim/analysis/digital_design.h"
 #include "sim/analysis/robustness.h"
+#include "sim/trial_budget.h"
 
 namespace balance::app {
 
@@ -93,6 +94,11 @@ int run(const Args& a) {
   if (t.delay != "0")
     throw UsageError("--delay", "critical-delay scans the delay; give --tau-min/--tau-max instead");
   t.delay = "1";  // a placeholder for the model checks; the scan sets tau
+  // The scan's cost grows with the delay: the same bound as any trial's (sim/trial_budget.h).
+  if (parseNumber(a.tau_max, "--tau-max") > sim::kMaxDelaySeconds) {
+    throw UsageError("--tau-max", a.tau_max + " s is longer than the longest delay analysed, " +
+                                      formatNumber(sim::kMaxDelaySeconds) + " s");
+  }
   const AnalysisModel m = buildAnalysisModel(t);
   std::vector<std::string> excluded;
   const std::vector<std::string> names = retardedGains(m, &excluded);

@@ -6,6 +6,7 @@
 #include "sim/gains.h"
 #include "sim/model_code.h"
 #include "sim/spec_error.h"
+#include "sim/trial_budget.h"
 
 namespace balance::app {
 
@@ -53,6 +54,22 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
 
 namespace {
 
+const char* optionOf(sim::BudgetField f) {
+  switch (f) {
+    case sim::BudgetField::Dt:
+      return "--dt";
+    case sim::BudgetField::Duration:
+      return "--duration";
+    case sim::BudgetField::ReactionDelay:
+      return "--delay";
+    case sim::BudgetField::VisualDelay:
+      return "--visual-delay";
+    case sim::BudgetField::MotorDelay:
+      return "--motor-delay";
+  }
+  return "--dt";
+}
+
 template <typename F>
 auto named(std::string_view arg, F&& f) {
   try {
@@ -63,6 +80,10 @@ auto named(std::string_view arg, F&& f) {
 }
 
 }  // namespace
+
+void checkTrialBudget(const sim::TrialConfig& c) {
+  if (const auto e = sim::trialBudgetExcess(c)) throw UsageError(optionOf(e->field), e->message);
+}
 
 sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
   sim::TrialConfig c;
@@ -142,6 +163,8 @@ sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
   c.motor_noise = parseNumber(o.noise, "--noise");
   if (c.motor_noise < 0) throw UsageError("--noise", "must be >= 0");
   c.noise_period = parseNumber(o.noise_period, "--noise-period");
+  // What the trial would cost, before anything is built (sim/trial_budget.h).
+  checkTrialBudget(c);
   // What is left (sampling and motor delay as whole steps, ...) is checked by the simulator.
   named("--sampling/--motor-delay/--noise-period", [&] {
     const auto r = sim::resolve(c);

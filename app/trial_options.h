@@ -43,4 +43,8 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o);
 // naming the offending option and what it accepts.
 sim::TrialConfig buildTrialConfig(const TrialOptions& o);
 
+// Refuses a trial that would cost more than sim/trial_budget.h allows, naming the option
+// (--dt, --duration, --delay, --visual-delay, --motor-delay) and the limit. Throws UsageError.
+void checkTrialBudget(const sim::TrialConfig& c);
+
 }  // namespace balance::app

@@ -10,6 +10,7 @@
 #include "sim/plant_registry.h"
 #include "sim/simulation.h"
 #include "sim/spec_error.h"
+#include "sim/trial_budget.h"
 
 namespace balance::protocols {
 
@@ -617,6 +618,17 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
     }
   }
 
+  // What the trial would cost (sim/trial_budget.h), before it is built below.
+  if (out.empty()) {
+    if (const auto e = sim::trialBudgetExcess(c)) {
+      const char* key = e->field == sim::BudgetField::Dt              ? "dt"
+                        : e->field == sim::BudgetField::Duration      ? "duration"
+                        : e->field == sim::BudgetField::ReactionDelay ? "model.reaction_delay"
+                        : e->field == sim::BudgetField::VisualDelay   ? "visual_delay"
+                                                                      : "actuator.motor_delay";
+      out.push_back({key, std::string(key) + " = " + e->message});
+    }
+  }
   // Whatever is left: build the trial once, as a session will.
   if (out.empty()) {
     try {

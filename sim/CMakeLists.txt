@@ -18,6 +18,7 @@ add_library(balance_sim STATIC
   stick_cart.cpp
   subject_model.cpp
   trial_config.cpp
+  trial_budget.cpp
   analysis/characteristic.cpp
   analysis/multiple_root.cpp
   analysis/polynomial.cpp

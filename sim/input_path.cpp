@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/spec_error.h"
+#include "sim/trial_budget.h"
 
 namespace balance::sim {
 
@@ -15,6 +16,11 @@ int wholeSteps(double seconds, double dt, const char* what) {
     throw SpecError(std::string(what) + " must be a finite number >= 0 s");
   }
   const double steps = seconds / dt;
+  if (steps > kMaxHistorySteps) {
+    throw SpecError(std::string(what) + " = " + std::to_string(seconds) + " s is " +
+                    std::to_string(steps) + " physics steps; the limit is " +
+                    std::to_string(kMaxHistorySteps));
+  }
   const double rounded = std::round(steps);
   if (std::abs(steps - rounded) > 1e-6) {
     throw SpecError(std::string(what) + " = " + std::to_string(seconds) +

@@ -6,13 +6,11 @@
 
 #include "sim/small_solve.h"
 #include "sim/spec_error.h"
+#include "sim/trial_budget.h"
 
 namespace balance::sim {
 
 namespace {
-
-// History kept beyond the longest delay, so a renderer can read a little further back.
-constexpr double kExtraHistorySeconds = 0.5;
 
 void requireFinite(double v, double lo, const char* what, const char* unit) {
   if (!std::isfinite(v) || v < lo) {
@@ -81,10 +79,16 @@ Simulation::Simulation(std::shared_ptr<const Plant> plant, const SimulationSpec&
     }
   }
 
-  const double longest = visual_steps_ + reaction_steps_;
-  const int capacity = static_cast<int>(std::ceil(longest)) + 3 +
-                       static_cast<int>(std::ceil(kExtraHistorySeconds / spec_.dt));
-  history_ = DelayLine(width, capacity);
+  // The entry points refuse such a trial first (sim/trial_budget.h); this keeps any other
+  // caller from allocating gigabytes.
+  const double delays =
+      spec_.visual_delay + (spec_.model && !gamma ? spec_.model->reaction_delay : 0.0);
+  const double history = delayHistorySteps(delays, spec_.dt);
+  if (history > kMaxHistorySteps) {
+    throw SpecError("the delays need a history of " + std::to_string(history) +
+                    " states at this dt; the limit is " + std::to_string(kMaxHistorySteps));
+  }
+  history_ = DelayLine(width, static_cast<int>(history));
 
   if (gamma) {
     chain_.emplace(spec_.model->kernel.n, spec_.model->reaction_delay, spec_.dt, width);
