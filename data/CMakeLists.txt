@@ -10,8 +10,11 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS schema.sql)
 configure_file(schema_sql.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/data/schema_sql.h @ONLY)
 
 add_library(balance_data STATIC
+  atomic_file.cpp
   check.cpp
   database.cpp
+  database_create.cpp
+  health_check.cpp
   digest.cpp
   export.cpp
   merge.cpp

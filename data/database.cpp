@@ -1,16 +1,20 @@
 #include "data/database.h"
 
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <random>
 
+#include "data/database_create.h"
+#include "data/health_check.h"
 #include "data/recovery.h"
-#include "data/schema_sql.h"
 
 namespace balance::data {
 
@@ -24,19 +28,9 @@ std::string hex32(std::int64_t v) {
   return buf;
 }
 
-void createSchema(Db& db) {
-  Transaction tx(db);
-  db.exec(kSchemaSql, "creating the schema");
-  db.exec("PRAGMA application_id = " + std::to_string(kApplicationId), "creating the schema");
-  db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), "creating the schema");
-  Statement info(db, "INSERT INTO store_info (key, value) VALUES ('created_utc', ?1)");
-  info.bind(1, utcNow()).run("creating the schema");
-  tx.commit("creating the schema");
-}
-
-// Recognises the file; creates the schema in an empty one when `may_create`. Throws
-// DatabaseError for anything else.
-void recognise(Db& db, bool may_create) {
+// Recognises the file. Throws DatabaseError for anything but a balancelab database this
+// version can read.
+void recognise(Db& db) {
   const std::string& path = db.path();
   const std::int64_t app_id = db.queryInt("PRAGMA application_id", kRecognising);
   const std::int64_t version = db.queryInt("PRAGMA user_version", kRecognising);
@@ -55,17 +49,34 @@ void recognise(Db& db, bool may_create) {
     return;
   }
   if (app_id == 0 && objects == 0) {
-    if (!may_create) {
-      throw DatabaseError(path +
-                          ": an empty file, not a balancelab database: give a .db written "
-                          "by balancelab");
-    }
-    createSchema(db);
-    return;
+    throw DatabaseError(path +
+                        ": an SQLite file with no tables, not a balancelab database: give a .db "
+                        "written by balancelab, or a new file name");
   }
   throw DatabaseError(path + ": not a balancelab database (an SQLite file with application_id " +
                       hex32(app_id) + " and " + std::to_string(objects) +
                       " schema objects): give a .db written by balancelab, or a new file name");
+}
+
+bool hasWal(const std::string& path) {
+  struct stat st {};
+  return ::stat((path + "-wal").c_str(), &st) == 0 && st.st_size > 0;
+}
+
+bool onReadOnlyFileSystem(const std::string& path) {
+  struct statvfs fs {};
+  return ::statvfs(path.c_str(), &fs) == 0 && (fs.f_flag & ST_RDONLY) != 0;
+}
+
+// Why a reader cannot write the file (recover it), or "" when it can.
+std::string writeProblem(const std::string& path) {
+  if (onReadOnlyFileSystem(path)) return "it is on a read-only file system";
+  if (::access(path.c_str(), W_OK) != 0) return "the file is read-only";
+  // SQLite writes its -wal and -shm files beside the database (the file a link points to).
+  char real[PATH_MAX];
+  const std::string file = ::realpath(path.c_str(), real) != nullptr ? real : path;
+  if (::access(folderOf(file).c_str(), W_OK | X_OK) != 0) return "its folder is read-only";
+  return "";
 }
 
 void report(const OpenOptions& o, const std::string& line) {
@@ -127,17 +138,39 @@ std::string utcNow() {
 Database openDatabase(const std::string& path, OpenMode mode, const OpenOptions& options) {
   Database d;
   struct stat st {};
-  const bool exists = ::stat(path.c_str(), &st) == 0;
+  bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) {
     throw DatabaseError(path + ": is a directory: give the path of a database file");
+  }
+  if (exists && !S_ISREG(st.st_mode)) {
+    throw DatabaseError(path +
+                        ": not a regular file (a device, a pipe or a socket): give the path of "
+                        "a database file");
+  }
+  struct stat as_link {};
+  if (!exists && ::lstat(path.c_str(), &as_link) == 0) {
+    throw DatabaseError(path +
+                        ": a symbolic link to a file that does not exist: fix the link, or give "
+                        "the database's own path");
   }
   if (!exists && mode != OpenMode::Write) {
     throw DatabaseError(path +
                         ": no such database file: give the path of a .db written by "
                         "balancelab");
   }
+  if (!exists) {
+    createDatabaseFile(path);
+    exists = ::stat(path.c_str(), &st) == 0;
+  }
+  if (exists && st.st_size == 0 && !hasWal(path)) {
+    // balancelab never leaves one (data/database_create.h); every command refuses it alike.
+    throw DatabaseError(path +
+                        ": an empty file (0 bytes), not a balancelab database (perhaps left by "
+                        "a program killed while creating it): delete it, or give a new file "
+                        "name");
+  }
 
-  bool read_only = mode == OpenMode::Inspect;
+  bool read_only = mode != OpenMode::Write;
   if (mode == OpenMode::Write) {
     d.lock = std::make_unique<WriterLock>(path);
     if (d.lock->busy()) {
@@ -147,36 +180,76 @@ Database openDatabase(const std::string& path, OpenMode mode, const OpenOptions&
                           ": wait for its session to end, or use another file");
     }
     if (!d.lock->held()) {
-      throw DatabaseError(path + ": cannot create the lock file next to the database (" +
-                          d.lock->error() + "): the directory must be writable");
+      throw DatabaseError(path + ": cannot open it (" + d.lock->error() +
+                          "): check the path and its permissions");
+    }
+    if (::access(path.c_str(), W_OK) != 0) {
+      throw DatabaseError(path +
+                          ": the database is read-only (no write permission for this user): "
+                          "make it writable, or give another file name");
     }
   } else if (mode == OpenMode::Read) {
-    read_only = true;
-    if (::access(path.c_str(), W_OK) == 0) {
-      d.lock = std::make_unique<WriterLock>(path);
-      d.live_writer = d.lock->busy();
-      if (d.lock->held()) read_only = false;  // nobody writes it: recover what needs it
+    d.lock = std::make_unique<WriterLock>(path);
+    d.live_writer = d.lock->busy();
+    // Nobody writes it and it can be written: recover what needs it first.
+    if (d.lock->held() && writeProblem(path).empty()) {
+      read_only = false;
+    } else {
+      d.lock.reset();
     }
   } else {
     d.live_writer = WriterLock::isHeldByOther(path);
   }
 
-  d.db = std::make_unique<Db>(path, mode == OpenMode::Write, read_only);
-  Db& db = *d.db;
-  if (mode == OpenMode::Write && db.isReadOnly()) {
-    throw DatabaseError(path +
-                        ": the database is read-only (no write permission for this user): "
-                        "make it writable, or give another file name");
+  // Where nothing can change the file (a read-only file system, or a folder this user cannot
+  // write, where SQLite cannot make the -shm file a WAL reader needs), it is read immutable.
+  bool immutable = read_only && !d.live_writer && onReadOnlyFileSystem(path);
+  const auto openDb = [&](bool imm) {
+    auto db = std::make_unique<Db>(path, false, read_only, imm);
+    if (!imm) db->exec("PRAGMA busy_timeout = 5000", "setting the busy timeout");
+    recognise(*db);
+    return db;
+  };
+  try {
+    d.db = openDb(immutable);
+  } catch (const DatabaseError&) {
+    if (!read_only || immutable || d.live_writer || writeProblem(path).empty()) throw;
+    d.db = openDb(true);
+    immutable = true;
   }
-  db.exec("PRAGMA busy_timeout = 5000", "setting the busy timeout");
-  recognise(db, mode == OpenMode::Write);
-  if (mode == OpenMode::Write) setWriterPragmas(db, options);
+  Db& db = *d.db;
+  if (mode == OpenMode::Write) {
+    if (!d.lock->isFile(path)) {
+      throw DatabaseError(path + ": the file was replaced while it was being opened: retry");
+    }
+    checkBeforeWriting(db);
+    setWriterPragmas(db, options);
+  }
   db.exec("PRAGMA foreign_keys = ON", "enabling foreign keys");
 
-  if (d.lock && d.lock->held()) {
+  if (!read_only) {
     const RecoveryReport r = recoverInterrupted(db);
     if (!r.summary.empty()) report(options, r.summary);
     if (mode == OpenMode::Read) d.lock.reset();  // recovered: let a writer in again
+  } else if (!d.live_writer && mode == OpenMode::Read) {
+    const std::string why = writeProblem(path);
+    const std::int64_t sessions = db.queryInt(
+        "SELECT count(*) FROM sessions WHERE status = 'running'", "looking for unfinished rows");
+    const std::int64_t trials = db.queryInt("SELECT count(*) FROM trials WHERE status = 'running'",
+                                            "looking for unfinished rows");
+    if (sessions + trials > 0) {
+      report(options, path + ": recovery was not possible (" + why + "): " +
+                          std::to_string(sessions) + (sessions == 1 ? " session" : " sessions") +
+                          " and " + std::to_string(trials) + (trials == 1 ? " trial" : " trials") +
+                          " left unfinished by a process that ended are shown as 'running'; "
+                          "copy the file somewhere writable and open it there to mark them "
+                          "interrupted");
+    }
+    if (immutable && hasWal(path)) {
+      report(options, path + "-wal: its last commits cannot be read here (" + why +
+                          "): copy the database with its -wal file somewhere writable to read "
+                          "them");
+    }
   }
   return d;
 }

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -333,10 +332,10 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   for (const auto& [id, s] : sessions) meta["sessions"].push_back(sessionJson(s, trials));
   reader.endSnapshot();
   const std::string meta_path = dir + "sessions.json";
-  std::ofstream mf(meta_path);
-  mf << meta.dump(2) << '\n';
-  mf.close();
-  if (!mf) throw ExportError("writing '" + meta_path + "' failed (disk full?)");
+  AtomicFile mf(meta_path);
+  const std::string text = meta.dump(2) + "\n";
+  std::fwrite(text.data(), 1, text.size(), mf.file());
+  mf.commit();
   report.files.push_back(meta_path);
   report.sessions = static_cast<int>(sessions.size());
   report.trials = static_cast<int>(trials.size());

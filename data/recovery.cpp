@@ -61,9 +61,15 @@ RecoveryReport recoverInterrupted(Db& db) {
   r.sessions = static_cast<int>(db.changes());
   tx.commit("committing the recovery");
 
-  std::string s = db.path() + ": recovered " + std::to_string(r.sessions) +
-                  (r.sessions == 1 ? " session" : " sessions") +
-                  " left unfinished by a process that ended (killed or crashed)";
+  // Usually a killed process left its session running; a writer that failed (a full disk)
+  // marks its session failed but may not have managed to mark its trial.
+  std::string s = db.path() + ": recovered ";
+  if (r.sessions > 0) {
+    s += std::to_string(r.sessions) + (r.sessions == 1 ? " session" : " sessions") +
+         " left unfinished by a process that ended (killed or crashed)";
+  } else {
+    s += "what a session that ended with an error left unfinished";
+  }
   if (trials.size() == 1) {
     char when[64] = "before its first sample";
     if (trials[0].end_t) std::snprintf(when, sizeof(when), "at t = %.3f s", *trials[0].end_t);

@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <cstdio>
 #include <utility>
 
 namespace balance::data {
@@ -42,12 +43,33 @@ std::string describeSqliteError(const std::string& path, int rc, std::string_vie
   }
 }
 
-Db::Db(const std::string& path, bool create, bool read_only) : path_(path) {
-  int flags = read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
-  if (create && !read_only) flags |= SQLITE_OPEN_CREATE;
+namespace {
+
+// "file:" URI of a path (RFC 3986 escapes for what a URI would read otherwise).
+std::string fileUri(const std::string& path) {
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#' || static_cast<unsigned char>(c) < 0x20) {
+      char buf[4];
+      std::snprintf(buf, sizeof buf, "%%%02X", static_cast<unsigned char>(c));
+      uri += buf;
+    } else {
+      uri += c;
+    }
+  }
+  return uri;
+}
+
+}  // namespace
+
+Db::Db(const std::string& path, bool create, bool read_only, bool immutable) : path_(path) {
+  int flags = read_only || immutable ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
+  if (create && !read_only && !immutable) flags |= SQLITE_OPEN_CREATE;
   // One connection is used by one thread at a time (the writer thread owns its own).
   flags |= SQLITE_OPEN_NOMUTEX;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+  const std::string name = immutable ? fileUri(path) + "?immutable=1" : path;
+  if (immutable) flags |= SQLITE_OPEN_URI;
+  const int rc = sqlite3_open_v2(name.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);

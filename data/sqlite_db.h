@@ -23,8 +23,9 @@ std::string describeSqliteError(const std::string& path, int rc, std::string_vie
 
 class Db {
  public:
-  // create: make the file if missing; read_only: SQLITE_OPEN_READONLY.
-  Db(const std::string& path, bool create, bool read_only);
+  // create: make the file if missing; read_only: SQLITE_OPEN_READONLY; immutable (read-only
+  // media): SQLite's immutable=1, no locks, no -shm or -wal files, the file must not change.
+  Db(const std::string& path, bool create, bool read_only, bool immutable = false);
   ~Db();
   Db(const Db&) = delete;
   Db& operator=(const Db&) = delete;

@@ -69,6 +69,14 @@ void SqliteSink::noteDepth() {
 }
 
 bool SqliteSink::roomForData() {
+  // Not real-time: wait while too much is uncommitted, which bounds what a kill can lose.
+  while (options_.block_when_full &&
+         producer_stats_.samples_queued - committed_samples_.load(std::memory_order_acquire) >=
+             options_.max_uncommitted_samples) {
+    checkHealthy();
+    wake();
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
   while (ring_.freeSlots() <= reserve_) {
     if (!options_.block_when_full) return false;
     checkHealthy();
@@ -303,6 +311,7 @@ void SqliteSink::drain() {
           if (writer_->inBatch() && std::chrono::steady_clock::now() - writer_->batchStart() >=
                                         options_.commit_interval) {
             writer_->commit();
+            publishStats();
           }
         }
       } catch (const std::exception& e) {
@@ -334,6 +343,7 @@ void SqliteSink::drain() {
 void SqliteSink::publishStats() {
   std::lock_guard lk(stats_mutex_);
   writer_stats_ = writer_->stats();
+  committed_samples_.store(writer_stats_.samples_committed, std::memory_order_release);
 }
 
 }  // namespace balance::data

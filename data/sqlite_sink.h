@@ -76,6 +76,7 @@ class SqliteSink final : public TrialStore {
   std::atomic<bool> stop_{false};
 
   std::atomic<bool> failed_{false};
+  std::atomic<std::int64_t> committed_samples_{0};  // set by the writer after each commit
   mutable std::mutex error_mutex_;
   std::string error_;
   mutable std::mutex stats_mutex_;

@@ -178,6 +178,7 @@ void StoreWriter::beginSession(Control& c) {
   ins.bind(19, s.input_device_id).bind(20, s.mode).bind(21, s.started_utc);
   ins.bind(22, s.started_utc).run("recording the session");
   session_id_ = db_.lastInsertId();
+  last_session_id_ = session_id_;
 }
 
 void StoreWriter::beginTrial(Control& c) {
@@ -314,21 +315,22 @@ void StoreWriter::recordFailure(const std::string& message) noexcept {
   } catch (const DatabaseError&) {
     // SQLite may already have rolled back (a failed COMMIT on a full disk does).
   }
+  // The session being written, even when the failed batch had already ended its trial or
+  // itself (their ids are cleared before the batch commits).
+  const std::int64_t session = session_id_ != 0 ? session_id_ : last_session_id_;
   try {
     Transaction tx(db_);
-    if (trial_id_ != 0) {
-      Statement q(db_,
+    if (session != 0) {
+      Statement t(db_,
                   "UPDATE trials SET status = 'interrupted', outcome = 'interrupted', reason = ?1, "
-                  "ended_utc = ?2, end_t = (SELECT max(t) FROM samples WHERE trial_id = ?3), "
-                  "n_samples = (SELECT count(*) FROM samples WHERE trial_id = ?3) WHERE "
-                  "trial_id = ?3");
-      q.bind(1, message).bind(2, utcNow()).bind(3, trial_id_).run("recording the failure");
-    }
-    if (session_id_ != 0) {
+                  "ended_utc = ?2, end_t = (SELECT max(s.t) FROM samples s WHERE s.trial_id = "
+                  "trials.trial_id), n_samples = (SELECT count(*) FROM samples s WHERE "
+                  "s.trial_id = trials.trial_id) WHERE session_id = ?3 AND status = 'running'");
+      t.bind(1, message).bind(2, utcNow()).bind(3, session).run("recording the failure");
       Statement q(db_,
                   "UPDATE sessions SET status = 'failed', status_reason = ?1, ended_utc = ?2 "
-                  "WHERE session_id = ?3");
-      q.bind(1, message).bind(2, utcNow()).bind(3, session_id_).run("recording the failure");
+                  "WHERE session_id = ?3 AND status = 'running'");
+      q.bind(1, message).bind(2, utcNow()).bind(3, session).run("recording the failure");
     }
     tx.commit("recording the failure");
   } catch (const std::exception&) {

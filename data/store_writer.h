@@ -62,6 +62,7 @@ class StoreWriter {
   std::int64_t batch_samples_ = 0;
 
   std::int64_t session_id_ = 0;
+  std::int64_t last_session_id_ = 0;  // the latest session begun (a failure marks it)
   std::int64_t trial_id_ = 0;
   std::int64_t trial_samples_ = 0;
   std::int64_t trial_last_step_ = -1;

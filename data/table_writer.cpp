@@ -71,9 +71,7 @@ std::string formatNumber(double v) {
 
 TableWriter::TableWriter(const std::string& path, TableFormat format,
                          std::vector<std::string> columns)
-    : path_(path), format_(format), columns_(std::move(columns)) {
-  f_ = std::fopen(path.c_str(), "wb");
-  if (f_ == nullptr) throw ExportError("cannot write '" + path + "': " + std::strerror(errno));
+    : path_(path), format_(format), columns_(std::move(columns)), file_(path), f_(file_.file()) {
   std::setvbuf(f_, nullptr, _IOFBF, kFileBuffer);
   if (format_ == TableFormat::Csv) {
     for (const std::string& c : columns_) {
@@ -93,9 +91,7 @@ TableWriter::TableWriter(const std::string& path, TableFormat format,
   }
 }
 
-TableWriter::~TableWriter() {
-  if (f_ != nullptr) std::fclose(f_);
-}
+TableWriter::~TableWriter() = default;  // not closed: file_ removes the partial file
 
 void TableWriter::separator() {
   if (format_ == TableFormat::Csv) {
@@ -189,10 +185,8 @@ void TableWriter::append(const Fragment& f) {
 }
 
 void TableWriter::close() {
-  const bool bad = std::ferror(f_) != 0;
-  const int rc = std::fclose(f_);
   f_ = nullptr;
-  if (bad || rc != 0) throw ExportError("writing '" + path_ + "' failed (disk full?)");
+  file_.commit();
 }
 
 }  // namespace balance::data

@@ -12,24 +12,20 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "data/atomic_file.h"
 
 namespace balance::data {
 
 enum class TableFormat { Csv, Jsonl };
 
-// A file that cannot be written (the CLI names --out).
-class ExportError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 class TableWriter {
  public:
-  // Throws ExportError when the file cannot be created.
+  // Throws ExportError when the file cannot be created. The table is written under a
+  // temporary name and appears under `path` only when close() succeeds (data/atomic_file.h).
   TableWriter(const std::string& path, TableFormat format, std::vector<std::string> columns);
   ~TableWriter();
   TableWriter(const TableWriter&) = delete;
@@ -54,7 +50,7 @@ class TableWriter {
   // Starts a row with a fragment.
   void append(const Fragment& f);
 
-  // Flushes and closes; throws ExportError on a write error (a full disk).
+  // Flushes, closes and renames into place; throws ExportError on a write error (a full disk).
   void close();
   std::int64_t rows() const { return rows_; }
   const std::string& path() const { return path_; }
@@ -67,6 +63,7 @@ class TableWriter {
   TableFormat format_;
   std::vector<std::string> columns_;
   std::vector<std::string> json_keys_;  // "\"name\":" per column
+  AtomicFile file_;
   std::FILE* f_ = nullptr;
   std::string row_;
   std::size_t column_ = 0;

@@ -7,8 +7,10 @@
 // How it keeps a session safe (README "The trial database", "Crash safety"):
 // - The caller never waits on disk. Every call but beginSession/beginTrial puts a record on a
 //   bounded queue and returns; one writer thread drains it into SQLite (WAL mode).
-// - Samples are committed in batches every commit_interval (default 50 ms, so at least every
-//   100 ms with the commit's own time), so a killed process loses at most the last batch.
+// - Samples are committed in batches every commit_interval (default 50 ms), so a killed process
+//   loses at most the last batch: in real time the samples of the last commit_interval plus
+//   those of the commit in progress; with block_when_full (as fast as possible) at most
+//   max_uncommitted_samples, because the producer waits for the writer from there on.
 // - beginSession and beginTrial wait until their row is committed (they return its id), so
 //   an interrupted trial is always visible. They are called outside the real-time loop.
 // - A full queue drops samples (and frames), never events or the session's structure; each
@@ -52,6 +54,11 @@ struct StoreOptions {
   // For producers that are not real-time (simulate --db runs far faster than any disk): wait
   // for room in a full queue instead of dropping samples.
   bool block_when_full = false;
+  // With block_when_full: wait as soon as this many samples are not yet committed (queued, or
+  // in the batch being written), so a kill loses at most these many. 8192 is about one commit
+  // interval of what the writer commits (~190k samples/s): the loss is bounded by the commit
+  // cadence as in real time, not by the queue's size.
+  std::int64_t max_uncommitted_samples = 8192;
   // Test and measurement aids:
   std::chrono::milliseconds extra_commit_delay{0};  // sleep after each commit (a slow disk)
   std::int64_t max_page_count = 0;  // PRAGMA max_page_count (a size limit; 0 = none): a real

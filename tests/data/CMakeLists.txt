@@ -8,4 +8,6 @@ balance_test(data_export_test SOURCES export_test.cpp
              LIBS balance_data SQLite::SQLite3 nlohmann_json::nlohmann_json)
 balance_test(data_replay_test SOURCES replay_test.cpp LIBS balance_data SQLite::SQLite3)
 balance_test(data_merge_test SOURCES merge_test.cpp LIBS balance_data SQLite::SQLite3)
+balance_test(data_database_open_test SOURCES database_open_test.cpp
+             LIBS balance_data SQLite::SQLite3)
 balance_test(data_check_test SOURCES check_test.cpp LIBS balance_data SQLite::SQLite3)
