@@ -15,6 +15,7 @@ add_library(balance_app STATIC
   cmd_run.cpp
   cmd_simulate.cpp
   size_option.cpp
+  stop_signals.cpp
   session_provenance.cpp
   trial_options.cpp
   analysis_options.cpp

@@ -1,7 +1,9 @@
 #pragma once
-// Small helpers shared by the subcommands: strict number parsing, "a=1,b=2" lists, and the
-// usage error that ends a command with exit code 2 and a one-line message.
+// Small helpers shared by the subcommands: strict number parsing, "a=1,b=2" lists, the
+// subject-code rule, quoting a value in a message, and the usage error that ends a command
+// with exit code 2 and a one-line message.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -15,10 +17,22 @@ class UsageError : public std::runtime_error {
  public:
   UsageError(std::string_view arg, const std::string& message)
       : std::runtime_error(std::string(arg) + ": " + message) {}
+  // A message that names its place itself ("file:3:7: ...", as a compiler would).
+  explicit UsageError(const std::string& whole) : std::runtime_error(whole) {}
 };
 
 inline constexpr int kExitUsage = 2;  // bad arguments or an invalid protocol
 inline constexpr int kExitData = 3;   // a database that cannot be used
+
+// 'value' for a message; a long value is cut: 'abcdefgh...' (100000 characters).
+std::string quoted(std::string_view value);
+// A message cut to a length a terminal can show (a safety net for values quoted in full).
+std::string cutMessage(std::string_view message);
+
+// Why `code` is not a subject code, or nothing if it is one. One rule for every command that
+// stores a subject (run, simulate --db, the set-up screen): 1-32 letters, digits, _ or -,
+// a pseudonymous code such as S01, never a name.
+std::optional<std::string> subjectCodeProblem(const std::string& code);
 
 // A finite decimal number, the whole text. Throws UsageError naming `arg`.
 double parseNumber(std::string_view text, std::string_view arg);

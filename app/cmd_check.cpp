@@ -97,8 +97,10 @@ int runCheck(const CheckArgs& a) {
       }
     } else {
       all_ok = false;
-      std::cerr << file << ": " << r.diagnostics.size() << " problem"
-                << (r.diagnostics.size() == 1 ? "" : "s") << '\n';
+      // One problem is its own line; several get a count.
+      if (r.diagnostics.size() > 1) {
+        std::cerr << file << ": " << r.diagnostics.size() << " problems\n";
+      }
     }
     report.push_back(std::move(j));
   }

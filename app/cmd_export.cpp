@@ -2,6 +2,8 @@
 // several machines into one; export check: integrity and contents (README "The trial
 // database").
 
+#include <sys/stat.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
@@ -50,13 +52,13 @@ std::vector<std::pair<std::int64_t, std::int64_t>> parseTrialList(const std::str
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     start = comma == std::string::npos ? text.size() + 1 : comma + 1;
     if (part.empty())
-      throw UsageError("--trials", "'" + text + "' has an empty item; write e.g. 3,5-9");
+      throw UsageError("--trials", quoted(text) + " has an empty item; write e.g. 3,5-9");
     const std::size_t dash = part.find('-');
     const auto a = static_cast<std::int64_t>(parseCount(part.substr(0, dash), "--trials"));
     const auto b = dash == std::string::npos
                        ? a
                        : static_cast<std::int64_t>(parseCount(part.substr(dash + 1), "--trials"));
-    if (b < a) throw UsageError("--trials", "range '" + part + "' ends before it starts");
+    if (b < a) throw UsageError("--trials", "range " + quoted(part) + " ends before it starts");
     out.emplace_back(a, b);
   }
   return out;
@@ -66,6 +68,10 @@ int runExport(const ExportArgs& a) {
   if (a.db.empty())
     throw UsageError("DB", "give the database to export (or: export merge, export check)");
   if (a.out.empty()) throw UsageError("--out", "give the directory to write the files into");
+  struct stat st {};
+  if (::stat(a.out.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
+    throw UsageError("--out", quoted(a.out) + " is not a directory: give a folder for the files");
+  }
   data::ExportOptions o;
   o.out_dir = a.out;
   if (a.format == "csv") {
@@ -73,7 +79,7 @@ int runExport(const ExportArgs& a) {
   } else if (a.format == "jsonl") {
     o.format = data::TableFormat::Jsonl;
   } else {
-    throw UsageError("--format", "'" + a.format + "' is not one of csv, jsonl");
+    throw UsageError("--format", quoted(a.format) + " is not one of csv, jsonl");
   }
   if (!a.session.empty())
     o.selection.session = static_cast<std::int64_t>(parseCount(a.session, "--session"));
@@ -91,12 +97,8 @@ int runExport(const ExportArgs& a) {
   if (reader.trials(o.selection).empty() && !o.selection.trial_ranges.empty()) {
     throw UsageError("--trials", "'" + a.trials + "' selects no trial of " + a.db);
   }
-  data::ExportReport r;
-  try {
-    r = data::exportDatabase(reader, a.db, o);
-  } catch (const data::ExportError& e) {
-    throw UsageError("--out", e.what());
-  }
+  // A write that fails (a full disk) is a file problem: data::ExportError, exit 3 (main.cpp).
+  const data::ExportReport r = data::exportDatabase(reader, a.db, o);
   if (a.json) {
     Json j;
     j["database"] = a.db;

@@ -4,11 +4,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -20,6 +18,7 @@
 #include "app/commands.h"
 #include "app/run_session.h"
 #include "app/session_provenance.h"
+#include "app/stop_signals.h"
 #include "data/database.h"
 #include "data/digest.h"
 #include "data/trial_store.h"
@@ -49,23 +48,6 @@ class SteadyClock final : public protocols::RunClock {
             std::chrono::duration<double>(t)));
     std::this_thread::sleep_until(target);
   }
-};
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void onInterrupt(int) {
-  g_interrupted.store(true);
-}
-
-// SIGINT ends the session cleanly (polled by the runner) for as long as the command runs.
-class InterruptGuard {
- public:
-  InterruptGuard() : previous_(std::signal(SIGINT, onInterrupt)) { g_interrupted.store(false); }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  void (*previous_)(int);
 };
 
 std::string fixed(double v, int digits) {
@@ -104,6 +86,10 @@ PreparedRun prepareRun(const RunArgs& a) {
   p.load = protocols::loadProtocolFile(a.protocol);
   const protocols::ProtocolLoad& load = p.load;
   if (!load.protocol) {
+    // One problem (a missing file, a syntax error) is the one line; more are listed first.
+    if (load.diagnostics.size() == 1) {
+      throw UsageError(protocols::formatDiagnostic(a.protocol, load.diagnostics.front()));
+    }
     for (const auto& d : load.diagnostics)
       std::cerr << protocols::formatDiagnostic(a.protocol, d) << '\n';
     throw UsageError(a.protocol,
@@ -132,13 +118,16 @@ PreparedRun prepareRun(const RunArgs& a) {
       script =
           std::make_unique<protocols::InputScript>(protocols::InputScript::load(a.input.substr(7)));
     } catch (const protocols::InputError& e) {
+      if (e.diagnostics().size() == 1) {
+        throw UsageError("--input", protocols::formatDiagnostic(e.file(), e.diagnostics()[0]));
+      }
       std::cerr << e.what() << '\n';
       throw UsageError("--input",
                        "the input script has problems (listed above); format in README.md");
     }
   } else {
-    throw UsageError("--input", "'" + a.input +
-                                    "' is not accepted; accepted: model, script:FILE "
+    throw UsageError("--input", quoted(a.input) +
+                                    " is not accepted; accepted: model, script:FILE "
                                     "(devices need the windowed session, --window)");
   }
 
@@ -158,8 +147,15 @@ PreparedRun prepareRun(const RunArgs& a) {
   for (const auto& f : a.fields) {
     const auto eq = f.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw UsageError("--field", "'" + f + "' is not name=value");
-    info.subject_fields.emplace_back(f.substr(0, eq), f.substr(eq + 1));
+      throw UsageError("--field", quoted(f) + " is not name=value");
+    const std::string name = f.substr(0, eq);
+    for (const auto& [known, value] : info.subject_fields) {
+      if (known == name) {
+        throw UsageError("--field", quoted(name) + " is given twice (" + quoted(value) + " and " +
+                                        quoted(f.substr(eq + 1)) + "): give each field once");
+      }
+    }
+    info.subject_fields.emplace_back(name, f.substr(eq + 1));
   }
   info.protocol_path = a.protocol;
   info.protocol_text = load.text;
@@ -203,23 +199,12 @@ PreparedRun prepareRun(const RunArgs& a) {
 
 }  // namespace
 
-std::optional<std::string> subjectCodeProblem(const std::string& code) {
-  const bool ok =
-      !code.empty() && code.size() <= 32 && std::all_of(code.begin(), code.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-      });
-  if (ok) return std::nullopt;
-  return "'" + code +
-         "' is not a subject code: 1-32 letters, digits, _ or - "
-         "(a pseudonymous code such as S01, never a name)";
-}
-
 void checkRun(const RunArgs& a) {
   (void)prepareRun(a);
 }
 
 int runSession(const RunArgs& a, RunOutcome* outcome) {
-  const InterruptGuard interrupt;
+  const StopSignals stop;  // SIGINT, SIGTERM, SIGHUP end the session cleanly (polled)
   PreparedRun p = prepareRun(a);
   const protocols::Protocol& protocol = *p.load.protocol;
   const std::unique_ptr<protocols::InputScript>& script = p.script;
@@ -272,14 +257,14 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
 
   if (windowed) {
 #ifdef BALANCE_HAVE_UI
-    runWindowLoop(*win, a.window, [] { return g_interrupted.load(); });
+    runWindowLoop(*win, a.window, [] { return StopSignals::requested(); });
 #endif
   } else {
     SteadyClock clock;
     protocols::HeadlessOptions ho;
     ho.script = script.get();
     ho.clock = a.realtime ? &clock : nullptr;
-    ho.stop_requested = [] { return g_interrupted.load(); };
+    ho.stop_requested = [] { return StopSignals::requested(); };
     protocols::runHeadless(*headless, ho);
   }
   store->flush();
@@ -347,7 +332,7 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
                  "events\n";
     return kExitData;
   }
-  return g_interrupted.load() ? 130 : 0;
+  return StopSignals::exitCode();
 }
 
 void addRunCommand(CLI::App& root, int& exit_code) {
@@ -383,7 +368,8 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->footer(
       "\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "
-      "3 unusable database, 130 interrupted (the session is kept, marked aborted).\n"
+      "3 unusable database, 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP (the session is kept, "
+      "marked aborted).\n"
       "Example: balancelab run protocols/library/quickstart.toml --subject S01 --db demo.db");
   cmd->callback([args, &exit_code] { exit_code = runSession(*args); });
 }

@@ -11,6 +11,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/session_provenance.h"
+#include "app/stop_signals.h"
 #include "app/trial_options.h"
 #include "data/digest.h"
 #include "data/trial_config_json.h"
@@ -32,6 +33,19 @@ struct SimulateArgs {
   std::string session = "1";      // and session number
 };
 
+int sessionNumber(const SimulateArgs& a) {
+  const unsigned long long n = parseCount(a.session, "--session");
+  if (n < 1 || n > 1000000) throw UsageError("--session", "must be from 1 to 1000000");
+  return static_cast<int>(n);
+}
+
+// The --db options, checked before anything runs: the same subject-code rule as `run`.
+void checkSessionOptions(const SimulateArgs& a) {
+  if (a.db.empty()) return;
+  if (const auto problem = subjectCodeProblem(a.subject)) throw UsageError("--subject", *problem);
+  sessionNumber(a);
+}
+
 // The run as a one-trial session of study "simulate" (provenance: the command line).
 std::unique_ptr<data::TrialStore> openSession(const SimulateArgs& a, const sim::TrialConfig& c,
                                               std::int64_t& session_id, std::int64_t& trial_id) {
@@ -41,7 +55,7 @@ std::unique_ptr<data::TrialStore> openSession(const SimulateArgs& a, const sim::
   protocols::SessionInfo info = cliSessionInfo();
   info.study = "simulate";
   info.subject = a.subject;
-  info.session_number = static_cast<int>(parseCount(a.session, "--session"));
+  info.session_number = sessionNumber(a);
   info.protocol_text = commandLine();
   info.seed = c.seed;
   info.schedule_json = "[" + data::trialConfigToJson(c) + "]";
@@ -91,6 +105,8 @@ class SeriesCsv {
 
 int runSimulate(const SimulateArgs& a) {
   const sim::TrialConfig c = buildTrialConfig(a.trial);
+  checkSessionOptions(a);
+  const StopSignals stop;  // SIGINT, SIGTERM, SIGHUP: the trial ends aborted (app/stop_signals.h)
   const sim::ResolvedTrial r = sim::resolve(c);
   sim::Simulation s(r.plant, r.spec);
   const sim::Plant& p = s.plant();
@@ -106,7 +122,7 @@ int runSimulate(const SimulateArgs& a) {
   const int width = p.stateSize();
   sim::State max_abs = sim::State::Zero(width);
   const auto steps = static_cast<std::int64_t>(std::llround(c.duration / c.dt));
-  for (std::int64_t k = 0; k < steps && s.failure() == nullptr; ++k) {
+  for (std::int64_t k = 0; k < steps && s.failure() == nullptr && !StopSignals::requested(); ++k) {
     const sim::StepRecord& rec = s.stepModel();
     hash.update(rec.state.data(), sizeof(double) * width);
     max_abs = max_abs.cwiseMax(rec.state.cwiseAbs());
@@ -120,12 +136,18 @@ int runSimulate(const SimulateArgs& a) {
 
   const bool fell = s.failure() != nullptr;
   const double survived = fell ? s.failureTime() : s.time();
+  const bool stopped = StopSignals::requested();
   if (store) {
-    store->endTrial({fell ? "fell" : "timed_out", survived, fell ? s.failure() : "", ""});
-    store->endSession("completed");
+    if (stopped) {
+      store->endTrial({"aborted", survived, "stopped by a signal", ""});
+      store->endSession("aborted");
+    } else {
+      store->endTrial({fell ? "fell" : "timed_out", survived, fell ? s.failure() : "", ""});
+      store->endSession("completed");
+    }
   }
   nlohmann::ordered_json j;
-  j["outcome"] = fell ? "fell" : "survived";
+  j["outcome"] = stopped ? "aborted" : fell ? "fell" : "survived";
   j["survived_s"] = survived;
   j["steps"] = s.stepIndex();
   j["reason"] = fell ? s.failure() : "";
@@ -171,7 +193,7 @@ int runSimulate(const SimulateArgs& a) {
                 << ")\n";
     }
   }
-  return 0;
+  return StopSignals::exitCode();
 }
 
 }  // namespace

@@ -2,10 +2,13 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <new>
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/stop_signals.h"
 #include "app/version.h"
+#include "data/atomic_file.h"
 #include "data/database_error.h"
 #include "sim/spec_error.h"
 #ifdef BALANCE_HAVE_UI
@@ -14,6 +17,7 @@
 
 int main(int argc, char** argv) {
   using namespace balance::app;
+  setUpProcessSignals();
   CLI::App app{"balancelab " + std::string(kVersion) +
                ": human balancing experiments (ball and pendulum-cart on a see-saw, stick on a "
                "cart, reaction-wheel pendulum) with imposed feedback delays"};
@@ -39,6 +43,12 @@ int main(int argc, char** argv) {
     const auto subs = app.get_subcommands();
     return subs.empty() ? std::string("balancelab") : "balancelab " + subs.front()->get_name();
   };
+  // Every error is one line (cut if a value quoted in it is huge) and an exit code; nothing
+  // escapes as an uncaught exception (abort, core dump).
+  const auto fail = [&](const std::string& message, int code) {
+    std::cerr << cutMessage(command() + ": " + message) << '\n';
+    return code;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,17 +58,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << command() << ": " << e.what() << " (see --help)\n";
-    return kExitUsage;
+    return fail(std::string(e.what()) + " (see --help)", kExitUsage);
   } catch (const UsageError& e) {
-    std::cerr << command() << ": " << e.what() << '\n';
-    return kExitUsage;
+    return fail(e.what(), kExitUsage);
   } catch (const balance::sim::SpecError& e) {
-    std::cerr << command() << ": " << e.what() << '\n';
-    return kExitUsage;
+    return fail(e.what(), kExitUsage);
   } catch (const balance::data::DatabaseError& e) {
-    std::cerr << command() << ": " << e.what() << '\n';
-    return kExitData;
+    return fail(e.what(), kExitData);
+  } catch (const balance::data::ExportError& e) {
+    return fail(e.what(), kExitData);
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory: the request needs more memory than this computer gives it",
+                kExitData);
+  } catch (const std::exception& e) {
+    return fail(std::string("internal error: ") + e.what() + " (please report it)", 1);
   }
   if (app.get_subcommands().empty()) {
 #ifdef BALANCE_HAVE_UI

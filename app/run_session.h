@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_util.h"  // subjectCodeProblem: the rule this file's checks apply
 #ifdef BALANCE_HAVE_UI
 #include "app/run_window.h"
 #endif
@@ -32,9 +33,6 @@ struct RunArgs {
 #endif
 };
 
-// Why `code` is not a subject code (1-32 letters, digits, _ or -), or nothing if it is one.
-std::optional<std::string> subjectCodeProblem(const std::string& code);
-
 // Every check `run` makes before it opens the database (protocol, subject, input, seed,
 // fields, the session's own checks). Throws UsageError naming the argument ("PROTOCOL" or
 // the protocol's path, "--subject", "--seed", "--field", "--input", "--input model", ...);
@@ -50,7 +48,8 @@ struct RunOutcome {
 };
 
 // Runs the session and prints its summary (stdout) and progress (stderr); returns the exit
-// code (0, 1 window failed to open, 3 samples dropped, 130 interrupted). Throws UsageError,
+// code (0, 1 window failed to open, 3 samples dropped, 128 + the signal when SIGINT, SIGTERM
+// or SIGHUP stopped it: app/stop_signals.h). Throws UsageError,
 // data::DatabaseError.
 int runSession(const RunArgs& a, RunOutcome* outcome = nullptr);
 

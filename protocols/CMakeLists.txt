@@ -14,6 +14,7 @@ add_library(balance_protocols STATIC
   script_input.cpp
   session.cpp
   staircase.cpp
+  text_file.cpp
   toml_json.cpp
   trial_criteria.cpp
   trial_keys.cpp

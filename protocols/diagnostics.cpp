@@ -5,10 +5,23 @@
 
 namespace balance::protocols {
 
+namespace {
+
+// A message quoting a huge value (a 1 MB string in a protocol) is cut to what a terminal
+// shows; the position still says where the value is.
+constexpr std::size_t kMessageMax = 1000;
+
+std::string cut(const std::string& message) {
+  if (message.size() <= kMessageMax) return message;
+  return message.substr(0, kMessageMax) + "... (" + std::to_string(message.size()) + " characters)";
+}
+
+}  // namespace
+
 std::string formatDiagnostic(const std::string& file, const Diagnostic& d) {
-  if (d.pos.line <= 0) return file + ": " + d.message;
+  if (d.pos.line <= 0) return file + ": " + cut(d.message);
   return file + ":" + std::to_string(d.pos.line) + ":" + std::to_string(d.pos.column) + ": " +
-         d.message;
+         cut(d.message);
 }
 
 std::vector<Diagnostic> sortedUnique(std::vector<Diagnostic> ds) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "protocols/protocol_reader.h"
+#include "protocols/text_file.h"
 #include "protocols/toml_json.h"
 #include "protocols/trial_keys.h"
 
@@ -418,15 +419,13 @@ ProtocolLoad parseProtocol(std::string_view text, const std::string& path) {
 }
 
 ProtocolLoad loadProtocolFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
+  TextFile f = readTextFile(path, kMaxProtocolBytes, "protocol file");
+  if (!f.problem.empty()) {
     ProtocolLoad r;
-    r.diagnostics.push_back({{}, "cannot read the file (does it exist? is it readable?)"});
+    r.diagnostics.push_back({{}, f.problem});
     return r;
   }
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parseProtocol(s.str(), path);
+  return parseProtocol(f.text, path);
 }
 
 Protocol loadProtocolOrThrow(const std::string& path, std::string* text) {

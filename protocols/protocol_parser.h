@@ -15,6 +15,7 @@
 // set is designed together, and a condition that changes the actuation needs a new one).
 // A condition that sets success.mode replaces the whole success criterion.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,7 +35,12 @@ struct ProtocolLoad {
 // `path` is only used in messages. Never throws for any input text.
 ProtocolLoad parseProtocol(std::string_view text, const std::string& path);
 
-// Reads the file (an unreadable file is a diagnostic without position) and parses it.
+// The largest protocol file read (its text is stored with every session; the bundled ones
+// are under 20 KB).
+inline constexpr std::size_t kMaxProtocolBytes = std::size_t{1} << 20;
+
+// Reads the file and parses it. An unreadable file, a folder, a device or pipe and a file over
+// kMaxProtocolBytes are a diagnostic without position.
 ProtocolLoad loadProtocolFile(const std::string& path);
 
 // Like loadProtocolFile, but throws InputError with every diagnostic.

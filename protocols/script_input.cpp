@@ -4,10 +4,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "protocols/diagnostics.h"
+#include "protocols/text_file.h"
 
 namespace balance::protocols {
 
@@ -27,12 +26,14 @@ bool number(const std::string& s, double& v) {
   char* end = nullptr;
   errno = 0;
   v = std::strtod(s.c_str(), &end);
-  return end != nullptr && *end == '\0' && errno != ERANGE && std::isfinite(v);
+  // The whole text: a NUL byte inside it would end it for strtod.
+  return end == s.c_str() + s.size() && errno != ERANGE && std::isfinite(v);
 }
 
 }  // namespace
 
 InputScript InputScript::parse(std::string_view text, const std::string& path) {
+  text = withoutByteOrderMark(text);
   InputScript s;
   std::vector<Diagnostic> errors;
   bool header = false;
@@ -89,11 +90,9 @@ InputScript InputScript::parse(std::string_view text, const std::string& path) {
 }
 
 InputScript InputScript::load(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, {{{}, "cannot read the input script (does it exist?)"}});
-  std::ostringstream o;
-  o << f.rdbuf();
-  return parse(o.str(), path);
+  const TextFile f = readTextFile(path, kMaxScriptBytes, "input script");
+  if (!f.problem.empty()) throw InputError(path, {{{}, f.problem}});
+  return parse(f.text, path);
 }
 
 double InputScript::at(double t) const {

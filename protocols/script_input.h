@@ -15,16 +15,22 @@
 // t_i <= t_k (to 1e-9 s, so a sample at 0.1 s counts at step 100 of 1 ms); 0 before the first
 // sample; the last value is held after the last sample.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace balance::protocols {
 
+// The largest script read (a 1 kHz input for ~50 min of trial at ~20 bytes a line).
+inline constexpr std::size_t kMaxScriptBytes = std::size_t{64} << 20;
+
 class InputScript {
  public:
-  // Throws InputError (protocols/diagnostics.h) listing every bad line.
+  // Throws InputError (protocols/diagnostics.h) listing every bad line. A UTF-8 byte-order
+  // mark at the start is skipped.
   static InputScript parse(std::string_view text, const std::string& path);
+  // Also refuses a folder, a device or pipe, and a file over kMaxScriptBytes.
   static InputScript load(const std::string& path);
 
   double at(double t) const;

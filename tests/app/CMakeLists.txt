@@ -26,6 +26,13 @@ target_compile_definitions(app_run_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FIL
                            BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(app_run_cli_test balancelab)
 
+# Issue 17: the fault battery's findings, each as a test of the real binary.
+balance_test(app_reliability_cli_test SOURCES reliability_cli_test.cpp
+             LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(app_reliability_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
+                           BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(app_reliability_cli_test balancelab)
+
 balance_test(app_analyze_cli_test SOURCES analyze_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_analyze_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
 add_dependencies(app_analyze_cli_test balancelab)
