@@ -11,6 +11,7 @@ balance_test(data_test
     replay_test.cpp
     merge_test.cpp
     check_test.cpp
+    database_open_test.cpp
   LIBS
     balance_data
     SQLite::SQLite3
