@@ -14,6 +14,7 @@ add_library(balance_app STATIC
   cmd_replay.cpp
   cmd_run.cpp
   cmd_simulate.cpp
+  paper_claims.cpp
   size_option.cpp
   session_provenance.cpp
   trial_options.cpp

@@ -10,13 +10,7 @@
 namespace balance::app {
 
 void addModelOptions(CLI::App& cmd, TrialOptions& o, ModelOptionSet which) {
-  cmd.add_option("--model", o.model,
-                 "paper 000 model code P.S.C (e.g. 1.4.2: ball-beam, torque, delayed)");
-  cmd.add_option("--plant", o.plant,
-                 "plant by name (ball-beam, pendulum-cart-beam, stick-cart, reaction-wheel)");
-  cmd.add_option("--actuation", o.actuation,
-                 "actuation scheme: angle|velocity|acceleration|torque (see-saws), "
-                 "position|velocity|acceleration|force (stick), torque (reaction wheel)");
+  addPlantOptions(cmd, o);
   cmd.add_option(
          "--delay", o.delay,
          "feedback delay tau (s); with --kernel gamma:N the weight's mode (paper 001 eq. 2.3)")
@@ -51,19 +45,6 @@ void addModelOptions(CLI::App& cmd, TrialOptions& o, ModelOptionSet which) {
         ->capture_default_str();
   }
 }
-
-namespace {
-
-template <typename F>
-auto named(std::string_view arg, F&& f) {
-  try {
-    return f();
-  } catch (const sim::SpecError& e) {
-    throw UsageError(arg, e.what());
-  }
-}
-
-}  // namespace
 
 AnalysisModel buildAnalysisModel(const TrialOptions& o) {
   AnalysisModel m;

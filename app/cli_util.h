@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/spec_error.h"
+
 namespace balance::app {
 
 // Bad command-line input: printed as "balancelab <cmd>: <arg>: <message>", exit code 2.
@@ -27,5 +29,16 @@ unsigned long long parseCount(std::string_view text, std::string_view arg);
 // "a=1,b=2.5" (also repeated options joined). Throws UsageError naming `arg`.
 std::vector<std::pair<std::string, double>> parseAssignments(const std::vector<std::string>& items,
                                                              std::string_view arg);
+
+// f() with a sim::SpecError (a model, plant, gain or kernel that cannot be) turned into the
+// UsageError of the option `arg` that gave it.
+template <typename F>
+auto named(std::string_view arg, F&& f) {
+  try {
+    return f();
+  } catch (const sim::SpecError& e) {
+    throw UsageError(arg, e.what());
+  }
+}
 
 }  // namespace balance::app

@@ -64,7 +64,7 @@ int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::str
   j["control"] = "digital, sampling period = delay";
   j["found"] = c.found;
   j["tau_crit"] = c.found ? nlohmann::ordered_json(c.period_crit) : nlohmann::ordered_json();
-  j["method"] = c.method;
+  j["method"] = sim::methodName(c.method);
   j["best_gains_below"] = gainsJson(m, c.below.gains, names);
   j["spectral_radius_below"] = c.below.radius;
   j["note"] = c.note;
@@ -75,7 +75,7 @@ int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::str
   std::cout << m.label << ", digital control with the delay equal to the sampling period:\n";
   if (c.found) {
     std::cout << "critical period T = tau = " << formatNumber(c.period_crit, 10) << " s ("
-              << c.method << ")\n"
+              << sim::methodName(c.method) << ")\n"
               << "best gains at 0.99 T_crit: " << gainsText(j["best_gains_below"])
               << ", spectral radius " << formatNumber(c.below.radius, 8) << '\n';
   }
@@ -120,13 +120,13 @@ int run(const Args& a) {
   j["verdict"] = sim::verdictName(c.verdict);
   j["tau_crit"] = c.verdict == sim::DelayVerdict::Critical ? nlohmann::ordered_json(c.tau_crit)
                                                            : nlohmann::ordered_json();
-  j["method"] = c.method;
+  j["method"] = sim::methodName(c.method);
   const auto best = [&](const sim::BestStability& b) {
     nlohmann::ordered_json o;
     o["tau"] = b.tau;
     o["gains"] = gainsJson(m, b.gains, names);
     o["abscissa"] = b.abscissa;
-    o["method"] = b.method;
+    o["method"] = sim::methodName(b.method);
     o["multiplicity"] = b.multiplicity;
     o["dominant"] = b.dominant;
     o["unstable_argument_principle"] = b.unstable;
@@ -185,7 +185,8 @@ int run(const Args& a) {
     std::cout << "  (" << ex << " left at 0: they make the equation neutral or advanced)\n";
   }
   if (c.verdict == sim::DelayVerdict::Critical) {
-    std::cout << "tau_crit = " << formatNumber(c.tau_crit, 10) << " s (" << c.method << ")\n";
+    std::cout << "tau_crit = " << formatNumber(c.tau_crit, 10) << " s ("
+              << sim::methodName(c.method) << ")\n";
     std::cout << "best gains at tau = " << formatNumber(c.below.tau, 6)
               << " s: " << gainsText(j["below"]["gains"]) << "\n  rightmost root "
               << formatNumber(c.below.abscissa, 8) << " 1/s"

@@ -39,7 +39,7 @@ int run(const Args& a) {
     sim::SearchOptions o;
     const sim::DigitalBest b = sim::bestDigital(*m.plant, m.actuation, names, *m.sampling, o);
     gains = b.gains;
-    j["method"] = b.method;
+    j["method"] = sim::methodName(b.method);
     j["spectral_radius"] = b.radius;
     j["bound"] = b.bound;
     j["proven_optimal"] = b.proven;
@@ -59,7 +59,8 @@ int run(const Args& a) {
     const sim::QuasiPolynomial f = sim::closedLoop(ch, gains, m.delay);
     const sim::Spectrum sp = sim::rightmostRoots(f);
     const sim::ArgumentCount c = sim::countRootsRightOf(f, 0.0);
-    j["method"] = a.root.empty() ? "maximal multiplicity" : "placed multiple root";
+    j["method"] = a.root.empty() ? sim::methodName(sim::Method::MaximalMultiplicity)
+                                 : std::string("placed multiple root");
     j["root"] = d->s;
     j["multiplicity"] = d->multiplicity;
     j["dominant"] = a.root.empty() ? sim::designIsDominant(ch, m.delay, *d)

@@ -10,6 +10,7 @@
 
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
+#include "app/paper_claims.h"
 #include "sim/analysis/stabilizability.h"
 
 namespace balance::app {
@@ -44,6 +45,11 @@ int run(const Args& a) {
     o.search.evaluations = 150;
   }
   const auto rows = sim::stabilizabilityTable(o);
+  // Each computed row beside the paper's claim about it (app/paper_claims.h).
+  const auto agrees = [](const sim::StabilizabilityRow& r) {
+    const auto claim = paperClaim(r.model, r.delay);
+    return !claim || agreesWith(r, *claim);
+  };
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   for (const auto& r : rows) {
     nlohmann::ordered_json e;
@@ -64,12 +70,13 @@ int run(const Args& a) {
                            : nlohmann::ordered_json(r.best);
     e["best_gains"] = nlohmann::ordered_json::object();
     for (const auto& [n, v] : r.best_gains) e["best_gains"][n] = v;
-    e["method"] = r.method;
+    e["method"] = sim::methodName(r.method);
     e["detail"] = r.detail;
     e["controllability_rank"] = r.controllability_rank;
     e["state_size"] = r.state_size;
-    e["paper"] = r.paper;
-    e["agrees_with_paper"] = r.agrees;
+    const auto claim = paperClaim(r.model, r.delay);
+    e["paper"] = claim ? std::string(claim->text) : std::string();
+    e["agrees_with_paper"] = agrees(r);
     j.push_back(e);
   }
   if (a.json) {
@@ -81,8 +88,8 @@ int run(const Args& a) {
   for (const auto& r : rows) {
     std::printf("%-15s %-19s %-13s %-13s %-34s %-12s %s%s\n", r.model.c_str(), r.delay.c_str(),
                 r.actuation.c_str(), r.stabilizable ? "yes" : "no", r.verdict.substr(0, 34).c_str(),
-                formatNumber(r.best, 5).c_str(), r.method.c_str(),
-                r.agrees ? "" : "   <- differs from the paper");
+                formatNumber(r.best, 5).c_str(), sim::methodName(r.method).c_str(),
+                agrees(r) ? "" : "   <- differs from the paper");
   }
   std::cout << "(best: spectral abscissa in 1/s at the reported delay; spectral radius for "
                "digital; --json for "

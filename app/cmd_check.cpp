@@ -12,6 +12,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "protocols/protocol_parser.h"
+#include "protocols/trial_keys.h"
 
 namespace balance::app {
 
@@ -20,6 +21,7 @@ namespace {
 struct CheckArgs {
   std::vector<std::string> files;
   bool json = false;
+  bool keys_markdown = false;
 };
 
 // What a valid protocol amounts to: trials scheduled, and the longest a session can take
@@ -62,6 +64,11 @@ std::string minutes(double s) {
 }
 
 int runCheck(const CheckArgs& a) {
+  if (a.keys_markdown) {
+    if (!a.files.empty()) throw UsageError("--keys-markdown", "takes no protocol file");
+    std::cout << protocols::trialKeysMarkdown();
+    return 0;
+  }
   if (a.files.empty()) throw UsageError("FILE", "give at least one protocol file");
   bool all_ok = true;
   nlohmann::ordered_json report = nlohmann::ordered_json::array();
@@ -114,6 +121,8 @@ void addCheckCommand(CLI::App& root, int& exit_code) {
       "check", "Validate protocol files: every problem as file:line:column: message, exit code 2");
   cmd->add_option("FILE", args->files, "protocol files (TOML; protocols/README.md)");
   cmd->add_flag("--json", args->json, "print a JSON report on stdout (problems still on stderr)");
+  cmd->add_flag("--keys-markdown", args->keys_markdown,
+                "print the table of trial keys (markdown, as in protocols/README.md) and exit");
   cmd->footer("\nExample: balancelab check protocols/library/*.toml");
   cmd->callback([args, &exit_code] { exit_code = runCheck(*args); });
 }

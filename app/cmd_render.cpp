@@ -26,6 +26,7 @@
 #include "data/trial_reader.h"
 #include "protocols/protocol_parser.h"
 #include "sim/simulation.h"
+#include "sim/trial_runner.h"
 #include "ui/scene.h"
 
 namespace balance::app {
@@ -96,6 +97,13 @@ std::optional<ui::TargetZone> loggedTarget(data::TrialReader& reader, const data
   return targetZoneOf(*spec, plant);
 }
 
+// Draws the frames each step makes due.
+struct FramesSink : sim::StepSink {
+  FrameRenderer& frames;
+  explicit FramesSink(FrameRenderer& f) : frames(f) {}
+  void onStep(const sim::Simulation& s, const sim::StepRecord&) override { frames.renderDue(s); }
+};
+
 int runRender(const RenderArgs& a) {
   const bool from_db = !a.db.empty() || !a.trial_id.empty();
   if (from_db && (a.db.empty() || a.trial_id.empty())) {
@@ -158,6 +166,7 @@ int runRender(const RenderArgs& a) {
   const auto started = std::chrono::steady_clock::now();
   try {
     frames->renderDue(s);
+    sim::TrialRun run(s, sim::stepsToReach(fo.to, c.dt));
     if (from_db) {
       // The logged trial step by step: the model subject again (its logged seed), or the
       // logged input. A missing sample (queue overflow) ends the pictures there.
@@ -169,20 +178,14 @@ int runRender(const RenderArgs& a) {
           return;
         }
         while (s.stepIndex() <= x.step) {
-          if (c.model_subject) {
-            s.stepModel();
-          } else {
-            s.step(x.input);
-          }
+          run.stepOnce({x.input});
           frames->renderDue(s);
         }
       });
       if (!gap.empty()) std::cerr << "balancelab render: " << gap << ": frames end there\n";
     } else {
-      while (s.time() < fo.to - 1e-12 && s.failure() == nullptr) {
-        s.stepModel();
-        frames->renderDue(s);
-      }
+      FramesSink sink{*frames};
+      run.runToEnd(sink);
     }
     frames->finish();
   } catch (const std::exception& e) {

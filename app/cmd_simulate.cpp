@@ -1,8 +1,6 @@
 // balancelab simulate: one trial with the model subject, headless, as fast as possible.
 
 #include <CLI/CLI.hpp>
-#include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -13,11 +11,13 @@
 #include "app/session_provenance.h"
 #include "app/trial_options.h"
 #include "data/digest.h"
+#include "data/table_writer.h"
 #include "data/trial_config_json.h"
 #include "data/trial_store.h"
 #include "sim/gains.h"
 #include "sim/model_code.h"
 #include "sim/simulation.h"
+#include "sim/trial_runner.h"
 
 namespace balance::app {
 
@@ -56,37 +56,40 @@ std::unique_ptr<data::TrialStore> openSession(const SimulateArgs& a, const sim::
   return store;
 }
 
-// Time series writer: one row per physics step, full precision (%.17g round-trips).
-class SeriesCsv {
- public:
-  SeriesCsv(const std::string& path, const sim::Plant& p) : f_(std::fopen(path.c_str(), "w")) {
-    if (f_ == nullptr) throw UsageError("--out", "cannot write '" + path + "'");
-    std::fputs("t,input,mv_cmd,mv", f_);
-    for (int i = 0; i < p.stateSize(); ++i) std::fprintf(f_, ",%s", p.stateName(i).c_str());
-    for (int i = 0; i < p.stateSize(); ++i) {
-      std::fprintf(f_, ",perceived_%s", p.stateName(i).c_str());
-    }
-    std::fputc('\n', f_);
-  }
-  ~SeriesCsv() {
-    if (f_ != nullptr) std::fclose(f_);
-  }
-  SeriesCsv(const SeriesCsv&) = delete;
-  SeriesCsv& operator=(const SeriesCsv&) = delete;
+// The time series: one row per physics step, full precision (%.17g round-trips).
+std::vector<std::string> seriesColumns(const sim::Plant& p) {
+  std::vector<std::string> columns = {"t", "input", "mv_cmd", "mv"};
+  for (int i = 0; i < p.stateSize(); ++i) columns.push_back(p.stateName(i));
+  for (int i = 0; i < p.stateSize(); ++i) columns.push_back("perceived_" + p.stateName(i));
+  return columns;
+}
 
-  void row(const sim::StepRecord& r) {
-    std::fprintf(f_, "%.17g,%.17g,%.17g,%.17g", r.t, r.input, r.mv_cmd, r.mv);
-    for (int i = 0; i < r.state.size(); ++i) std::fprintf(f_, ",%.17g", r.state[i]);
-    for (int i = 0; i < r.displayed.size(); ++i) std::fprintf(f_, ",%.17g", r.displayed[i]);
-    std::fputc('\n', f_);
-  }
-  bool close() {
-    const bool ok = std::ferror(f_) == 0;
-    return (std::fclose(std::exchange(f_, nullptr)) == 0) && ok;
-  }
+void seriesRow(data::TableWriter& w, const sim::StepRecord& r) {
+  constexpr int kDigits = 17;
+  for (const double v : {r.t, r.input, r.mv_cmd, r.mv}) w.number(v, kDigits);
+  for (int i = 0; i < r.state.size(); ++i) w.number(r.state[i], kDigits);
+  for (int i = 0; i < r.displayed.size(); ++i) w.number(r.displayed[i], kDigits);
+  w.endRow();
+}
 
- private:
-  std::FILE* f_;
+// Every step of the run: the state hash (every state, in order, as raw IEEE doubles), the
+// largest |state|, and the time series and database when asked for.
+struct RunSink : sim::StepSink {
+  data::Sha256 hash;
+  sim::State max_abs;
+  data::TableWriter* csv = nullptr;
+  data::TrialStore* store = nullptr;
+
+  explicit RunSink(int width) : max_abs(sim::State::Zero(width)) {}
+  void onStep(const sim::Simulation&, const sim::StepRecord& rec) override {
+    add(rec.state);
+    if (csv != nullptr) seriesRow(*csv, rec);
+    if (store != nullptr) store->sample(rec);
+  }
+  void add(const sim::State& x) {
+    hash.update(x.data(), sizeof(double) * static_cast<std::size_t>(x.size()));
+    max_abs = max_abs.cwiseMax(x.cwiseAbs());
+  }
 };
 
 int runSimulate(const SimulateArgs& a) {
@@ -94,29 +97,34 @@ int runSimulate(const SimulateArgs& a) {
   const sim::ResolvedTrial r = sim::resolve(c);
   sim::Simulation s(r.plant, r.spec);
   const sim::Plant& p = s.plant();
-  std::unique_ptr<SeriesCsv> csv;
-  if (!a.out.empty()) csv = std::make_unique<SeriesCsv>(a.out, p);
+  std::unique_ptr<data::TableWriter> csv;
+  if (!a.out.empty()) {
+    try {
+      csv = std::make_unique<data::TableWriter>(a.out, data::TableFormat::Csv, seriesColumns(p));
+    } catch (const data::ExportError& e) {
+      throw UsageError("--out", e.what());
+    }
+  }
   std::int64_t session_id = 0;
   std::int64_t trial_id = 0;
   std::unique_ptr<data::TrialStore> store;
   if (!a.db.empty()) store = openSession(a, c, session_id, trial_id);
 
-  // The state hash covers every state of the run, in order, as raw IEEE doubles.
-  data::Sha256 hash;
   const int width = p.stateSize();
-  sim::State max_abs = sim::State::Zero(width);
-  const auto steps = static_cast<std::int64_t>(std::llround(c.duration / c.dt));
-  for (std::int64_t k = 0; k < steps && s.failure() == nullptr; ++k) {
-    const sim::StepRecord& rec = s.stepModel();
-    hash.update(rec.state.data(), sizeof(double) * width);
-    max_abs = max_abs.cwiseMax(rec.state.cwiseAbs());
-    if (csv) csv->row(rec);
-    if (store) store->sample(rec);
-  }
+  RunSink sink(width);
+  sink.csv = csv.get();
+  sink.store = store.get();
+  sim::TrialRun(s, sim::durationSteps(c.duration, c.dt)).runToEnd(sink);
   const sim::State& fin = s.state();
-  hash.update(fin.data(), sizeof(double) * width);
-  max_abs = max_abs.cwiseMax(fin.cwiseAbs());
-  if (csv && !csv->close()) throw UsageError("--out", "writing '" + a.out + "' failed");
+  sink.add(fin);
+  const sim::State& max_abs = sink.max_abs;
+  if (csv) {
+    try {
+      csv->close();
+    } catch (const data::ExportError& e) {
+      throw UsageError("--out", e.what());
+    }
+  }
 
   const bool fell = s.failure() != nullptr;
   const double survived = fell ? s.failureTime() : s.time();
@@ -143,7 +151,7 @@ int runSimulate(const SimulateArgs& a) {
     j["final_state"][p.stateName(i)] = fin[i];
     j["max_abs"][p.stateName(i)] = max_abs[i];
   }
-  j["state_hash"] = hash.hex();
+  j["state_hash"] = sink.hash.hex();
   if (store) {
     j["db"] = a.db;
     j["session_id"] = session_id;

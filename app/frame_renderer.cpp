@@ -1,10 +1,12 @@
 #include "app/frame_renderer.h"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
 #include "app/cli_util.h"
+#include "data/table_writer.h"
 #include "ui/image.h"
 
 namespace balance::app {
@@ -25,15 +27,16 @@ FrameRenderer::FrameRenderer(const sim::Plant& plant, double visual_delay, std::
   surface_ = std::make_unique<ui::OsMesaSurface>(opt_.size.width, opt_.size.height);
   renderer_ = std::make_unique<ui::GlRenderer>(surface_->procAddress());
   scene_ = std::make_unique<ui::Scene>(plant, opt_.size.width, opt_.size.height);
-  const std::string index_path = (fs::path(dir_) / "frames.csv").string();
-  index_ = std::fopen(index_path.c_str(), "w");
-  if (index_ == nullptr) throw UsageError("--out", "cannot write '" + index_path + "'");
-  std::fputs("frame,t_s,shown_state_t_s,file\n", index_);
+  try {
+    index_ = std::make_unique<data::TableWriter>(
+        (fs::path(dir_) / "frames.csv").string(), data::TableFormat::Csv,
+        std::vector<std::string>{"frame", "t_s", "shown_state_t_s", "file"});
+  } catch (const data::ExportError& e) {
+    throw UsageError("--out", e.what());
+  }
 }
 
-FrameRenderer::~FrameRenderer() {
-  if (index_ != nullptr) std::fclose(index_);
-}
+FrameRenderer::~FrameRenderer() = default;
 
 double FrameRenderer::frameTime(std::int64_t i) const {
   return opt_.from + static_cast<double>(i) / opt_.fps;
@@ -61,8 +64,11 @@ void FrameRenderer::renderDue(const sim::Simulation& s) {
     const auto t2 = std::chrono::steady_clock::now();
     render_s_ += std::chrono::duration<double>(t1 - t0).count();
     wait_s_ += std::chrono::duration<double>(t2 - t1).count();
-    std::fprintf(index_, "%lld,%.9g,%.9g,%s\n", static_cast<long long>(frames_), t,
-                 t - visual_delay_, name);
+    index_->integer(frames_);
+    index_->number(t, 9);
+    index_->number(t - visual_delay_, 9);
+    index_->text(name);
+    index_->endRow();
     ++frames_;
   }
 }
@@ -70,10 +76,8 @@ void FrameRenderer::renderDue(const sim::Simulation& s) {
 void FrameRenderer::finish() {
   pngs_.finish();
   if (index_ == nullptr) return;
-  const bool ok = std::ferror(index_) == 0;
-  const bool closed = std::fclose(index_) == 0;
-  index_ = nullptr;
-  if (!ok || !closed) throw std::runtime_error("writing " + dir_ + "/frames.csv failed");
+  const std::unique_ptr<data::TableWriter> index = std::move(index_);
+  index->close();  // throws data::ExportError, a std::runtime_error
 }
 
 }  // namespace balance::app

@@ -12,11 +12,11 @@
 // Output: DIR/frame_NNNNNN.png and DIR/frames.csv (frame, t_s, shown_state_t_s, file).
 
 #include <cstdint>
-#include <cstdio>
 #include <memory>
 #include <string>
 
 #include "app/size_option.h"
+#include "data/table_writer.h"
 #include "sim/simulation.h"
 #include "ui/gl/gl_renderer.h"
 #include "ui/osmesa_surface.h"
@@ -65,7 +65,7 @@ class FrameRenderer {
   std::unique_ptr<ui::Scene> scene_;
   ui::PngQueue pngs_;
   ui::DrawList list_;
-  std::FILE* index_ = nullptr;
+  std::unique_ptr<data::TableWriter> index_;  // frames.csv
   std::int64_t frames_ = 0;
   double render_s_ = 0, wait_s_ = 0;
 };

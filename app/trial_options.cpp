@@ -9,7 +9,7 @@
 
 namespace balance::app {
 
-void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
+void addPlantOptions(CLI::App& cmd, TrialOptions& o) {
   cmd.add_option("--model", o.model,
                  "paper 000 model code P.S.C (e.g. 1.4.2: ball-beam, torque, delayed)");
   cmd.add_option("--plant", o.plant,
@@ -17,6 +17,10 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
   cmd.add_option("--actuation", o.actuation,
                  "actuation scheme: angle|velocity|acceleration|torque (see-saws), "
                  "position|velocity|acceleration|force (stick), torque (reaction wheel)");
+}
+
+void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
+  addPlantOptions(cmd, o);
   cmd.add_option("--delay", o.delay,
                  "feedback delay tau of the model subject (s). With --kernel gamma:N it is the "
                  "position of the weight's maximum (paper 001 eq. 2.3), not its mean "
@@ -50,19 +54,6 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
   cmd.add_option("--noise-period", o.noise_period, "motor noise redrawn every period (s)")
       ->capture_default_str();
 }
-
-namespace {
-
-template <typename F>
-auto named(std::string_view arg, F&& f) {
-  try {
-    return f();
-  } catch (const sim::SpecError& e) {
-    throw UsageError(arg, e.what());
-  }
-}
-
-}  // namespace
 
 sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
   sim::TrialConfig c;

@@ -38,6 +38,8 @@ struct TrialOptions {
 
 // Registers every option above on `cmd`.
 void addTrialOptions(CLI::App& cmd, TrialOptions& o);
+// Only --model, --plant and --actuation (the analysis commands add their own others).
+void addPlantOptions(CLI::App& cmd, TrialOptions& o);
 
 // Builds and checks the trial (every name is resolved against the plant). Throws UsageError
 // naming the offending option and what it accepts.

@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <type_traits>
 
 #include "data/trial_summary.h"
 
@@ -56,10 +57,13 @@ void mkdirs(const std::string& dir) {
   }
 }
 
-void writeIdentity(TableWriter& w, const SessionRecord& s, const TrialRecord& t) {
+// kIdentity's cells; the trials table has the session's uuid after its id.
+void writeIdentity(TableWriter& w, const SessionRecord& s, const TrialRecord& t,
+                   bool with_uuid = false) {
   w.text(s.study);
   w.text(s.subject);
   w.integer(s.id);
+  if (with_uuid) w.text(s.uuid);
   w.integer(s.session_number);
   w.integer(t.block);
   w.text(t.block_name);
@@ -100,6 +104,50 @@ void writeCondition(TableWriter& w, const TrialRecord& t, const std::vector<std:
       w.missing();
     }
   }
+}
+
+// The exported columns' names (a table's own row id stays out).
+template <typename Row>
+std::vector<std::string> exportedNames(std::span<const RowColumn<Row>> columns) {
+  std::vector<std::string> names;
+  for (const auto& c : columns) {
+    if (c.exported) names.emplace_back(c.name);
+  }
+  return names;
+}
+
+// One row's exported cells, in column order.
+template <typename Row>
+void writeRow(TableWriter& w, std::span<const RowColumn<Row>> columns, const Row& row) {
+  for (const auto& c : columns) {
+    if (!c.exported) continue;
+    std::visit(
+        [&](auto field) {
+          const auto& v = row.*field;
+          using T = std::remove_cvref_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
+            if (v) {
+              w.integer(*v);
+            } else {
+              w.missing();
+            }
+          } else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, int>) {
+            w.integer(v);
+          } else if constexpr (std::is_same_v<T, double> ||
+                               std::is_same_v<T, std::optional<double>>) {
+            w.number(v);
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            w.text(v);
+          } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+            w.textOrMissing(v);
+          } else {
+            static_assert(std::is_same_v<T, bool>);
+            w.integer(v ? 1 : 0);
+          }
+        },
+        c.field);
+  }
+  w.endRow();
 }
 
 std::string ext(TableFormat f) {
@@ -239,18 +287,7 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const TrialRecord& t = trials[i];
     const SessionRecord& s = sessions.at(t.session_id);
-    tw.text(s.study);
-    tw.text(s.subject);
-    tw.integer(s.id);
-    tw.text(s.uuid);
-    tw.integer(s.session_number);
-    tw.integer(t.block);
-    tw.text(t.block_name);
-    tw.integer(t.id);
-    tw.integer(t.index);
-    tw.integer(t.practice ? 1 : 0);
-    tw.integer(t.repetition);
-    tw.text(t.condition_name);
+    writeIdentity(tw, s, t, true);
     tw.text(t.condition_json);
     writeCondition(tw, t, params);
     tw.text(t.config_json);
@@ -277,11 +314,8 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   tw.close();
   report.files.push_back(tw.path());
 
-  TableWriter ev(dir + "events" + ext(o.format), o.format,
-                 {"session_id", "trial_id", "t", "kind", "payload_json"});
-  TableWriter fr(dir + "frames" + ext(o.format), o.format,
-                 {"session_id", "trial_id", "frame_index", "present_s", "sim_time_shown",
-                  "interval_s", "dropped"});
+  TableWriter ev(dir + "events" + ext(o.format), o.format, exportedNames(eventColumns()));
+  TableWriter fr(dir + "frames" + ext(o.format), o.format, exportedNames(frameColumns()));
   std::set<std::int64_t> trial_ids;
   for (const TrialRecord& t : trials) trial_ids.insert(t.id);
   const bool whole_sessions = o.selection.trial_ranges.empty();
@@ -290,32 +324,10 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   };
   for (const auto& [id, s] : sessions) {
     for (const EventRow& e : reader.events(id)) {
-      if (!keep(e.trial_id)) continue;
-      ev.integer(e.session_id);
-      if (e.trial_id) {
-        ev.integer(*e.trial_id);
-      } else {
-        ev.missing();
-      }
-      ev.number(e.t);
-      ev.text(e.kind);
-      ev.text(e.payload_json);
-      ev.endRow();
+      if (keep(e.trial_id)) writeRow(ev, eventColumns(), e);
     }
     for (const FrameRow& f : reader.frames(id)) {
-      if (!keep(f.trial_id)) continue;
-      fr.integer(f.session_id);
-      if (f.trial_id) {
-        fr.integer(*f.trial_id);
-      } else {
-        fr.missing();
-      }
-      fr.integer(f.index);
-      fr.number(f.present_s);
-      fr.number(f.sim_time_shown);
-      fr.number(f.interval_s);
-      fr.integer(f.dropped ? 1 : 0);
-      fr.endRow();
+      if (keep(f.trial_id)) writeRow(fr, frameColumns(), f);
     }
   }
   ev.close();

@@ -7,6 +7,7 @@
 
 #include "data/trial_config_json.h"
 #include "sim/simulation.h"
+#include "sim/trial_runner.h"
 
 namespace balance::data {
 
@@ -35,6 +36,12 @@ std::string driveName(ReplayDrive d) {
   return "auto";
 }
 
+sim::Drive simDrive(ReplayDrive d) {
+  return d == ReplayDrive::Model   ? sim::Drive::Model
+         : d == ReplayDrive::Input ? sim::Drive::Input
+                                   : sim::Drive::Command;
+}
+
 }  // namespace
 
 ReplayReport replayTrial(TrialReader& reader, std::int64_t trial_id, ReplayDrive drive) {
@@ -55,6 +62,8 @@ ReplayReport replayTrial(TrialReader& reader, std::int64_t trial_id, ReplayDrive
   }
   const sim::ResolvedTrial resolved = sim::resolve(c);
   sim::Simulation s(resolved.plant, resolved.spec);
+  // The log, not the trial's duration, says how far to go: every logged step is compared.
+  sim::TrialRun run(s, sim::durationSteps(c.duration, c.dt), simDrive(drive));
   const sim::Plant& p = s.plant();
   const int width = p.stateSize();
   std::array<int, sim::kMaxState> column{};
@@ -82,15 +91,13 @@ ReplayReport replayTrial(TrialReader& reader, std::int64_t trial_id, ReplayDrive
                  " was not logged (queue overflow): compared up to the step before";
         return;
       }
-      s.stepModel();
+      run.stepOnce();
     }
     if (s.stepIndex() > x.step) {
       throw std::invalid_argument("trial " + std::to_string(trial_id) + ": step " +
                                   std::to_string(x.step) + " logged twice or out of order");
     }
-    const sim::StepRecord& rec = drive == ReplayDrive::Model   ? s.stepModel()
-                                 : drive == ReplayDrive::Input ? s.step(x.input)
-                                                               : s.stepCommanded(x.mv_cmd, x.input);
+    const sim::StepRecord& rec = run.stepOnce({x.input, x.mv_cmd});
     bool same = true;
     for (int i = 0; i < width; ++i) {
       const int col = column[i];

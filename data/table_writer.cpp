@@ -1,5 +1,6 @@
 #include "data/table_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -125,6 +126,17 @@ void TableWriter::number(const std::optional<double>& v) {
   } else {
     missing();
   }
+}
+
+void TableWriter::number(double v, int digits) {
+  if (!std::isfinite(v) && format_ == TableFormat::Jsonl) {
+    number(v);
+    return;
+  }
+  separator();
+  char buf[40];
+  const int n = std::snprintf(buf, sizeof(buf), "%.*g", digits, v);
+  row_.append(buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof(buf)) - 1)));
 }
 
 void TableWriter::integer(std::int64_t v) {

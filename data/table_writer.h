@@ -38,6 +38,9 @@ class TableWriter {
   // Cells, in column order.
   void number(double v);
   void number(const std::optional<double>& v);
+  // With `digits` significant digits (printf's %.*g): for tables whose text is older than
+  // the shortest form (simulate's time series: 17, which round-trips; frames.csv: 9).
+  void number(double v, int digits);
   void integer(std::int64_t v);
   void text(std::string_view s);
   void textOrMissing(const std::optional<std::string>& s);

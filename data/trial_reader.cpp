@@ -1,128 +1,203 @@
 #include "data/trial_reader.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace balance::data {
 
 namespace {
 
-constexpr const char* kSessionColumns =
-    "s.session_id, s.uuid, st.name, st.version, sj.code, s.subject_fields_json, "
-    "s.session_number, s.protocol_path, s.protocol_text, s.protocol_sha256, s.app_version, "
-    "s.git_revision, s.seed, s.schedule_json, s.host, s.display_width, s.display_height, "
-    "s.refresh_hz, s.input_source, s.input_device_name, s.input_device_id, s.mode, "
-    "s.started_utc, s.ended_utc, s.last_activity_utc, s.status, s.status_reason, "
-    "s.dropped_samples, s.dropped_frames FROM sessions s JOIN studies st USING (study_id) "
-    "JOIN subjects sj USING (subject_id)";
+using S = SessionRecord;
+constexpr RowColumn<S> kSessionColumns[] = {
+    {"s.session_id", &S::id},
+    {"s.uuid", &S::uuid},
+    {"st.name", &S::study},
+    {"st.version", &S::study_version},
+    {"sj.code", &S::subject},
+    {"s.subject_fields_json", &S::subject_fields_json},
+    {"s.session_number", &S::session_number},
+    {"s.protocol_path", &S::protocol_path},
+    {"s.protocol_text", &S::protocol_text},
+    {"s.protocol_sha256", &S::protocol_sha256},
+    {"s.app_version", &S::app_version},
+    {"s.git_revision", &S::git_revision},
+    {"s.seed", &S::seed},
+    {"s.schedule_json", &S::schedule_json},
+    {"s.host", &S::host},
+    {"s.display_width", &S::display_width},
+    {"s.display_height", &S::display_height},
+    {"s.refresh_hz", &S::refresh_hz},
+    {"s.input_source", &S::input_source},
+    {"s.input_device_name", &S::input_device_name},
+    {"s.input_device_id", &S::input_device_id},
+    {"s.mode", &S::mode},
+    {"s.started_utc", &S::started_utc},
+    {"s.ended_utc", &S::ended_utc},
+    {"s.last_activity_utc", &S::last_activity_utc},
+    {"s.status", &S::status},
+    {"s.status_reason", &S::status_reason},
+    {"s.dropped_samples", &S::dropped_samples},
+    {"s.dropped_frames", &S::dropped_frames},
+};
+constexpr const char* kSessionsFrom =
+    "FROM sessions s JOIN studies st USING (study_id) JOIN subjects sj USING (subject_id)";
 
-constexpr const char* kTrialColumns =
-    "trial_id, session_id, trial_index, block, repetition, block_name, practice, "
-    "condition_name, condition_json, config_json, plant, actuation, mv_unit, model_subject, dt, "
-    "duration, visual_delay, visual_interpolation, reaction_delay, kernel, input_gain, "
-    "dead_zone, sampling_period, quantum, saturation, motor_delay, motor_noise, noise_period, "
-    "seed, Px, Dx, Ppsi, Dpsi, Pphi, Dphi, status, outcome, survival_s, reason, end_t, "
-    "n_samples, dropped_samples, started_utc, ended_utc FROM trials";
+// The trials table around its six gain columns (Px .. Dphi, kGainColumns, read in between).
+using T = TrialRecord;
+constexpr RowColumn<T> kTrialHead[] = {
+    {"trial_id", &T::id},
+    {"session_id", &T::session_id},
+    {"trial_index", &T::index},
+    {"block", &T::block},
+    {"repetition", &T::repetition},
+    {"block_name", &T::block_name},
+    {"practice", &T::practice},
+    {"condition_name", &T::condition_name},
+    {"condition_json", &T::condition_json},
+    {"config_json", &T::config_json},
+    {"plant", &T::plant},
+    {"actuation", &T::actuation},
+    {"mv_unit", &T::mv_unit},
+    {"model_subject", &T::model_subject},
+    {"dt", &T::dt},
+    {"duration", &T::duration},
+    {"visual_delay", &T::visual_delay},
+    {"visual_interpolation", &T::visual_interpolation},
+    {"reaction_delay", &T::reaction_delay},
+    {"kernel", &T::kernel},
+    {"input_gain", &T::input_gain},
+    {"dead_zone", &T::dead_zone},
+    {"sampling_period", &T::sampling_period},
+    {"quantum", &T::quantum},
+    {"saturation", &T::saturation},
+    {"motor_delay", &T::motor_delay},
+    {"motor_noise", &T::motor_noise},
+    {"noise_period", &T::noise_period},
+    {"seed", &T::seed},
+};
+constexpr RowColumn<T> kTrialTail[] = {
+    {"status", &T::status},
+    {"outcome", &T::outcome},
+    {"survival_s", &T::survival_s},
+    {"reason", &T::reason},
+    {"end_t", &T::end_t},
+    {"n_samples", &T::n_samples},
+    {"dropped_samples", &T::dropped_samples},
+    {"started_utc", &T::started_utc},
+    {"ended_utc", &T::ended_utc},
+};
 
-std::optional<std::string> optText(const Statement& q, int i) {
-  if (q.isNull(i)) return std::nullopt;
-  return q.columnText(i);
+constexpr RowColumn<EventRow> kEventColumns[] = {
+    {"event_id", &EventRow::id, false}, {"session_id", &EventRow::session_id},
+    {"trial_id", &EventRow::trial_id},  {"t", &EventRow::t},
+    {"kind", &EventRow::kind},          {"payload_json", &EventRow::payload_json},
+};
+
+constexpr RowColumn<FrameRow> kFrameColumns[] = {
+    {"frame_id", &FrameRow::id, false},    {"session_id", &FrameRow::session_id},
+    {"trial_id", &FrameRow::trial_id},     {"frame_index", &FrameRow::index},
+    {"present_s", &FrameRow::present_s},   {"sim_time_shown", &FrameRow::sim_time_shown},
+    {"interval_s", &FrameRow::interval_s}, {"dropped", &FrameRow::dropped},
+};
+
+// Column i of the current result row into its field (NULL leaves an optional empty).
+template <typename Row>
+void readField(const Statement& q, int i, const RowColumn<Row>& c, Row& row) {
+  std::visit(
+      [&](auto field) {
+        using F = std::remove_reference_t<decltype(row.*field)>;
+        if constexpr (std::is_same_v<F, std::optional<std::int64_t>>) {
+          if (!q.isNull(i)) row.*field = q.columnInt(i);
+        } else if constexpr (std::is_same_v<F, std::int64_t>) {
+          row.*field = q.columnInt(i);
+        } else if constexpr (std::is_same_v<F, int>) {
+          row.*field = static_cast<int>(q.columnInt(i));
+        } else if constexpr (std::is_same_v<F, double>) {
+          row.*field = q.columnDouble(i);
+        } else if constexpr (std::is_same_v<F, std::optional<double>>) {
+          row.*field = q.columnOptDouble(i);
+        } else if constexpr (std::is_same_v<F, std::string>) {
+          row.*field = q.columnText(i);
+        } else if constexpr (std::is_same_v<F, std::optional<std::string>>) {
+          if (!q.isNull(i)) row.*field = q.columnText(i);
+        } else {
+          static_assert(std::is_same_v<F, bool>);
+          row.*field = q.columnInt(i) != 0;
+        }
+      },
+      c.field);
+}
+
+// Columns `first`, `first + 1`, ... into `row`; returns the index after the last.
+template <typename Row>
+int readFields(const Statement& q, int first, std::span<const RowColumn<Row>> columns, Row& row) {
+  for (const auto& c : columns) readField(q, first++, c, row);
+  return first;
+}
+
+// Every row of `columns` the query tail (FROM ... WHERE session_id = ?1 ...) selects.
+template <typename Row>
+std::vector<Row> readRows(Db& db, std::span<const RowColumn<Row>> columns, const char* tail,
+                          std::int64_t session_id, std::string_view doing) {
+  Statement q(db, "SELECT " + selectList(columns) + " " + tail);
+  q.bind(1, session_id);
+  std::vector<Row> out;
+  while (q.step(doing)) {
+    Row r;
+    readFields(q, 0, columns, r);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 SessionRecord readSession(const Statement& q) {
   SessionRecord s;
-  int i = 0;
-  s.id = q.columnInt(i++);
-  s.uuid = q.columnText(i++);
-  s.study = q.columnText(i++);
-  s.study_version = q.columnText(i++);
-  s.subject = q.columnText(i++);
-  s.subject_fields_json = q.columnText(i++);
-  s.session_number = static_cast<int>(q.columnInt(i++));
-  s.protocol_path = q.columnText(i++);
-  s.protocol_text = q.columnText(i++);
-  s.protocol_sha256 = q.columnText(i++);
-  s.app_version = q.columnText(i++);
-  s.git_revision = q.columnText(i++);
-  s.seed = q.columnText(i++);
-  s.schedule_json = q.columnText(i++);
-  s.host = q.columnText(i++);
-  s.display_width = static_cast<int>(q.columnInt(i++));
-  s.display_height = static_cast<int>(q.columnInt(i++));
-  s.refresh_hz = q.columnDouble(i++);
-  s.input_source = q.columnText(i++);
-  s.input_device_name = q.columnText(i++);
-  s.input_device_id = q.columnText(i++);
-  s.mode = q.columnText(i++);
-  s.started_utc = q.columnText(i++);
-  s.ended_utc = optText(q, i++);
-  s.last_activity_utc = q.columnText(i++);
-  s.status = q.columnText(i++);
-  s.status_reason = q.columnText(i++);
-  s.dropped_samples = q.columnInt(i++);
-  s.dropped_frames = q.columnInt(i++);
+  readFields(q, 0, std::span<const RowColumn<S>>(kSessionColumns), s);
   return s;
 }
 
 TrialRecord readTrial(const Statement& q) {
   TrialRecord t;
-  int i = 0;
-  t.id = q.columnInt(i++);
-  t.session_id = q.columnInt(i++);
-  t.index = static_cast<int>(q.columnInt(i++));
-  t.block = static_cast<int>(q.columnInt(i++));
-  t.repetition = static_cast<int>(q.columnInt(i++));
-  t.block_name = q.columnText(i++);
-  t.practice = q.columnInt(i++) != 0;
-  t.condition_name = q.columnText(i++);
-  t.condition_json = q.columnText(i++);
-  t.config_json = q.columnText(i++);
-  t.plant = q.columnText(i++);
-  t.actuation = q.columnText(i++);
-  t.mv_unit = q.columnText(i++);
-  t.model_subject = q.columnInt(i++) != 0;
-  t.dt = q.columnDouble(i++);
-  t.duration = q.columnDouble(i++);
-  t.visual_delay = q.columnDouble(i++);
-  t.visual_interpolation = q.columnText(i++);
-  t.reaction_delay = q.columnDouble(i++);
-  t.kernel = q.columnText(i++);
-  t.input_gain = q.columnDouble(i++);
-  t.dead_zone = q.columnDouble(i++);
-  t.sampling_period = q.columnDouble(i++);
-  t.quantum = q.columnDouble(i++);
-  t.saturation = q.columnOptDouble(i++);
-  t.motor_delay = q.columnDouble(i++);
-  t.motor_noise = q.columnDouble(i++);
-  t.noise_period = q.columnDouble(i++);
-  t.seed = q.columnText(i++);
+  int i = readFields(q, 0, std::span<const RowColumn<T>>(kTrialHead), t);
   for (auto& g : t.gains) g = q.columnOptDouble(i++);
-  t.status = q.columnText(i++);
-  t.outcome = optText(q, i++);
-  t.survival_s = q.columnOptDouble(i++);
-  t.reason = q.columnText(i++);
-  t.end_t = q.columnOptDouble(i++);
-  if (!q.isNull(i)) t.n_samples = q.columnInt(i);
-  ++i;
-  t.dropped_samples = q.columnInt(i++);
-  t.started_utc = q.columnText(i++);
-  t.ended_utc = optText(q, i++);
+  readFields(q, i, std::span<const RowColumn<T>>(kTrialTail), t);
   return t;
 }
 
+std::string sessionsSelect() {
+  return "SELECT " + selectList(std::span<const RowColumn<S>>(kSessionColumns)) + " " +
+         kSessionsFrom;
+}
+
+std::string trialsSelect() {
+  std::string gains;
+  for (const char* g : kGainColumns) gains += std::string(g) + ", ";
+  return "SELECT " + selectList(std::span<const RowColumn<T>>(kTrialHead)) + ", " + gains +
+         selectList(std::span<const RowColumn<T>>(kTrialTail)) + " FROM trials";
+}
+
 }  // namespace
+
+std::span<const RowColumn<EventRow>> eventColumns() {
+  return kEventColumns;
+}
+
+std::span<const RowColumn<FrameRow>> frameColumns() {
+  return kFrameColumns;
+}
 
 TrialReader::TrialReader(const std::string& path, OpenMode mode, const OpenOptions& options)
     : database_(openDatabase(path, mode, options)) {}
 
 std::vector<SessionRecord> TrialReader::sessions() {
-  Statement q(db(), std::string("SELECT ") + kSessionColumns + " ORDER BY s.session_id");
+  Statement q(db(), sessionsSelect() + " ORDER BY s.session_id");
   std::vector<SessionRecord> out;
   while (q.step("reading sessions")) out.push_back(readSession(q));
   return out;
 }
 
 std::optional<SessionRecord> TrialReader::session(std::int64_t id) {
-  Statement q(db(), std::string("SELECT ") + kSessionColumns + " WHERE s.session_id = ?1");
+  Statement q(db(), sessionsSelect() + " WHERE s.session_id = ?1");
   q.bind(1, id);
   if (!q.step("reading a session")) return std::nullopt;
   return readSession(q);
@@ -131,8 +206,7 @@ std::optional<SessionRecord> TrialReader::session(std::int64_t id) {
 std::vector<TrialRecord> TrialReader::queryTrials(const std::string& where) {
   std::vector<TrialRecord> out;
   {
-    Statement q(db(), std::string("SELECT ") + kTrialColumns + where +
-                          " ORDER BY session_id, trial_index, trial_id");
+    Statement q(db(), trialsSelect() + where + " ORDER BY session_id, trial_index, trial_id");
     while (q.step("reading trials")) out.push_back(readTrial(q));
   }
   Statement p(db(), "SELECT name, value, unit FROM trial_params WHERE trial_id = ?1 ORDER BY name");
@@ -194,43 +268,13 @@ void TrialReader::forEachSample(std::int64_t trial_id,
 }
 
 std::vector<EventRow> TrialReader::events(std::int64_t session_id) {
-  Statement q(db(),
-              "SELECT event_id, session_id, trial_id, t, kind, payload_json FROM events WHERE "
-              "session_id = ?1 ORDER BY event_id");
-  q.bind(1, session_id);
-  std::vector<EventRow> out;
-  while (q.step("reading events")) {
-    EventRow e;
-    e.id = q.columnInt(0);
-    e.session_id = q.columnInt(1);
-    if (!q.isNull(2)) e.trial_id = q.columnInt(2);
-    e.t = q.columnDouble(3);
-    e.kind = q.columnText(4);
-    e.payload_json = q.columnText(5);
-    out.push_back(e);
-  }
-  return out;
+  return readRows(db(), eventColumns(), "FROM events WHERE session_id = ?1 ORDER BY event_id",
+                  session_id, "reading events");
 }
 
 std::vector<FrameRow> TrialReader::frames(std::int64_t session_id) {
-  Statement q(db(),
-              "SELECT frame_id, session_id, trial_id, frame_index, present_s, sim_time_shown, "
-              "interval_s, dropped FROM frames WHERE session_id = ?1 ORDER BY frame_id");
-  q.bind(1, session_id);
-  std::vector<FrameRow> out;
-  while (q.step("reading frames")) {
-    FrameRow f;
-    f.id = q.columnInt(0);
-    f.session_id = q.columnInt(1);
-    if (!q.isNull(2)) f.trial_id = q.columnInt(2);
-    f.index = q.columnInt(3);
-    f.present_s = q.columnDouble(4);
-    f.sim_time_shown = q.columnDouble(5);
-    f.interval_s = q.columnDouble(6);
-    f.dropped = q.columnInt(7) != 0;
-    out.push_back(f);
-  }
-  return out;
+  return readRows(db(), frameColumns(), "FROM frames WHERE session_id = ?1 ORDER BY frame_id",
+                  session_id, "reading frames");
 }
 
 void TrialReader::beginSnapshot() {

@@ -10,11 +10,13 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "data/database.h"
+#include "data/row_columns.h"
 #include "data/trial_row.h"
 
 namespace balance::data {
@@ -96,6 +98,10 @@ struct FrameRow {
   double present_s = 0, sim_time_shown = 0, interval_s = 0;
   bool dropped = false;
 };
+
+// The events and frames tables' columns, in order (data/row_columns.h).
+std::span<const RowColumn<EventRow>> eventColumns();
+std::span<const RowColumn<FrameRow>> frameColumns();
 
 // Which trials: by session and/or trial id ranges (inclusive); empty = all.
 struct TrialSelection {

@@ -16,7 +16,9 @@ add_library(balance_protocols STATIC
   staircase.cpp
   toml_json.cpp
   trial_criteria.cpp
+  trial_key_table.cpp
   trial_keys.cpp
+  trial_keys_markdown.cpp
   trial_machine.cpp
   trial_spec.cpp
 )

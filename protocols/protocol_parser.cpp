@@ -10,19 +10,13 @@
 #include "protocols/protocol_reader.h"
 #include "protocols/toml_json.h"
 #include "protocols/trial_keys.h"
+#include "sim/enum_names.h"
 
 namespace balance::protocols {
 
 std::string blockOrderName(BlockOrder o) {
-  switch (o) {
-    case BlockOrder::Fixed:
-      return "fixed";
-    case BlockOrder::Shuffled:
-      return "shuffled";
-    case BlockOrder::LatinSquare:
-      return "latin_square";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {"fixed", "shuffled", "latin_square"};
+  return std::string(sim::enumName(o, kNames));
 }
 
 namespace {

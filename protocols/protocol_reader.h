@@ -194,7 +194,7 @@ class Parser {
           const auto* sub = v.as_table();
           if (sub == nullptr) {
             error(v, path + " must be a table of name = number (e.g. " + path + " = { " +
-                         exampleEntry(path) + " }), not " + typeName(v));
+                         std::string(key->example) + " }), not " + typeName(v));
             break;
           }
           if (path == "model.gains") {
@@ -293,13 +293,6 @@ class Parser {
 
   static std::string unitSuffix(std::string_view unit) {
     return unit.empty() || unit == "1" || unit == "SI" ? "" : " (" + std::string(unit) + ")";
-  }
-
-  static std::string exampleEntry(const std::string& path) {
-    if (path == "params") return "l = 0.3";
-    if (path == "model.gains") return "P = 1.3, D = 0.1";
-    if (path == "success.within") return "x = 0.05";
-    return "phi = 0.05";
   }
 
   void setOrReport(TrialSpec& spec, const std::string& path, const KeyValue& value,

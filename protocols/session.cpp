@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "protocols/trial_keys.h"
+#include "sim/enum_names.h"
 #include "sim/spec_error.h"
 
 namespace balance::protocols {
@@ -21,21 +22,9 @@ std::string json(const nlohmann::ordered_json& j) {
 }  // namespace
 
 std::string sessionPhaseName(SessionPhase p) {
-  switch (p) {
-    case SessionPhase::NotStarted:
-      return "not_started";
-    case SessionPhase::Instructions:
-      return "instructions";
-    case SessionPhase::Trial:
-      return "trial";
-    case SessionPhase::Break:
-      return "break";
-    case SessionPhase::Paused:
-      return "paused";
-    case SessionPhase::Finished:
-      return "finished";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {"not_started", "instructions", "trial",
+                                                "break",       "paused",       "finished"};
+  return std::string(sim::enumName(p, kNames));
 }
 
 // The trial in progress: its record, its physics once running, and how it ends.
@@ -49,6 +38,7 @@ struct Session::Active {
   std::size_t seen_transitions = 0;
   bool sink_open = false;  // beginTrial called, endTrial not yet
   std::unique_ptr<sim::Simulation> sim;
+  std::optional<sim::TrialRun> run;  // steps `sim` to the trial's duration or a fall
   std::optional<TrialCriteria> criteria;
   std::optional<TrialEnding> ending;  // decided by the physics, not yet moved to feedback
   std::string abort_reason;
@@ -239,6 +229,7 @@ void Session::startTrial(double now) {
   // Resolve before anything is written, so a trial that cannot be built leaves no row.
   const sim::ResolvedTrial r = sim::resolve(a.info.config);
   a.sim = std::make_unique<sim::Simulation>(r.plant, r.spec);
+  a.run.emplace(*a.sim, sim::durationSteps(a.info.config.duration, a.sim->dt()));
   a.criteria.emplace(a.spec, a.sim->plant(), a.sim->dt());
   sink_.beginTrial(a.info);
   a.sink_open = true;
@@ -503,7 +494,7 @@ bool Session::acceptsSteps() const {
 
 const sim::StepRecord& Session::step(double u) {
   if (!acceptsSteps()) throw std::logic_error("Session::step called while no trial is running");
-  const sim::StepRecord& rec = active_->sim->step(u);
+  const sim::StepRecord& rec = active_->run->stepOnce(sim::Drive::Input, {u});
   afterStep(rec);
   return rec;
 }
@@ -511,7 +502,7 @@ const sim::StepRecord& Session::step(double u) {
 const sim::StepRecord& Session::stepModel() {
   if (!acceptsSteps())
     throw std::logic_error("Session::stepModel called while no trial is running");
-  const sim::StepRecord& rec = active_->sim->stepModel();
+  const sim::StepRecord& rec = active_->run->stepOnce(sim::Drive::Model);
   afterStep(rec);
   return rec;
 }
@@ -519,7 +510,7 @@ const sim::StepRecord& Session::stepModel() {
 void Session::afterStep(const sim::StepRecord& rec) {
   Active& a = *active_;
   sink_.sample(rec);
-  if (auto e = a.criteria->afterStep(*a.sim)) {
+  if (auto e = a.criteria->afterStep(*a.run)) {
     a.ending = e;
     const char* kind = e->outcome == TrialOutcome::Fell        ? "fall"
                        : e->outcome == TrialOutcome::Succeeded ? "success"

@@ -51,6 +51,7 @@
 #include "protocols/trial_machine.h"
 #include "protocols/trial_sink.h"
 #include "sim/simulation.h"
+#include "sim/trial_runner.h"
 
 namespace balance::protocols {
 

@@ -8,9 +8,7 @@
 namespace balance::protocols {
 
 TrialCriteria::TrialCriteria(const TrialSpec& spec, const sim::Plant& plant, double dt)
-    : mode_(spec.success.mode),
-      hold_steps_(std::llround(spec.success.hold / dt)),
-      duration_steps_(std::llround(spec.config.duration / dt)) {
+    : mode_(spec.success.mode), hold_steps_(std::llround(spec.success.hold / dt)) {
   std::ostringstream why;
   for (const auto& [name, bound] : spec.success.within) {
     const int i = plant.stateIndex(name);
@@ -22,8 +20,9 @@ TrialCriteria::TrialCriteria(const TrialSpec& spec, const sim::Plant& plant, dou
   hold_reason_ = why.str();
 }
 
-std::optional<TrialEnding> TrialCriteria::afterStep(const sim::Simulation& s) {
-  if (s.failure() != nullptr) {
+std::optional<TrialEnding> TrialCriteria::afterStep(const sim::TrialRun& run) {
+  const sim::Simulation& s = run.simulation();
+  if (run.fell()) {
     return TrialEnding{TrialOutcome::Fell, s.failureTime(), s.failure()};
   }
   if (mode_ == SuccessCriterion::Mode::Hold) {
@@ -34,7 +33,7 @@ std::optional<TrialEnding> TrialCriteria::afterStep(const sim::Simulation& s) {
       return TrialEnding{TrialOutcome::Succeeded, s.time(), hold_reason_};
     }
   }
-  if (s.stepIndex() >= duration_steps_) {
+  if (run.reachedEnd()) {
     if (mode_ == SuccessCriterion::Mode::Survive) {
       return TrialEnding{TrialOutcome::Succeeded, s.time(),
                          "no failure within the trial's duration"};

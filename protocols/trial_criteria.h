@@ -11,7 +11,7 @@
 
 #include "protocols/trial_machine.h"
 #include "protocols/trial_spec.h"
-#include "sim/simulation.h"
+#include "sim/trial_runner.h"
 
 namespace balance::protocols {
 
@@ -26,16 +26,14 @@ class TrialCriteria {
   // Throws sim::SpecError for a state name the plant lacks (a validated spec has none).
   TrialCriteria(const TrialSpec& spec, const sim::Plant& plant, double dt);
 
-  // Call after each step with the simulation; returns the ending once the trial is over.
-  std::optional<TrialEnding> afterStep(const sim::Simulation& s);
-
-  std::int64_t durationSteps() const { return duration_steps_; }
+  // Call after each step of the trial's run (its end step: sim::durationSteps of the
+  // trial's duration); returns the ending once the trial is over.
+  std::optional<TrialEnding> afterStep(const sim::TrialRun& run);
 
  private:
   SuccessCriterion::Mode mode_;
   std::vector<std::pair<int, double>> bounds_;  // state index, bound
   std::int64_t hold_steps_ = 0;
-  std::int64_t duration_steps_ = 0;
   std::int64_t inside_ = 0;  // consecutive steps within every bound
   std::string hold_reason_;
 };

@@ -15,193 +15,6 @@ namespace balance::protocols {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-KeyRange atLeast(double lo) {
-  return {lo, kInf, false, false, false};
-}
-KeyRange above(double lo) {
-  return {lo, kInf, true, false, false};
-}
-KeyRange closed(double lo, double hi) {
-  return {lo, hi, false, false, false};
-}
-KeyRange leftOpen(double lo, double hi) {
-  return {lo, hi, true, false, false};
-}
-KeyRange any() {
-  return {-kInf, kInf, false, false, false};
-}
-
-// The table. Ranges are the protocol's sanity limits; the simulator checks what it needs on
-// top (parameters > 0, multiples of the physics step).
-const std::vector<TrialKey>& table() {
-  static const std::vector<TrialKey> keys = {
-      {"plant",
-       KeyKind::Text,
-       "",
-       "ball-beam, pendulum-cart-beam, stick-cart or reaction-wheel",
-       {},
-       {}},
-      {"model_code",
-       KeyKind::Text,
-       "",
-       "paper 000's model code (\"1.4.2\": ball-beam under torque): sets plant and actuation",
-       {},
-       {}},
-      {"actuation",
-       KeyKind::Text,
-       "",
-       "angle, velocity, acceleration, torque (see-saws); position, velocity, acceleration, force "
-       "(stick); torque (reaction wheel, the default there)",
-       {},
-       {}},
-      {"params",
-       KeyKind::NamedNumbers,
-       "SI",
-       "plant parameters by name (m1, l1, l, phi_max, ...; `balancelab simulate --help` lists "
-       "them); failure limits are parameters too",
-       any(),
-       {}},
-      {"duration",
-       KeyKind::Number,
-       "s",
-       "trial length if the plant does not fail first",
-       leftOpen(0, 3600),
-       {}},
-      {"dt", KeyKind::Number, "s", "physics step (1 kHz default)", leftOpen(0, 0.1), {}},
-      {"visual_delay",
-       KeyKind::Number,
-       "s",
-       "imposed delay between the plant and the display",
-       closed(0, 10),
-       {}},
-      {"visual_interpolation",
-       KeyKind::Choice,
-       "",
-       "how the delayed state is read between physics steps",
-       {},
-       {"linear", "hold"}},
-      {"countdown",
-       KeyKind::Number,
-       "s",
-       "countdown shown before the plant starts",
-       closed(0, 600),
-       {}},
-      {"feedback", KeyKind::Number, "s", "outcome shown after the trial", closed(0, 600), {}},
-      {"rest",
-       KeyKind::Number,
-       "s",
-       "pause after the feedback, before the next trial",
-       closed(0, 600),
-       {}},
-      {"input", KeyKind::Group, "", "the subject's device and its mapping to the mv", {}, {}},
-      {"input.device",
-       KeyKind::Choice,
-       "",
-       "device the GUI reads",
-       {},
-       {"any", "joystick", "mouse", "keyboard"}},
-      {"input.gain",
-       KeyKind::Number,
-       "mv",
-       "manipulated variable per unit of normalized input u in [-1, 1]",
-       {-1e9, 1e9, false, false, true},
-       {}},
-      {"input.dead_zone",
-       KeyKind::Number,
-       "1",
-       "|u| below it reads 0 (fraction of the range)",
-       {0, 1, false, true, false},
-       {}},
-      {"actuator", KeyKind::Group, "", "digital effects on the mv (paper 003)", {}, {}},
-      {"actuator.saturation",
-       KeyKind::Number,
-       "mv",
-       "saturation Q_max (paper 003 eq. 19)",
-       above(0),
-       {}},
-      {"actuator.quantum",
-       KeyKind::Number,
-       "mv",
-       "quantization step Q_qs (paper 003 eq. 20)",
-       atLeast(0),
-       {}},
-      {"actuator.sampling_period",
-       KeyKind::Number,
-       "s",
-       "zero-order-hold sampling period dt_s (paper 003 eq. 4); a multiple of dt; 0 = none",
-       closed(0, 10),
-       {}},
-      {"actuator.motor_delay",
-       KeyKind::Number,
-       "s",
-       "extra dead time on the mv; a multiple of dt",
-       closed(0, 10),
-       {}},
-      {"initial",
-       KeyKind::NamedNumbers,
-       "SI",
-       "initial state by state name (x, phi, x_dot, ...); the rest is 0",
-       any(),
-       {}},
-      {"initial_jitter",
-       KeyKind::NamedNumbers,
-       "SI",
-       "half-width w per state name: each trial adds U(-w, w), from the trial's seed",
-       atLeast(0),
-       {}},
-      {"success", KeyKind::Group, "", "when a trial that did not fall is a success", {}, {}},
-      {"success.mode",
-       KeyKind::Choice,
-       "",
-       "survive: no fall within duration; hold: success.within held for success.hold",
-       {},
-       {"survive", "hold"}},
-      {"success.hold",
-       KeyKind::Number,
-       "s",
-       "how long the bounds must hold without a break",
-       leftOpen(0, 3600),
-       {}},
-      {"success.within",
-       KeyKind::NamedNumbers,
-       "SI",
-       "bounds by state name: |state| <= bound",
-       above(0),
-       {}},
-      {"model", KeyKind::Group, "", "the model subject (delayed PD) for --input model", {}, {}},
-      {"model.gains",
-       KeyKind::NamedNumbers,
-       "",
-       "PD gains by the papers' names (Px, Dpsi, P, D, pphi, ...; units in `balancelab "
-       "simulate --help`); replaced as a whole by a condition",
-       any(),
-       {}},
-      {"model.reaction_delay",
-       KeyKind::Number,
-       "s",
-       "the model's own delay tau (the gamma kernel's mode), on top of visual_delay",
-       closed(0, 10),
-       {}},
-      {"model.kernel", KeyKind::Text, "", "discrete or gamma:N (paper 001 eq. 2.3)", {}, {}},
-      {"model.noise", KeyKind::Number, "mv", "motor noise standard deviation", atLeast(0), {}},
-      {"model.noise_period",
-       KeyKind::Number,
-       "s",
-       "motor noise redrawn every period",
-       leftOpen(0, 10),
-       {}},
-      {"model.thresholds",
-       KeyKind::NamedNumbers,
-       "SI",
-       "perception thresholds by state name (paper 001 sec. 6)",
-       atLeast(0),
-       {}},
-  };
-  return keys;
-}
-
 std::string fmt(double v) {
   std::ostringstream o;
   o.precision(12);
@@ -209,45 +22,8 @@ std::string fmt(double v) {
   return o.str();
 }
 
-std::string rangeText(const KeyRange& r) {
-  std::string s;
-  if (std::isinf(r.lo) && std::isinf(r.hi)) {
-    s = "finite";
-  } else if (std::isinf(r.hi)) {
-    s = (r.lo_open ? "> " : ">= ") + fmt(r.lo);
-  } else if (std::isinf(r.lo)) {
-    s = (r.hi_open ? "< " : "<= ") + fmt(r.hi);
-  } else {
-    s = "in " + std::string(r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
-        (r.hi_open ? ")" : "]");
-  }
-  if (r.nonzero) s += " and not 0";
-  return s;
-}
-
-bool inRange(const KeyRange& r, double v) {
-  if (!std::isfinite(v)) return false;
-  if (r.lo_open ? v <= r.lo : v < r.lo) return false;
-  if (r.hi_open ? v >= r.hi : v > r.hi) return false;
-  return !(r.nonzero && v == 0.0);
-}
-
 std::string withUnit(std::string_view unit) {
   return unit.empty() || unit == "1" || unit == "SI" ? "" : " " + std::string(unit);
-}
-
-sim::NamedValues* namedTable(TrialSpec& s, std::string_view path) {
-  if (path == "params") return &s.config.params;
-  if (path == "initial") return &s.config.initial;
-  if (path == "initial_jitter") return &s.initial_jitter;
-  if (path == "success.within") return &s.success.within;
-  if (path == "model.gains") return &s.config.gains;
-  if (path == "model.thresholds") return &s.config.thresholds;
-  return nullptr;
-}
-
-const sim::NamedValues* namedTable(const TrialSpec& s, std::string_view path) {
-  return namedTable(const_cast<TrialSpec&>(s), path);
 }
 
 void setNamed(sim::NamedValues& t, const std::string& name, double v) {
@@ -258,85 +34,6 @@ void setNamed(sim::NamedValues& t, const std::string& name, double v) {
     }
   }
   t.emplace_back(name, v);
-}
-
-// Numbers and choices, by path.
-std::string setLeaf(TrialSpec& s, std::string_view path, const KeyValue& v) {
-  sim::TrialConfig& c = s.config;
-  if (const double* d = std::get_if<double>(&v)) {
-    const double x = *d;
-    if (path == "duration")
-      c.duration = x;
-    else if (path == "dt")
-      c.dt = x;
-    else if (path == "visual_delay")
-      c.visual_delay = x;
-    else if (path == "countdown")
-      s.timing.countdown = x;
-    else if (path == "feedback")
-      s.timing.feedback = x;
-    else if (path == "rest")
-      s.timing.rest = x;
-    else if (path == "input.gain")
-      c.mapping.gain = x;
-    else if (path == "input.dead_zone")
-      c.mapping.dead_zone = x;
-    else if (path == "actuator.saturation")
-      c.actuator.saturation = x;
-    else if (path == "actuator.quantum")
-      c.actuator.quantum = x;
-    else if (path == "actuator.sampling_period")
-      c.actuator.sampling_period = x;
-    else if (path == "actuator.motor_delay")
-      c.actuator.motor_delay = x;
-    else if (path == "success.hold")
-      s.success.hold = x;
-    else if (path == "model.reaction_delay")
-      c.reaction_delay = x;
-    else if (path == "model.noise")
-      c.motor_noise = x;
-    else if (path == "model.noise_period")
-      c.noise_period = x;
-    else
-      return "internal: no number key " + std::string(path);
-    return "";
-  }
-  const std::string& t = std::get<std::string>(v);
-  if (path == "plant") {
-    try {
-      c.plant = sim::parsePlantName(t);
-    } catch (const sim::SpecError& e) {
-      return e.what();
-    }
-  } else if (path == "model_code") {
-    // Paper 000's code names plant and scheme; its third digit (1 real-time, 2 delayed
-    // feedback) is the paper's controller case. A person always has a reaction delay, so the
-    // digit does not constrain visual_delay here.
-    try {
-      const sim::ModelCode m = sim::parseModelCode(t);
-      c.plant = m.plant;
-      s.actuation = std::string(sim::actuationName(m.plant, m.actuation));
-    } catch (const sim::SpecError& e) {
-      return e.what();
-    }
-  } else if (path == "actuation") {
-    s.actuation = t;  // resolved against the plant by finalizeTrialSpec
-  } else if (path == "visual_interpolation") {
-    c.visual_interpolation = t == "hold" ? sim::Interpolation::Hold : sim::Interpolation::Linear;
-  } else if (path == "input.device") {
-    s.input_device = t;
-  } else if (path == "success.mode") {
-    s.success.mode = t == "hold" ? SuccessCriterion::Mode::Hold : SuccessCriterion::Mode::Survive;
-  } else if (path == "model.kernel") {
-    try {
-      c.kernel = sim::parseKernel(t);
-    } catch (const sim::SpecError& e) {
-      return e.what();
-    }
-  } else {
-    return "internal: no text key " + std::string(path);
-  }
-  return "";
 }
 
 std::string stateNames(const sim::Plant& p) {
@@ -378,12 +75,31 @@ bool wholeSteps(double period, double dt) {
 
 }  // namespace
 
-std::span<const TrialKey> trialKeys() {
-  return table();
+std::string rangeText(const KeyRange& r) {
+  std::string s;
+  if (std::isinf(r.lo) && std::isinf(r.hi)) {
+    s = "finite";
+  } else if (std::isinf(r.hi)) {
+    s = (r.lo_open ? "> " : ">= ") + fmt(r.lo);
+  } else if (std::isinf(r.lo)) {
+    s = (r.hi_open ? "< " : "<= ") + fmt(r.hi);
+  } else {
+    s = "in " + std::string(r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
+        (r.hi_open ? ")" : "]");
+  }
+  if (r.nonzero) s += " and not 0";
+  return s;
+}
+
+bool inRange(const KeyRange& r, double v) {
+  if (!std::isfinite(v)) return false;
+  if (r.lo_open ? v <= r.lo : v < r.lo) return false;
+  if (r.hi_open ? v >= r.hi : v > r.hi) return false;
+  return !(r.nonzero && v == 0.0);
 }
 
 const TrialKey* findTrialKey(std::string_view path) {
-  for (const auto& k : table()) {
+  for (const auto& k : trialKeys()) {
     if (k.path == path) return &k;
   }
   return nullptr;
@@ -425,20 +141,28 @@ std::string setTrialKey(TrialSpec& spec, std::string_view path, const KeyValue& 
   if (path.substr(0, 6) == "model.") spec.model_declared = true;
   if (table_key != nullptr) {
     const std::string name(path.substr(table_key->path.size() + 1));
-    setNamed(*namedTable(spec, table_key->path), name, std::get<double>(value));
+    setNamed(table_key->entries(spec), name, std::get<double>(value));
     return "";
   }
-  return setLeaf(spec, path, value);
+  if (k.kind == KeyKind::Number) {
+    k.number(spec) = std::get<double>(value);
+    return "";
+  }
+  return k.set_text(spec, std::get<std::string>(value));
 }
 
 void clearNamedTable(TrialSpec& spec, std::string_view path) {
-  if (sim::NamedValues* t = namedTable(spec, path)) t->clear();
+  const TrialKey* k = findTrialKey(path);
+  if (k != nullptr && k->kind == KeyKind::NamedNumbers) k->entries(spec).clear();
 }
 
 bool getTrialNumber(const TrialSpec& spec, std::string_view path, double& value) {
+  // The declaration's accessors take a mutable spec (one accessor serves the setter and the
+  // getter); nothing is written through it here.
+  TrialSpec& readable = const_cast<TrialSpec&>(spec);
   if (const TrialKey* t = namedTableOf(path)) {
     const std::string name(path.substr(t->path.size() + 1));
-    for (const auto& [n, v] : *namedTable(spec, t->path)) {
+    for (const auto& [n, v] : t->entries(readable)) {
       if (n == name) {
         value = v;
         return true;
@@ -446,32 +170,10 @@ bool getTrialNumber(const TrialSpec& spec, std::string_view path, double& value)
     }
     return false;
   }
-  const sim::TrialConfig& c = spec.config;
-  const std::pair<std::string_view, double> numbers[] = {
-      {"duration", c.duration},
-      {"dt", c.dt},
-      {"visual_delay", c.visual_delay},
-      {"countdown", spec.timing.countdown},
-      {"feedback", spec.timing.feedback},
-      {"rest", spec.timing.rest},
-      {"input.gain", c.mapping.gain},
-      {"input.dead_zone", c.mapping.dead_zone},
-      {"actuator.saturation", c.actuator.saturation},
-      {"actuator.quantum", c.actuator.quantum},
-      {"actuator.sampling_period", c.actuator.sampling_period},
-      {"actuator.motor_delay", c.actuator.motor_delay},
-      {"success.hold", spec.success.hold},
-      {"model.reaction_delay", c.reaction_delay},
-      {"model.noise", c.motor_noise},
-      {"model.noise_period", c.noise_period},
-  };
-  for (const auto& [p, v] : numbers) {
-    if (p == path) {
-      value = v;
-      return true;
-    }
-  }
-  return false;
+  const TrialKey* k = findTrialKey(path);
+  if (k == nullptr || k->kind != KeyKind::Number) return false;
+  value = k->number(readable);
+  return true;
 }
 
 std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
@@ -542,10 +244,9 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
       }
     }
   };
-  checkStates(c.initial, "initial");
-  checkStates(spec.initial_jitter, "initial_jitter");
-  checkStates(spec.success.within, "success.within");
-  checkStates(c.thresholds, "model.thresholds");
+  for (const TrialKey& k : trialKeys()) {
+    if (k.names == EntryNames::State) checkStates(k.entries(spec), std::string(k.path));
+  }
 
   // The success criterion.
   if (spec.success.mode == SuccessCriterion::Mode::Hold) {
@@ -669,7 +370,7 @@ std::string staircaseParameterProblem(const TrialSpec& spec, std::string_view pa
   const TrialKey* k = findTrialKey(p);
   if (k != nullptr && k->kind == KeyKind::Number) return "";
   std::string accepted;
-  for (const auto& key : table()) {
+  for (const auto& key : trialKeys()) {
     if (key.kind == KeyKind::Number)
       accepted += (accepted.empty() ? "" : ", ") + std::string(key.path);
   }

@@ -39,16 +39,36 @@ struct KeyRange {
   bool nonzero = false;  // 0 excluded (an input gain)
 };
 
+// What the entries of a named table are named after (checked against the plant).
+enum class EntryNames { None, Parameter, State, Gain };
+
+// One key, declared once (protocols/trial_key_table.cpp): the parser, setTrialKey,
+// getTrialNumber, finalizeTrialSpec's name checks and the key table of protocols/README.md
+// (trialKeysMarkdown) all read this declaration.
 struct TrialKey {
-  std::string_view path;
-  KeyKind kind;
-  std::string_view unit;  // SI unit, "mv" for the manipulated variable's unit, "" if none
-  std::string_view doc;
-  KeyRange range;
-  std::vector<std::string_view> choices;  // Choice
+  std::string_view path{};
+  KeyKind kind = KeyKind::Number;
+  std::string_view unit{};  // SI unit, "mv" for the manipulated variable's unit, "" if none
+  std::string_view doc{};   // what it means (the README's "meaning" column)
+  KeyRange range{};
+  std::vector<std::string_view> choices{};  // Choice
+  std::string_view forms{};                 // Text: the accepted forms, as the README says them
+  std::string_view entry{};                 // NamedNumbers: what an entry is ("state name = bound")
+  std::string_view example{};               // NamedNumbers: an example entry ("x = 0.05")
+  std::string_view constraint{};        // checked on the merged trial, e.g. "a multiple of `dt`"
+  EntryNames names = EntryNames::None;  // NamedNumbers
+  // Where the value lives in a TrialSpec (one of them, by kind).
+  double& (*number)(TrialSpec&) = nullptr;                            // Number
+  sim::NamedValues& (*entries)(TrialSpec&) = nullptr;                 // NamedNumbers
+  std::string (*set_text)(TrialSpec&, const std::string&) = nullptr;  // Choice, Text: "" or why not
+  std::string (*get_text)(const TrialSpec&) = nullptr;  // Choice, Text: for the default shown
 };
 
 std::span<const TrialKey> trialKeys();
+
+// "in (0, 3600]", ">= 0", "finite", "in [-1e9, 1e9] and not 0": what a value must be.
+std::string rangeText(const KeyRange& r);
+bool inRange(const KeyRange& r, double v);
 // The key with exactly this path (a leaf, a group or a named table), or nullptr.
 const TrialKey* findTrialKey(std::string_view path);
 // The named table holding an entry path ("params.l" -> params), or nullptr.
@@ -85,5 +105,10 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec);
 // Whether `parameter` names a numeric key a staircase can move for this trial; returns a
 // message saying what would be accepted, or "".
 std::string staircaseParameterProblem(const TrialSpec& spec, std::string_view parameter);
+
+// The README's table of trial keys (markdown, one row per key, defaults from TrialSpec{}),
+// generated from the declaration; tests/protocols/library_test.cpp checks protocols/README.md
+// holds it, and `balancelab check --keys-markdown` prints it.
+std::string trialKeysMarkdown();
 
 }  // namespace balance::protocols

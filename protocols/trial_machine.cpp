@@ -1,39 +1,19 @@
 #include "protocols/trial_machine.h"
 
+#include "sim/enum_names.h"
+
 namespace balance::protocols {
 
 std::string phaseName(TrialPhase p) {
-  switch (p) {
-    case TrialPhase::Ready:
-      return "ready";
-    case TrialPhase::Countdown:
-      return "countdown";
-    case TrialPhase::Running:
-      return "running";
-    case TrialPhase::Feedback:
-      return "feedback";
-    case TrialPhase::Rest:
-      return "rest";
-    case TrialPhase::Done:
-      return "done";
-  }
-  return "?";
+  static constexpr std::string_view kPhaseNames[] = {"ready",    "countdown", "running",
+                                                     "feedback", "rest",      "done"};
+  return std::string(sim::enumName(p, kPhaseNames));
 }
 
 std::string outcomeName(TrialOutcome o) {
-  switch (o) {
-    case TrialOutcome::None:
-      return "";
-    case TrialOutcome::Fell:
-      return "fell";
-    case TrialOutcome::Succeeded:
-      return "succeeded";
-    case TrialOutcome::TimedOut:
-      return "timed_out";
-    case TrialOutcome::Aborted:
-      return "aborted";
-  }
-  return "?";
+  static constexpr std::string_view kOutcomeNames[] = {"", "fell", "succeeded", "timed_out",
+                                                       "aborted"};
+  return std::string(sim::enumName(o, kOutcomeNames));
 }
 
 TrialStateMachine::TrialStateMachine(TrialTiming timing) : timing_(timing) {}

@@ -15,6 +15,7 @@ add_library(balance_sim STATIC
   plant_registry.cpp
   reaction_wheel_pendulum.cpp
   simulation.cpp
+  trial_runner.cpp
   stick_cart.cpp
   subject_model.cpp
   trial_config.cpp
@@ -38,6 +39,7 @@ add_library(balance_sim STATIC
   analysis/sweep.cpp
   analysis/polynomial_bounds.cpp
   analysis/stabilizability.cpp
+  analysis/method.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

@@ -4,6 +4,12 @@
 
 namespace balance::sim {
 
+namespace {
+// Paper 000's schemes 1-4, in the order of the code's middle digit.
+constexpr Actuation kSchemes[] = {Actuation::Position, Actuation::Velocity, Actuation::Acceleration,
+                                  Actuation::Effort};
+}  // namespace
+
 ModelCode parseModelCode(std::string_view code) {
   const auto bad = [&] {
     return SpecError("unknown model code '" + std::string(code) +
@@ -16,8 +22,6 @@ ModelCode parseModelCode(std::string_view code) {
   if ((p != '1' && p != '2') || s < '1' || s > '4' || (c != '1' && c != '2')) throw bad();
   ModelCode m{};
   m.plant = p == '1' ? PlantKind::BallBeam : PlantKind::PendulumCartBeam;
-  static constexpr Actuation kSchemes[] = {Actuation::Position, Actuation::Velocity,
-                                           Actuation::Acceleration, Actuation::Effort};
   m.actuation = kSchemes[s - '1'];
   m.delayed = c == '2';
   return m;
@@ -25,19 +29,9 @@ ModelCode parseModelCode(std::string_view code) {
 
 std::string formatModelCode(const ModelCode& m) {
   std::string s = m.plant == PlantKind::BallBeam ? "1." : "2.";
-  s += static_cast<char>('1' + [&] {
-    switch (m.actuation) {
-      case Actuation::Position:
-        return 0;
-      case Actuation::Velocity:
-        return 1;
-      case Actuation::Acceleration:
-        return 2;
-      case Actuation::Effort:
-        return 3;
-    }
-    return 0;
-  }());
+  for (int i = 0; i < 4; ++i) {
+    if (kSchemes[i] == m.actuation) s += static_cast<char>('1' + i);
+  }
   s += m.delayed ? ".2" : ".1";
   return s;
 }

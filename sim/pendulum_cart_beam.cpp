@@ -13,6 +13,23 @@ constexpr std::array<CoordinateInfo, 3> kCoords{{
 }};
 }  // namespace
 
+namespace {
+
+// M(q) (its derivation: sim/pendulum_cart_beam.h), from the total cart mass Mt = m2 + m3, c = m3 l3
+// / 2, the stick's J3 = m3 l3^2 / 3 about its foot, the beam's theta1 and the configuration's x,
+// cos phi, sin phi.
+void fillMass(DofMat& M, double Mt, double c, double J3, double theta1, double x, double cphi,
+              double sphi) {
+  M(0, 0) = Mt;
+  M(0, 1) = M(1, 0) = -c * cphi;
+  M(0, 2) = M(2, 0) = -c * cphi;
+  M(1, 1) = Mt * x * x + theta1 + J3 - 2.0 * c * x * sphi;
+  M(1, 2) = M(2, 1) = J3 - c * x * sphi;
+  M(2, 2) = J3;
+}
+
+}  // namespace
+
 PendulumCartBeam::PendulumCartBeam(const Params& p) : p_(p), theta1_(p.m1 * p.l1 * p.l1 / 12.0) {}
 
 std::span<const CoordinateInfo> PendulumCartBeam::coordinates() const {
@@ -24,12 +41,7 @@ DofMat PendulumCartBeam::massMatrix(const DofVec& q) const {
   const double Mt = p_.m2 + p_.m3, c = 0.5 * p_.m3 * p_.l3, J3 = p_.m3 * p_.l3 * p_.l3 / 3.0;
   const double cphi = std::cos(phi), sphi = std::sin(phi);
   DofMat M(3, 3);
-  M(0, 0) = Mt;
-  M(0, 1) = M(1, 0) = -c * cphi;
-  M(0, 2) = M(2, 0) = -c * cphi;
-  M(1, 1) = Mt * x * x + theta1_ + J3 - 2.0 * c * x * sphi;
-  M(1, 2) = M(2, 1) = J3 - c * x * sphi;
-  M(2, 2) = J3;
+  fillMass(M, Mt, c, J3, theta1_, x, cphi, sphi);
   return M;
 }
 
@@ -75,12 +87,7 @@ void PendulumCartBeam::dynamics(const DofVec& q, const DofVec& qd, DofMat& M, Do
   const double cpsi = std::cos(q[1]), spsi = std::sin(q[1]);
   const double s_tilt = spsi * cphi + cpsi * sphi;  // sin(psi + phi)
   M.resize(3, 3);
-  M(0, 0) = Mt;
-  M(0, 1) = M(1, 0) = -c * cphi;
-  M(0, 2) = M(2, 0) = -c * cphi;
-  M(1, 1) = Mt * x * x + theta1_ + J3 - 2.0 * c * x * sphi;
-  M(1, 2) = M(2, 1) = J3 - c * x * sphi;
-  M(2, 2) = J3;
+  fillMass(M, Mt, c, J3, theta1_, x, cphi, sphi);
   // h from the nonzero entries of dM/dx and dM/dphi (sim/lagrangian.h), expanded:
   //   dM/dx:   (1,1) = 2 Mt x - 2 c sphi, (1,2) = (2,1) = -c sphi
   //   dM/dphi: (0,1) = (0,2) = c sphi (and symmetric), (1,1) = -2 c x cphi, (1,2) = -c x cphi

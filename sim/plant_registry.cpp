@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/ball_beam.h"
+#include "sim/enum_names.h"
 #include "sim/pendulum_cart_beam.h"
 #include "sim/reaction_wheel_pendulum.h"
 #include "sim/spec_error.h"
@@ -55,17 +56,9 @@ bool overridden(const ParamOverrides& o, std::string_view name) {
 }  // namespace
 
 std::string_view plantName(PlantKind kind) {
-  switch (kind) {
-    case PlantKind::BallBeam:
-      return "ball-beam";
-    case PlantKind::PendulumCartBeam:
-      return "pendulum-cart-beam";
-    case PlantKind::StickCart:
-      return "stick-cart";
-    case PlantKind::ReactionWheel:
-      return "reaction-wheel";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {"ball-beam", "pendulum-cart-beam", "stick-cart",
+                                                "reaction-wheel"};
+  return std::string_view(enumName(kind, kNames));
 }
 
 std::span<const PlantKind> allPlants() {

@@ -158,6 +158,34 @@ const StepRecord& Simulation::advance(double input, double mv_cmd) {
   return rec_;
 }
 
+namespace {
+
+// With the driven coordinate's entry prescribed (its acceleration, or its velocity jump), the
+// free coordinates' entries of y solve M_ff y_f = f_f - M_fc y_driven (f = nullptr: no force,
+// the impulsive response M_ff dqdot_f = -M_fc jump). Returns y, driven entry included.
+DofVec prescribedSolve(const DofMat& M, const DofVec* f, int driven, double prescribed) {
+  const int n = static_cast<int>(M.rows());
+  int free_idx[kMaxDof];
+  int nf = 0;
+  for (int i = 0; i < n; ++i) {
+    if (i != driven) free_idx[nf++] = i;
+  }
+  DofMat Mff(nf, nf);
+  DofVec rhs(nf);
+  for (int a = 0; a < nf; ++a) {
+    rhs[a] = f != nullptr ? (*f)[free_idx[a]] - M(free_idx[a], driven) * prescribed
+                          : -M(free_idx[a], driven) * prescribed;
+    for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_idx[a], free_idx[b]);
+  }
+  const DofVec sol = solveSpd(Mff, rhs);
+  DofVec y(n);
+  y[driven] = prescribed;
+  for (int a = 0; a < nf; ++a) y[free_idx[a]] = sol[a];
+  return y;
+}
+
+}  // namespace
+
 State Simulation::derivative(const State& y, double mv, double driven_accel) const {
   const DofVec q = y.head(n_);
   const DofVec qd = y.tail(n_);
@@ -168,20 +196,7 @@ State Simulation::derivative(const State& y, double mv, double driven_accel) con
   if (order_ < 0) {
     qdd = solveSpd(M, F + b_ * mv);
   } else {
-    int free_idx[kMaxDof];
-    int nf = 0;
-    for (int i = 0; i < n_; ++i) {
-      if (i != driven_) free_idx[nf++] = i;
-    }
-    DofMat Mff(nf, nf);
-    DofVec rhs(nf);
-    for (int a = 0; a < nf; ++a) {
-      rhs[a] = F[free_idx[a]] - M(free_idx[a], driven_) * driven_accel;
-      for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_idx[a], free_idx[b]);
-    }
-    const DofVec sol = solveSpd(Mff, rhs);
-    qdd[driven_] = driven_accel;
-    for (int a = 0; a < nf; ++a) qdd[free_idx[a]] = sol[a];
+    qdd = prescribedSolve(M, &F, driven_, driven_accel);
   }
   State dy(2 * n_);
   dy.head(n_) = qd;
@@ -199,20 +214,10 @@ void Simulation::integrate(double mv) {
     const double jump = v_new - x_[n_ + driven_];
     if (jump != 0.0) {
       // Impulsive response of the free coordinates: M_ff dqdot_f = -M_fc jump.
-      const DofMat M = plant_->massMatrix(x_.head(n_));
-      int free_idx[kMaxDof];
-      int nf = 0;
+      const DofVec dqd = prescribedSolve(plant_->massMatrix(x_.head(n_)), nullptr, driven_, jump);
       for (int i = 0; i < n_; ++i) {
-        if (i != driven_) free_idx[nf++] = i;
+        if (i != driven_) x_[n_ + i] += dqd[i];
       }
-      DofMat Mff(nf, nf);
-      DofVec rhs(nf);
-      for (int a = 0; a < nf; ++a) {
-        rhs[a] = -M(free_idx[a], driven_) * jump;
-        for (int b = 0; b < nf; ++b) Mff(a, b) = M(free_idx[a], free_idx[b]);
-      }
-      const DofVec dqd = solveSpd(Mff, rhs);
-      for (int a = 0; a < nf; ++a) x_[n_ + free_idx[a]] += dqd[a];
       x_[n_ + driven_] = v_new;
     }
   }

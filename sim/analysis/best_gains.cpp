@@ -124,7 +124,7 @@ BestStability bestStability(const Characteristic& ch, const LoopDelay& d, const 
     }
   }
   if (b.dominant && !search_even_if_dominant) {
-    b.method = "maximal multiplicity";
+    b.method = Method::MaximalMultiplicity;
     b.gains = design->gains;
     b.abscissa = design->s;
   } else {
@@ -134,11 +134,11 @@ BestStability bestStability(const Characteristic& ch, const LoopDelay& d, const 
         static_cast<int>(ch.terms.size()), o);
     b.evaluations = r.evaluations;
     if (b.dominant && !(r.value < design->s)) {
-      b.method = "maximal multiplicity";
+      b.method = Method::MaximalMultiplicity;
       b.gains = design->gains;
       b.abscissa = design->s;
     } else {
-      b.method = "numerical search";
+      b.method = Method::NumericalSearch;
       b.gains = gainsFromSearch(ch, scales, r.x);
       const Spectrum sp = rightmostRoots(closedLoop(ch, b.gains, d));
       b.abscissa = sp.abscissa;

@@ -16,22 +16,23 @@
 
 #include "sim/analysis/characteristic.h"
 #include "sim/analysis/gain_search.h"
+#include "sim/analysis/method.h"
 #include "sim/analysis/multiple_root.h"
 #include "sim/analysis/quasi_polynomial.h"
 
 namespace balance::sim {
 
 struct BestStability {
-  double tau = 0.0;             // s, the kernel's tau
-  Gains gains;                  // physical units
-  double abscissa = 0.0;        // 1/s, rightmost root at the gains (for the design: its s)
-  std::string method;           // "maximal multiplicity" or "numerical search"
-  bool structured = false;      // a maximal-multiplicity design exists at this delay
-  double design_s = 0.0;        // 1/s, its root (if structured)
-  int multiplicity = 0;         // m + 1 (if structured)
-  bool dominant = false;        // the design's root verified rightmost
-  double lower_bound = -1e300;  // 1/s, a proven bound on every gain set (Gauss-Lucas), if any
-  bool proven = false;          // lower_bound is proven and attained by `gains`
+  double tau = 0.0;              // s, the kernel's tau
+  Gains gains;                   // physical units
+  double abscissa = 0.0;         // 1/s, rightmost root at the gains (for the design: its s)
+  Method method = Method::None;  // MaximalMultiplicity or NumericalSearch
+  bool structured = false;       // a maximal-multiplicity design exists at this delay
+  double design_s = 0.0;         // 1/s, its root (if structured)
+  int multiplicity = 0;          // m + 1 (if structured)
+  bool dominant = false;         // the design's root verified rightmost
+  double lower_bound = -1e300;   // 1/s, a proven bound on every gain set (Gauss-Lucas), if any
+  bool proven = false;           // lower_bound is proven and attained by `gains`
   int unstable =
       -1;  // roots right of 0 at the gains, by the argument principle (-1: unknown/infinite)
   int evaluations = 0;  // spectra computed by the numerical search

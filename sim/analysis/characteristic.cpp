@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/enum_names.h"
+
 namespace balance::sim {
 
 namespace {
@@ -140,15 +142,8 @@ Characteristic characteristic(const Plant& plant, Actuation a) {
 }
 
 std::string delayTypeName(DelayType t) {
-  switch (t) {
-    case DelayType::Retarded:
-      return "retarded";
-    case DelayType::Neutral:
-      return "neutral";
-    case DelayType::Advanced:
-      return "advanced";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {"retarded", "neutral", "advanced"};
+  return std::string(enumName(t, kNames));
 }
 
 }  // namespace balance::sim

@@ -19,18 +19,6 @@ std::optional<double> designRoot(const Characteristic& ch, const CriticalDelaySp
 
 }  // namespace
 
-std::string verdictName(DelayVerdict v) {
-  switch (v) {
-    case DelayVerdict::Critical:
-      return "critical delay";
-    case DelayVerdict::AlwaysStable:
-      return "stabilizable at every scanned delay";
-    case DelayVerdict::NeverStable:
-      return "not stabilizable at any scanned delay";
-  }
-  return "?";
-}
-
 CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s) {
   CriticalDelay out;
   std::vector<double> taus;
@@ -72,14 +60,14 @@ CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s
   }
   if (first_bad == taus.size()) {
     out.verdict = DelayVerdict::AlwaysStable;
-    out.method = structured ? "maximal multiplicity" : "numerical search";
+    out.method = structured ? Method::MaximalMultiplicity : Method::NumericalSearch;
     out.note =
         "a stable gain set exists at every scanned delay up to " + std::to_string(s.tau_max) + " s";
     return out;
   }
   if (first_bad == 0) {
     out.verdict = DelayVerdict::NeverStable;
-    out.method = structured ? "maximal multiplicity" : "numerical search";
+    out.method = structured ? Method::MaximalMultiplicity : Method::NumericalSearch;
     out.note =
         "no stable gain set found at any scanned delay down to " + std::to_string(s.tau_min) + " s";
     return out;
@@ -104,7 +92,8 @@ CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s
     bool ok = false;
     for (double margin : {1e-3, 1e-2, 0.05, 0.1, 0.2, 0.5}) {
       const BestStability b = bestStability(ch, delayAt(s, out.tau_crit * (1 - margin)), s.search);
-      if (b.method == "maximal multiplicity" && b.dominant && b.abscissa < 0.0 && b.unstable == 0) {
+      if (b.method == Method::MaximalMultiplicity && b.dominant && b.abscissa < 0.0 &&
+          b.unstable == 0) {
         out.below = b;
         out.below_margin = margin;
         ok = true;
@@ -125,7 +114,7 @@ CriticalDelay criticalDelay(const Characteristic& ch, const CriticalDelaySpec& s
     out.below = search(out.tau_crit);
     out.below_margin = 0.0;
   }
-  out.method = structured ? "maximal multiplicity" : "numerical search";
+  out.method = structured ? Method::MaximalMultiplicity : Method::NumericalSearch;
   SearchOptions local = s.search;  // above tau_crit: a local search around the design suffices
   local.random_starts = std::min(local.random_starts, 4);
   out.above = bestStability(ch, delayAt(s, out.tau_crit * (1 + 1e-3)), local, true);

@@ -15,25 +15,20 @@
 #include <vector>
 
 #include "sim/analysis/best_gains.h"
+#include "sim/analysis/method.h"
 
 namespace balance::sim {
 
-enum class DelayVerdict {
-  Critical,      // stabilizable below tau_crit, not above
-  AlwaysStable,  // a stable gain set at every scanned delay (delay-independent stabilizability)
-  NeverStable,   // no stable gain set found at any scanned delay
-};
-
 struct CriticalDelay {
   DelayVerdict verdict = DelayVerdict::NeverStable;
-  double tau_crit = 0.0;      // s (Critical)
-  std::string method;         // "maximal multiplicity" or "numerical search"
-  BestStability below;        // just below tau_crit: the best gains there (see `below_margin`)
-  BestStability above;        // at tau_crit (1 + 1e-3)
-  double below_margin = 0.0;  // `below` is at tau_crit (1 - below_margin): the closest of 1e-3,
-                              // 1e-2, 0.05, 0.1, 0.2, 0.5 at which the design's stability
-                              // survives rounding (near tau_crit the (m+1)-fold root splits by
-                              // ~eps^(1/(m+1)), more than its distance from the axis)
+  double tau_crit = 0.0;         // s (Critical)
+  Method method = Method::None;  // MaximalMultiplicity or NumericalSearch
+  BestStability below;           // just below tau_crit: the best gains there (see `below_margin`)
+  BestStability above;           // at tau_crit (1 + 1e-3)
+  double below_margin = 0.0;     // `below` is at tau_crit (1 - below_margin): the closest of 1e-3,
+                                 // 1e-2, 0.05, 0.1, 0.2, 0.5 at which the design's stability
+                                 // survives rounding (near tau_crit the (m+1)-fold root splits by
+                                 // ~eps^(1/(m+1)), more than its distance from the axis)
   struct ScanPoint {
     double tau = 0.0;       // s
     double abscissa = 0.0;  // 1/s, best found
@@ -53,7 +48,5 @@ struct CriticalDelaySpec {
 };
 
 CriticalDelay criticalDelay(const Characteristic& reduced, const CriticalDelaySpec& s);
-
-std::string verdictName(DelayVerdict v);
 
 }  // namespace balance::sim

@@ -99,7 +99,7 @@ DigitalBest bestDigital(const Plant& plant, Actuation a, const std::vector<std::
       best.radius = radiusAt(st, plant, best.gains, s);
       // The (m+1)-fold multiplier splits by ~eps^(1/(m+1)) in rounding.
       best.proven = std::abs(best.radius - bound) <= 1e-2 * std::max(bound, 1e-300);
-      best.method = "maximal multiplicity";
+      best.method = Method::MaximalMultiplicity;
       if (best.proven) return best;
     }
   }
@@ -129,7 +129,7 @@ DigitalBest bestDigital(const Plant& plant, Actuation a, const std::vector<std::
   if (!best.structured || r.value < best.radius) {
     best.gains = toGains(r.x);
     best.radius = r.value;
-    best.method = "numerical search";
+    best.method = Method::NumericalSearch;
   }
   return best;
 }
@@ -161,6 +161,7 @@ DigitalCritical criticalSamplingPeriod(const Plant& plant, Actuation a,
         const double mid = 0.5 * (lo + hi);
         (radius(mid).radius < 1.0 ? lo : hi) = mid;
       }
+      out.verdict = DelayVerdict::Critical;
       out.found = true;
       out.period_crit = 0.5 * (lo + hi);
       out.below = radius(out.period_crit * (1 - 1e-2));
@@ -173,6 +174,7 @@ DigitalCritical criticalSamplingPeriod(const Plant& plant, Actuation a,
     prev = T;
     prev_best = b;
   }
+  out.verdict = DelayVerdict::AlwaysStable;
   out.note = "stable gains at every scanned period up to " + std::to_string(T_max) + " s";
   return out;
 }

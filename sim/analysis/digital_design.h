@@ -19,6 +19,7 @@
 
 #include "sim/analysis/gain_axis.h"
 #include "sim/analysis/gain_search.h"
+#include "sim/analysis/method.h"
 #include "sim/analysis/polynomial.h"
 #include "sim/analysis/stability_chart.h"
 
@@ -40,18 +41,19 @@ struct DigitalBest {
   double radius = 0.0;  // spectral radius at the gains
   double bound = 0.0;   // Gauss-Lucas bound rho(p0^(m)) (structured), else 0
   bool structured = false;
-  bool proven = false;  // the bound is attained (within 1e-6)
-  std::string method;   // "maximal multiplicity" or "numerical search"
+  bool proven = false;           // the bound is attained (within 1e-6)
+  Method method = Method::None;  // MaximalMultiplicity or NumericalSearch
 };
 
 DigitalBest bestDigital(const Plant& plant, Actuation a, const std::vector<std::string>& active,
                         const Sampling& s, const SearchOptions& o);
 
 struct DigitalCritical {
-  bool found = false;
+  DelayVerdict verdict = DelayVerdict::NeverStable;  // over the scanned periods
+  bool found = false;                                // verdict == Critical
   double period_crit = 0.0;  // s, with the delay equal to delay_steps periods
   DigitalBest below;         // at period_crit (1 - 1e-2); if proven, its radius is the bound
-  std::string method;
+  Method method = Method::None;
   std::string note;
 };
 

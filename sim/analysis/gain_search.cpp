@@ -1,12 +1,11 @@
 #include "sim/analysis/gain_search.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <thread>
 
+#include "sim/parallel.h"
 #include "sim/rng.h"
 
 namespace balance::sim {
@@ -107,18 +106,10 @@ SearchResult multiStart(const Objective& f, const std::vector<std::vector<double
     starts.push_back(x);
   }
   std::vector<SearchResult> results(starts.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < starts.size(); i = next++) {
-      results[i] = nelderMead(f, starts[i], o.step, o.evaluations);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, std::min<int>(o.threads, static_cast<int>(starts.size()))); ++t) {
-    pool.emplace_back(work);
-  }
-  work();
-  for (auto& t : pool) t.join();
+  parallelFor(static_cast<int>(starts.size()), o.threads, [&](int i) {
+    const auto k = static_cast<std::size_t>(i);
+    results[k] = nelderMead(f, starts[k], o.step, o.evaluations);
+  });
   SearchResult best;
   best.value = std::numeric_limits<double>::infinity();
   if (!results.empty()) best.x = results.front().x;

@@ -1,11 +1,10 @@
 #include "sim/analysis/stability_chart.h"
 
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "sim/analysis/sampled_map.h"
 #include "sim/analysis/state_space.h"
+#include "sim/parallel.h"
 #include "sim/spec_error.h"
 
 namespace balance::sim {
@@ -84,40 +83,32 @@ ChartResult stabilityChart(const ChartSpec& s) {
     Eigen::RowVectorXd K = feedbackRow(ss, *s.plant, pattern);
     r.removed_zero_roots = dropUnobserved(ss, K);
   }
-  std::atomic<int> next_row{0};
-  const auto work = [&] {
-    for (int j = next_row++; j < s.y.n; j = next_row++) {
-      for (int i = 0; i < s.x.n; ++i) {
-        auto& c = r.cells[static_cast<std::size_t>(j) * s.x.n + i];
-        if (!r.digital) {
-          analogueCell(s, r.reduced, c);
-          continue;
-        }
-        Gains g = s.fixed;
-        gainRef(g, s.x.gain) = s.x.gain.scale * c.x;
-        gainRef(g, s.y.gain) = s.y.gain.scale * c.y;
-        const Eigen::RowVectorXd K = feedbackRow(ss, *s.plant, g);
-        const Multipliers m = multipliers(sampledMap(ss, K, T, d).G);
-        c.radius = m.radius;
-        c.abscissa = std::log(m.radius) / T;
-        c.rightmost = m.z.front();
-        c.unstable = 0;
-        for (const auto& z : m.z) {
-          const double a = std::abs(z);
-          if (std::abs(a - 1.0) <= 1e-9) {
-            c.on_boundary = true;
-          } else if (a > 1.0) {
-            ++c.unstable;
-          }
+  parallelFor(s.y.n, s.threads, [&](int j) {
+    for (int i = 0; i < s.x.n; ++i) {
+      auto& c = r.cells[static_cast<std::size_t>(j) * s.x.n + i];
+      if (!r.digital) {
+        analogueCell(s, r.reduced, c);
+        continue;
+      }
+      Gains g = s.fixed;
+      gainRef(g, s.x.gain) = s.x.gain.scale * c.x;
+      gainRef(g, s.y.gain) = s.y.gain.scale * c.y;
+      const Eigen::RowVectorXd K = feedbackRow(ss, *s.plant, g);
+      const Multipliers m = multipliers(sampledMap(ss, K, T, d).G);
+      c.radius = m.radius;
+      c.abscissa = std::log(m.radius) / T;
+      c.rightmost = m.z.front();
+      c.unstable = 0;
+      for (const auto& z : m.z) {
+        const double a = std::abs(z);
+        if (std::abs(a - 1.0) <= 1e-9) {
+          c.on_boundary = true;
+        } else if (a > 1.0) {
+          ++c.unstable;
         }
       }
     }
-  };
-  const int threads = std::max(1, std::min(s.threads, s.y.n));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  });
   return r;
 }
 

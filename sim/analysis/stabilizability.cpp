@@ -44,30 +44,18 @@ std::vector<std::pair<std::string, double>> named(const Plant& p, Actuation a, c
   return out;
 }
 
-// The paper's claim for a model code of paper 000, and whether "stabilizable" agrees.
-std::string paperClaim(const std::string& code, bool* stabilizable) {
-  const char s = code[2], c = code[4];
-  const bool ball = code[0] == '1';
-  *stabilizable = (ball && (s == '1' || s == '4')) || (!ball && s == '4');
-  if (ball && s == '1')
-    return c == '1' ? "stabilizable" : "stabilizable for every delay (sec. 3.1)";
-  if (ball && (s == '2' || s == '3')) return "cannot be stabilized (sec. 3.2, 3.3)";
-  if (ball && s == '4')
-    return c == '1' ? "stabilizable" : "stabilizable for tau < 0.32 s (sec. 3.4)";
-  if (s == '1')
-    return c == '1' ? "not stabilizable (Fig. 15)"
-                    : "advanced: always unstable, infinitely many unstable roots (sec. 4.1)";
-  if (s == '2')
-    return c == '1' ? "not stabilizable (Fig. 15)"
-                    : "neutral: unstable for any gains and delays (sec. 4.2)";
-  if (s == '3') return "fails Kalman's controllability test (sec. 4.3)";
-  return c == '1' ? "stabilizable" : "stabilizable for tau < 0.05 s (sec. 4.4)";
-}
-
-void fillControllability(const Plant& p, Actuation a, StabilizabilityRow& r) {
+// A row's identity and its controllability (Kalman's rank of the linearization).
+StabilizabilityRow newRow(const std::string& model, const Plant& p, Actuation a,
+                          const std::string& delay) {
+  StabilizabilityRow r;
+  r.model = model;
+  r.plant = std::string(plantName(p.kind()));
+  r.actuation = std::string(actuationName(p.kind(), a));
+  r.delay = delay;
   const StateSpace ss = stateSpace(p, a);
   r.state_size = ss.size();
   r.controllability_rank = controllabilityRank(ss);
+  return r;
 }
 
 // Without delay: Delta = P0 + c is a polynomial.
@@ -82,7 +70,7 @@ void analyseUndelayed(const Plant& p, Actuation a, StabilizabilityRow& r) {
   const int n = ch.P0.degree();
   if (multipleRootObstacle(ch).empty() && static_cast<int>(ch.terms.size()) == n) {
     r.stabilizable = true;
-    r.method = "any spectrum";
+    r.method = Method::AnySpectrum;
     r.detail = "the " + std::to_string(n) + " gains set every coefficient below lambda^" +
                std::to_string(n) + ": any root set can be placed (here: all at -1 1/s)";
     const auto d = multipleRootDesignAt(ch, LoopDelay{}, -1.0);
@@ -93,7 +81,7 @@ void analyseUndelayed(const Plant& p, Actuation a, StabilizabilityRow& r) {
   }
   const NoDelayBound gl = gaussLucasBound(ch);
   if (gl.applies && gl.bound >= -1e-12) {
-    r.method = "Gauss-Lucas";
+    r.method = Method::GaussLucas;
     r.best = gl.bound;
     r.detail = "the gains reach only the coefficients below lambda^" + std::to_string(gl.m) +
                "; the roots of P0^(" + std::to_string(gl.m) + ") (rightmost " + fmt(gl.bound) +
@@ -103,7 +91,7 @@ void analyseUndelayed(const Plant& p, Actuation a, StabilizabilityRow& r) {
   }
   const std::string hs = hurwitzSignObstruction(ch);
   if (!hs.empty()) {
-    r.method = "Hurwitz sign";
+    r.method = Method::HurwitzSign;
     r.detail = hs;
     r.verdict = "not stabilizable (proof: Routh's necessary condition fails)";
   }
@@ -114,7 +102,7 @@ void analyseUndelayed(const Plant& p, Actuation a, StabilizabilityRow& r) {
   r.best = b.abscissa;
   r.best_gains = named(p, a, b.gains, active);
   if (hs.empty()) {
-    r.method = "numerical search";
+    r.method = Method::NumericalSearch;
     r.stabilizable = b.abscissa < 0.0;
     r.verdict = r.stabilizable ? "stabilizable" : "no stable gain set found";
     r.detail = std::to_string(b.evaluations) + " spectra searched";
@@ -152,7 +140,7 @@ void analyseDelayedGains(const Plant& p, Actuation a, DelayKernel kernel, const 
   r.type = "retarded";
   if (!cls.neutral.empty()) r.type = "neutral if " + join(cls.neutral) + " != 0";
   if (!cls.advanced.empty()) {
-    r.type += std::string(r.type == "retarded" ? "" : "; ") + "advanced if " + join(cls.advanced) +
+    r.type += "; advanced if " + join(cls.advanced) +
               " != 0 (infinitely many unstable roots: set to 0 here)";
   }
   const Characteristic full = characteristic(p, a);
@@ -164,8 +152,8 @@ void analyseDelayedGains(const Plant& p, Actuation a, DelayKernel kernel, const 
     s.kernel = kernel;
     s.search = o.search;
     const CriticalDelay c = criticalDelay(ret, s);
-    if (c.method == "maximal multiplicity") {
-      r.method = "maximal multiplicity";
+    if (c.method == Method::MaximalMultiplicity) {
+      r.method = Method::MaximalMultiplicity;
       r.stabilizable = c.verdict != DelayVerdict::NeverStable;
       r.tau_crit = c.verdict == DelayVerdict::Critical ? c.tau_crit : (r.stabilizable ? kInf : 0.0);
       r.verdict = c.verdict == DelayVerdict::Critical
@@ -181,7 +169,7 @@ void analyseDelayedGains(const Plant& p, Actuation a, DelayKernel kernel, const 
     }
   }
   // Otherwise: the best found at three delays (each with neutral gains, if any).
-  r.method = "numerical search";
+  r.method = Method::NumericalSearch;
   double best = kInf;
   int evaluations = 0;
   for (double tau : {0.01, o.report_delay, 1.0}) {
@@ -219,76 +207,41 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     if (!wanted(code)) continue;
     const ModelCode m = parseModelCode(code);
     const auto plant = makePlant(m.plant);
-    StabilizabilityRow r;
-    r.model = code;
-    r.plant = std::string(plantName(m.plant));
-    r.actuation = std::string(actuationName(m.plant, m.actuation));
-    r.delay = m.delayed ? "discrete" : "none";
-    fillControllability(*plant, m.actuation, r);
+    StabilizabilityRow r = newRow(code, *plant, m.actuation, m.delayed ? "discrete" : "none");
     if (m.delayed) {
       analyseDelayed(*plant, m.actuation, DelayKernel{}, o, r);
     } else {
       analyseUndelayed(*plant, m.actuation, r);
     }
-    bool claim = false;
-    r.paper = paperClaim(code, &claim);
-    r.agrees = claim == r.stabilizable;
-    // The paper's critical delays (sec. 3.4: 0.32 s; sec. 4.4: about 0.05 s) must match too.
-    const double paper_tau = std::string(code) == "1.4.2"   ? 0.32
-                             : std::string(code) == "2.4.2" ? 0.05
-                                                            : 0.0;
-    if (paper_tau > 0.0) r.agrees = r.agrees && std::abs(r.tau_crit - paper_tau) < 0.1 * paper_tau;
     rows.push_back(r);
   }
   const auto stick = makePlant(PlantKind::StickCart);
   for (const DelayKernel k : {DelayKernel{}, DelayKernel{DelayKernel::Kind::Gamma, 2}}) {
     if (!wanted("stick")) break;
-    StabilizabilityRow r;
-    r.model = "stick";
-    r.plant = "stick-cart";
-    r.actuation = "force";
-    r.delay = formatKernel(k);
-    fillControllability(*stick, Actuation::Effort, r);
+    StabilizabilityRow r = newRow("stick", *stick, Actuation::Effort, formatKernel(k));
     StabilizabilityOptions so = o;
     so.report_delay = 0.05;
     analyseDelayedGains(*stick, Actuation::Effort, k, GainClasses{{"P", "D"}, {}, {}}, so, r);
-    r.paper = k.kind == DelayKernel::Kind::Discrete
-                  ? "tau_crit = sqrt(l/(3g)) = 0.101 s (eq. 5.1)"
-                  : "tau_crit = sqrt(2l/(3g)) = 0.143 s (eq. 5.2)";
-    r.agrees = k.kind == DelayKernel::Kind::Discrete ? std::abs(r.tau_crit - 0.1009637555) < 1e-6
-                                                     : std::abs(r.tau_crit - 0.1428571) < 1e-3;
     rows.push_back(r);
   }
   const auto wheel = makePlant(PlantKind::ReactionWheel);
   if (wanted("reaction-wheel")) {
-    StabilizabilityRow r;
-    r.model = "reaction-wheel";
-    r.plant = "reaction-wheel";
-    r.actuation = "torque";
-    r.delay = "discrete";
-    fillControllability(*wheel, Actuation::Effort, r);
+    StabilizabilityRow r = newRow("reaction-wheel", *wheel, Actuation::Effort, "discrete");
     StabilizabilityOptions so = o;
     so.report_delay = 0.04;
     analyseDelayedGains(*wheel, Actuation::Effort, DelayKernel{},
                         GainClasses{{"Pphi", "Dphi", "Dpsi"}, {}, {}}, so, r);
-    r.paper = "stable at tau = 0.04 s (experiment); no critical delay given";
-    r.agrees = r.stabilizable;
     rows.push_back(r);
   }
   if (wanted("reaction-wheel")) {
-    StabilizabilityRow r;
-    r.model = "reaction-wheel";
-    r.plant = "reaction-wheel";
-    r.actuation = "torque";
-    r.delay = "digital (T = tau)";
+    StabilizabilityRow r = newRow("reaction-wheel", *wheel, Actuation::Effort, "digital (T = tau)");
     r.gains = "Pphi, Dphi, Dpsi";
     r.type = "sampled-data map";
-    fillControllability(*wheel, Actuation::Effort, r);
     const DigitalCritical c = criticalSamplingPeriod(
         *wheel, Actuation::Effort, {"Pphi", "Dphi", "Dpsi"}, 1, 1e-3, 1.0, o.search);
-    r.stabilizable = c.found || c.note.find("every") != std::string::npos;
+    r.stabilizable = c.verdict != DelayVerdict::NeverStable;
     r.tau_crit = c.found ? c.period_crit : 0.0;
-    r.method = c.below.proven ? "Gauss-Lucas (multipliers)" : "numerical search";
+    r.method = c.below.proven ? Method::GaussLucasMultipliers : Method::NumericalSearch;
     r.verdict = c.found ? "stabilizable for T = tau < " + fmt(c.period_crit) + " s" : c.note;
     r.detail = c.note;
     const DigitalBest b = bestDigital(*wheel, Actuation::Effort, {"Pphi", "Dphi", "Dpsi"},
@@ -296,8 +249,6 @@ std::vector<StabilizabilityRow> stabilizabilityTable(const StabilizabilityOption
     r.tau = 0.04;
     r.best = b.proven ? b.bound : b.radius;
     r.best_gains = named(*wheel, Actuation::Effort, b.gains, {"Pphi", "Dphi", "Dpsi"});
-    r.paper = "stable at T = tau = 0.04 s (experiment); no critical delay given";
-    r.agrees = r.stabilizable;
     rows.push_back(r);
   }
   return rows;

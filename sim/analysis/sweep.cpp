@@ -1,27 +1,18 @@
 #include "sim/analysis/sweep.h"
 
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "sim/analysis/sampled_map.h"
+#include "sim/enum_names.h"
 #include "sim/input_path.h"
+#include "sim/parallel.h"
 #include "sim/spec_error.h"
 
 namespace balance::sim {
 
 std::string sweepClassName(SweepClass c) {
-  switch (c) {
-    case SweepClass::Rest:
-      return "rest";
-    case SweepClass::Bounded:
-      return "bounded";
-    case SweepClass::Transient:
-      return "transient";
-    case SweepClass::Falls:
-      return "falls";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {"rest", "bounded", "transient", "falls"};
+  return std::string(enumName(c, kNames));
 }
 
 namespace {
@@ -146,33 +137,25 @@ SweepResult sweep(const SweepSpec& s) {
   r.x_n = s.x.n;
   r.y_n = s.y.n;
   r.cells.resize(static_cast<std::size_t>(s.x.n) * s.y.n);
-  std::atomic<int> next{0};
-  const auto work = [&] {
-    for (int j = next++; j < s.y.n; j = next++) {
-      for (int i = 0; i < s.x.n; ++i) {
-        SweepCell& c = r.cells[static_cast<std::size_t>(j) * s.x.n + i];
-        c.x = s.x.value(i);
-        c.y = s.y.value(j);
-        Gains g = s.fixed;
-        gainRef(g, s.x.gain) = s.x.gain.scale * c.x;
-        gainRef(g, s.y.gain) = s.y.gain.scale * c.y;
-        const SampledRun out = run(pr, *s.plant, feedbackRow(pr.ss, *s.plant, g), s.run);
-        c.cls = out.cls;
-        c.fall_time = out.fall_time;
-        c.linear_fall_time = out.linear_fall_time;
-        c.final_amplitude = out.final_amplitude;
-        c.radius = multipliers(sampledMap(reduced, feedbackRow(reduced, *s.plant, g), s.run.period,
-                                          s.run.delay_steps)
-                                   .G)
-                       .radius;
-      }
+  parallelFor(s.y.n, s.threads, [&](int j) {
+    for (int i = 0; i < s.x.n; ++i) {
+      SweepCell& c = r.cells[static_cast<std::size_t>(j) * s.x.n + i];
+      c.x = s.x.value(i);
+      c.y = s.y.value(j);
+      Gains g = s.fixed;
+      gainRef(g, s.x.gain) = s.x.gain.scale * c.x;
+      gainRef(g, s.y.gain) = s.y.gain.scale * c.y;
+      const SampledRun out = run(pr, *s.plant, feedbackRow(pr.ss, *s.plant, g), s.run);
+      c.cls = out.cls;
+      c.fall_time = out.fall_time;
+      c.linear_fall_time = out.linear_fall_time;
+      c.final_amplitude = out.final_amplitude;
+      c.radius = multipliers(sampledMap(reduced, feedbackRow(reduced, *s.plant, g), s.run.period,
+                                        s.run.delay_steps)
+                                 .G)
+                     .radius;
     }
-  };
-  const int threads = std::max(1, std::min(s.threads, s.y.n));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  });
   return r;
 }
 

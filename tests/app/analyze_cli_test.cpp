@@ -319,6 +319,12 @@ TEST(AnalyzeCli, StabilizabilityTable) {
     if (model == "1.1.2") {
       EXPECT_EQ(row["tau_crit"], "inf");
     }
+    // The papers' claims (app/paper_claims.cpp) beside each row: ours differ from paper 000's
+    // 0.32 s for 1.4.2 and from paper 001's eq. 5.2 for the gamma kernel, as derived in
+    // tests/sim/analysis/critical_delay_test.cpp; the other rows agree.
+    EXPECT_FALSE(row["paper"].get<std::string>().empty()) << model << " " << delay;
+    const bool differs = model == "1.4.2" || (model == "stick" && delay == "gamma:2");
+    EXPECT_EQ(row["agrees_with_paper"].get<bool>(), !differs) << model << " " << delay;
   }
   // 1.1.1, 1.1.2, 1.4.2 and the two sticks; not 1.2.1 (Gauss-Lucas), 2.3.1 (Routh).
   EXPECT_EQ(stabilizable, 5);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -233,6 +234,30 @@ TEST(Export, AnUnwritableDirectoryIsAnExportError) {
   ExportOptions o;
   o.out_dir = l.path + "/inside-a-file";
   EXPECT_THROW(exportDatabase(reader, l.path, o), ExportError);
+}
+
+// number(v, digits) writes what printf's %.*g writes (simulate's time series, render's
+// frames.csv keep their text), non-finite values included.
+TEST(TableWriter, SignificantDigitsAreThoseOfPrintf) {
+  const std::string path =
+      ::testing::TempDir() + "balancelab_digits_" + std::to_string(::getpid()) + ".csv";
+  const double values[] = {0.1,           1.0 / 3.0, 1e-300,    -2.5, 0.0,
+                           123456789.125, INFINITY,  -INFINITY, NAN};
+  std::string want = "v17,v9\n";
+  {
+    TableWriter w(path, TableFormat::Csv, {"v17", "v9"});
+    for (const double v : values) {
+      w.number(v, 17);
+      w.number(v, 9);
+      w.endRow();
+      char a[40], b[40];
+      std::snprintf(a, sizeof a, "%.17g", v);
+      std::snprintf(b, sizeof b, "%.9g", v);
+      want += std::string(a) + "," + b + "\n";
+    }
+    w.close();
+  }
+  EXPECT_EQ(testing::readFile(path), want);
 }
 
 }  // namespace

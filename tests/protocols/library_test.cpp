@@ -79,6 +79,20 @@ TEST(ProtocolLibrary, EveryKeyIsDocumented) {
   }
 }
 
+// The README's trial-key table is the one the declaration generates
+// (protocols/trial_key_table.cpp): after changing a key, paste `balancelab check --keys-markdown`
+// between the markers.
+TEST(ProtocolLibrary, TheReadmeKeyTableIsGeneratedFromTheDeclaration) {
+  const std::string doc = readText(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
+  const std::string begin = "<!-- trial keys: `balancelab check --keys-markdown` -->\n";
+  const std::string end = "<!-- end of trial keys -->";
+  const std::size_t b = doc.find(begin);
+  ASSERT_NE(b, std::string::npos) << "protocols/README.md lacks the marker " << begin;
+  const std::size_t e = doc.find(end, b);
+  ASSERT_NE(e, std::string::npos) << "protocols/README.md lacks the marker " << end;
+  EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), trialKeysMarkdown());
+}
+
 TEST(ProtocolLibrary, TheEveryKeyExampleOfTheReadmeIsValid) {
   const std::string doc = readText(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
   const std::size_t marker = doc.find("<!-- every-key example -->");

@@ -12,6 +12,7 @@
 #include <functional>
 
 #include "sim/plant_registry.h"
+#include "tests/sim/stick_gamma_polynomial.h"
 #include "sim/reaction_wheel_pendulum.h"
 
 namespace balance::sim {
@@ -40,37 +41,33 @@ Gains gainsOf(const Plant& p, Actuation a, const std::vector<std::pair<std::stri
   return makeGains(p, a, v);
 }
 
-// Paper 000 eq. 3 (model 1.1.2): lambda^2 + g E (Dx lambda + Px), times m2.
-TEST(Characteristic, Model112IsEquation3) {
+// The ball on the see-saw under kinematic scheme `a` (paper 000 model 1.S.2): lambda^n +
+// g E (Dx lambda + Px), times m2 = 1 kg, with n the order of P0.
+void expectBallEquation(Actuation a, int n) {
   const auto p = makePlant(PlantKind::BallBeam);
   const double Px = 0.7, Dx = 0.3;
-  const auto ch = characteristic(*p, Actuation::Position);
+  const auto ch = characteristic(*p, a);
+  EXPECT_EQ(ch.P0.degree(), n);
   expectProportional(
-      ch, gainsOf(*p, Actuation::Position, {{"Px", Px}, {"Dx", Dx}}),
-      [&](C l) { return l * l + g * E(l) * (Dx * l + Px); }, 1.0);
+      ch, gainsOf(*p, a, {{"Px", Px}, {"Dx", Dx}}),
+      [&](C l) { return std::pow(l, n) + g * E(l) * (Dx * l + Px); }, 1.0);
+}
+
+// Paper 000 eq. 3 (model 1.1.2): lambda^2 + g E (Dx lambda + Px), times m2.
+TEST(Characteristic, Model112IsEquation3) {
+  expectBallEquation(Actuation::Position, 2);
 }
 
 // Model 1.2.2: paper eq. 8 prints a second-order equation, but differentiating eq. 1 with
 // omega = psi-dot gives x''' = -g omega: the characteristic function is lambda^3 + g E (Dx
 // lambda + Px) (its Fig. 4 caption's "all three characteristic roots" confirms the order).
 TEST(Characteristic, Model122IsThirdOrderNotEquation8AsPrinted) {
-  const auto p = makePlant(PlantKind::BallBeam);
-  const double Px = 0.7, Dx = 0.3;
-  const auto ch = characteristic(*p, Actuation::Velocity);
-  EXPECT_EQ(ch.P0.degree(), 3);
-  expectProportional(
-      ch, gainsOf(*p, Actuation::Velocity, {{"Px", Px}, {"Dx", Dx}}),
-      [&](C l) { return l * l * l + g * E(l) * (Dx * l + Px); }, 1.0);
+  expectBallEquation(Actuation::Velocity, 3);
 }
 
 // Paper 000 eq. 13 (model 1.3.2): lambda^4 + g E (Dx lambda + Px).
 TEST(Characteristic, Model132IsEquation13) {
-  const auto p = makePlant(PlantKind::BallBeam);
-  const double Px = 0.7, Dx = 0.3;
-  const auto ch = characteristic(*p, Actuation::Acceleration);
-  expectProportional(
-      ch, gainsOf(*p, Actuation::Acceleration, {{"Px", Px}, {"Dx", Dx}}),
-      [&](C l) { return std::pow(l, 4) + g * E(l) * (Dx * l + Px); }, 1.0);
+  expectBallEquation(Actuation::Acceleration, 4);
 }
 
 // Model 1.4.2: the D-curves of paper 000 eq. 19-21 must be roots of our function at
@@ -94,44 +91,50 @@ TEST(Characteristic, Model142DCurvesOfEquations19To21AreRoots) {
   EXPECT_NEAR(std::abs(ch(C(0, 0), k0, 1.0)), 0.0, 1e-12);
 }
 
+// Model 2 (pendulum-cart-beam) at paper 000's parameters (sec. 4.1): eq. 22's coefficients
+// a, b and one gain set. Our function is the paper's times the determinant of the free
+// block's mass matrix, (m2 + m3) J3 - c^2.
+namespace model2 {
+constexpr double m2 = 1.0, m3 = 0.1, l3 = 1.0;
+constexpr double a = 3 * m3 * g / (m3 + 4 * m2), b = 6 * g * (m2 + m3) / (l3 * (m3 + 4 * m2));
+constexpr double Px = 0.4, Dx = 0.2, Pp = 1.1, Dp = 0.35;
+constexpr double c = m3 * l3 / 2, J3 = m3 * l3 * l3 / 3;
+constexpr double scale = (m2 + m3) * J3 - c * c;
+
+void expectEquation(Actuation act, const std::function<C(C)>& paper, DelayType type) {
+  const auto p = makePlant(PlantKind::PendulumCartBeam);
+  const auto ch = characteristic(*p, act);
+  const Gains k = gainsOf(*p, act, {{"Px", Px}, {"Dx", Dx}, {"Pphi", Pp}, {"Dphi", Dp}});
+  expectProportional(ch, k, paper, scale);
+  EXPECT_EQ(ch.type(k), type);
+}
+}  // namespace model2
+
 // Paper 000 eq. 25 (model 2.1.2), with eq. 22's second line read as phi-dd = b phi - psi-dd.
 TEST(Characteristic, Model212IsEquation25) {
-  const auto p = makePlant(PlantKind::PendulumCartBeam);
-  const double m2 = 1.0, m3 = 0.1, l3 = 1.0;
-  const double a = 3 * m3 * g / (m3 + 4 * m2), b = 6 * g * (m2 + m3) / (l3 * (m3 + 4 * m2));
-  const double Px = 0.4, Dx = 0.2, Pp = 1.1, Dp = 0.35;
-  const auto ch = characteristic(*p, Actuation::Position);
-  const auto paper = [&](C l) {
-    const C e = E(l);
-    return Dp * std::pow(l, 5) * e + (Pp * e + 1.0) * std::pow(l, 4) +
-           (a + g) * Dx * std::pow(l, 3) * e + ((a + g) * Px * e - b) * l * l - b * g * Dx * l * e -
-           b * g * Px * e;
-  };
-  // Scale: det of the free block's mass matrix, (m2 + m3) J3 - c^2.
-  const double c = m3 * l3 / 2, J3 = m3 * l3 * l3 / 3;
-  const Gains k =
-      gainsOf(*p, Actuation::Position, {{"Px", Px}, {"Dx", Dx}, {"Pphi", Pp}, {"Dphi", Dp}});
-  expectProportional(ch, k, paper, (m2 + m3) * J3 - c * c);
-  EXPECT_EQ(ch.type(k), DelayType::Advanced);
+  using namespace model2;
+  expectEquation(
+      Actuation::Position,
+      [](C l) {
+        const C e = E(l);
+        return Dp * std::pow(l, 5) * e + (Pp * e + 1.0) * std::pow(l, 4) +
+               (a + g) * Dx * std::pow(l, 3) * e + ((a + g) * Px * e - b) * l * l -
+               b * g * Dx * l * e - b * g * Px * e;
+      },
+      DelayType::Advanced);
 }
 
 // Paper 000 eq. 29 (model 2.2.2): a neutral equation.
 TEST(Characteristic, Model222IsEquation29) {
-  const auto p = makePlant(PlantKind::PendulumCartBeam);
-  const double m2 = 1.0, m3 = 0.1, l3 = 1.0;
-  const double a = 3 * m3 * g / (m3 + 4 * m2), b = 6 * g * (m2 + m3) / (l3 * (m3 + 4 * m2));
-  const double Px = 0.4, Dx = 0.2, Pp = 1.1, Dp = 0.35;
-  const auto ch = characteristic(*p, Actuation::Velocity);
-  const auto paper = [&](C l) {
-    const C e = E(l);
-    return (1.0 + Dp * e) * std::pow(l, 5) + Pp * std::pow(l, 4) * e - b * std::pow(l, 3) +
-           ((a + g) * l * l - b * g) * (Px + l * Dx) * e;
-  };
-  const double c = m3 * l3 / 2, J3 = m3 * l3 * l3 / 3;
-  const Gains k =
-      gainsOf(*p, Actuation::Velocity, {{"Px", Px}, {"Dx", Dx}, {"Pphi", Pp}, {"Dphi", Dp}});
-  expectProportional(ch, k, paper, (m2 + m3) * J3 - c * c);
-  EXPECT_EQ(ch.type(k), DelayType::Neutral);
+  using namespace model2;
+  expectEquation(
+      Actuation::Velocity,
+      [](C l) {
+        const C e = E(l);
+        return (1.0 + Dp * e) * std::pow(l, 5) + Pp * std::pow(l, 4) * e - b * std::pow(l, 3) +
+               ((a + g) * l * l - b * g) * (Px + l * Dx) * e;
+      },
+      DelayType::Neutral);
 }
 
 // Paper 001 eq. 3.5 (stick, discrete delay): x drifts uncontrolled (lambda^2 divides out).
@@ -164,12 +167,7 @@ TEST(Characteristic, StickGammaKernelPolynomialCorrectsEquation3_9) {
   const Polynomial cube = Polynomial{2 / t, 1.0} * Polynomial{2 / t, 1.0} * Polynomial{2 / t, 1.0};
   const Polynomial ours =
       (ch.P0 * cube + ch.delayedPolynomial(k) * (8 / (t * t * t))) * (12 / (m * m * l * l));
-  const double want[6] = {48 / (m * l * t * t * t) * (P - m * g),
-                          48 / (m * l * t * t * t) * (D - 1.5 * m * g * t),
-                          8 / (t * t * t) - 36 * g / (l * t),
-                          12 / (t * t) - 6 * g / l,
-                          6 / t,
-                          1.0};
+  const auto want = stickGammaTwoCoefficients(m, l, P, D, t, g);
   for (int j = 0; j < 6; ++j)
     EXPECT_NEAR(ours[j], want[j], 1e-9 * std::abs(want[j])) << "lambda^" << j;
   const double printed_a2 = 12 * g / (l * t * t * t) * (2 * l / (3 * g) - t * t);

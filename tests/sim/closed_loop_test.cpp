@@ -53,6 +53,18 @@ int unstableRoots(const Characteristic& ch, const Gains& k, double tau, DelayKer
   return c ? c->unstable : -1;
 }
 
+// Under torque control with gains k: from `init` the plant settles (every state below 1e-6
+// after 20 s) at tau_ok, and at tau_bad, where theory finds an unstable root, it falls
+// within 60 s.
+void expectSettlesThenFalls(std::shared_ptr<const Plant> plant, const Characteristic& ch,
+                            const Gains& k, double tau_ok, double tau_bad, const State& init) {
+  const Outcome ok = run(plant, Actuation::Effort, k, tau_ok, init, 20.0);
+  EXPECT_FALSE(ok.fell) << "fell at " << ok.t;
+  EXPECT_LT(ok.final_state.cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT(unstableRoots(ch, k, tau_bad), 0);
+  EXPECT_TRUE(run(plant, Actuation::Effort, k, tau_bad, init, 60.0).fell);
+}
+
 // Model 1.1.2 at tau = 1 s. Two gains, P0 = lambda^2: the triple root solves
 // (z^2 + 4z + 2) = 0, z = s tau, so s = -(2 - sqrt 2)/tau for every tau: the model is
 // stabilizable whatever the delay (paper 000 sec. 3.1). The design has Px, Dx > 0 and no
@@ -89,12 +101,8 @@ TEST(ClosedLoop, BallTorqueControlBalancesAt80ms) {
   EXPECT_EQ(unstableRoots(ch, d->gains, 0.08), 0);
   State init = State::Zero(4);
   init[0] = 0.1;
-  const Outcome ok = run(plant, Actuation::Effort, d->gains, 0.08, init, 20.0);
-  EXPECT_FALSE(ok.fell) << "fell at " << ok.t;
-  EXPECT_LT(ok.final_state.cwiseAbs().maxCoeff(), 1e-6);
   // Twice the delay: unstable in theory and in the simulator.
-  EXPECT_GT(unstableRoots(ch, d->gains, 0.16), 0);
-  EXPECT_TRUE(run(plant, Actuation::Effort, d->gains, 0.16, init, 60.0).fell);
+  expectSettlesThenFalls(plant, ch, d->gains, 0.08, 0.16, init);
 }
 
 // Model 2.4.2 at tau = 0.01 s (paper 000 Fig. 14's delay), six gains. The optimal 7-fold
@@ -112,11 +120,7 @@ TEST(ClosedLoop, PendulumCartTorqueControlBalancesAt10ms) {
   EXPECT_EQ(unstableRoots(ch, d->gains, 0.01), 0);
   State init = State::Zero(6);
   init[2] = 0.01;  // pendulum tilted by 10 mrad
-  const Outcome ok = run(plant, Actuation::Effort, d->gains, 0.01, init, 20.0);
-  EXPECT_FALSE(ok.fell) << "fell at " << ok.t;
-  EXPECT_LT(ok.final_state.cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_GT(unstableRoots(ch, d->gains, 0.15), 0);
-  EXPECT_TRUE(run(plant, Actuation::Effort, d->gains, 0.15, init, 60.0).fell);
+  expectSettlesThenFalls(plant, ch, d->gains, 0.01, 0.15, init);
 }
 
 // The stick (paper 001, discrete delay): tau_crit = sqrt(l / (3 g)) (eq. 5.1). Below it the

@@ -86,17 +86,8 @@ TEST(PendulumCartBeam, FreePlantConservesEnergy) {
 TEST(PendulumCartBeam, HangingPendulumHasTheAnalyticPeriod) {
   const double b = 6 * g * (m2 + m3) / (l3 * (m3 + 4 * m2));
   const double period = 2 * std::numbers::pi / std::sqrt(b);
-  const double amp = 1e-4;
-  SimulationSpec spec;
-  spec.actuation = Actuation::Position;
-  spec.initial = State::Zero(6);
-  spec.initial[2] = std::numbers::pi + amp;
-  spec.dt = period / 2000;
-  Simulation s(makePlant(PlantKind::PendulumCartBeam, {{"phi_max", 10.0}}), spec);
-  for (int k = 0; k < 2000; ++k) s.step(0.0);
-  EXPECT_NEAR(s.state()[2] - std::numbers::pi, amp, 1e-6 * amp + 1e-9);
-  for (int k = 0; k < 1000; ++k) s.step(0.0);
-  EXPECT_NEAR(s.state()[2] - std::numbers::pi, -amp, 1e-3 * amp);
+  testing::expectHangingPeriod(makePlant(PlantKind::PendulumCartBeam, {{"phi_max", 10.0}}), 2,
+                               period, Actuation::Position);
 }
 
 // A jump of the see-saw's rotation rate keeps the pendulum's absolute angular velocity

@@ -1,13 +1,15 @@
 #pragma once
 // Checks every plant must pass, written once: the Lagrangian pieces agree with finite
 // differences of themselves, the hand-derived linearization equals a numeric Jacobian of
-// the nonlinear equations, and the free plant conserves energy.
+// the nonlinear equations, and the free plant conserves energy; and the hanging release the
+// small-oscillation period tests start from.
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "sim/actuation.h"
 #include "sim/plant.h"
@@ -93,6 +95,26 @@ inline double relativeEnergyDrift(std::shared_ptr<const Plant> p, const State& i
     scale = std::max(scale, 0.5 * qd.dot(p->massMatrix(s.state().head(nd)) * qd));
   }
   return worst / scale;
+}
+
+// The small-oscillation period about the hanging equilibrium: coordinate i released from rest
+// at pi + amp (amp = 1e-4, the rest at 0), stepped with no input at dt = period / 2000, is back
+// at pi + amp after one period (to 1e-6 amp) and, when asked, at pi - amp half a period later
+// (to 1e-3 amp).
+inline void expectHangingPeriod(std::shared_ptr<const Plant> p, int i, double period,
+                                Actuation a = Actuation::Effort, bool half_period_too = true) {
+  const double amp = 1e-4;
+  SimulationSpec spec;
+  spec.actuation = a;
+  spec.initial = State::Zero(2 * p->dof());
+  spec.initial[i] = std::numbers::pi + amp;
+  spec.dt = period / 2000;
+  Simulation s(std::move(p), spec);
+  for (int k = 0; k < 2000; ++k) s.step(0.0);
+  EXPECT_NEAR(s.state()[i] - std::numbers::pi, amp, 1e-6 * amp + 1e-9);
+  if (!half_period_too) return;
+  for (int k = 0; k < 1000; ++k) s.step(0.0);
+  EXPECT_NEAR(s.state()[i] - std::numbers::pi, -amp, 1e-3 * amp);
 }
 
 }  // namespace balance::sim::testing

@@ -50,14 +50,8 @@ TEST(ReactionWheelPendulum, FreePlantConservesEnergy) {
 TEST(ReactionWheelPendulum, HangingPendulumHasTheAnalyticPeriod) {
   const ReactionWheelPendulum p{ReactionWheelPendulum::Params{}};
   const double period = 2 * std::numbers::pi / std::sqrt(p.alpha2());
-  const double amp = 1e-4;
-  SimulationSpec spec;
-  spec.initial = State::Zero(4);
-  spec.initial[0] = std::numbers::pi + amp;
-  spec.dt = period / 2000;
-  Simulation s(makePlant(PlantKind::ReactionWheel), spec);
-  for (int k = 0; k < 2000; ++k) s.step(0.0);
-  EXPECT_NEAR(s.state()[0] - std::numbers::pi, amp, 1e-6 * amp + 1e-9);
+  testing::expectHangingPeriod(makePlant(PlantKind::ReactionWheel), 0, period, Actuation::Effort,
+                               false);
 }
 
 // The scaled gains of paper 003 eq. 6-7 are the physical ones divided by l^2 m_d + J_A.

@@ -60,16 +60,7 @@ TEST(StickCart, FreePlantConservesEnergy) {
 // put horizontally: phidd = -(6 g / l) phi, period 2 pi sqrt(l / (6 g)).
 TEST(StickCart, HangingStickHasTheAnalyticPeriod) {
   const double period = 2 * std::numbers::pi * std::sqrt(l / (6 * g));
-  const double amp = 1e-4;
-  SimulationSpec spec;
-  spec.initial = State::Zero(4);
-  spec.initial[1] = std::numbers::pi + amp;
-  spec.dt = period / 2000;
-  Simulation s(makePlant(PlantKind::StickCart), spec);
-  for (int k = 0; k < 2000; ++k) s.step(0.0);
-  EXPECT_NEAR(s.state()[1] - std::numbers::pi, amp, 1e-6 * amp + 1e-9);
-  for (int k = 0; k < 1000; ++k) s.step(0.0);
-  EXPECT_NEAR(s.state()[1] - std::numbers::pi, -amp, 1e-3 * amp);
+  testing::expectHangingPeriod(makePlant(PlantKind::StickCart), 1, period);
 }
 
 // Under acceleration control the base follows xdd = mv exactly and the stick obeys

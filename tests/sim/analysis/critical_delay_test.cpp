@@ -42,7 +42,7 @@ TEST(CriticalDelay, StickDiscreteDelayIsEquation5_1) {
   const CriticalDelay c =
       criticalDelay(reducedFor(PlantKind::StickCart, Actuation::Effort, {"P", "D"}), spec());
   ASSERT_EQ(c.verdict, DelayVerdict::Critical);
-  EXPECT_EQ(c.method, "maximal multiplicity");
+  EXPECT_EQ(c.method, Method::MaximalMultiplicity);
   EXPECT_NEAR(c.tau_crit, std::sqrt(l / (3 * g)), 1e-6 * std::sqrt(l / (3 * g)));
   EXPECT_TRUE(c.below.dominant);
   EXPECT_LT(c.below.abscissa, 0.0);
@@ -136,7 +136,7 @@ TEST(BestStability, SearchCannotBeatTheVerifiedDesign) {
   o.random_starts = 3;
   o.evaluations = 200;
   const BestStability b = bestStability(ch, d, o, true);
-  EXPECT_EQ(b.method, "maximal multiplicity");
+  EXPECT_EQ(b.method, Method::MaximalMultiplicity);
   EXPECT_TRUE(b.dominant);
   EXPECT_NEAR(b.abscissa, b.design_s, 1e-12);
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "sim/plant_registry.h"
+#include "tests/sim/stick_gamma_polynomial.h"
 
 namespace balance::sim {
 namespace {
@@ -65,12 +66,7 @@ TEST(QuasiPolynomial, StickGammaTwoIsCorrectedEquation3_9) {
   const QuasiPolynomial f = closedLoop(ch, makeGains(*p, Actuation::Effort, {{"P", P}, {"D", D}}),
                                        {DelayKernel{DelayKernel::Kind::Gamma, 2}, t, 0.0});
   const double lead = f.Q[5];
-  const double want[6] = {48 / (m * l * t * t * t) * (P - m * g),
-                          48 / (m * l * t * t * t) * (D - 1.5 * m * g * t),
-                          8 / (t * t * t) - 36 * g / (l * t),
-                          12 / (t * t) - 6 * g / l,
-                          6 / t,
-                          1.0};
+  const auto want = stickGammaTwoCoefficients(m, l, P, D, t, g);
   for (int j = 0; j < 6; ++j) EXPECT_NEAR(f.Q[j] / lead, want[j], 1e-9 * std::abs(want[j])) << j;
 }
 

@@ -71,21 +71,29 @@ TEST(SampledMap, ExperimentalPointIsStable) {
   EXPECT_GT(m.radius, 0.5);
 }
 
+// The model subject with gains `gains` sampling every T and reading the state one period
+// back (delay = T, paper 003's digital case), from `initial`.
+SimulationSpec sampledSubject(Actuation a, const Gains& gains, double T, const State& initial) {
+  SimulationSpec spec;
+  spec.actuation = a;
+  spec.actuator.sampling_period = T;
+  SubjectModelSpec model;
+  model.gains = gains;
+  model.reaction_delay = T;
+  spec.model = model;
+  spec.initial = initial;
+  return spec;
+}
+
 // The map against the simulator (RK4 at 1 kHz, zero-order hold every 40 steps, the model
 // subject reading the state one period back), at an amplitude where sin phi = phi to 1e-12.
 TEST(SampledMap, MatchesTheSimulatorAtTheSamplingInstants) {
   const Wheel w;
   const double T = 0.04;
   const Gains gains = w.gains(79.3, 12.96, 0.2);
-  SimulationSpec spec;
-  spec.actuation = Actuation::Effort;
-  spec.actuator.sampling_period = T;
-  SubjectModelSpec model;
-  model.gains = gains;
-  model.reaction_delay = T;
-  spec.model = model;
-  spec.initial = State::Zero(4);
-  spec.initial[0] = 1e-6;
+  State initial = State::Zero(4);
+  initial[0] = 1e-6;
+  const SimulationSpec spec = sampledSubject(Actuation::Effort, gains, T, initial);
   Simulation sim(w.plant, spec);
 
   const StateSpace ss = stateSpace(*w.plant, Actuation::Effort);  // full: the wheel angle too
@@ -111,15 +119,9 @@ TEST(SampledMap, VelocitySchemeJumpsMatchTheSimulator) {
   const Gains gains =
       makeGains(*plant, a, {{"Px", 0.3}, {"Dx", 0.5}, {"Pphi", 1.5}, {"Dphi", 0.2}});
   const double T = 0.02;
-  SimulationSpec spec;
-  spec.actuation = a;
-  spec.actuator.sampling_period = T;
-  SubjectModelSpec model;
-  model.gains = gains;
-  model.reaction_delay = T;
-  spec.model = model;
-  spec.initial = State::Zero(6);
-  spec.initial[2] = 1e-6;
+  State initial = State::Zero(6);
+  initial[2] = 1e-6;
+  const SimulationSpec spec = sampledSubject(a, gains, T, initial);
   Simulation sim(plant, spec);
 
   const StateSpace ss = stateSpace(*plant, a);

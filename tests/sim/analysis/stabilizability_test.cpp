@@ -91,7 +91,8 @@ void checkNoStableValueBehindANegativeVerdict() {
     std::string gains;
     for (const auto& [name, value] : r.best_gains)
       gains += name + "=" + std::to_string(value) + " ";
-    EXPECT_GE(r.best, -1e-6) << r.model << " " << r.delay << ": " << r.method << " at " << gains;
+    EXPECT_GE(r.best, -1e-6) << r.model << " " << r.delay << ": " << methodName(r.method) << " at "
+                             << gains;
   }
   for (const auto& r : table()) {
     if (r.stabilizable && r.delay != "none" && r.delay.rfind("digital", 0) != 0) {
@@ -101,17 +102,18 @@ void checkNoStableValueBehindANegativeVerdict() {
 }
 
 void checkNoDelayProofsBall() {
-  for (const char* m : {"1.1.1", "1.4.1"}) EXPECT_EQ(row(m, "none").method, "any spectrum") << m;
+  for (const char* m : {"1.1.1", "1.4.1"})
+    EXPECT_EQ(row(m, "none").method, Method::AnySpectrum) << m;
   for (const char* m : {"1.2.1", "1.3.1"}) {
-    EXPECT_EQ(row(m, "none").method, "Gauss-Lucas") << m;
+    EXPECT_EQ(row(m, "none").method, Method::GaussLucas) << m;
     EXPECT_NEAR(row(m, "none").best, 0.0, 1e-12) << m;  // the centroid of the roots stays at 0
   }
 }
 
 void checkNoDelayProofsPendulumCart() {
-  EXPECT_EQ(row("2.4.1", "none").method, "any spectrum");
+  EXPECT_EQ(row("2.4.1", "none").method, Method::AnySpectrum);
   for (const char* m : {"2.1.1", "2.2.1", "2.3.1"})
-    EXPECT_EQ(row(m, "none").method, "Hurwitz sign") << m;
+    EXPECT_EQ(row(m, "none").method, Method::HurwitzSign) << m;
 }
 
 void checkCriticalDelaysAreTheClosedForms() {
@@ -125,7 +127,7 @@ void checkCriticalDelaysAreTheClosedForms() {
   // the paper's 0.32 s is what l1 = 0.5 m would give.
   const double t142 = std::pow(24 * (2.0 / 3.0) / (1.0 * g * g), 0.25);
   EXPECT_NEAR(row("1.4.2", "discrete").tau_crit, t142, 1e-6 * t142);
-  EXPECT_EQ(row("1.4.2", "discrete").method, "maximal multiplicity");
+  EXPECT_EQ(row("1.4.2", "discrete").method, Method::MaximalMultiplicity);
   EXPECT_FALSE(row("1.4.2", "discrete").agrees);
   // 1.1.2: stable for every delay (paper 000 sec. 3.1).
   EXPECT_TRUE(std::isinf(row("1.1.2", "discrete").tau_crit));
@@ -145,7 +147,7 @@ void checkCriticalDelaysAreTheClosedForms() {
 void checkCriticalDelay242() {
   EXPECT_GT(row("2.4.2", "discrete").tau_crit, 0.3);
   EXPECT_LT(row("2.4.2", "discrete").tau_crit, 0.4);
-  EXPECT_EQ(row("2.4.2", "discrete").method, "maximal multiplicity");
+  EXPECT_EQ(row("2.4.2", "discrete").method, Method::MaximalMultiplicity);
   EXPECT_FALSE(row("2.4.2", "discrete").agrees);
 }
 
