@@ -77,6 +77,19 @@ class Simulation {
   // history (the renderer's read; exact to the interpolation, not to the frame).
   State displayedAt(double t) const;
 
+  // What a frame presented at sim time `t_present` shows, and the sim time of that state:
+  // the plant state at t_present - visual_delay, read from the history with the spec's
+  // interpolation. The one place a frame's delay is computed: callers (the window's loop,
+  // the off-screen frames) give the presentation time and never handle tau.
+  // Clamped so no state from the future is shown: a presentation later than time() +
+  // visual_delay (the delay shorter than the frame's lead, or the trial over: physics
+  // stopped) shows the newest state, time(). Before t = 0 the history is the initial state.
+  struct Shown {
+    State state;
+    double t = 0.0;  // s, sim time of `state` (t_present - visual_delay, or time())
+  };
+  Shown shownAt(double t_present) const;
+
   // The failure reason once the plant has failed (sticky), nullptr before.
   const char* failure() const { return failure_; }
   // Time (s) of the first state that failed, or NaN.
