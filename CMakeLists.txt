@@ -3,8 +3,8 @@ project(balancelab VERSION 0.1.0 LANGUAGES C CXX)
 
 # balancelab: human balancing experiments on a screen (see README.md).
 # Layout and dependency rules: sim/ links Eigen only; data/, protocols/ and ui/ build on
-# sim/; app/ wires them into the one executable. BALANCE_BUILD_UI=OFF builds and tests
-# everything but ui/ with no SDL/GL installed.
+# sim/; lab/ (the real-time loop) on ui/ and protocols/; app/ is the command line over them.
+# BALANCE_BUILD_UI=OFF builds and tests everything but ui/ and lab/ with no SDL/GL installed.
 
 option(BALANCE_BUILD_UI "Build ui/ and the windowed application (needs SDL2, OSMesa, ImGui)" ON)
 option(BALANCE_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -44,6 +44,7 @@ add_subdirectory(data)
 add_subdirectory(protocols)
 if(BALANCE_BUILD_UI)
   add_subdirectory(ui)
+  add_subdirectory(lab)
 endif()
 add_subdirectory(app)
 

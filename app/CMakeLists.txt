@@ -1,4 +1,4 @@
-# The balancelab executable: thin wiring of sim/, data/, protocols/ (and ui/).
+# The balancelab executable: the command line over sim/, data/, protocols/ (and lab/, ui/).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PNG REQUIRED)
@@ -28,22 +28,17 @@ add_library(balance_app STATIC
   cmd_analyze_roots.cpp
   cmd_analyze_stabilizability.cpp
   cmd_analyze_sweep.cpp
-  realtime/clock.cpp
-  realtime/frame_pacer.cpp
-  realtime/frame_stats.cpp
-  realtime/input_latency.cpp
-  realtime/step_scheduler.cpp
+  windowed_run.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols CLI11::CLI11
                       nlohmann_json::nlohmann_json PNG::PNG)
 balance_warnings(balance_app)
-# The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
+# The GUI commands (render, window, run --window, the set-up screen) need lab/ and ui/.
 if(BALANCE_BUILD_UI)
-  target_sources(balance_app PRIVATE cmd_render.cpp cmd_window.cpp frame_renderer.cpp frame_sink.cpp
-                                     launcher.cpp launcher_state.cpp run_window.cpp session_window.cpp
-                                     target_zone.cpp window_app.cpp window_setup.cpp)
-  target_link_libraries(balance_app PUBLIC balance_ui)
+  target_sources(balance_app PRIVATE cmd_render.cpp cmd_run_window.cpp cmd_window.cpp launcher.cpp
+                                     launcher_state.cpp window_options.cpp)
+  target_link_libraries(balance_app PUBLIC balance_lab balance_ui)
   target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
   # The set-up screen lists the bundled protocols from the source tree (app/launcher_state.h).
   set_source_files_properties(launcher_state.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -2,7 +2,7 @@
 //
 // The trial is described by the simulate options (app/trial_options.h) and played by the
 // model subject, or it is a logged trial (`--db DB --trial ID`) re-simulated from the
-// database. Frames are scheduled on sim time (app/frame_renderer.h): frame i at
+// database. Frames are scheduled on sim time (lab/frame_renderer.h): frame i at
 // t_i = from + i / fps shows the plant's state at t_i - visual delay, exactly what the
 // subject's screen showed at t_i.
 
@@ -18,12 +18,12 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "app/frame_renderer.h"
 #include "app/size_option.h"
-#include "app/target_zone.h"
 #include "app/trial_options.h"
 #include "data/trial_config_json.h"
 #include "data/trial_reader.h"
+#include "lab/frame_renderer.h"
+#include "lab/target_zone.h"
 #include "protocols/protocol_parser.h"
 #include "sim/simulation.h"
 #include "ui/scene.h"
@@ -87,13 +87,14 @@ std::optional<ui::TargetZone> loggedTarget(data::TrialReader& reader, const data
               << "); give --target LO,HI to draw one\n";
     return std::nullopt;
   }
-  const protocols::TrialSpec* spec = loggedTrialSpec(*load.protocol, t.block, t.condition_name);
+  const protocols::TrialSpec* spec =
+      lab::loggedTrialSpec(*load.protocol, t.block, t.condition_name);
   if (spec == nullptr) {
     std::cerr << no_zone << "block " << t.block << " of the stored protocol has no condition '"
               << t.condition_name << "'; give --target LO,HI to draw one\n";
     return std::nullopt;
   }
-  return targetZoneOf(*spec, plant);
+  return lab::targetZoneOf(*spec, plant);
 }
 
 int runRender(const RenderArgs& a) {
@@ -131,8 +132,9 @@ int runRender(const RenderArgs& a) {
   const sim::TrialConfig& c = src.config;
   const double to = a.to.empty() ? c.duration : parseNumber(a.to, "--to");
   if (to < from) throw UsageError("--to", "must not be before --from");
-  FrameRendererOptions fo;
-  fo.size = size;
+  lab::FrameRendererOptions fo;
+  fo.width = size.width;
+  fo.height = size.height;
   fo.fps = fps;
   fo.from = from;
   fo.to = std::min(to, c.duration);
@@ -145,11 +147,11 @@ int runRender(const RenderArgs& a) {
   } else if (from_db) {
     fo.overlay.target = loggedTarget(*reader, *reader->trial(src.trial_id), s.plant());
   }
-  std::unique_ptr<FrameRenderer> frames;
+  std::unique_ptr<lab::FrameRenderer> frames;
   try {
-    frames = std::make_unique<FrameRenderer>(s.plant(), c.visual_delay, a.out, fo);
-  } catch (const UsageError&) {
-    throw;
+    frames = std::make_unique<lab::FrameRenderer>(s.plant(), a.out, fo);
+  } catch (const lab::FrameDirError& e) {
+    throw UsageError("--out", e.what());
   } catch (const std::exception& e) {
     std::cerr << "balancelab render: cannot render off-screen: " << e.what() << '\n';
     return 1;

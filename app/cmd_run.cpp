@@ -28,10 +28,6 @@
 #include "protocols/protocol_parser.h"
 #include "protocols/script_input.h"
 #include "protocols/session.h"
-#ifdef BALANCE_HAVE_UI
-#include "app/run_window.h"
-#include "app/session_window.h"
-#endif
 
 namespace balance::app {
 
@@ -116,15 +112,14 @@ PreparedRun prepareRun(const RunArgs& a) {
   std::unique_ptr<protocols::InputScript>& script = p.script;
   bool& model = p.model;
   bool& windowed = p.windowed;
-#ifdef BALANCE_HAVE_UI
-  windowed = a.window.window;
-  checkRunWindowArgs(a.window, a.input);
-  const bool device = windowed && a.input != "model" && a.input.rfind("script:", 0) != 0;
-#else
-  const bool device = false;
-#endif
+  bool device = false;
+  if (const WindowedRun* ui = windowedRun()) {
+    windowed = a.window.window;
+    ui->check(a.window, a.input);
+    device = windowed && a.input != "model" && a.input.rfind("script:", 0) != 0;
+  }
   if (device) {
-    // A device plays (the window's input); checked by checkRunWindowArgs.
+    // A device plays (the window's input); checked by WindowedRun::check.
   } else if (a.input == "model") {
     model = true;
   } else if (a.input.rfind("script:", 0) == 0) {
@@ -232,34 +227,27 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
   data::StoreOptions store_options;
   store_options.block_when_full = !a.realtime && !windowed;
   const std::unique_ptr<data::TrialStore> store = data::openTrialStore(a.db, store_options);
+  const WindowedRun* ui = windowedRun();
   std::unique_ptr<protocols::Session> headless;
-#ifdef BALANCE_HAVE_UI
-  std::unique_ptr<SessionWindow> win;
+  std::unique_ptr<OpenWindow> win;
   if (windowed) {
     try {
-      win = openRunWindow(protocol, info, *store, options, script.get(), a.input, a.window);
+      win = ui->open({protocol, info, *store, options, script.get(), a.input}, a.window);
     } catch (const protocols::SessionError& e) {
       throw UsageError("PROTOCOL", e.what());
     } catch (const std::runtime_error& e) {
+      // No display (or no GL 3.3): one line and exit 2, as the set-up screen and `window`.
       std::cerr << "balancelab run: " << e.what() << '\n';
-      return 1;
+      return kExitUsage;
     }
   }
-#endif
   protocols::TrialSink* sink = store.get();
-#ifdef BALANCE_HAVE_UI
-  const std::unique_ptr<protocols::TrialSink> frame_sink = makeFrameSink(a.window, *store);
+  const std::unique_ptr<protocols::TrialSink> frame_sink =
+      ui != nullptr ? ui->frameSink(a.window, *store, [&headless] { return headless.get(); })
+                    : nullptr;
   if (frame_sink) sink = frame_sink.get();
-#endif
   if (!windowed) headless = std::make_unique<protocols::Session>(protocol, info, *sink, options);
-#ifdef BALANCE_HAVE_UI
-  if (frame_sink) setFrameSinkSession(*frame_sink, headless.get());
-#endif
-#ifdef BALANCE_HAVE_UI
-  const protocols::Session* session = windowed ? &windowSession(*win) : headless.get();
-#else
-  const protocols::Session* session = headless.get();
-#endif
+  const protocols::Session* session = windowed ? &win->session() : headless.get();
   if (!a.quiet) {
     std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version
               << ", subject " << a.subject << ", seed " << seed << ", input " << info.input_source
@@ -271,9 +259,7 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
   }
 
   if (windowed) {
-#ifdef BALANCE_HAVE_UI
-    runWindowLoop(*win, a.window, [] { return g_interrupted.load(); });
-#endif
+    win->run([] { return g_interrupted.load(); });
   } else {
     SteadyClock clock;
     protocols::HeadlessOptions ho;
@@ -377,9 +363,7 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--counterbalance", args->counterbalance,
                   "Latin-square row index (0-based), instead of the number in the subject code");
   cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
-#ifdef BALANCE_HAVE_UI
-  addRunWindowOptions(*cmd, args->window);
-#endif
+  if (const WindowedRun* ui = windowedRun()) ui->addOptions(*cmd, args->window);
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->footer(
       "\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "

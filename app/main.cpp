@@ -6,6 +6,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/version.h"
+#include "app/windowed_run.h"
 #include "data/database_error.h"
 #include "sim/spec_error.h"
 #ifdef BALANCE_HAVE_UI
@@ -22,8 +23,10 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   addSimulateCommand(app, exit_code);
 #ifdef BALANCE_HAVE_UI
+  // The GUI commands; `run` (added below) gets --window and --frames (app/windowed_run.h).
   addRenderCommand(app, exit_code);
   addWindowCommand(app, exit_code);
+  useWindowedRun(&uiWindowedRun());
 #endif
   addExportCommand(app, exit_code);
   addReplayCommand(app, exit_code);

@@ -9,9 +9,7 @@
 #include <string>
 #include <vector>
 
-#ifdef BALANCE_HAVE_UI
-#include "app/run_window.h"
-#endif
+#include "app/windowed_run.h"
 
 namespace balance::app {
 
@@ -27,9 +25,7 @@ struct RunArgs {
   bool realtime = false;
   bool json = false;
   bool quiet = false;
-#ifdef BALANCE_HAVE_UI
-  RunWindowArgs window;  // --window and its options (app/run_window.h)
-#endif
+  RunWindowArgs window;  // --window, --frames and their options (app/windowed_run.h)
 };
 
 // Why `code` is not a subject code (1-32 letters, digits, _ or -), or nothing if it is one.
@@ -50,8 +46,8 @@ struct RunOutcome {
 };
 
 // Runs the session and prints its summary (stdout) and progress (stderr); returns the exit
-// code (0, 1 window failed to open, 3 samples dropped, 130 interrupted). Throws UsageError,
-// data::DatabaseError.
+// code (0, 2 the window cannot open: no display, 3 samples dropped, 130 interrupted). Throws
+// UsageError, data::DatabaseError.
 int runSession(const RunArgs& a, RunOutcome* outcome = nullptr);
 
 }  // namespace balance::app

@@ -132,13 +132,10 @@ double Simulation::modelCommand() {
   return mv;
 }
 
-State Simulation::displayedAt(double t) const {
-  return history_.readAt(t - spec_.visual_delay, spec_.dt, spec_.visual_interpolation);
-}
-
 Simulation::Shown Simulation::shownAt(double t_present) const {
-  const double t_shown = std::min(t_present - spec_.visual_delay, time());  // no future state
-  return {history_.readAt(t_shown, spec_.dt, spec_.visual_interpolation), t_shown};
+  const double t_wanted = t_present - spec_.visual_delay;
+  const double t_shown = std::min(t_wanted, time());  // no state from the future
+  return {history_.readAt(t_shown, spec_.dt, spec_.visual_interpolation), t_shown, t_wanted};
 }
 
 const StepRecord& Simulation::advance(double input, double mv_cmd) {

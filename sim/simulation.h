@@ -73,20 +73,20 @@ class Simulation {
   const SimulationSpec& spec() const { return spec_; }
   bool hasModel() const { return spec_.model.has_value(); }
 
-  // What the subject sees at time t <= time(): the plant state at t - visual_delay, from the
-  // history (the renderer's read; exact to the interpolation, not to the frame).
-  State displayedAt(double t) const;
-
   // What a frame presented at sim time `t_present` shows, and the sim time of that state:
   // the plant state at t_present - visual_delay, read from the history with the spec's
-  // interpolation. The one place a frame's delay is computed: callers (the window's loop,
-  // the off-screen frames) give the presentation time and never handle tau.
+  // interpolation (exact to the interpolation, not to the frame). The one place a frame's
+  // delay is computed: callers (the window's loop, the off-screen frames) give the
+  // presentation time and never handle tau.
   // Clamped so no state from the future is shown: a presentation later than time() +
   // visual_delay (the delay shorter than the frame's lead, or the trial over: physics
   // stopped) shows the newest state, time(). Before t = 0 the history is the initial state.
   struct Shown {
     State state;
     double t = 0.0;  // s, sim time of `state` (t_present - visual_delay, or time())
+    // s, the sim time wanted, t_present - visual_delay: above t only when clamped (what a
+    // late or too-early frame falls short by, for the loop's timing log).
+    double t_wanted = 0.0;
   };
   Shown shownAt(double t_present) const;
 

@@ -2,7 +2,7 @@
 // Sim state -> draw list: the subject's view of one plant.
 //
 // The scene draws only the state it is given (the DISPLAYED state, already delayed by the
-// visual delay: sim::Simulation::displayedAt), so nothing on screen gives away the true,
+// visual delay: sim::Simulation::shownAt), so nothing on screen gives away the true,
 // undelayed state. The metres-to-pixels scale is fixed once, when the scene is made, from
 // the plant's parameters and limits (not from the state), so the picture never zooms.
 

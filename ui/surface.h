@@ -18,7 +18,7 @@ class Surface {
   // frame has been handed to the display.
   virtual void present() = 0;
   // True when present() waits for the display's vertical blank. Xvfb and OSMesa have none;
-  // the real-time loop then paces frames itself (app/realtime/frame_pacer.h).
+  // the real-time loop then paces frames itself (lab/realtime/frame_pacer.h).
   virtual bool hasVsync() const = 0;
   // Display refresh rate (Hz), 0 when unknown or headless.
   virtual double refreshHz() const = 0;

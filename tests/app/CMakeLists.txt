@@ -2,7 +2,6 @@ find_package(nlohmann_json 3.11 REQUIRED)
 balance_test(app_simulate_cli_test SOURCES simulate_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_simulate_cli_test PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
 add_dependencies(app_simulate_cli_test balancelab)
-balance_test(app_realtime_test SOURCES realtime_test.cpp LIBS balance_app)
 
 # The database commands (issue 4). pandas comes from Debian's python3 (python3-pandas), which
 # a python3 earlier on PATH (pyenv, venv) may lack: prefer /usr/bin.

@@ -40,6 +40,7 @@ TEST(ShownAt, ShowsTheStateTauBeforeThePresentation) {
   for (const double t_present : {0.1, 0.2003, 0.25, 0.31234, 0.4, 0.5}) {
     const Simulation::Shown shown = s.shownAt(t_present);
     EXPECT_DOUBLE_EQ(shown.t, t_present - kTau) << t_present;
+    EXPECT_EQ(shown.t_wanted, shown.t) << t_present;  // not clamped
     EXPECT_NEAR(shown.state[kPsi], kA * (t_present - kTau), kExact) << t_present;
   }
 }
@@ -58,6 +59,7 @@ TEST(ShownAt, NoStateFromTheFuture) {
   for (const double t_present : {s.time() + kTau + 1e-4, s.time() + 0.3, 10.0}) {
     const Simulation::Shown shown = s.shownAt(t_present);
     EXPECT_EQ(shown.t, s.time()) << t_present;
+    EXPECT_DOUBLE_EQ(shown.t_wanted, t_present - kTau) << t_present;  // what it falls short of
     EXPECT_NEAR(shown.state[kPsi], kA * s.time(), kExact) << t_present;
   }
   // Exactly at the limit: the newest state, by the delay.
@@ -71,16 +73,6 @@ TEST(ShownAt, ZeroDelayShowsThePresentationsOwnState) {
   EXPECT_DOUBLE_EQ(mid.t, 0.2505);
   EXPECT_NEAR(mid.state[kPsi], kA * 0.2505, kExact);
   EXPECT_EQ(s.shownAt(0.6).t, s.time());
-}
-
-// The same read as displayedAt where both apply (the renderer's frames at t <= time()).
-TEST(ShownAt, AgreesWithDisplayedAtWithinTheHistory) {
-  const Simulation s = ramp(kTau);
-  for (const double t : {0.0, 0.0123, 0.3, s.time()}) {
-    const State a = s.shownAt(t).state;
-    const State b = s.displayedAt(t);
-    for (int i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << t;
-  }
 }
 
 }  // namespace

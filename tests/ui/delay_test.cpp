@@ -4,7 +4,7 @@
 // Setup: the ball on the see-saw under angle control (paper 000 scheme 1), so the beam's
 // angle follows the input within one physics step (the step's constant-rate move). The
 // input steps from 0 to 1 at t0 (beam angle 0 -> 0.2 rad). Frames are rendered off-screen
-// at sim times on a fine grid, each showing Simulation::displayedAt(t) as the renderer does;
+// at sim times on a fine grid, each showing Simulation::shownAt(t) as the renderer does;
 // the beam's height in one pixel column near its end is read from the pixels, and the time
 // at which it has moved half way is found by linear interpolation between frames.
 //
@@ -72,7 +72,7 @@ Crossing measure(double tau) {
   const auto frameAt = [&](double t) {
     while (s.time() < t - 1e-12) s.step(input(s.time()));
     DrawList d;
-    scene.build(s.displayedAt(t), {}, d);
+    scene.build(s.shownAt(t).state, {}, d);
     return beamRow(offscreen().render(d, scene.view()), col);
   };
   const double before = frameAt(0.0);
@@ -87,7 +87,7 @@ Crossing measure(double tau) {
   const double after = [&] {
     while (probe.time() < kT0 + tau + 0.01) probe.step(input(probe.time()));
     DrawList d;
-    scene.build(probe.displayedAt(kT0 + tau + 0.005), {}, d);
+    scene.build(probe.shownAt(kT0 + tau + 0.005).state, {}, d);
     return beamRow(offscreen().render(d, scene.view()), col);
   }();
   const double half = 0.5 * (before + after);

@@ -14,41 +14,35 @@
 
 #include <SDL.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include "app/launcher.h"
 #include "data/trial_reader.h"
 #include "tests/app/run_command.h"
-#include "tests/ui/keep_gl_loaded.h"
-#include "tests/ui/x11_screen.h"
-#include "tests/ui/xvfb_server.h"
-#include "ui/image.h"
+#include "tests/ui/fixtures.h"
+#include "tests/ui/window_fixtures.h"
 
 namespace balance::app {
 namespace {
 
 namespace fs = std::filesystem;
 
+// `run --window` as main() registers it: the set-up screen's sessions are windowed runs.
+[[maybe_unused]] const bool kWindowedRun = [] {
+  useWindowedRun(&uiWindowedRun());
+  return true;
+}();
+
 testing::XvfbServer& xvfb() {
-  static testing::XvfbServer server;
-  testing::keepGlLibrariesLoaded();
-  return server;
+  return testing::sharedXvfb();
 }
 
 std::string temp(const std::string& name) {
-  const fs::path n(name);  // launcher-NAME-PID.EXT
-  const std::string p = ::testing::TempDir() + "launcher-" + n.stem().string() + "-" +
-                        std::to_string(::getpid()) + n.extension().string();
-  for (const char* s : {"", "-wal", "-shm", ".lock"}) fs::remove(p + s);
-  return p;
+  return testing::tempPath("launcher", name);
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = temp(name);
-  std::ofstream(path) << text;
-  return path;
+  return testing::writeFile(temp(name), text);
 }
 
 // Three problems, at known places (as tests/app/check_cli_test.cpp).
@@ -304,27 +298,7 @@ TEST(LauncherState, ListsTheBundledProtocols) {
 
 // BALANCE_DOCS_DIR set: the window's pixels (from the X server) as DIR/name.
 void savePng(LauncherWindow& w, const std::string& name) {
-  const char* dir = std::getenv("BALANCE_DOCS_DIR");
-  if (dir == nullptr || *dir == '\0') return;
-  int x = 0, y = 0, ww = 0, hh = 0;
-  SDL_GetWindowPosition(w.window().handle(), &x, &y);
-  SDL_GetWindowSize(w.window().handle(), &ww, &hh);
-  const testing::XShot s = testing::grabScreen(x, y, ww, hh);
-  ui::Image img;
-  img.width = s.w;
-  img.height = s.h;
-  img.rgba.resize(std::size_t(s.w) * s.h * 4);
-  for (int j = 0; j < s.h; ++j) {
-    for (int i = 0; i < s.w; ++i) {
-      const std::uint32_t p = s.at(i, j);
-      std::uint8_t* q = &img.rgba[(std::size_t(j) * s.w + i) * 4];
-      q[0] = std::uint8_t(p >> 16);
-      q[1] = std::uint8_t(p >> 8);
-      q[2] = std::uint8_t(p);
-      q[3] = 255;
-    }
-  }
-  ui::writePng((fs::path(dir) / name).string(), img);
+  testing::saveDocsPng(testing::grabWindow(w.window().handle()), name);
 }
 
 class LauncherWindowTest : public ::testing::Test {
@@ -334,28 +308,16 @@ class LauncherWindowTest : public ::testing::Test {
   static void frames(LauncherWindow& w, int n) {
     for (int i = 0; i < n; ++i) w.frame();
   }
-  static void pointAt(LauncherWindow& w, const char* id) {
-    const auto r = w.screen().controlRect(id);
-    ASSERT_TRUE(r.has_value()) << "no control " << id;
-    int wx = 0, wy = 0;
-    SDL_GetWindowPosition(w.window().handle(), &wx, &wy);
-    testing::fakeMotion(wx + static_cast<int>(r->cx()), wy + static_cast<int>(r->cy()));
-  }
   // Clicks a control; returns what the frames said (Start, Quit or None).
   static LauncherWindow::Result click(LauncherWindow& w, const char* id) {
-    pointAt(w, id);
+    const auto r = w.screen().controlRect(id);
+    EXPECT_TRUE(r.has_value()) << "no control " << id;
     LauncherWindow::Result result = LauncherWindow::Result::None;
-    const auto run = [&](int n) {
-      for (int i = 0; i < n; ++i) {
-        const auto r = w.frame();
-        if (r != LauncherWindow::Result::None) result = r;
-      }
-    };
-    run(3);
-    testing::fakeButton(true);
-    run(3);
-    testing::fakeButton(false);
-    run(3);
+    if (!r) return result;
+    testing::clickAt(w.window().handle(), *r, [&] {
+      const auto f = w.frame();
+      if (f != LauncherWindow::Result::None) result = f;
+    });
     return result;
   }
   static void type(LauncherWindow& w, const char* id, const std::string& text) {

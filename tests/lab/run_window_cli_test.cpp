@@ -1,0 +1,121 @@
+// balancelab run PROTOCOL --window, run as a user runs it: bad window options are refused
+// before anything is written; without a display a one-line error; under a private Xvfb a
+// scripted session runs unattended in the window into the database, and --screenshot writes
+// the window's last frame. (The window's session itself: session_loop_test.cpp.)
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "data/trial_reader.h"
+#include "tests/app/run_command.h"
+#include "tests/ui/fixtures.h"
+#include "tests/ui/xvfb_server.h"
+#include "ui/image.h"
+
+namespace balance {
+namespace {
+
+using testing::runBalancelab;
+namespace fs = std::filesystem;
+
+std::string temp(const std::string& name) {
+  return testing::tempPath("run_window", name);
+}
+
+// Two 1 s trials with short phases (the ball on a see-saw, angle control).
+std::string shortProtocol() {
+  return testing::writeFile(temp("protocol.toml"), R"([study]
+name = "short"
+version = "1"
+[defaults]
+plant = "ball-beam"
+actuation = "angle"
+duration = 1.0
+countdown = 0.3
+feedback = 0.2
+rest = 0.1
+initial = { x = 0.05 }
+input = { device = "any", gain = 0.02 }
+success = { mode = "survive" }
+[[blocks]]
+name = "only"
+repetitions = 2
+[[blocks.conditions]]
+visual_delay = 0.1
+)");
+}
+
+struct BadInput {
+  const char* args;
+  const char* message;
+};
+
+class RunWindowBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(RunWindowBadInput, OneLineErrorNamingTheArgumentExit2NoDatabase) {
+  const std::string db = temp("bad.db");
+  const auto r =
+      runBalancelab("run " + shortProtocol() + " --subject S01 --db " + db + " " + GetParam().args);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(db));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RunWindowBadInput,
+    ::testing::Values(BadInput{"--window --input pen", "--input"},
+                      BadInput{"--input joystick", "--window"},
+                      BadInput{"--window --size 5x5", "--size"},
+                      BadInput{"--window --dead-zone 1", "--dead-zone"},
+                      BadInput{"--window --pace 2000", "--pace"},
+                      BadInput{"--window --frames out", "--frames"},
+                      BadInput{"--frames out --frames-fps 0", "--frames-fps"},
+                      BadInput{"--latency-check 0.5", "--latency-check"},
+                      BadInput{"--window --input model --latency-check 0.5", "--latency-check"},
+                      BadInput{"--window --input keyboard --latency-check 1.5", "--latency-check"},
+                      BadInput{"--window --console-display 0 --no-console", "--console-display"},
+                      BadInput{"--window --console-display 0 --console-size 9", "--console-size"}));
+
+TEST(RunWindowCli, NoDisplayIsAClearOneLineError) {
+  const char* saved = std::getenv("DISPLAY");
+  const std::string keep = saved != nullptr ? saved : "";
+  ::unsetenv("DISPLAY");
+  ::unsetenv("WAYLAND_DISPLAY");
+  const auto r = runBalancelab("run " + shortProtocol() + " --subject S01 --db " +
+                               temp("nodisp.db") + " --window --input keyboard");
+  EXPECT_EQ(r.exit_code, 2);  // as `window` and the set-up screen without a display
+  EXPECT_NE(r.err.find("cannot open a window"), std::string::npos) << r.err;
+  if (!keep.empty()) ::setenv("DISPLAY", keep.c_str(), 1);
+}
+
+TEST(RunWindowCli, ScriptedSessionRunsUnattendedInTheWindowUnderXvfb) {
+  testing::XvfbServer xvfb;
+  const std::string db = temp("ok.db"), shot = temp("shot.png");
+  const std::string script = std::string(BALANCE_SOURCE_DIR) + "/data/scripts/sine-0.5hz.csv";
+  const auto r = runBalancelab(
+      "run " + shortProtocol() + " --subject S01 --seed 4 --quiet --json --db " + db +
+      " --window --unattended --size 640x360 --input script:" + script + " --screenshot " + shot);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "completed");
+  ASSERT_EQ(j["trials"].size(), 2u);
+  for (const auto& t : j["trials"]) EXPECT_EQ(t["outcome"], "succeeded");
+  const ui::Image img = ui::readPng(shot);
+  EXPECT_EQ(img.width, 640);
+  EXPECT_EQ(img.height, 360);
+  // The database says where the session ran, and holds the window's frames.
+  data::TrialReader reader(db);
+  const auto sessions = reader.sessions();
+  ASSERT_EQ(sessions.size(), 1u);
+  EXPECT_EQ(sessions[0].mode, "window");
+  EXPECT_EQ(sessions[0].display_width, 640);
+  EXPECT_EQ(sessions[0].input_source, "script:" + script);
+  EXPECT_GT(reader.frames(sessions[0].id).size(), 30u);  // two 1 s trials at 60 Hz: ~120
+}
+
+}  // namespace
+}  // namespace balance
