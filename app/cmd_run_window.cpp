@@ -150,7 +150,7 @@ class UiWindowedRun final : public WindowedRun {
 }  // namespace
 
 const WindowedRun& uiWindowedRun() {
-  static const UiWindowedRun ui;
+  static const UiWindowedRun ui{};
   return ui;
 }
 

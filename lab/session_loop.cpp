@@ -145,9 +145,9 @@ SessionLoop::~SessionLoop() {
 }
 
 double SessionLoop::sessionTimeAt(std::int64_t wall_ns) const {
-  std::int64_t held = held_ns_;
-  if (held()) held += wall_ns - hold_start_ns_;
-  return static_cast<double>(wall_ns - origin_ns_ - held) * 1e-9;
+  std::int64_t held_ns = held_ns_;
+  if (held()) held_ns += wall_ns - hold_start_ns_;
+  return static_cast<double>(wall_ns - origin_ns_ - held_ns) * 1e-9;
 }
 
 double SessionLoop::sessionTime() const {

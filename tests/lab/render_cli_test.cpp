@@ -13,15 +13,12 @@
 namespace balance {
 namespace {
 
+using testing::framePng;
 using testing::runBalancelab;
 namespace fs = std::filesystem;
 
 std::string tempDir(const std::string& name) {
   return testing::tempPath("render", name);
-}
-
-std::string frame(const std::string& dir, int i) {
-  return testing::framePng(dir, i);
 }
 
 // The ball on the see-saw with no control at all (every gain 0): its motion does not depend
@@ -35,10 +32,10 @@ TEST(RenderCli, WritesOneFramePerPeriodOfSimTimeWithAnIndex) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["frames"], 26);  // t = 0, 0.02, ..., 0.5
-  const ui::Image img = ui::readPng(frame(dir, 25));
+  const ui::Image img = ui::readPng(framePng(dir, 25));
   EXPECT_EQ(img.width, 320);
   EXPECT_EQ(img.height, 180);
-  EXPECT_FALSE(fs::exists(frame(dir, 26)));
+  EXPECT_FALSE(fs::exists(framePng(dir, 26)));
   std::istringstream csv(testing::readFile(dir + "/frames.csv"));
   std::string line;
   std::getline(csv, line);
@@ -64,13 +61,13 @@ TEST(RenderCli, DelayedFramesAreTheUndelayedOnesTauLater) {
   // 0.1 s = 5 frames at 50 fps.
   ASSERT_EQ(runBalancelab(kFreeBall + " --visual-delay 0.1 --out " + late).exit_code, 0);
   for (int i = 5; i <= 25; i += 5) {
-    EXPECT_TRUE(ui::readPng(frame(late, i)).rgba == ui::readPng(frame(now, i - 5)).rgba)
+    EXPECT_TRUE(ui::readPng(framePng(late, i)).rgba == ui::readPng(framePng(now, i - 5)).rgba)
         << "frame " << i;
   }
   // Before t = tau the history is the initial state: what frame 0 shows.
-  EXPECT_TRUE(ui::readPng(frame(late, 3)).rgba == ui::readPng(frame(now, 0)).rgba);
+  EXPECT_TRUE(ui::readPng(framePng(late, 3)).rgba == ui::readPng(framePng(now, 0)).rgba);
   // And the ball does move in the meantime (the comparison is not vacuous).
-  EXPECT_FALSE(ui::readPng(frame(now, 20)).rgba == ui::readPng(frame(now, 0)).rgba);
+  EXPECT_FALSE(ui::readPng(framePng(now, 20)).rgba == ui::readPng(framePng(now, 0)).rgba);
   fs::remove_all(now);
   fs::remove_all(late);
 }

@@ -15,6 +15,7 @@
 namespace balance {
 namespace {
 
+using testing::framePng;
 using testing::runBalancelab;
 namespace fs = std::filesystem;
 
@@ -22,20 +23,16 @@ std::string tempPath(const std::string& name) {
   return testing::tempPath("render_db", name);
 }
 
-std::string frame(const std::string& dir, int i) {
-  return testing::framePng(dir, i);
-}
-
 // Same number of frames, every frame's pixels equal.
 void expectSameFrames(const std::string& a, const std::string& b, int n) {
   for (int i = 0; i < n; ++i) {
-    const ui::Image x = ui::readPng(frame(a, i)), y = ui::readPng(frame(b, i));
+    const ui::Image x = ui::readPng(framePng(a, i)), y = ui::readPng(framePng(b, i));
     ASSERT_EQ(x.width, y.width);
     ASSERT_EQ(x.height, y.height);
     ASSERT_TRUE(x.rgba == y.rgba) << "frame " << i << " differs";
   }
-  EXPECT_FALSE(fs::exists(frame(a, n)));
-  EXPECT_FALSE(fs::exists(frame(b, n)));
+  EXPECT_FALSE(fs::exists(framePng(a, n)));
+  EXPECT_FALSE(fs::exists(framePng(b, n)));
 }
 
 // The ball on the see-saw balanced by the model subject (paper 000 model 1.4.2, README
@@ -62,7 +59,7 @@ TEST(RenderDb, ALoggedTrialRendersAsTheSameTrialFromItsOptions) {
   // And the frame index says which state each frame showed (tau_v old).
   EXPECT_EQ(testing::readFile(a + "/frames.csv"), testing::readFile(b + "/frames.csv"));
   // The ball moves: the first and the last frames differ.
-  EXPECT_FALSE(ui::readPng(frame(a, 0)).rgba == ui::readPng(frame(a, 30)).rgba);
+  EXPECT_FALSE(ui::readPng(framePng(a, 0)).rgba == ui::readPng(framePng(a, 30)).rgba);
 }
 
 TEST(RenderDb, FramesDrawnDuringAHeadlessSessionEqualTheRenderOfItsDatabase) {
@@ -117,7 +114,7 @@ TEST(RenderDb, ALoggedTrialDrawsItsProtocolsTargetZone) {
   // The protocol's zone is the zone given by hand, pixel for pixel, and it is visible.
   expectSameFrames(own, given, n);
   for (int i = 0; i < n; ++i) {
-    EXPECT_FALSE(ui::readPng(frame(own, i)).rgba == ui::readPng(frame(none, i)).rgba)
+    EXPECT_FALSE(ui::readPng(framePng(own, i)).rgba == ui::readPng(framePng(none, i)).rgba)
         << "frame " << i;
   }
   // A trial without a protocol (simulate) has no zone, and says nothing about it.

@@ -27,25 +27,7 @@ std::string temp(const std::string& name) {
 
 // Two 1 s trials with short phases (the ball on a see-saw, angle control).
 std::string shortProtocol() {
-  return testing::writeFile(temp("protocol.toml"), R"([study]
-name = "short"
-version = "1"
-[defaults]
-plant = "ball-beam"
-actuation = "angle"
-duration = 1.0
-countdown = 0.3
-feedback = 0.2
-rest = 0.1
-initial = { x = 0.05 }
-input = { device = "any", gain = 0.02 }
-success = { mode = "survive" }
-[[blocks]]
-name = "only"
-repetitions = 2
-[[blocks.conditions]]
-visual_delay = 0.1
-)");
+  return testing::writeFile(temp("protocol.toml"), testing::seeSawProtocol({}));
 }
 
 struct BadInput {

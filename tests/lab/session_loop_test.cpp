@@ -40,31 +40,15 @@ testing::XvfbServer& xvfb() {
 // slowly and stays on for the whole trial whatever the script does.
 constexpr double kDuration = 1.5;  // s
 constexpr double kDt = 0.001;      // s
-constexpr const char* kProtocol = R"(
-[study]
-name = "window test"
-version = "1"
-
-[defaults]
-plant = "ball-beam"
-actuation = "angle"
-duration = 1.5
-countdown = 0.5
-feedback = 0.3
-rest = 0.2
-initial = { x = 0.05 }
-input = { device = "any", gain = 0.02 }
-success = { mode = "survive" }
-
-[[blocks]]
-name = "only"
-repetitions = 3
-instructions = "Keep the ball on the see-saw."
-
-[[blocks.conditions]]
-name = "delay 0.1 s"
-visual_delay = 0.1
-)";
+const std::string kProtocol =
+    testing::seeSawProtocol({.study = "window test",
+                             .duration = "1.5",
+                             .countdown = "0.5",
+                             .feedback = "0.3",
+                             .rest = "0.2",
+                             .repetitions = 3,
+                             .instructions = "Keep the ball on the see-saw.",
+                             .condition = "delay 0.1 s"});
 
 protocols::Protocol protocol() {
   const protocols::ProtocolLoad load = protocols::parseProtocol(kProtocol, "window-test.toml");
@@ -84,15 +68,9 @@ protocols::SessionInfo info() {
 
 using testing::blob;
 using testing::Centroid;
+using testing::grabWindow;
+using testing::saveDocsPng;
 using testing::XShot;
-
-XShot grab(SDL_Window* win) {
-  return testing::grabWindow(win);
-}
-
-void savePng(const XShot& s, const std::string& name) {
-  testing::saveDocsPng(s, name);
-}
 
 class SessionWindowTest : public ::testing::Test {
  protected:
@@ -167,7 +145,7 @@ TEST_F(SessionWindowTest, VirtualJoystickPlaysAShortSessionIntoTheDatabase) {
       if (!win->frame()) break;
       if (!shot_checked && running(*win) && win->session().simulation()->time() > 0.5) {
         win->frame();
-        const XShot shot = grab(win->window().handle());
+        const XShot shot = grabWindow(win->window().handle());
         const auto* item = win->lastDrawList().find("ball");
         ASSERT_NE(item, nullptr);
         const auto& ball = std::get<ui::Circle>(item->geometry);
@@ -177,14 +155,14 @@ TEST_F(SessionWindowTest, VirtualJoystickPlaysAShortSessionIntoTheDatabase) {
         EXPECT_NEAR(c.x, want.x, 1.5);
         EXPECT_NEAR(c.y, want.y, 1.5);
         EXPECT_GT(blob(shot, ui::palette::kBeam).n, 1500) << "no see-saw on screen";
-        savePng(shot, "session_subject_console.png");
+        saveDocsPng(shot, "session_subject_console.png");
         shot_checked = true;
         if (std::getenv("BALANCE_DOCS_DIR") != nullptr) {
           // The subject's view alone (F1 hides the console).
           win->console()->setVisible(false);
           win->frame();
           win->frame();
-          savePng(grab(win->window().handle()), "session_subject.png");
+          saveDocsPng(grabWindow(win->window().handle()), "session_subject.png");
           win->console()->setVisible(true);
         }
       }
@@ -326,8 +304,8 @@ TEST_F(SessionWindowTest, TheConsoleInItsOwnWindowLeavesTheSubjectsViewAlone) {
   ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Instructions);
   const auto start = win->console()->controlRect("start");
   ASSERT_TRUE(start.has_value());
-  const XShot subject = grab(win->window().handle());
-  const XShot console = grab(win->consoleWindow()->handle());
+  const XShot subject = grabWindow(win->window().handle());
+  const XShot console = grabWindow(win->consoleWindow()->handle());
   const int bx = static_cast<int>(start->cx()), by = static_cast<int>(start->cy());
   // Where the console's Start button is in its window, the subject's window is background
   // (the instructions are centred, lower down).
@@ -337,14 +315,14 @@ TEST_F(SessionWindowTest, TheConsoleInItsOwnWindowLeavesTheSubjectsViewAlone) {
   EXPECT_EQ(subject.at(bx, by) & 0xFFFFFFu, bg);
   EXPECT_NE(console.at(bx, by) & 0xFFFFFFu, bg);
   EXPECT_LT(blob(subject, ui::palette::kBackground, 2).n, subject.w * subject.h);  // the text
-  savePng(console, "session_console_window.png");
+  saveDocsPng(console, "session_console_window.png");
   click(*win, "start");  // "Continue", in the console's window
   ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Trial);
   click(*win, "start");  // the trial
   ASSERT_TRUE(
       until(*win, [&] { return running(*win) && win->session().simulation()->time() > 0.3; }));
   win->frame();
-  const XShot shot = grab(win->window().handle());
+  const XShot shot = grabWindow(win->window().handle());
   const auto* item = win->lastDrawList().find("ball");
   ASSERT_NE(item, nullptr);
   const ui::Vec2 want = win->scene()->view().toPixel(std::get<ui::Circle>(item->geometry).centre);
@@ -352,7 +330,7 @@ TEST_F(SessionWindowTest, TheConsoleInItsOwnWindowLeavesTheSubjectsViewAlone) {
   ASSERT_GT(c.n, 300) << "no ball in the subject's window";
   EXPECT_NEAR(c.x, want.x, 1.5);
   EXPECT_NEAR(c.y, want.y, 1.5);
-  savePng(shot, "session_subject_window.png");
+  saveDocsPng(shot, "session_subject_window.png");
   click(*win, "abort_session");
   EXPECT_TRUE(win->session().finished());
 }
@@ -366,7 +344,7 @@ TEST_F(SessionWindowTest, InjectedClicksStartAbortPauseAndEndTheSession) {
     for (int i = 0; i < 5; ++i) win->frame();
     ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Instructions);
     EXPECT_NE(win->message().find("Keep the ball"), std::string::npos);
-    savePng(grab(win->window().handle()), "session_instructions.png");
+    saveDocsPng(grabWindow(win->window().handle()), "session_instructions.png");
     click(*win, "start");  // "Continue"
     ASSERT_EQ(win->session().phase(), protocols::SessionPhase::Trial);
     EXPECT_EQ(win->session().trial()->phase(), protocols::TrialPhase::Ready);
@@ -378,7 +356,7 @@ TEST_F(SessionWindowTest, InjectedClicksStartAbortPauseAndEndTheSession) {
     click(*win, "log_note");
     click(*win, "start");  // the trial
     ASSERT_TRUE(until(*win, [&] { return win->countdown() == "1" || running(*win); }));
-    if (!running(*win)) savePng(grab(win->window().handle()), "session_countdown.png");
+    if (!running(*win)) saveDocsPng(grabWindow(win->window().handle()), "session_countdown.png");
     ASSERT_TRUE(until(*win, [&] { return running(*win); }));
     click(*win, "abort_trial");
     ASSERT_FALSE(running(*win));
@@ -456,7 +434,7 @@ TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing
     EXPECT_EQ(win->session().simulation()->stepIndex(), frozen) << "physics ran without a device";
     EXPECT_TRUE(win->session().acceptsSteps()) << "the trial ended instead of waiting";
     EXPECT_EQ(win->message(), "paused: the controller was disconnected");
-    savePng(grab(win->window().handle()), "session_device_lost.png");
+    saveDocsPng(grabWindow(win->window().handle()), "session_device_lost.png");
     // Resume is refused while the device is away.
     win->start();
     EXPECT_TRUE(win->held());

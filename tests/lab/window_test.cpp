@@ -86,11 +86,8 @@ class WindowApp {
 
 using testing::blob;
 using testing::Centroid;
+using testing::grabWindow;
 using testing::XShot;
-
-XShot grab(SDL_Window* win) {
-  return testing::grabWindow(win);
-}
 
 void click(SDL_Window* win, WindowApp& app, const ui::ControlRect& r) {
   testing::clickAt(win, r, [&] { app.frame(); });
@@ -104,7 +101,7 @@ class WindowAppTest : public ::testing::Test {
 TEST_F(WindowAppTest, XServerScreenshotShowsTheSceneWhereTheStateSays) {
   WindowApp app(ballBeam("model"));
   for (int i = 0; i < 30; ++i) ASSERT_TRUE(app.frame());
-  const XShot shot = grab(app.loop().window().handle());
+  const XShot shot = grabWindow(app.loop().window().handle());
   const auto& ball = std::get<ui::Circle>(app.loop().lastDrawList().find("ball")->geometry);
   const ui::Vec2 want = app.loop().scene()->view().toPixel(ball.centre);
   const Centroid c = blob(shot, ui::palette::kBall);
@@ -303,7 +300,7 @@ TEST_F(VirtualJoystickWindow, LatencyPatchFlashesAndItsSoftwareLatencyIsMeasured
   WindowApp app(o);
   for (int i = 0; i < 5; ++i) app.frame();
   const auto patch = [&] {
-    const XShot s = grab(app.loop().window().handle());
+    const XShot s = grabWindow(app.loop().window().handle());
     return s.at(10, s.h - 10);
   };
   EXPECT_EQ(patch(), 0x000000u);

@@ -14,6 +14,7 @@
 
 #include <SDL.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/launcher.h"
@@ -60,30 +61,12 @@ constexpr const char* kBad =
 
 // Two 1 s trials of the ball on a see-saw under angle control, the model subject's gains of
 // quickstart.toml, two declared subject fields.
-constexpr const char* kGood = R"([study]
-name = "launcher test"
-version = "3"
-[subject]
-fields = ["age", "handedness"]
-[defaults]
-plant = "ball-beam"
-actuation = "angle"
-duration = 1.0
-countdown = 0.3
-feedback = 0.2
-rest = 0.1
-initial = { x = 0.05 }
-input = { device = "any", gain = 0.3 }
-success = { mode = "survive" }
-[defaults.model]
-gains = { Px = 0.0896164, Dx = 0.156697 }
-reaction_delay = 0.1
-[[blocks]]
-name = "only"
-repetitions = 2
-[[blocks.conditions]]
-visual_delay = 0.1
-)";
+const std::string kGood = testing::seeSawProtocol(
+    {.study = "launcher test",
+     .version = "3",
+     .subject_fields = R"(["age", "handedness"])",
+     .gain = "0.3",
+     .model = "gains = { Px = 0.0896164, Dx = 0.156697 }\nreaction_delay = 0.1\n"});
 
 // The same without the model subject's gains (the model input is then refused).
 std::string noModel() {
