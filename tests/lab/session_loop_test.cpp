@@ -40,15 +40,20 @@ testing::XvfbServer& xvfb() {
 // slowly and stays on for the whole trial whatever the script does.
 constexpr double kDuration = 1.5;  // s
 constexpr double kDt = 0.001;      // s
-const std::string kProtocol =
-    testing::seeSawProtocol({.study = "window test",
-                             .duration = "1.5",
-                             .countdown = "0.5",
-                             .feedback = "0.3",
-                             .rest = "0.2",
-                             .repetitions = 3,
-                             .instructions = "Keep the ball on the see-saw.",
-                             .condition = "delay 0.1 s"});
+
+std::string protocolText() {
+  testing::SeeSawProtocol p;
+  p.study = "window test";
+  p.duration = "1.5";
+  p.countdown = "0.5";
+  p.feedback = "0.3";
+  p.rest = "0.2";
+  p.repetitions = 3;
+  p.instructions = "Keep the ball on the see-saw.";
+  p.condition = "delay 0.1 s";
+  return testing::seeSawProtocol(p);
+}
+const std::string kProtocol = protocolText();
 
 protocols::Protocol protocol() {
   const protocols::ProtocolLoad load = protocols::parseProtocol(kProtocol, "window-test.toml");

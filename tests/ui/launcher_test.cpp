@@ -61,12 +61,16 @@ constexpr const char* kBad =
 
 // Two 1 s trials of the ball on a see-saw under angle control, the model subject's gains of
 // quickstart.toml, two declared subject fields.
-const std::string kGood = testing::seeSawProtocol(
-    {.study = "launcher test",
-     .version = "3",
-     .subject_fields = R"(["age", "handedness"])",
-     .gain = "0.3",
-     .model = "gains = { Px = 0.0896164, Dx = 0.156697 }\nreaction_delay = 0.1\n"});
+std::string goodProtocol() {
+  testing::SeeSawProtocol p;
+  p.study = "launcher test";
+  p.version = "3";
+  p.subject_fields = R"(["age", "handedness"])";
+  p.gain = "0.3";
+  p.model = "gains = { Px = 0.0896164, Dx = 0.156697 }\nreaction_delay = 0.1\n";
+  return testing::seeSawProtocol(p);
+}
+const std::string kGood = goodProtocol();
 
 // The same without the model subject's gains (the model input is then refused).
 std::string noModel() {
