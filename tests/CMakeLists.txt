@@ -39,6 +39,7 @@ if(BALANCE_BUILD_BENCHMARKS)
 endif()
 if(BALANCE_BUILD_UI)
   add_subdirectory(ui)
+  add_subdirectory(lab)
 endif()
 
 # The manual: every relative link of README.md, docs/ and protocols/README.md resolves

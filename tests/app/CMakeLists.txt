@@ -8,7 +8,6 @@ find_program(BALANCE_PYTHON3 python3)
 balance_test(app_test
   SOURCES
     simulate_cli_test.cpp
-    realtime_test.cpp
     export_cli_test.cpp
     replay_cli_test.cpp
     check_cli_test.cpp

@@ -9,6 +9,7 @@ balance_test(sim_test
     delay_line_test.cpp
     lag_chain_test.cpp
     input_path_test.cpp
+    shown_at_test.cpp
     naming_test.cpp
     characteristic_test.cpp
     closed_loop_test.cpp

@@ -2,7 +2,6 @@
 # one per test process (ctest runs each case as its own process). The set-up screen
 # (balancelab with no subcommand) is tested in-process, through XTest and on the CLI. One
 # executable (tests/CMakeLists.txt), one source per line.
-find_package(nlohmann_json 3.11 REQUIRED)
 find_package(X11 REQUIRED)
 balance_test(ui_test
   SOURCES
@@ -11,28 +10,19 @@ balance_test(ui_test
     latency_check_test.cpp
     golden_test.cpp
     delay_test.cpp
-    render_cli_test.cpp
-    render_db_test.cpp
-    run_window_cli_test.cpp
-    window_cli_test.cpp
     input_test.cpp
     gamepad_test.cpp
-    window_app_test.cpp
-    session_window_test.cpp
     launcher_test.cpp
     launcher_cli_test.cpp
     x11_screen.cpp
   LIBS
     balance_app
     balance_ui
-    balance_data
-    nlohmann_json::nlohmann_json
     X11::X11
     X11::Xtst
 )
 target_compile_definitions(ui_test PRIVATE
   BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
-  BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BALANCE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_dependencies(ui_test balancelab)
 if(BALANCE_SANITIZE)
