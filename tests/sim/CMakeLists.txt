@@ -13,6 +13,7 @@ balance_test(sim_test
     naming_test.cpp
     characteristic_test.cpp
     closed_loop_test.cpp
+    subject_model_test.cpp
     trial_runner_test.cpp
     trial_budget_test.cpp
     determinism_test.cpp

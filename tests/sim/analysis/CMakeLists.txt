@@ -18,6 +18,7 @@ balance_test(sim_analysis_test
     digital_design_test.cpp
     sweep_test.cpp
     stabilizability_test.cpp
+    identify_test.cpp
   LIBS
     balance_sim
   SLOW Stabilizability.BallStickAndWheelAgreeWithTheMechanics:Stabilizability.PendulumCartAgreesWithTheMechanics
