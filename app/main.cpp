@@ -8,8 +8,8 @@
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "app/version.h"
-#include "data/atomic_file.h"
 #include "app/windowed_run.h"
+#include "data/atomic_file.h"
 #include "data/database_error.h"
 #include "sim/spec_error.h"
 #ifdef BALANCE_HAVE_UI

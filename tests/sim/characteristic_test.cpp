@@ -12,8 +12,8 @@
 #include <functional>
 
 #include "sim/plant_registry.h"
-#include "tests/sim/stick_gamma_polynomial.h"
 #include "sim/reaction_wheel_pendulum.h"
+#include "tests/sim/stick_gamma_polynomial.h"
 
 namespace balance::sim {
 namespace {
