@@ -78,7 +78,7 @@ TrialSamples simulateReplicate(const TrialSamples& trial, const std::vector<Term
 
   long k = 0;
   for (; k < n && sim.failure() == nullptr; ++k) {
-    y = sim.displayedAt(sim.time()).transpose();
+    y = sim.shownAt(sim.time()).state.transpose();
     if (k == 0) y_prev = y;
     Eigen::RowVectorXd sk(g);
     baseSignalRow(y, y_prev, terms, dof, s.dt, sk);
