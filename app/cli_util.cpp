@@ -15,7 +15,7 @@ constexpr std::size_t kMessageMax = 2000;  // characters of a whole message
 
 }  // namespace
 
-std::string quoted(std::string_view value) {
+std::string quoteCut(std::string_view value) {
   if (value.size() <= kQuotedMax) return "'" + std::string(value) + "'";
   return "'" + std::string(value.substr(0, kQuotedMax)) + "...' (" + std::to_string(value.size()) +
          " characters)";
@@ -33,7 +33,7 @@ std::optional<std::string> subjectCodeProblem(const std::string& code) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
       });
   if (ok) return std::nullopt;
-  return quoted(code) +
+  return quoteCut(code) +
          " is not a subject code: 1-32 letters, digits, _ or - "
          "(a pseudonymous code such as S01, never a name)";
 }
@@ -44,7 +44,7 @@ double parseNumber(std::string_view text, std::string_view arg) {
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end == nullptr || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    throw UsageError(arg, quoted(s) + " is not a finite number");
+    throw UsageError(arg, quoteCut(s) + " is not a finite number");
   }
   return v;
 }
@@ -55,7 +55,7 @@ unsigned long long parseCount(std::string_view text, std::string_view arg) {
   errno = 0;
   const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
   if (s.empty() || s[0] == '-' || end == nullptr || *end != '\0' || errno == ERANGE) {
-    throw UsageError(arg, quoted(s) + " is not a non-negative integer");
+    throw UsageError(arg, quoteCut(s) + " is not a non-negative integer");
   }
   return v;
 }
@@ -73,7 +73,7 @@ std::vector<std::pair<std::string, double>> parseAssignments(const std::vector<s
       if (part.empty()) continue;
       const std::size_t eq = part.find('=');
       if (eq == std::string::npos || eq == 0) {
-        throw UsageError(arg, quoted(part) + " is not of the form name=value");
+        throw UsageError(arg, quoteCut(part) + " is not of the form name=value");
       }
       out.emplace_back(part.substr(0, eq), parseNumber(part.substr(eq + 1), arg));
     }

@@ -25,7 +25,7 @@ inline constexpr int kExitUsage = 2;  // bad arguments or an invalid protocol
 inline constexpr int kExitData = 3;   // a database that cannot be used
 
 // 'value' for a message; a long value is cut: 'abcdefgh...' (100000 characters).
-std::string quoted(std::string_view value);
+std::string quoteCut(std::string_view value);
 // A message cut to a length a terminal can show (a safety net for values quoted in full).
 std::string cutMessage(std::string_view message);
 

@@ -52,13 +52,13 @@ std::vector<std::pair<std::int64_t, std::int64_t>> parseTrialList(const std::str
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     start = comma == std::string::npos ? text.size() + 1 : comma + 1;
     if (part.empty())
-      throw UsageError("--trials", quoted(text) + " has an empty item; write e.g. 3,5-9");
+      throw UsageError("--trials", quoteCut(text) + " has an empty item; write e.g. 3,5-9");
     const std::size_t dash = part.find('-');
     const auto a = static_cast<std::int64_t>(parseCount(part.substr(0, dash), "--trials"));
     const auto b = dash == std::string::npos
                        ? a
                        : static_cast<std::int64_t>(parseCount(part.substr(dash + 1), "--trials"));
-    if (b < a) throw UsageError("--trials", "range " + quoted(part) + " ends before it starts");
+    if (b < a) throw UsageError("--trials", "range " + quoteCut(part) + " ends before it starts");
     out.emplace_back(a, b);
   }
   return out;
@@ -70,7 +70,7 @@ int runExport(const ExportArgs& a) {
   if (a.out.empty()) throw UsageError("--out", "give the directory to write the files into");
   struct stat st {};
   if (::stat(a.out.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
-    throw UsageError("--out", quoted(a.out) + " is not a directory: give a folder for the files");
+    throw UsageError("--out", quoteCut(a.out) + " is not a directory: give a folder for the files");
   }
   data::ExportOptions o;
   o.out_dir = a.out;
@@ -79,7 +79,7 @@ int runExport(const ExportArgs& a) {
   } else if (a.format == "jsonl") {
     o.format = data::TableFormat::Jsonl;
   } else {
-    throw UsageError("--format", quoted(a.format) + " is not one of csv, jsonl");
+    throw UsageError("--format", quoteCut(a.format) + " is not one of csv, jsonl");
   }
   if (!a.session.empty())
     o.selection.session = static_cast<std::int64_t>(parseCount(a.session, "--session"));

@@ -41,7 +41,7 @@ int runReplay(const ReplayArgs& a) {
   } else if (a.drive == "command") {
     drive = data::ReplayDrive::Command;
   } else if (a.drive != "auto") {
-    throw UsageError("--drive", quoted(a.drive) + " is not one of auto, model, input, command");
+    throw UsageError("--drive", quoteCut(a.drive) + " is not one of auto, model, input, command");
   }
   data::TrialReader reader(a.db);
   data::ReplayReport r;

@@ -126,7 +126,7 @@ PreparedRun prepareRun(const RunArgs& a) {
                        "the input script has problems (listed above); format in README.md");
     }
   } else {
-    throw UsageError("--input", quoted(a.input) +
+    throw UsageError("--input", quoteCut(a.input) +
                                     " is not accepted; accepted: model, script:FILE "
                                     "(devices need the windowed session, --window)");
   }
@@ -147,12 +147,13 @@ PreparedRun prepareRun(const RunArgs& a) {
   for (const auto& f : a.fields) {
     const auto eq = f.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw UsageError("--field", quoted(f) + " is not name=value");
+      throw UsageError("--field", quoteCut(f) + " is not name=value");
     const std::string name = f.substr(0, eq);
     for (const auto& [known, value] : info.subject_fields) {
       if (known == name) {
-        throw UsageError("--field", quoted(name) + " is given twice (" + quoted(value) + " and " +
-                                        quoted(f.substr(eq + 1)) + "): give each field once");
+        throw UsageError("--field", quoteCut(name) + " is given twice (" + quoteCut(value) +
+                                        " and " + quoteCut(f.substr(eq + 1)) +
+                                        "): give each field once");
       }
     }
     info.subject_fields.emplace_back(name, f.substr(eq + 1));
