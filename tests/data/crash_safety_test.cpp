@@ -113,9 +113,14 @@ void parse(const std::string& chunk, Clock::time_point when, std::string& pendin
   }
 }
 
-// Forks a child writing `path`, lets it run `after_s` (calling `meanwhile` once, after
-// `meanwhile_after_s`, if given), SIGKILLs it and collects what it reported.
-ChildReport killChild(const std::string& path, double after_s, Pace pace,
+// From when a kill's delay is counted: the child's start, or the start of its trial (so a
+// kill meant for mid-trial lands there however slow a loaded machine is to open the file).
+enum class From { Start, Trial };
+
+// Forks a child writing `path`, lets it run `after_s` from `from` (calling `meanwhile` once,
+// `meanwhile_after_s` after the same moment, if given), SIGKILLs it and collects what it
+// reported.
+ChildReport killChild(const std::string& path, double after_s, Pace pace, From from = From::Start,
                       const std::function<void()>& meanwhile = {}, double meanwhile_after_s = 0) {
   ChildReport rep;
   int fds[2];
@@ -132,16 +137,22 @@ ChildReport killChild(const std::string& path, double after_s, Pace pace,
   ::fcntl(fds[0], F_SETFL, O_NONBLOCK);
   std::string pending;
   char buf[4096];
-  const auto begun = Clock::now();
-  const auto kill_at = begun + std::chrono::duration<double>(after_s);
+  auto begun = Clock::now();
+  const auto give_up = begun + std::chrono::seconds(60);
+  bool anchored = from == From::Start;
   bool called = !meanwhile;
-  while (Clock::now() < kill_at) {
+  while (!anchored || Clock::now() < begun + std::chrono::duration<double>(after_s)) {
     pollfd p{fds[0], POLLIN, 0};
     ::poll(&p, 1, 1);
     ssize_t n = 0;
     while ((n = ::read(fds[0], buf, sizeof(buf))) > 0) {
       parse(std::string(buf, static_cast<std::size_t>(n)), Clock::now(), pending, rep);
     }
+    if (!anchored && (rep.trial != 0 || !rep.errors.empty() || Clock::now() > give_up)) {
+      anchored = true;
+      begun = Clock::now();
+    }
+    if (!anchored) continue;
     if (!called && Clock::now() >= begun + std::chrono::duration<double>(meanwhile_after_s)) {
       meanwhile();
       called = true;
@@ -250,10 +261,12 @@ TEST(CrashSafety, KilledAtRandomMomentsLosesOnlyTheLastBatch) {
   const CpuLoad load(2);
   int recovered_trials = 0;
   for (int iteration = 0; iteration < kKills; ++iteration) {
-    // Mostly mid-trial; every fourth kill lands within 30 ms of the start (while opening,
-    // or beginning the session or trial).
-    const double after_s = iteration % 4 == 0 ? 0.03 * rng.uniform() : 0.1 + 1.1 * rng.uniform();
-    const ChildReport rep = killChild(path, after_s, Pace::RealTime);
+    // Mostly mid-trial (counted from the trial's start); every fourth kill lands within 30 ms
+    // of the child's start (while opening, or beginning the session or trial).
+    const bool early = iteration % 4 == 0;
+    const double after_s = early ? 0.03 * rng.uniform() : 0.1 + 1.1 * rng.uniform();
+    const ChildReport rep =
+        killChild(path, after_s, Pace::RealTime, early ? From::Start : From::Trial);
     ASSERT_TRUE(rep.errors.empty()) << rep.errors;
     SCOPED_TRACE("kill " + std::to_string(iteration) + " after " + std::to_string(after_s) + " s");
     const AfterKill a = checkAfterKill(path, rep);
@@ -289,7 +302,7 @@ TEST(CrashSafety, AsFastAsPossibleAKillLosesAtMostTheUncommittedBound) {
   int inside = 0;
   for (int iteration = 0; iteration < kKills; ++iteration) {
     const double after_s = 0.2 + 0.8 * rng.uniform();
-    const ChildReport rep = killChild(path, after_s, Pace::AsFastAsPossible);
+    const ChildReport rep = killChild(path, after_s, Pace::AsFastAsPossible, From::Trial);
     ASSERT_TRUE(rep.errors.empty()) << rep.errors;
     SCOPED_TRACE("fast kill " + std::to_string(iteration) + " after " + std::to_string(after_s));
     const AfterKill a = checkAfterKill(path, rep);
@@ -346,6 +359,7 @@ TEST(CrashSafety, KilledWhileCreatingTheFileLeavesNoFileOrAWholeOne) {
 TEST(CrashSafety, KilledThroughASymlinkedPathWithASecondWriterTurnedAway) {
   const std::string path = testing::tempDb("kill_target");
   const std::string link = testing::tempDb("kill_link");
+  openTrialStore(path).reset();  // the database exists; the lab links to it
   ASSERT_EQ(::symlink(path.c_str(), link.c_str()), 0);
   constexpr int kKills = 6;
   sim::Rng rng(7);
@@ -365,7 +379,7 @@ TEST(CrashSafety, KilledThroughASymlinkedPathWithASecondWriterTurnedAway) {
       reader_status = trials.empty() ? "none" : trials.back().status;
     };
     const double after_s = 0.4 + 0.6 * rng.uniform();
-    const ChildReport rep = killChild(link, after_s, Pace::RealTime, meanwhile, 0.3);
+    const ChildReport rep = killChild(link, after_s, Pace::RealTime, From::Trial, meanwhile, 0.3);
     ASSERT_TRUE(rep.errors.empty()) << rep.errors;
     SCOPED_TRACE("symlink kill " + std::to_string(iteration));
     EXPECT_NE(second.find("in use by another balancelab process"), std::string::npos) << second;
