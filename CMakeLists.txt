@@ -2,9 +2,10 @@ cmake_minimum_required(VERSION 3.25)
 project(balancelab VERSION 0.1.0 LANGUAGES C CXX)
 
 # balancelab: human balancing experiments on a screen (see README.md).
-# Layout and dependency rules: sim/ links Eigen only; data/, protocols/ and ui/ build on
-# sim/; app/ wires them into the one executable. BALANCE_BUILD_UI=OFF builds and tests
-# everything but ui/ with no SDL/GL installed.
+# Layout and dependency rules: sim/ links Eigen only; image/ (the one PNG writer) links
+# libpng only; data/, protocols/, figures/ (cairo charts, on sim/ and image/) and ui/ (on
+# sim/, protocols/ and image/) build on them; app/ wires them into the one executable.
+# BALANCE_BUILD_UI=OFF builds and tests everything but ui/ with no SDL/GL installed.
 
 option(BALANCE_BUILD_UI "Build ui/ and the windowed application (needs SDL2, OSMesa, ImGui)" ON)
 option(BALANCE_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -40,8 +41,10 @@ if(NOT BALANCE_GIT_REVISION)
 endif()
 
 add_subdirectory(sim)
+add_subdirectory(image)
 add_subdirectory(data)
 add_subdirectory(protocols)
+add_subdirectory(figures)
 if(BALANCE_BUILD_UI)
   add_subdirectory(ui)
 endif()

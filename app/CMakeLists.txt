@@ -1,7 +1,6 @@
 # The balancelab executable: thin wiring of sim/, data/, protocols/ (and ui/).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-find_package(PNG REQUIRED)
 
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
 
@@ -18,8 +17,7 @@ add_library(balance_app STATIC
   session_provenance.cpp
   trial_options.cpp
   analysis_options.cpp
-  canvas.cpp
-  chart_png.cpp
+  figure_options.cpp
   cmd_analyze.cpp
   cmd_analyze_chart.cpp
   cmd_analyze_critical.cpp
@@ -35,8 +33,8 @@ add_library(balance_app STATIC
   realtime/step_scheduler.cpp
 )
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols CLI11::CLI11
-                      nlohmann_json::nlohmann_json PNG::PNG)
+target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols balance_figures
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)
 balance_warnings(balance_app)
 # The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
 if(BALANCE_BUILD_UI)

@@ -7,8 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/analyze_commands.h"
-#include "app/chart_png.h"
 #include "app/cli_util.h"
+#include "app/figure_options.h"
+#include "figures/stability_figures.h"
 #include "sim/analysis/dcurves.h"
 
 namespace balance::app {
@@ -21,13 +22,15 @@ struct Args {
   TrialOptions trial;
   std::vector<std::string> fixed;
   std::string x, y;
-  std::string out, png;
+  std::string out;
+  FigureFiles pictures;
   std::string threads = "0";
   bool json = false;
   bool no_dcurves = false;
 };
 
 int run(const Args& a) {
+  a.pictures.check();
   TrialOptions t = a.trial;
   t.gains.insert(t.gains.end(), a.fixed.begin(), a.fixed.end());
   const AnalysisModel m = buildAnalysisModel(t);
@@ -97,16 +100,12 @@ int run(const Args& a) {
     const bool ok = std::ferror(f) == 0;
     if (std::fclose(f) != 0 || !ok) throw UsageError("--out", "writing '" + a.out + "' failed");
   }
-  if (!a.png.empty()) {
-    PictureLabels l;
+  if (a.pictures.any()) {
+    figures::PictureLabels l;
     l.title = m.label + ", " + delayDescription(m) + (r.digital ? " (digital)" : "");
     l.x = axisLabel(*m.plant, m.actuation, x.gain);
     l.y = axisLabel(*m.plant, m.actuation, y.gain);
-    try {
-      writeChartPng(a.png, r, curves, l);
-    } catch (const std::exception& e) {
-      throw UsageError("--png", e.what());
-    }
+    a.pictures.write(figures::stabilityChartFigure(r, curves, l));
   }
   nlohmann::ordered_json j;
   j["model"] = m.label;
@@ -123,7 +122,7 @@ int run(const Args& a) {
   j["dcurve_branches"] = curves.size();
   j["threads"] = s.threads;
   if (!a.out.empty()) j["csv"] = a.out;
-  if (!a.png.empty()) j["png"] = a.png;
+  a.pictures.describe(j);
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
@@ -133,7 +132,7 @@ int run(const Args& a) {
     if (advanced) std::cout << ", " << advanced << " advanced (infinitely many unstable roots)";
     std::cout << " [" << formatNumber(seconds, 3) << " s on " << s.threads << " thread(s)]\n";
     if (!a.out.empty()) std::cout << "chart: " << a.out << '\n';
-    if (!a.png.empty()) std::cout << "picture: " << a.png << '\n';
+    a.pictures.print(std::cout);
   }
   return 0;
 }
@@ -151,7 +150,7 @@ void addAnalyzeChart(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--fixed", args->fixed,
                   "the other gains, e.g. Ppsi=16,Dpsi=4.4 (same as --gains)");
   cmd->add_option("--out", args->out, "CSV, one row per grid point (long format)");
-  cmd->add_option("--png", args->png, "picture (PNG)");
+  args->pictures.addOptions(*cmd);
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();
   cmd->add_flag("--no-dcurves", args->no_dcurves, "do not draw the D-curves");
   cmd->add_flag("--json", args->json, "print one JSON object");

@@ -10,8 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/analyze_commands.h"
-#include "app/chart_png.h"
 #include "app/cli_util.h"
+#include "app/figure_options.h"
+#include "figures/stability_figures.h"
 #include "sim/analysis/sweep.h"
 
 namespace balance::app {
@@ -23,13 +24,15 @@ constexpr long long kMaxPoints = 4'000'000;
 struct Args {
   TrialOptions trial;
   std::vector<std::string> fixed;
-  std::string x, y, out, png;
+  std::string x, y, out;
+  FigureFiles pictures;
   std::string threads = "0";
   std::string transient_after = "10";
   bool json = false;
 };
 
 int run(const Args& a) {
+  a.pictures.check();
   TrialOptions t = a.trial;
   t.gains.insert(t.gains.end(), a.fixed.begin(), a.fixed.end());
   if (t.duration == "20") t.duration = "90";  // paper 003: up to 90 s
@@ -94,19 +97,15 @@ int run(const Args& a) {
     const bool ok = std::ferror(f) == 0;
     if (std::fclose(f) != 0 || !ok) throw UsageError("--out", "writing '" + a.out + "' failed");
   }
-  if (!a.png.empty()) {
-    PictureLabels l;
+  if (a.pictures.any()) {
+    figures::PictureLabels l;
     l.title = m.label + ", T = " + formatNumber(m.sampling->period, 4) +
               " s, Q_qs = " + formatNumber(s.run.quantum, 4) +
               ", Q_max = " + formatNumber(s.run.saturation, 4) + ", " +
               formatNumber(s.run.duration, 4) + " s";
     l.x = axisLabel(*m.plant, m.actuation, x.gain);
     l.y = axisLabel(*m.plant, m.actuation, y.gain);
-    try {
-      writeSweepPng(a.png, r, l);
-    } catch (const std::exception& e) {
-      throw UsageError("--png", e.what());
-    }
+    a.pictures.write(figures::sweepFigure(r, l));
   }
   nlohmann::ordered_json j;
   j["model"] = m.label;
@@ -123,7 +122,7 @@ int run(const Args& a) {
   j["fall_but_linearly_stable"] = fall_stable;
   j["threads"] = s.threads;
   if (!a.out.empty()) j["csv"] = a.out;
-  if (!a.png.empty()) j["png"] = a.png;
+  a.pictures.describe(j);
   if (a.json) {
     std::cout << j.dump(2) << '\n';
     return 0;
@@ -135,7 +134,7 @@ int run(const Args& a) {
             << ", fall although linearly stable " << fall_stable << " [" << formatNumber(seconds, 3)
             << " s on " << s.threads << " thread(s)]\n";
   if (!a.out.empty()) std::cout << "sweep: " << a.out << '\n';
-  if (!a.png.empty()) std::cout << "picture: " << a.png << '\n';
+  a.pictures.print(std::cout);
   return 0;
 }
 
@@ -155,7 +154,7 @@ void addAnalyzeSweep(CLI::App& analyze, int& exit_code) {
                   "stabilization")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "CSV, one row per grid point");
-  cmd->add_option("--png", args->png, "picture (PNG)");
+  args->pictures.addOptions(*cmd);
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });

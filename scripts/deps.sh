@@ -10,6 +10,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libsdl2-dev libimgui-dev libosmesa6-dev xvfb xauth
   fonts-dejavu-core libxtst-dev
+  libcairo2-dev tesseract-ocr tesseract-ocr-eng
   python3 python3-pandas
 )
 

@@ -25,6 +25,8 @@ function(balance_test name)
 endfunction()
 
 add_subdirectory(sim)
+add_subdirectory(image)
+add_subdirectory(figures)
 add_subdirectory(protocols)
 add_subdirectory(app)
 add_subdirectory(data)

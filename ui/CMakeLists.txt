@@ -1,9 +1,8 @@
 # balance_ui: the two-stage renderer (draw list, GL 3.3 core renderer), its surfaces
 # (OSMesa, SDL2 window), PNG files, input devices and the ImGui console panels (issue 6).
 # Dependencies per TOOLCHAIN.md: SDL2, OSMesa, Dear ImGui 1.86 (Debian's static archive,
-# with our own build of its OpenGL3 backend), libpng.
+# with our own build of its OpenGL3 backend); PNG files through image/ (the one writer).
 find_package(SDL2 REQUIRED)
-find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -17,7 +16,6 @@ add_library(balance_ui STATIC
   font_atlas.cpp
   latency_check.cpp
   osmesa_surface.cpp
-  png_io.cpp
   png_queue.cpp
   scene.cpp
   sdl_window.cpp
@@ -47,9 +45,9 @@ add_library(balance_ui STATIC
   scenes/stick_cart_scene.cpp
 )
 target_include_directories(balance_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(balance_ui PUBLIC balance_sim balance_protocols PkgConfig::IMGUI SDL2::SDL2
-                      Threads::Threads
-                      PRIVATE PkgConfig::OSMESA PNG::PNG)
+target_link_libraries(balance_ui PUBLIC balance_sim balance_protocols balance_image
+                      PkgConfig::IMGUI SDL2::SDL2 Threads::Threads
+                      PRIVATE PkgConfig::OSMESA)
 balance_warnings(balance_ui)
 
 # ImGui's OpenGL3 backend, our build of it (third-party code: not held to our warning set).

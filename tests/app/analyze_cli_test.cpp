@@ -177,6 +177,52 @@ TEST(AnalyzeCli, ChartCsvJsonAndPictureAgree) {
   std::remove(png.c_str());
 }
 
+// The figure options: --png, --svg and --pdf each write their format (any together), and
+// the JSON names the files.
+TEST(AnalyzeCli, ChartAndSweepPicturesInEachFormat) {
+  const std::string png = tempPath("c.png"), svg = tempPath("c.svg"), pdf = tempPath("c.pdf");
+  const auto r = runBalancelab("analyze chart " + kStick +
+                               " --delay 0.05 --x P:0.75:1.75:11 --y D:0:0.2:6 --png " + png +
+                               " --svg " + svg + " --pdf " + pdf + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["png"], png);
+  EXPECT_EQ(j["svg"], svg);
+  EXPECT_EQ(j["pdf"], pdf);
+  EXPECT_EQ(testing::readFile(png).substr(1, 3), "PNG");
+  EXPECT_NE(testing::readFile(svg).find("<svg"), std::string::npos);
+  EXPECT_EQ(testing::readFile(pdf).substr(0, 5), "%PDF-");
+  const std::string sweep_pdf = tempPath("s.pdf");
+  const auto s = runBalancelab(
+      "analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:79.3:150:3 --y "
+      "dphi:0:12.96:3 --fixed dpsi=0.2 --duration 2 --pdf " +
+      sweep_pdf);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.out.find("picture: " + sweep_pdf), std::string::npos) << s.out;
+  EXPECT_EQ(testing::readFile(sweep_pdf).substr(0, 5), "%PDF-");
+  for (const auto& f : {png, svg, pdf, sweep_pdf}) std::remove(f.c_str());
+}
+
+// A file whose extension is not its option's format fails at once, naming the option.
+TEST(AnalyzeCli, APictureWithTheWrongExtensionIsRefused) {
+  const std::string wrong = tempPath("c.png");
+  expectUsageError(runBalancelab("analyze chart " + kStick +
+                                 " --delay 0.05 --x P:0.75:1.75:5 --y D:0:0.2:5 --svg " + wrong),
+                   "--svg");
+  expectUsageError(runBalancelab("analyze chart " + kStick +
+                                 " --delay 0.05 --x P:0.75:1.75:5 --y D:0:0.2:5 --png c.jpg"),
+                   "--png");
+  expectUsageError(
+      runBalancelab("analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x "
+                    "pphi:79.3:150:3 --y dphi:0:12.96:3 --fixed dpsi=0.2 --pdf s.svg"),
+      "--pdf");
+  EXPECT_FALSE(std::ifstream(wrong).good());
+  expectUsageError(runBalancelab("analyze chart " + kStick +
+                                 " --delay 0.05 --x P:0.75:1.75:5 --y D:0:0.2:5 --png "
+                                 "/nonexistent-dir/c.png"),
+                   "--png");
+}
+
 // Paper 001 eq. 5.1: tau_crit = sqrt(l / (3 g)) for the discrete delay; with the gamma kernel
 // n = 2 our derivation from eq. 3.4 gives sqrt(2 l / (9 g)) (tests/sim/analysis/
 // critical_delay_test.cpp derives it; the paper's eq. 5.2 says sqrt(2 l / (3 g))).

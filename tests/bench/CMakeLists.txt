@@ -22,3 +22,7 @@ balance_warnings(session_bench)
 add_executable(analysis_bench analysis_bench.cpp)
 target_link_libraries(analysis_bench PRIVATE balance_sim benchmark::benchmark)
 balance_warnings(analysis_bench)
+
+add_executable(figures_bench figures_bench.cpp)
+target_link_libraries(figures_bench PRIVATE balance_figures benchmark::benchmark)
+balance_warnings(figures_bench)

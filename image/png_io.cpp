@@ -1,4 +1,4 @@
-// PNG files through libpng.
+// PNG files through libpng (the project's one PNG writer; image/png_io.h).
 
 #include <png.h>
 
@@ -6,9 +6,9 @@
 #include <memory>
 #include <stdexcept>
 
-#include "ui/image.h"
+#include "image/png_io.h"
 
-namespace balance::ui {
+namespace balance::image {
 
 namespace {
 
@@ -84,4 +84,4 @@ Image readPng(const std::string& path) {
   return img;
 }
 
-}  // namespace balance::ui
+}  // namespace balance::image

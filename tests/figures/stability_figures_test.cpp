@@ -1,0 +1,97 @@
+// Stability-chart and sweep figures (figures/stability_figures.h): each grid point's cell
+// has its count's (class's) colour, region counts are printed in their regions, the legend
+// names what is drawn, and the sweep's linear boundary lies on the cell edge where the
+// spectral radius crosses 1.
+
+#include "figures/stability_figures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace balance::figures {
+namespace {
+
+Color pixel(const Rendered& r, double x, double y) {
+  const auto* p = r.image.pixel(static_cast<int>(std::floor(r.layout.px(x))),
+                                static_cast<int>(std::floor(r.layout.py(y))));
+  return Color::rgb8(p[0], p[1], p[2]);
+}
+
+bool hasText(const Rendered& r, TextBox::Role role, const std::string& text) {
+  for (const auto& t : r.layout.texts) {
+    if (t.role == role && t.text == text) return true;
+  }
+  return false;
+}
+
+// 20 x 10 points on P in [1, 2], D in [0, 1]: 0 unstable roots for P > 1.5, 1 below, and
+// one uncertified column at the far right.
+sim::ChartResult chart() {
+  sim::ChartResult r;
+  r.x_n = 20;
+  r.y_n = 10;
+  for (int j = 0; j < r.y_n; ++j) {
+    for (int i = 0; i < r.x_n; ++i) {
+      sim::ChartCell c;
+      c.x = 1.0 + i / 19.0;
+      c.y = j / 9.0;
+      c.unstable = c.x > 1.5 ? 0 : 1;
+      c.certified = i != 19;
+      r.cells.push_back(c);
+    }
+  }
+  return r;
+}
+
+TEST(StabilityFigures, ChartCellsRegionsAndLegend) {
+  sim::DCurve curve;
+  curve.points = {{0.0, 1.5, -1.0}, {0.0, 1.5, 2.0}};  // beyond the axes on both ends: clipped
+  curve.zero_frequency = true;
+  const Rendered r =
+      stabilityChartFigure(chart(), {curve}, {"t", "P [N/rad]", "D [N s/rad]"}).render();
+  // The axes span the cells: half a step beyond the first and last points.
+  EXPECT_NEAR(r.layout.x.lo, 1.0 - 0.5 / 19.0, 1e-12);
+  EXPECT_NEAR(r.layout.y.hi, 1.0 + 0.5 / 9.0, 1e-12);
+  EXPECT_EQ(pixel(r, 1.2, 0.5), Color::rgb8(215, 228, 240));  // 1 unstable root
+  EXPECT_EQ(pixel(r, 1.8, 0.5), Color::rgb8(70, 130, 70));    // stable
+  EXPECT_EQ(pixel(r, 2.0, 0.5), Color::rgb8(230, 120, 120));  // not certified
+  EXPECT_EQ(pixel(r, 1.5, 0.3), Color::rgb8(200, 30, 30));    // the omega = 0 line
+  EXPECT_TRUE(hasText(r, TextBox::Role::RegionLabel, "0"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::RegionLabel, "1"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "stable (0 unstable roots)"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "1 unstable root"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "not certified"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "D-curve, \u03c9 = 0"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::XLabel, "P [N/rad]"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::YLabel, "D [N s/rad]"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::Title, "t"));
+}
+
+TEST(StabilityFigures, SweepClassesAndTheLinearBoundary) {
+  sim::SweepResult s;
+  s.x_n = 10;
+  s.y_n = 10;
+  for (int j = 0; j < 10; ++j) {
+    for (int i = 0; i < 10; ++i) {
+      sim::SweepCell c;
+      c.x = i;
+      c.y = j;
+      c.radius = i < 5 ? 1.2 : 0.8;  // the boundary: the edge x = 4.5
+      c.cls = i < 5 ? sim::SweepClass::Falls
+                    : (j < 5 ? sim::SweepClass::Rest : sim::SweepClass::Bounded);
+      s.cells.push_back(c);
+    }
+  }
+  const Rendered r = sweepFigure(s, {"sweep", "pphi [1/s^2]", "dphi [1/s]"}).render();
+  EXPECT_EQ(pixel(r, 2.0, 2.0), Color::rgb8(255, 255, 255));  // falls
+  EXPECT_EQ(pixel(r, 7.0, 2.0), Color::rgb8(40, 120, 60));    // rest
+  EXPECT_EQ(pixel(r, 7.0, 7.0), Color::rgb8(150, 215, 150));  // bounded
+  EXPECT_EQ(pixel(r, 4.5, 5.2), Color::rgb8(0, 140, 0));      // the boundary line
+  EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "linear stability boundary (spectral radius 1)"));
+  EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "transient stabilization"));
+}
+
+}  // namespace
+}  // namespace balance::figures
