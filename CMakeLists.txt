@@ -46,6 +46,7 @@ if(BALANCE_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+include(cmake/install.cmake)  # cmake --install, the Debian package, man pages (issue 16)
 
 if(BALANCE_BUILD_TESTS)
   enable_testing()

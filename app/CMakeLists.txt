@@ -33,7 +33,12 @@ add_library(balance_app STATIC
   realtime/frame_stats.cpp
   realtime/input_latency.cpp
   realtime/step_scheduler.cpp
+  resource_paths.cpp
 )
+# The bundled files: beside the executable once installed; the source tree's only for a
+# program inside this build tree (app/resource_paths.h, rule 3).
+set_source_files_properties(resource_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BALANCE_BUILD_TREE=\"${PROJECT_BINARY_DIR}\";BALANCE_SOURCE_TREE=\"${PROJECT_SOURCE_DIR}\"")
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols CLI11::CLI11
                       nlohmann_json::nlohmann_json PNG::PNG)
@@ -45,9 +50,6 @@ if(BALANCE_BUILD_UI)
                                      target_zone.cpp window_app.cpp window_setup.cpp)
   target_link_libraries(balance_app PUBLIC balance_ui)
   target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
-  # The set-up screen lists the bundled protocols from the source tree (app/launcher_state.h).
-  set_source_files_properties(launcher_state.cpp PROPERTIES COMPILE_DEFINITIONS
-                              BALANCE_PROTOCOL_DIR="${PROJECT_SOURCE_DIR}/protocols/library")
 endif()
 
 add_executable(balancelab main.cpp)

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "app/cli_util.h"
+#include "app/resource_paths.h"
 #include "protocols/protocol_parser.h"
 
 namespace balance::app {
@@ -45,9 +46,8 @@ std::string shortPath(const fs::path& p) {
 
 std::vector<std::string> LauncherOptions::defaultLibraryDirs() {
   std::vector<std::string> dirs;
-#ifdef BALANCE_PROTOCOL_DIR
-  dirs.emplace_back(BALANCE_PROTOCOL_DIR);
-#endif
+  if (const ResourceDir d = findResourceDir(Resource::Protocols); d.found())
+    dirs.push_back(d.path.string());
   dirs.emplace_back(".");
   return dirs;
 }

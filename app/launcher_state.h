@@ -5,8 +5,8 @@
 // everything is accepted, choice() is the RunArgs `run PROTOCOL --subject S --db DB --window`
 // would have had. Built with BALANCE_BUILD_UI only.
 //
-// Bundled protocols: the *.toml files of BALANCE_PROTOCOL_DIR (compile time: the source
-// tree's protocols/library) and of the current directory (LauncherOptions::library_dirs).
+// Bundled protocols: the *.toml files of the bundled protocols' folder (app/resource_paths.h)
+// and of the current directory (LauncherOptions::library_dirs).
 
 #include <optional>
 #include <string>

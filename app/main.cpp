@@ -5,6 +5,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/resource_paths.h"
 #include "app/version.h"
 #include "data/database_error.h"
 #include "sim/spec_error.h"
@@ -17,7 +18,13 @@ int main(int argc, char** argv) {
   CLI::App app{"balancelab " + std::string(kVersion) +
                ": human balancing experiments (ball and pendulum-cart on a see-saw, stick on a "
                "cart, reaction-wheel pendulum) with imposed feedback delays"};
-  app.set_version_flag("--version", std::string(kVersion) + " (" + kGitRevision + ")");
+  // What sessions record (app/session_provenance.cpp), and where the bundled files are found.
+  app.set_version_flag("--version", [] {
+    const ResourceDir p = findResourceDir(Resource::Protocols);
+    return "balancelab " + std::string(kVersion) + " (git " + kGitRevision +
+           ")\nbundled protocols: " +
+           (p.found() ? p.path.string() + " (" + p.origin + ")" : p.origin);
+  });
   app.require_subcommand(0, 1);
   int exit_code = 0;
   addSimulateCommand(app, exit_code);

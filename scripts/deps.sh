@@ -11,6 +11,7 @@ packages=(
   libsdl2-dev libimgui-dev libosmesa6-dev xvfb xauth
   fonts-dejavu-core libxtst-dev
   python3 python3-pandas
+  dpkg-dev file help2man man-db  # the Debian package (CPack), its man pages, their test
 )
 
 missing=()
