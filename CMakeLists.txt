@@ -48,6 +48,7 @@ if(BALANCE_BUILD_UI)
   add_subdirectory(lab)
 endif()
 add_subdirectory(app)
+include(cmake/install.cmake)  # cmake --install, the Debian package, man pages (issue 16)
 
 if(BALANCE_BUILD_TESTS)
   enable_testing()

@@ -29,7 +29,12 @@ add_library(balance_app STATIC
   cmd_analyze_stabilizability.cpp
   cmd_analyze_sweep.cpp
   windowed_run.cpp
+  resource_paths.cpp
 )
+# The bundled files: beside the executable once installed; the source tree's only for a
+# program inside this build tree (app/resource_paths.h, rule 3).
+set_source_files_properties(resource_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BALANCE_BUILD_TREE=\"${PROJECT_BINARY_DIR}\";BALANCE_SOURCE_TREE=\"${PROJECT_SOURCE_DIR}\"")
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols balance_figures
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -40,9 +45,6 @@ if(BALANCE_BUILD_UI)
                                      launcher_state.cpp window_options.cpp)
   target_link_libraries(balance_app PUBLIC balance_lab balance_ui)
   target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
-  # The set-up screen lists the bundled protocols from the source tree (app/launcher_state.h).
-  set_source_files_properties(launcher_state.cpp PROPERTIES COMPILE_DEFINITIONS
-                              BALANCE_PROTOCOL_DIR="${PROJECT_SOURCE_DIR}/protocols/library")
 endif()
 
 add_executable(balancelab main.cpp)

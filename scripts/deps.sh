@@ -12,6 +12,7 @@ packages=(
   fonts-dejavu-core libxtst-dev
   libcairo2-dev tesseract-ocr tesseract-ocr-eng
   python3 python3-pandas
+  dpkg-dev file help2man man-db  # the Debian package (CPack), its man pages, their test
 )
 
 missing=()
