@@ -100,8 +100,8 @@ std::optional<ui::TargetZone> loggedTarget(data::TrialReader& reader, const data
 
 // Draws the frames each step makes due.
 struct FramesSink : sim::StepSink {
-  FrameRenderer& frames;
-  explicit FramesSink(FrameRenderer& f) : frames(f) {}
+  lab::FrameRenderer& frames;
+  explicit FramesSink(lab::FrameRenderer& f) : frames(f) {}
   void onStep(const sim::Simulation& s, const sim::StepRecord&) override { frames.renderDue(s); }
 };
 

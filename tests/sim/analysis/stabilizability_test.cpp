@@ -15,6 +15,7 @@
 // "fails Kalman's test") are asserted as the mechanics give them; README "Stability analysis".
 
 #include "sim/analysis/stabilizability.h"
+#include "app/paper_claims.h"
 
 #include <gtest/gtest.h>
 
@@ -118,19 +119,26 @@ void checkNoDelayProofsPendulumCart() {
     EXPECT_EQ(row(m, "none").method, Method::HurwitzSign) << m;
 }
 
+// The paper's claim for the row (app/paper_claims.h, data beside the engine) agrees with it;
+// a row no paper makes a claim about agrees.
+bool agreesWithPaper(const StabilizabilityRow& r) {
+  const auto claim = app::paperClaim(r.model, r.delay);
+  return !claim || app::agreesWith(r, *claim);
+}
+
 void checkCriticalDelaysAreTheClosedForms() {
   const double l = 0.3;
   EXPECT_NEAR(row("stick", "discrete").tau_crit, std::sqrt(l / (3 * g)), 1e-6 * 0.1);  // eq. 5.1
-  EXPECT_TRUE(row("stick", "discrete").agrees);
+  EXPECT_TRUE(agreesWithPaper(row("stick", "discrete")));
   // n = 2: sqrt(2 l / (9 g)) = 0.0824 s, not eq. 5.2's sqrt(2 l / (3 g)) = 0.143 s.
   EXPECT_NEAR(row("stick", "gamma:2").tau_crit, std::sqrt(2 * l / (9 * g)), 1e-6 * 0.08);
-  EXPECT_FALSE(row("stick", "gamma:2").agrees);
+  EXPECT_FALSE(agreesWithPaper(row("stick", "gamma:2")));
   // 1.4.2: (24 theta1 / (m2 g^2))^(1/4) = 0.6386 s with theta1 = m1 l1^2 / 12 = 2/3 kg m^2;
   // the paper's 0.32 s is what l1 = 0.5 m would give.
   const double t142 = std::pow(24 * (2.0 / 3.0) / (1.0 * g * g), 0.25);
   EXPECT_NEAR(row("1.4.2", "discrete").tau_crit, t142, 1e-6 * t142);
   EXPECT_EQ(row("1.4.2", "discrete").method, Method::MaximalMultiplicity);
-  EXPECT_FALSE(row("1.4.2", "discrete").agrees);
+  EXPECT_FALSE(agreesWithPaper(row("1.4.2", "discrete")));
   // 1.1.2: stable for every delay (paper 000 sec. 3.1).
   EXPECT_TRUE(std::isinf(row("1.1.2", "discrete").tau_crit));
   // Reaction wheel, analogue: sqrt(2) / alpha.
@@ -150,7 +158,7 @@ void checkCriticalDelay242() {
   EXPECT_GT(row("2.4.2", "discrete").tau_crit, 0.3);
   EXPECT_LT(row("2.4.2", "discrete").tau_crit, 0.4);
   EXPECT_EQ(row("2.4.2", "discrete").method, Method::MaximalMultiplicity);
-  EXPECT_FALSE(row("2.4.2", "discrete").agrees);
+  EXPECT_FALSE(agreesWithPaper(row("2.4.2", "discrete")));
 }
 
 // Paper 000 sec. 4.3 says model 2.3 fails Kalman's test; (A, B) is controllable (rank 6).
