@@ -18,6 +18,8 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+
+#include <unistd.h>
 #include <vector>
 
 #include "figures/figure.h"
@@ -83,7 +85,9 @@ image::Image page(const image::Image& img, const std::vector<Crop>& crops) {
 // What tesseract reads, a line per label: digits, minus and decimal point only. One thread
 // (OMP_THREAD_LIMIT): the test runs beside others on two cores.
 std::vector<std::string> ocr(const image::Image& lines) {
-  const std::string path = ::testing::TempDir() + "ocr_labels.png";
+  // One file per process: ctest -j runs these cases side by side in the same TempDir.
+  const std::string path =
+      ::testing::TempDir() + "ocr_labels_" + std::to_string(::getpid()) + ".png";
   image::writePng(path, lines);
   const std::string cmd = std::string("OMP_THREAD_LIMIT=1 '") + BALANCE_TESSERACT + "' '" + path +
                           "' stdout --psm 6 -c tessedit_char_whitelist=0123456789.- 2>/dev/null";
