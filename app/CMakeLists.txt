@@ -33,15 +33,18 @@ add_library(balance_app STATIC
   realtime/frame_stats.cpp
   realtime/input_latency.cpp
   realtime/step_scheduler.cpp
-  resource_paths.cpp
 )
-# The bundled files: beside the executable once installed; the source tree's only for a
-# program inside this build tree (app/resource_paths.h, rule 3).
-set_source_files_properties(resource_paths.cpp PROPERTIES COMPILE_DEFINITIONS
-  "BALANCE_BUILD_TREE=\"${PROJECT_BINARY_DIR}\";BALANCE_SOURCE_TREE=\"${PROJECT_SOURCE_DIR}\"")
+# Where the bundled files are: beside the executable once installed; the source tree's only for
+# a program inside this build tree (app/resource_paths.h, rule 3). Its own library, so the set-up
+# screen and its test link it alone.
+add_library(balance_resource_paths STATIC resource_paths.cpp)
+target_include_directories(balance_resource_paths PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(balance_resource_paths PRIVATE BALANCE_BUILD_TREE="${PROJECT_BINARY_DIR}"
+                           BALANCE_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
+balance_warnings(balance_resource_paths)
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols CLI11::CLI11
-                      nlohmann_json::nlohmann_json PNG::PNG)
+                      nlohmann_json::nlohmann_json PNG::PNG balance_resource_paths)
 balance_warnings(balance_app)
 # The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
 if(BALANCE_BUILD_UI)

@@ -52,7 +52,8 @@ step "dpkg -i into an empty root"
 root=$work/root
 mkdir -p "$root/var/lib/dpkg/info" "$root/var/lib/dpkg/updates"
 : >"$root/var/lib/dpkg/status"
-dpkg_root=(dpkg --instdir="$root" --admindir="$root/var/lib/dpkg" --log=/dev/null)
+# --path-include: a host's dpkg.cfg.d may drop man pages and docs (slim images); not here.
+dpkg_root=(dpkg --instdir="$root" --admindir="$root/var/lib/dpkg" --log=/dev/null --path-include='*')
 [ "$(id -u)" -eq 0 ] || dpkg_root+=(--force-not-root)
 # --force-depends: the empty root has none of the libraries; the host's serve the program.
 "${dpkg_root[@]}" --force-depends -i "$deb" >"$work/dpkg-i.log" 2>&1 ||
