@@ -204,18 +204,25 @@ Database openDatabase(const std::string& path, OpenMode mode, const OpenOptions&
   // Where nothing can change the file (a read-only file system, or a folder this user cannot
   // write, where SQLite cannot make the -shm file a WAL reader needs), it is read immutable.
   bool immutable = read_only && !d.live_writer && onReadOnlyFileSystem(path);
-  const auto openDb = [&](bool imm) {
-    auto db = std::make_unique<Db>(path, false, read_only, imm);
+  const auto openDb = [&](bool ro, bool imm, bool keep_wal = false) {
+    auto db = std::make_unique<Db>(path, false, ro, imm);
+    if (keep_wal) db->keepWalOnClose();
     if (!imm) db->exec("PRAGMA busy_timeout = 5000", "setting the busy timeout");
     recognise(*db);
     return db;
   };
   try {
-    d.db = openDb(immutable);
+    d.db = openDb(read_only, immutable);
   } catch (const DatabaseError&) {
-    if (!read_only || immutable || d.live_writer || writeProblem(path).empty()) throw;
-    d.db = openDb(true);
-    immutable = true;
+    if (!read_only || immutable || d.live_writer) throw;
+    if (writeProblem(path).empty()) {
+      // The -wal a killed writer left needs its index rebuilt, which a read-only connection
+      // cannot do (SQLITE_READONLY_RECOVERY): open read-write, write nothing, keep the -wal.
+      d.db = openDb(false, false, true);
+    } else {
+      d.db = openDb(true, true);
+      immutable = true;
+    }
   }
   Db& db = *d.db;
   if (mode == OpenMode::Write) {

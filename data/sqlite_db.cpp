@@ -110,6 +110,10 @@ std::int64_t Db::changes() const {
   return sqlite3_changes64(db_);
 }
 
+void Db::keepWalOnClose() {
+  sqlite3_db_config(db_, SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
+}
+
 bool Db::isReadOnly() const {
   return sqlite3_db_readonly(db_, "main") == 1;
 }

@@ -41,6 +41,9 @@ class Db {
   std::int64_t changes() const;
   // SQLite opened the file read-only (no write permission), although read-write was asked.
   bool isReadOnly() const;
+  // Closing leaves the -wal file as it is (no checkpoint): a reader that had to open
+  // read-write changes nothing.
+  void keepWalOnClose();
   const std::string& path() const { return path_; }
   sqlite3* handle() { return db_; }
 
