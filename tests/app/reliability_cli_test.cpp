@@ -168,11 +168,11 @@ TEST(ReliabilityCli, ExtremeValuesAreRefusedBeforeTheyCostAnything) {
            {"analyze roots " + stick + " --delay 1e6", "--delay: 1e+06 s"},
            {"analyze roots " + stick + " --delay 0.1 --visual-delay 1e300", "--visual-delay"},
            {"analyze chart " + stick + " --delay 1e6 --x P:0:100:10 --y D:0:50:10", "--delay"},
-           {"analyze dcurves " + stick + " --delay 1e6", "--delay"},
+           {"analyze dcurves " + stick + " --delay 1e6 --x P:0:100:10 --y D:0:50:10", "--delay"},
            {"analyze critical-delay --plant stick-cart --actuation force --tau-max 1e300",
             "--tau-max"},
-           {"analyze sweep --model 3.4.2 --delay 0.01 --sampling 0.01 --duration 1e12 "
-            "--x P:0:10:5 --y D:0:10:5",
+           {"analyze sweep --plant reaction-wheel --actuation torque --delay 0.01 --sampling 0.01 "
+            "--duration 1e12 --x pphi:0:10:5 --y dphi:0:10:5",
             "--duration"},
        }) {
     SCOPED_TRACE(x.args);
