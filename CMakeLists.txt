@@ -2,9 +2,11 @@ cmake_minimum_required(VERSION 3.25)
 project(balancelab VERSION 0.1.0 LANGUAGES C CXX)
 
 # balancelab: human balancing experiments on a screen (see README.md).
-# Layout and dependency rules: sim/ links Eigen only; data/, protocols/ and ui/ build on
-# sim/; app/ wires them into the one executable. BALANCE_BUILD_UI=OFF builds and tests
-# everything but ui/ with no SDL/GL installed.
+# Layout and dependency rules: sim/ links Eigen only; image/ (the one PNG writer) links
+# libpng only; data/, protocols/, figures/ (cairo charts, on sim/ and image/) and ui/ (on
+# sim/, protocols/ and image/) build on them; lab/ (the real-time loop) on ui/, protocols/ and
+# data/; app/ is the command line over them. BALANCE_BUILD_UI=OFF builds and tests everything
+# but ui/ and lab/ with no SDL/GL installed.
 
 option(BALANCE_BUILD_UI "Build ui/ and the windowed application (needs SDL2, OSMesa, ImGui)" ON)
 option(BALANCE_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -21,11 +23,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/warnings.cmake)
-
-if(BALANCE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+include(cmake/ccache.cmake)
+include(cmake/sanitize.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -40,12 +39,16 @@ if(NOT BALANCE_GIT_REVISION)
 endif()
 
 add_subdirectory(sim)
+add_subdirectory(image)
 add_subdirectory(data)
 add_subdirectory(protocols)
+add_subdirectory(figures)
 if(BALANCE_BUILD_UI)
   add_subdirectory(ui)
+  add_subdirectory(lab)
 endif()
 add_subdirectory(app)
+include(cmake/install.cmake)  # cmake --install, the Debian package, man pages (issue 16)
 
 if(BALANCE_BUILD_TESTS)
   enable_testing()

@@ -6,17 +6,12 @@
 #include "app/cli_util.h"
 #include "sim/gains.h"
 #include "sim/spec_error.h"
+#include "sim/trial_budget.h"
 
 namespace balance::app {
 
 void addModelOptions(CLI::App& cmd, TrialOptions& o, ModelOptionSet which) {
-  cmd.add_option("--model", o.model,
-                 "paper 000 model code P.S.C (e.g. 1.4.2: ball-beam, torque, delayed)");
-  cmd.add_option("--plant", o.plant,
-                 "plant by name (ball-beam, pendulum-cart-beam, stick-cart, reaction-wheel)");
-  cmd.add_option("--actuation", o.actuation,
-                 "actuation scheme: angle|velocity|acceleration|torque (see-saws), "
-                 "position|velocity|acceleration|force (stick), torque (reaction wheel)");
+  addPlantOptions(cmd, o);
   cmd.add_option(
          "--delay", o.delay,
          "feedback delay tau (s); with --kernel gamma:N the weight's mode (paper 001 eq. 2.3)")
@@ -52,25 +47,15 @@ void addModelOptions(CLI::App& cmd, TrialOptions& o, ModelOptionSet which) {
   }
 }
 
-namespace {
-
-template <typename F>
-auto named(std::string_view arg, F&& f) {
-  try {
-    return f();
-  } catch (const sim::SpecError& e) {
-    throw UsageError(arg, e.what());
-  }
-}
-
-}  // namespace
-
 AnalysisModel buildAnalysisModel(const TrialOptions& o) {
   AnalysisModel m;
   TrialOptions checked = o;
   // The trial checks need a sampling period that is a whole number of physics steps; the
   // analysis itself is exact, so check against a fine step.
   checked.dt = "0.0001";
+  // Only a sweep simulates (--duration per grid point, in steps of the sampling period):
+  // its cost is checked below, not against the fine step.
+  checked.duration = "1";
   m.config = buildTrialConfig(checked);
   m.plant = sim::makePlant(m.config.plant, m.config.params);
   m.actuation = m.config.actuation;
@@ -96,6 +81,14 @@ AnalysisModel buildAnalysisModel(const TrialOptions& o) {
                                          " s; paper 003 uses --delay equal to --sampling");
     }
     m.sampling = sim::Sampling{T, static_cast<int>(std::lround(periods))};
+  }
+  m.config.duration = parseNumber(o.duration, "--duration");
+  if (m.config.duration <= 0) throw UsageError("--duration", "must be > 0 s");
+  if (T > 0.0 && m.config.duration / T > sim::kMaxTrialSteps) {
+    throw UsageError("--duration",
+                     o.duration + " s makes " + std::to_string(m.config.duration / T) +
+                         " sampling periods per grid point; the limit is " +
+                         std::to_string(sim::kMaxTrialSteps) + ": choose a shorter duration");
   }
   if (m.delay.kernel.kind == sim::DelayKernel::Kind::Gamma && !(m.delay.tau > 0.0)) {
     throw UsageError("--kernel", "a gamma kernel needs --delay > 0 (its mode)");

@@ -32,3 +32,7 @@ add_executable(identify_validation identify_validation.cpp)
 target_link_libraries(identify_validation PRIVATE balance_sim Threads::Threads)
 target_include_directories(identify_validation PRIVATE ${PROJECT_SOURCE_DIR})
 balance_warnings(identify_validation)
+
+add_executable(figures_bench figures_bench.cpp)
+target_link_libraries(figures_bench PRIVATE balance_figures benchmark::benchmark)
+balance_warnings(figures_bench)
