@@ -46,20 +46,29 @@ _balancelab_protocols() {
   done
 }
 
+# _balancelab_words: the lines on stdin as one string " a b c " (for [[ == *" w "* ]] tests).
+_balancelab_words() {
+  local w out=" "
+  while read -r w; do out+="$w "; done
+  printf '%s' "$out"
+}
+
 _balancelab() {
-  local bin=${COMP_WORDS[0]} cur=${COMP_WORDS[COMP_CWORD]} help w i
-  local -a path=() subs=()
+  local bin=${COMP_WORDS[0]} cur=${COMP_WORDS[COMP_CWORD]} help w i subs valued
+  local -a path=()
   help=$(_balancelab_text "$bin" --help)
+  subs=$(_balancelab_section Subcommands <<<"$help" | awk '{print $1}' | _balancelab_words)
+  valued=$(_balancelab_options values <<<"$help" | _balancelab_words)
   # The words before the cursor: descend into subcommands, step over options' values.
   for ((i = 1; i < COMP_CWORD; i++)); do
     w=${COMP_WORDS[i]}
     if [[ $w == -* ]]; then
-      [[ $w != *=* ]] && _balancelab_options values <<<"$help" | grep -qxF -- "$w" && ((i++))
-      continue
-    fi
-    if _balancelab_section Subcommands <<<"$help" | awk '{print $1}' | grep -qxF -- "$w"; then
+      if [[ $w != *=* && $valued == *" $w "* ]]; then ((i++)); fi
+    elif [[ $subs == *" $w "* ]]; then
       path+=("$w")
       help=$(_balancelab_text "$bin" "${path[@]}" --help)
+      subs=$(_balancelab_section Subcommands <<<"$help" | awk '{print $1}' | _balancelab_words)
+      valued=$(_balancelab_options values <<<"$help" | _balancelab_words)
     fi
   done
   # The cursor on an option's value (a file, a number): the shell's own completion.
@@ -72,14 +81,13 @@ _balancelab() {
     mapfile -t COMPREPLY < <(compgen -W "$(_balancelab_options <<<"$help")" -- "$cur")
     return 0
   fi
-  mapfile -t subs < <(_balancelab_section Subcommands <<<"$help" | awk '{print $1}')
-  mapfile -t COMPREPLY < <(compgen -W "${subs[*]}" -- "$cur")
-  if _balancelab_section Positionals <<<"$help" | grep -qi protocol; then
+  mapfile -t COMPREPLY < <(compgen -W "$subs" -- "$cur")
+  if [[ $(_balancelab_section Positionals <<<"$help") == *[Pp]rotocol* ]]; then
     # A protocol file: the bundled ones (shown by name), then *.toml files and folders here.
     compopt -o filenames 2>/dev/null
     mapfile -t -O "${#COMPREPLY[@]}" COMPREPLY < <(_balancelab_protocols "$bin" "$cur")
     mapfile -t -O "${#COMPREPLY[@]}" COMPREPLY < <(compgen -f -X '!*.toml' -- "$cur"; compgen -d -- "$cur")
-  elif ((${#subs[@]} == 0)); then
+  elif [[ $subs == " " ]]; then
     compopt -o default 2>/dev/null
   fi
   return 0

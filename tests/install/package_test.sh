@@ -33,7 +33,7 @@ depends=$(sed -n 's/^ Depends: //p' "$work/info")
 [ -n "$depends" ] || fail "the package has no Depends"
 # A library the program links from each layer, with dpkg-shlibdeps' minimum version.
 for lib in libc6 libstdc++6 libsqlite3-0 libpng16-16 libtomlplusplus3; do
-  [[ ", $depends," =~ ,\ $lib\ \(\>=\ [^\)]+\), ]] || fail "Depends lacks '$lib (>= ...)': $depends"
+  [[ ", $depends," =~ ,\ "$lib"\ \(\>=\ [^\)]+\), ]] || fail "Depends lacks '$lib (>= ...)': $depends"
 done
 if grep -q '^BALANCE_BUILD_UI:BOOL=ON' "$build/CMakeCache.txt"; then
   for pkg in libsdl2-2.0-0 libosmesa6 fonts-dejavu-core libgl1; do
