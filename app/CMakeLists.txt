@@ -1,7 +1,6 @@
-# The balancelab executable: thin wiring of sim/, data/, protocols/ (and ui/).
+# The balancelab executable: the command line over sim/, data/, protocols/ (and lab/, ui/).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
-find_package(PNG REQUIRED)
 
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
 
@@ -14,12 +13,13 @@ add_library(balance_app STATIC
   cmd_replay.cpp
   cmd_run.cpp
   cmd_simulate.cpp
+  paper_claims.cpp
   size_option.cpp
+  stop_signals.cpp
   session_provenance.cpp
   trial_options.cpp
   analysis_options.cpp
-  canvas.cpp
-  chart_png.cpp
+  figure_options.cpp
   cmd_analyze.cpp
   cmd_analyze_chart.cpp
   cmd_analyze_critical.cpp
@@ -28,11 +28,7 @@ add_library(balance_app STATIC
   cmd_analyze_roots.cpp
   cmd_analyze_stabilizability.cpp
   cmd_analyze_sweep.cpp
-  realtime/clock.cpp
-  realtime/frame_pacer.cpp
-  realtime/frame_stats.cpp
-  realtime/input_latency.cpp
-  realtime/step_scheduler.cpp
+  windowed_run.cpp
 )
 # Where the bundled files are: beside the executable once installed; the source tree's only for
 # a program inside this build tree (app/resource_paths.h, rule 3). Its own library, so the set-up
@@ -43,15 +39,14 @@ target_compile_definitions(balance_resource_paths PRIVATE BALANCE_BUILD_TREE="${
                            BALANCE_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
 balance_warnings(balance_resource_paths)
 target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols CLI11::CLI11
-                      nlohmann_json::nlohmann_json PNG::PNG balance_resource_paths)
+target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols balance_figures
+                      CLI11::CLI11 nlohmann_json::nlohmann_json balance_resource_paths)
 balance_warnings(balance_app)
-# The window, off-screen rendering and the real-time loop's devices need ui/ (issue 6).
+# The GUI commands (render, window, run --window, the set-up screen) need lab/ and ui/.
 if(BALANCE_BUILD_UI)
-  target_sources(balance_app PRIVATE cmd_render.cpp cmd_window.cpp frame_renderer.cpp frame_sink.cpp
-                                     launcher.cpp launcher_state.cpp run_window.cpp session_window.cpp
-                                     target_zone.cpp window_app.cpp window_setup.cpp)
-  target_link_libraries(balance_app PUBLIC balance_ui)
+  target_sources(balance_app PRIVATE cmd_render.cpp cmd_run_window.cpp cmd_window.cpp launcher.cpp
+                                     launcher_state.cpp window_options.cpp)
+  target_link_libraries(balance_app PUBLIC balance_lab balance_ui)
   target_compile_definitions(balance_app PUBLIC BALANCE_HAVE_UI=1)
 endif()
 

@@ -2,7 +2,7 @@
 //
 // The trial is described by the simulate options (app/trial_options.h) and played by the
 // model subject, or it is a logged trial (`--db DB --trial ID`) re-simulated from the
-// database. Frames are scheduled on sim time (app/frame_renderer.h): frame i at
+// database. Frames are scheduled on sim time (lab/frame_renderer.h): frame i at
 // t_i = from + i / fps shows the plant's state at t_i - visual delay, exactly what the
 // subject's screen showed at t_i.
 
@@ -18,14 +18,15 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
-#include "app/frame_renderer.h"
 #include "app/size_option.h"
-#include "app/target_zone.h"
 #include "app/trial_options.h"
 #include "data/trial_config_json.h"
 #include "data/trial_reader.h"
+#include "lab/frame_renderer.h"
+#include "lab/target_zone.h"
 #include "protocols/protocol_parser.h"
 #include "sim/simulation.h"
+#include "sim/trial_runner.h"
 #include "ui/scene.h"
 
 namespace balance::app {
@@ -87,14 +88,22 @@ std::optional<ui::TargetZone> loggedTarget(data::TrialReader& reader, const data
               << "); give --target LO,HI to draw one\n";
     return std::nullopt;
   }
-  const protocols::TrialSpec* spec = loggedTrialSpec(*load.protocol, t.block, t.condition_name);
+  const protocols::TrialSpec* spec =
+      lab::loggedTrialSpec(*load.protocol, t.block, t.condition_name);
   if (spec == nullptr) {
     std::cerr << no_zone << "block " << t.block << " of the stored protocol has no condition '"
               << t.condition_name << "'; give --target LO,HI to draw one\n";
     return std::nullopt;
   }
-  return targetZoneOf(*spec, plant);
+  return lab::targetZoneOf(*spec, plant);
 }
+
+// Draws the frames each step makes due.
+struct FramesSink : sim::StepSink {
+  lab::FrameRenderer& frames;
+  explicit FramesSink(lab::FrameRenderer& f) : frames(f) {}
+  void onStep(const sim::Simulation& s, const sim::StepRecord&) override { frames.renderDue(s); }
+};
 
 int runRender(const RenderArgs& a) {
   const bool from_db = !a.db.empty() || !a.trial_id.empty();
@@ -131,8 +140,9 @@ int runRender(const RenderArgs& a) {
   const sim::TrialConfig& c = src.config;
   const double to = a.to.empty() ? c.duration : parseNumber(a.to, "--to");
   if (to < from) throw UsageError("--to", "must not be before --from");
-  FrameRendererOptions fo;
-  fo.size = size;
+  lab::FrameRendererOptions fo;
+  fo.width = size.width;
+  fo.height = size.height;
   fo.fps = fps;
   fo.from = from;
   fo.to = std::min(to, c.duration);
@@ -145,11 +155,11 @@ int runRender(const RenderArgs& a) {
   } else if (from_db) {
     fo.overlay.target = loggedTarget(*reader, *reader->trial(src.trial_id), s.plant());
   }
-  std::unique_ptr<FrameRenderer> frames;
+  std::unique_ptr<lab::FrameRenderer> frames;
   try {
-    frames = std::make_unique<FrameRenderer>(s.plant(), c.visual_delay, a.out, fo);
-  } catch (const UsageError&) {
-    throw;
+    frames = std::make_unique<lab::FrameRenderer>(s.plant(), a.out, fo);
+  } catch (const lab::FrameDirError& e) {
+    throw UsageError("--out", e.what());
   } catch (const std::exception& e) {
     std::cerr << "balancelab render: cannot render off-screen: " << e.what() << '\n';
     return 1;
@@ -158,6 +168,7 @@ int runRender(const RenderArgs& a) {
   const auto started = std::chrono::steady_clock::now();
   try {
     frames->renderDue(s);
+    sim::TrialRun run(s, sim::stepsToReach(fo.to, c.dt));
     if (from_db) {
       // The logged trial step by step: the model subject again (its logged seed), or the
       // logged input. A missing sample (queue overflow) ends the pictures there.
@@ -169,20 +180,14 @@ int runRender(const RenderArgs& a) {
           return;
         }
         while (s.stepIndex() <= x.step) {
-          if (c.model_subject) {
-            s.stepModel();
-          } else {
-            s.step(x.input);
-          }
+          run.stepOnce({x.input});
           frames->renderDue(s);
         }
       });
       if (!gap.empty()) std::cerr << "balancelab render: " << gap << ": frames end there\n";
     } else {
-      while (s.time() < fo.to - 1e-12 && s.failure() == nullptr) {
-        s.stepModel();
-        frames->renderDue(s);
-      }
+      FramesSink sink{*frames};
+      run.runToEnd(sink);
     }
     frames->finish();
   } catch (const std::exception& e) {

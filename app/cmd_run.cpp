@@ -4,11 +4,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -20,6 +18,7 @@
 #include "app/commands.h"
 #include "app/run_session.h"
 #include "app/session_provenance.h"
+#include "app/stop_signals.h"
 #include "data/database.h"
 #include "data/digest.h"
 #include "data/trial_store.h"
@@ -28,10 +27,6 @@
 #include "protocols/protocol_parser.h"
 #include "protocols/script_input.h"
 #include "protocols/session.h"
-#ifdef BALANCE_HAVE_UI
-#include "app/run_window.h"
-#include "app/session_window.h"
-#endif
 
 namespace balance::app {
 
@@ -49,23 +44,6 @@ class SteadyClock final : public protocols::RunClock {
             std::chrono::duration<double>(t)));
     std::this_thread::sleep_until(target);
   }
-};
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void onInterrupt(int) {
-  g_interrupted.store(true);
-}
-
-// SIGINT ends the session cleanly (polled by the runner) for as long as the command runs.
-class InterruptGuard {
- public:
-  InterruptGuard() : previous_(std::signal(SIGINT, onInterrupt)) { g_interrupted.store(false); }
-  ~InterruptGuard() { std::signal(SIGINT, previous_); }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
- private:
-  void (*previous_)(int);
 };
 
 std::string fixed(double v, int digits) {
@@ -104,6 +82,10 @@ PreparedRun prepareRun(const RunArgs& a) {
   p.load = protocols::loadProtocolFile(a.protocol);
   const protocols::ProtocolLoad& load = p.load;
   if (!load.protocol) {
+    // One problem (a missing file, a syntax error) is the one line; more are listed first.
+    if (load.diagnostics.size() == 1) {
+      throw UsageError(protocols::formatDiagnostic(a.protocol, load.diagnostics.front()));
+    }
     for (const auto& d : load.diagnostics)
       std::cerr << protocols::formatDiagnostic(a.protocol, d) << '\n';
     throw UsageError(a.protocol,
@@ -116,15 +98,14 @@ PreparedRun prepareRun(const RunArgs& a) {
   std::unique_ptr<protocols::InputScript>& script = p.script;
   bool& model = p.model;
   bool& windowed = p.windowed;
-#ifdef BALANCE_HAVE_UI
-  windowed = a.window.window;
-  checkRunWindowArgs(a.window, a.input);
-  const bool device = windowed && a.input != "model" && a.input.rfind("script:", 0) != 0;
-#else
-  const bool device = false;
-#endif
+  bool device = false;
+  if (const WindowedRun* ui = windowedRun()) {
+    windowed = a.window.window;
+    ui->check(a.window, a.input);
+    device = windowed && a.input != "model" && a.input.rfind("script:", 0) != 0;
+  }
   if (device) {
-    // A device plays (the window's input); checked by checkRunWindowArgs.
+    // A device plays (the window's input); checked by WindowedRun::check.
   } else if (a.input == "model") {
     model = true;
   } else if (a.input.rfind("script:", 0) == 0) {
@@ -132,13 +113,16 @@ PreparedRun prepareRun(const RunArgs& a) {
       script =
           std::make_unique<protocols::InputScript>(protocols::InputScript::load(a.input.substr(7)));
     } catch (const protocols::InputError& e) {
+      if (e.diagnostics().size() == 1) {
+        throw UsageError("--input", protocols::formatDiagnostic(e.file(), e.diagnostics()[0]));
+      }
       std::cerr << e.what() << '\n';
       throw UsageError("--input",
                        "the input script has problems (listed above); format in README.md");
     }
   } else {
-    throw UsageError("--input", "'" + a.input +
-                                    "' is not accepted; accepted: model, script:FILE "
+    throw UsageError("--input", quoteCut(a.input) +
+                                    " is not accepted; accepted: model, script:FILE "
                                     "(devices need the windowed session, --window)");
   }
 
@@ -158,8 +142,16 @@ PreparedRun prepareRun(const RunArgs& a) {
   for (const auto& f : a.fields) {
     const auto eq = f.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw UsageError("--field", "'" + f + "' is not name=value");
-    info.subject_fields.emplace_back(f.substr(0, eq), f.substr(eq + 1));
+      throw UsageError("--field", quoteCut(f) + " is not name=value");
+    const std::string name = f.substr(0, eq);
+    for (const auto& [known, value] : info.subject_fields) {
+      if (known == name) {
+        throw UsageError("--field", quoteCut(name) + " is given twice (" + quoteCut(value) +
+                                        " and " + quoteCut(f.substr(eq + 1)) +
+                                        "): give each field once");
+      }
+    }
+    info.subject_fields.emplace_back(name, f.substr(eq + 1));
   }
   info.protocol_path = a.protocol;
   info.protocol_text = load.text;
@@ -203,23 +195,12 @@ PreparedRun prepareRun(const RunArgs& a) {
 
 }  // namespace
 
-std::optional<std::string> subjectCodeProblem(const std::string& code) {
-  const bool ok =
-      !code.empty() && code.size() <= 32 && std::all_of(code.begin(), code.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-      });
-  if (ok) return std::nullopt;
-  return "'" + code +
-         "' is not a subject code: 1-32 letters, digits, _ or - "
-         "(a pseudonymous code such as S01, never a name)";
-}
-
 void checkRun(const RunArgs& a) {
   (void)prepareRun(a);
 }
 
 int runSession(const RunArgs& a, RunOutcome* outcome) {
-  const InterruptGuard interrupt;
+  const StopSignals stop;  // SIGINT, SIGTERM, SIGHUP end the session cleanly (polled)
   PreparedRun p = prepareRun(a);
   const protocols::Protocol& protocol = *p.load.protocol;
   const std::unique_ptr<protocols::InputScript>& script = p.script;
@@ -232,34 +213,27 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
   data::StoreOptions store_options;
   store_options.block_when_full = !a.realtime && !windowed;
   const std::unique_ptr<data::TrialStore> store = data::openTrialStore(a.db, store_options);
+  const WindowedRun* ui = windowedRun();
   std::unique_ptr<protocols::Session> headless;
-#ifdef BALANCE_HAVE_UI
-  std::unique_ptr<SessionWindow> win;
+  std::unique_ptr<OpenWindow> win;
   if (windowed) {
     try {
-      win = openRunWindow(protocol, info, *store, options, script.get(), a.input, a.window);
+      win = ui->open({protocol, info, *store, options, script.get(), a.input}, a.window);
     } catch (const protocols::SessionError& e) {
       throw UsageError("PROTOCOL", e.what());
     } catch (const std::runtime_error& e) {
+      // No display (or no GL 3.3): one line and exit 2, as the set-up screen and `window`.
       std::cerr << "balancelab run: " << e.what() << '\n';
-      return 1;
+      return kExitUsage;
     }
   }
-#endif
   protocols::TrialSink* sink = store.get();
-#ifdef BALANCE_HAVE_UI
-  const std::unique_ptr<protocols::TrialSink> frame_sink = makeFrameSink(a.window, *store);
+  const std::unique_ptr<protocols::TrialSink> frame_sink =
+      ui != nullptr ? ui->frameSink(a.window, *store, [&headless] { return headless.get(); })
+                    : nullptr;
   if (frame_sink) sink = frame_sink.get();
-#endif
   if (!windowed) headless = std::make_unique<protocols::Session>(protocol, info, *sink, options);
-#ifdef BALANCE_HAVE_UI
-  if (frame_sink) setFrameSinkSession(*frame_sink, headless.get());
-#endif
-#ifdef BALANCE_HAVE_UI
-  const protocols::Session* session = windowed ? &windowSession(*win) : headless.get();
-#else
-  const protocols::Session* session = headless.get();
-#endif
+  const protocols::Session* session = windowed ? &win->session() : headless.get();
   if (!a.quiet) {
     std::cerr << "balancelab run: " << protocol.study.name << " v" << protocol.study.version
               << ", subject " << a.subject << ", seed " << seed << ", input " << info.input_source
@@ -271,15 +245,13 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
   }
 
   if (windowed) {
-#ifdef BALANCE_HAVE_UI
-    runWindowLoop(*win, a.window, [] { return g_interrupted.load(); });
-#endif
+    win->run([] { return StopSignals::requested(); });
   } else {
     SteadyClock clock;
     protocols::HeadlessOptions ho;
     ho.script = script.get();
     ho.clock = a.realtime ? &clock : nullptr;
-    ho.stop_requested = [] { return g_interrupted.load(); };
+    ho.stop_requested = [] { return StopSignals::requested(); };
     protocols::runHeadless(*headless, ho);
   }
   store->flush();
@@ -347,7 +319,7 @@ int runSession(const RunArgs& a, RunOutcome* outcome) {
                  "events\n";
     return kExitData;
   }
-  return g_interrupted.load() ? 130 : 0;
+  return StopSignals::exitCode();
 }
 
 void addRunCommand(CLI::App& root, int& exit_code) {
@@ -377,13 +349,12 @@ void addRunCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--counterbalance", args->counterbalance,
                   "Latin-square row index (0-based), instead of the number in the subject code");
   cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
-#ifdef BALANCE_HAVE_UI
-  addRunWindowOptions(*cmd, args->window);
-#endif
+  if (const WindowedRun* ui = windowedRun()) ui->addOptions(*cmd, args->window);
   cmd->add_flag("--quiet", args->quiet, "no progress lines on stderr");
   cmd->footer(
       "\nProgress: one line per trial on stderr. Exit codes: 0 done, 2 bad arguments or protocol, "
-      "3 unusable database, 130 interrupted (the session is kept, marked aborted).\n"
+      "3 unusable database, 130/143/129 stopped by SIGINT/SIGTERM/SIGHUP (the session is kept, "
+      "marked aborted).\n"
       "Example: balancelab run protocols/library/quickstart.toml --subject S01 --db demo.db");
   cmd->callback([args, &exit_code] { exit_code = runSession(*args); });
 }

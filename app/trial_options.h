@@ -38,9 +38,15 @@ struct TrialOptions {
 
 // Registers every option above on `cmd`.
 void addTrialOptions(CLI::App& cmd, TrialOptions& o);
+// Only --model, --plant and --actuation (the analysis commands add their own others).
+void addPlantOptions(CLI::App& cmd, TrialOptions& o);
 
 // Builds and checks the trial (every name is resolved against the plant). Throws UsageError
 // naming the offending option and what it accepts.
 sim::TrialConfig buildTrialConfig(const TrialOptions& o);
+
+// Refuses a trial that would cost more than sim/trial_budget.h allows, naming the option
+// (--dt, --duration, --delay, --visual-delay, --motor-delay) and the limit. Throws UsageError.
+void checkTrialBudget(const sim::TrialConfig& c);
 
 }  // namespace balance::app

@@ -1,5 +1,6 @@
 #include "data/table_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -71,9 +72,7 @@ std::string formatNumber(double v) {
 
 TableWriter::TableWriter(const std::string& path, TableFormat format,
                          std::vector<std::string> columns)
-    : path_(path), format_(format), columns_(std::move(columns)) {
-  f_ = std::fopen(path.c_str(), "wb");
-  if (f_ == nullptr) throw ExportError("cannot write '" + path + "': " + std::strerror(errno));
+    : path_(path), format_(format), columns_(std::move(columns)), file_(path), f_(file_.file()) {
   std::setvbuf(f_, nullptr, _IOFBF, kFileBuffer);
   if (format_ == TableFormat::Csv) {
     for (const std::string& c : columns_) {
@@ -93,9 +92,7 @@ TableWriter::TableWriter(const std::string& path, TableFormat format,
   }
 }
 
-TableWriter::~TableWriter() {
-  if (f_ != nullptr) std::fclose(f_);
-}
+TableWriter::~TableWriter() = default;  // not closed: file_ removes the partial file
 
 void TableWriter::separator() {
   if (format_ == TableFormat::Csv) {
@@ -125,6 +122,17 @@ void TableWriter::number(const std::optional<double>& v) {
   } else {
     missing();
   }
+}
+
+void TableWriter::number(double v, int digits) {
+  if (!std::isfinite(v) && format_ == TableFormat::Jsonl) {
+    number(v);
+    return;
+  }
+  separator();
+  char buf[40];
+  const int n = std::snprintf(buf, sizeof(buf), "%.*g", digits, v);
+  row_.append(buf, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof(buf)) - 1)));
 }
 
 void TableWriter::integer(std::int64_t v) {
@@ -189,10 +197,8 @@ void TableWriter::append(const Fragment& f) {
 }
 
 void TableWriter::close() {
-  const bool bad = std::ferror(f_) != 0;
-  const int rc = std::fclose(f_);
   f_ = nullptr;
-  if (bad || rc != 0) throw ExportError("writing '" + path_ + "' failed (disk full?)");
+  file_.commit();
 }
 
 }  // namespace balance::data
