@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "app/analyze_commands.h"
+#include "app/cli_util.h"
 #include "app/commands.h"
 
 namespace balance::app {
@@ -28,7 +29,17 @@ void addAnalyzeCommand(CLI::App& root, int& exit_code) {
       "analyze",
       "Stability analysis: characteristic roots, stability charts, D-curves, critical delays, "
       "stabilizability of every paper model, simulation sweeps, gain design");
-  cmd->require_subcommand(1);
+  // Not require_subcommand(1): with it, CLI11 reports a misspelt subcommand ('analyze
+  // frobnicate') as "A subcommand is required" before it names the stray word; with (0, 1) the
+  // stray word is named, and a bare 'analyze' gets the list below.
+  cmd->require_subcommand(0, 1);
+  cmd->callback([cmd] {
+    if (!cmd->get_subcommands().empty()) return;
+    std::string names;
+    for (const CLI::App* sub : cmd->get_subcommands([](const CLI::App*) { return true; }))
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    throw UsageError("name what to analyze: one of " + names + " (see --help)");
+  });
   addAnalyzeRoots(*cmd, exit_code);
   addAnalyzeChart(*cmd, exit_code);
   addAnalyzeDCurves(*cmd, exit_code);

@@ -20,6 +20,12 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
         FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.svg")
 install(FILES ${PROJECT_SOURCE_DIR}/protocols/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/protocols)
+# protocols/README.md links to library/: in the installed manual that is a relative symbolic
+# link to the installed protocols (one copy of them, as Debian packages link docs to data).
+file(RELATIVE_PATH balance_protocols_from_doc /${CMAKE_INSTALL_DOCDIR}/protocols
+     /${CMAKE_INSTALL_DATADIR}/balancelab/protocols)
+install(CODE "file(CREATE_LINK ${balance_protocols_from_doc}
+  \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DOCDIR}/protocols/library\" SYMBOLIC)")
 install(FILES ${PROJECT_SOURCE_DIR}/dist/balancelab.bash
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME balancelab)
 

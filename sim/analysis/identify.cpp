@@ -34,6 +34,8 @@ void checkOptions(const IdentifyOptions& o) {
   if (o.ar_max < 0 || o.ar_max > 50) throw SpecError("AR order limit must be in 0..50");
   if (!(o.lag_max > 0.0) || !std::isfinite(o.lag_max)) throw SpecError("lag_max must be > 0 s");
   if (!(o.holdout > 0.0 && o.holdout <= 0.5)) throw SpecError("holdout must be in (0, 0.5]");
+  if (!(o.min_holdout_vaf >= 0.0 && o.min_holdout_vaf < 1.0))
+    throw SpecError("min_holdout_vaf must be in [0, 1)");
   if (!(o.min_duration >= 0.0)) throw SpecError("min_duration must be >= 0 s");
   if (o.bootstrap < 0) throw SpecError("bootstrap replicates must be >= 0");
 }
@@ -223,12 +225,13 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
       r.holdout_vaf_one_step = vafOneStep(mv, hl, hf.noise, head.window.k1, n);
     }
   }
-  if (!(r.holdout_vaf > 0.0)) {
+  if (!(r.holdout_vaf > o.min_holdout_vaf)) {
     return withoutEstimates(r, IdentifyQuality::WorseThanConstant,
                             "the fitted law predicts the held-out last " +
                                 fmt("%.0f", 100 * o.holdout) +
                                 " % of the trial no better than a constant (VAF " +
-                                fmt("%.1f", 100 * r.holdout_vaf) + " %)");
+                                fmt("%.1f", 100 * r.holdout_vaf) + " %, below the " +
+                                fmt("%g", 100 * o.min_holdout_vaf) + " % a law must explain)");
   }
   const double edge = 0.5 * dt;
   if (fit.tau >= o.tau_max - edge || (o.tau_min > 0.0 && fit.tau <= o.tau_min + edge)) {

@@ -93,6 +93,10 @@ struct IdentifyOptions {
   int ar_max = 10;            // highest AR order tried
   double lag_max = 0.3;       // s, pd-lag: largest lag time constant tried
   double holdout = 0.2;       // fraction of the trial held out at its end
+  // A law that explains less of the held-out variance than this is no better than a constant:
+  // an input unrelated to what was seen reaches a VAF of a few 1/sqrt(held-out samples) by
+  // chance (4e-4 on a 10 s white-noise input), a subject's law 0.3 or more (identify_test).
+  double min_holdout_vaf = 0.02;
   double min_duration = 5.0;  // s, shorter trials (or falls before it) are not identified
   int bootstrap = 200;        // replicates (0: no intervals)
   std::uint64_t seed = 1;     // seeds the bootstrap

@@ -147,10 +147,11 @@ TEST(ExportCli, MergeKeepsASessionOnceAndReportsClashingClaims) {
 
 TEST(ExportCli, AKilledSimulationIsRecoveredOnceWhenNextOpened) {
   const std::string db = temp("killed.db");
-  // Long enough to be killed mid-trial (hours of simulated time), started directly so it can
-  // be killed once its first samples are in the file (startup under sanitizers is slow).
+  // Long enough to be killed mid-trial (5.6 h of simulated time, 2e7 steps: inside the trial
+  // budget of sim/trial_budget.h, which refuses 1e8), started directly so it can be killed
+  // once its first samples are in the file (startup under sanitizers is slow).
   std::vector<std::string> words = {BALANCELAB_BIN};
-  std::istringstream in(kBall + " --duration 100000 --db " + db);
+  std::istringstream in(kBall + " --duration 20000 --db " + db);
   for (std::string w; in >> w;) words.push_back(w);
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
@@ -163,13 +164,16 @@ TEST(ExportCli, AKilledSimulationIsRecoveredOnceWhenNextOpened) {
     ::_exit(127);
   }
   long logged = 0;
+  int status = 0;
   for (int attempt = 0; attempt < 300 && logged == 0; ++attempt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // A simulation that ended on its own (refused, failed) is not waited for 300 times.
+    ASSERT_EQ(::waitpid(pid, &status, WNOHANG), 0)
+        << "the simulation ended before it was killed, exit status " << status;
     const auto c = runBalancelab("export check " + db + " --json");
     if (c.exit_code == 0) logged = nlohmann::json::parse(c.out)["counts"]["samples"].get<long>();
   }
   ::kill(pid, SIGKILL);
-  int status = 0;
   ::waitpid(pid, &status, 0);
   ASSERT_GT(logged, 0) << "the simulation never logged a sample";
   ASSERT_TRUE(WIFSIGNALED(status));

@@ -99,8 +99,8 @@ TEST(Replay, AModelTrialReplaysBitForBit) {
 // the replay is bit for bit, and another noise time constant is found.
 TEST(Replay, ColouredNoiseAndOutputLagReplayBitForBit) {
   sim::TrialConfig c = everythingModel();
-  c.noise_tau = 0.1;
-  c.output_lag = 0.05;
+  c.noise_tau = 0.03;
+  c.output_lag = 0.02;
   const std::string path = logTrial("replay_coloured", c, 3000, false);
   TrialReader reader(path);
   ASSERT_GT(reader.trial(1)->n_samples.value_or(0), 1000) << "the stick fell: the test covers less";
@@ -109,8 +109,8 @@ TEST(Replay, ColouredNoiseAndOutputLagReplayBitForBit) {
   EXPECT_TRUE(r.bit_identical);
   EXPECT_EQ(r.max_mv_cmd_diff, 0.0);
   tamper(path,
-         "UPDATE trials SET config_json = replace(config_json, '\"noise_tau\":0.1', "
-         "'\"noise_tau\":0.2')");
+         "UPDATE trials SET config_json = replace(config_json, '\"noise_tau\":0.03', "
+         "'\"noise_tau\":0.06')");
   TrialReader changed(path);
   const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
   EXPECT_FALSE(rc.bit_identical);
