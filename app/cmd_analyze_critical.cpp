@@ -11,6 +11,7 @@
 #include "sim/analysis/critical_delay.h"
 #include "sim/analysis/digital_design.h"
 #include "sim/analysis/robustness.h"
+#include "sim/trial_budget.h"
 
 namespace balance::app {
 
@@ -64,7 +65,7 @@ int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::str
   j["control"] = "digital, sampling period = delay";
   j["found"] = c.found;
   j["tau_crit"] = c.found ? nlohmann::ordered_json(c.period_crit) : nlohmann::ordered_json();
-  j["method"] = c.method;
+  j["method"] = sim::methodName(c.method);
   j["best_gains_below"] = gainsJson(m, c.below.gains, names);
   j["spectral_radius_below"] = c.below.radius;
   j["note"] = c.note;
@@ -75,7 +76,7 @@ int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::str
   std::cout << m.label << ", digital control with the delay equal to the sampling period:\n";
   if (c.found) {
     std::cout << "critical period T = tau = " << formatNumber(c.period_crit, 10) << " s ("
-              << c.method << ")\n"
+              << sim::methodName(c.method) << ")\n"
               << "best gains at 0.99 T_crit: " << gainsText(j["best_gains_below"])
               << ", spectral radius " << formatNumber(c.below.radius, 8) << '\n';
   }
@@ -93,6 +94,11 @@ int run(const Args& a) {
   if (t.delay != "0")
     throw UsageError("--delay", "critical-delay scans the delay; give --tau-min/--tau-max instead");
   t.delay = "1";  // a placeholder for the model checks; the scan sets tau
+  // The scan's cost grows with the delay: the same bound as any trial's (sim/trial_budget.h).
+  if (parseNumber(a.tau_max, "--tau-max") > sim::kMaxDelaySeconds) {
+    throw UsageError("--tau-max", a.tau_max + " s is longer than the longest delay analysed, " +
+                                      formatNumber(sim::kMaxDelaySeconds) + " s");
+  }
   const AnalysisModel m = buildAnalysisModel(t);
   std::vector<std::string> excluded;
   const std::vector<std::string> names = retardedGains(m, &excluded);
@@ -120,13 +126,13 @@ int run(const Args& a) {
   j["verdict"] = sim::verdictName(c.verdict);
   j["tau_crit"] = c.verdict == sim::DelayVerdict::Critical ? nlohmann::ordered_json(c.tau_crit)
                                                            : nlohmann::ordered_json();
-  j["method"] = c.method;
+  j["method"] = sim::methodName(c.method);
   const auto best = [&](const sim::BestStability& b) {
     nlohmann::ordered_json o;
     o["tau"] = b.tau;
     o["gains"] = gainsJson(m, b.gains, names);
     o["abscissa"] = b.abscissa;
-    o["method"] = b.method;
+    o["method"] = sim::methodName(b.method);
     o["multiplicity"] = b.multiplicity;
     o["dominant"] = b.dominant;
     o["unstable_argument_principle"] = b.unstable;
@@ -185,7 +191,8 @@ int run(const Args& a) {
     std::cout << "  (" << ex << " left at 0: they make the equation neutral or advanced)\n";
   }
   if (c.verdict == sim::DelayVerdict::Critical) {
-    std::cout << "tau_crit = " << formatNumber(c.tau_crit, 10) << " s (" << c.method << ")\n";
+    std::cout << "tau_crit = " << formatNumber(c.tau_crit, 10) << " s ("
+              << sim::methodName(c.method) << ")\n";
     std::cout << "best gains at tau = " << formatNumber(c.below.tau, 6)
               << " s: " << gainsText(j["below"]["gains"]) << "\n  rightmost root "
               << formatNumber(c.below.abscissa, 8) << " 1/s"

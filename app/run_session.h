@@ -9,9 +9,8 @@
 #include <string>
 #include <vector>
 
-#ifdef BALANCE_HAVE_UI
-#include "app/run_window.h"
-#endif
+#include "app/cli_util.h"  // subjectCodeProblem: the rule this file's checks apply
+#include "app/windowed_run.h"
 
 namespace balance::app {
 
@@ -27,13 +26,8 @@ struct RunArgs {
   bool realtime = false;
   bool json = false;
   bool quiet = false;
-#ifdef BALANCE_HAVE_UI
-  RunWindowArgs window;  // --window and its options (app/run_window.h)
-#endif
+  RunWindowArgs window;  // --window, --frames and their options (app/windowed_run.h)
 };
-
-// Why `code` is not a subject code (1-32 letters, digits, _ or -), or nothing if it is one.
-std::optional<std::string> subjectCodeProblem(const std::string& code);
 
 // Every check `run` makes before it opens the database (protocol, subject, input, seed,
 // fields, the session's own checks). Throws UsageError naming the argument ("PROTOCOL" or
@@ -50,7 +44,8 @@ struct RunOutcome {
 };
 
 // Runs the session and prints its summary (stdout) and progress (stderr); returns the exit
-// code (0, 1 window failed to open, 3 samples dropped, 130 interrupted). Throws UsageError,
+// code (0, 2 the window cannot open: no display, 3 samples dropped, 128 + the signal when
+// SIGINT, SIGTERM or SIGHUP stopped it: app/stop_signals.h). Throws UsageError,
 // data::DatabaseError.
 int runSession(const RunArgs& a, RunOutcome* outcome = nullptr);
 

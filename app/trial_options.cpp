@@ -6,10 +6,11 @@
 #include "sim/gains.h"
 #include "sim/model_code.h"
 #include "sim/spec_error.h"
+#include "sim/trial_budget.h"
 
 namespace balance::app {
 
-void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
+void addPlantOptions(CLI::App& cmd, TrialOptions& o) {
   cmd.add_option("--model", o.model,
                  "paper 000 model code P.S.C (e.g. 1.4.2: ball-beam, torque, delayed)");
   cmd.add_option("--plant", o.plant,
@@ -17,6 +18,10 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
   cmd.add_option("--actuation", o.actuation,
                  "actuation scheme: angle|velocity|acceleration|torque (see-saws), "
                  "position|velocity|acceleration|force (stick), torque (reaction wheel)");
+}
+
+void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
+  addPlantOptions(cmd, o);
   cmd.add_option("--delay", o.delay,
                  "feedback delay tau of the model subject (s). With --kernel gamma:N it is the "
                  "position of the weight's maximum (paper 001 eq. 2.3), not its mean "
@@ -53,16 +58,27 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
 
 namespace {
 
-template <typename F>
-auto named(std::string_view arg, F&& f) {
-  try {
-    return f();
-  } catch (const sim::SpecError& e) {
-    throw UsageError(arg, e.what());
+const char* optionOf(sim::BudgetField f) {
+  switch (f) {
+    case sim::BudgetField::Dt:
+      return "--dt";
+    case sim::BudgetField::Duration:
+      return "--duration";
+    case sim::BudgetField::ReactionDelay:
+      return "--delay";
+    case sim::BudgetField::VisualDelay:
+      return "--visual-delay";
+    case sim::BudgetField::MotorDelay:
+      return "--motor-delay";
   }
+  return "--dt";
 }
 
 }  // namespace
+
+void checkTrialBudget(const sim::TrialConfig& c) {
+  if (const auto e = sim::trialBudgetExcess(c)) throw UsageError(optionOf(e->field), e->message);
+}
 
 sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
   sim::TrialConfig c;
@@ -142,6 +158,8 @@ sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
   c.motor_noise = parseNumber(o.noise, "--noise");
   if (c.motor_noise < 0) throw UsageError("--noise", "must be >= 0");
   c.noise_period = parseNumber(o.noise_period, "--noise-period");
+  // What the trial would cost, before anything is built (sim/trial_budget.h).
+  checkTrialBudget(c);
   // What is left (sampling and motor delay as whole steps, ...) is checked by the simulator.
   named("--sampling/--motor-delay/--noise-period", [&] {
     const auto r = sim::resolve(c);

@@ -4,13 +4,15 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ninja-build ccache clang-format
   libeigen3-dev libsqlite3-dev libssl-dev libpng-dev
   libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
   libsdl2-dev libimgui-dev libosmesa6-dev xvfb xauth
   fonts-dejavu-core libxtst-dev
+  libcairo2-dev tesseract-ocr tesseract-ocr-eng
   python3 python3-pandas
+  dpkg-dev file help2man man-db  # the Debian package (CPack), its man pages, their test
 )
 
 missing=()

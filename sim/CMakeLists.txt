@@ -15,9 +15,11 @@ add_library(balance_sim STATIC
   plant_registry.cpp
   reaction_wheel_pendulum.cpp
   simulation.cpp
+  trial_runner.cpp
   stick_cart.cpp
   subject_model.cpp
   trial_config.cpp
+  trial_budget.cpp
   analysis/characteristic.cpp
   analysis/multiple_root.cpp
   analysis/polynomial.cpp
@@ -38,6 +40,12 @@ add_library(balance_sim STATIC
   analysis/sweep.cpp
   analysis/polynomial_bounds.cpp
   analysis/stabilizability.cpp
+  analysis/method.cpp
+  analysis/ar_noise.cpp
+  analysis/identify.cpp
+  analysis/identify_bootstrap.cpp
+  analysis/identify_fit.cpp
+  analysis/identify_terms.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

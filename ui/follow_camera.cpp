@@ -59,7 +59,7 @@ void FollowCamera::readUpTo(const sim::Simulation& s, std::int64_t newest) {
   for (std::int64_t j = newest_ + 1; j <= newest; ++j) {
     Sample next;
     // The stored sample of step j: the history at j dt, i.e. displayed at j dt + delay.
-    next.x = s.displayedAt(static_cast<double>(j) * dt_ + delay_)[0];
+    next.x = s.shownAt(static_cast<double>(j) * dt_ + delay_).state[0];
     if (j == 0) {
       next.aim = {x0_, 0.0};  // at rest at the initial position
     } else {

@@ -50,7 +50,7 @@ class FollowCamera {
   // nothing is read. `s` may have stepped already (at most kMaxReadGapSeconds).
   FollowCamera(const sim::Simulation& s, double rate);
 
-  // The aim at display time t (s), the time the frame passes to s.displayedAt(t): the frame
+  // The aim at display time t (s), the time the frame passes to s.shownAt(t): the frame
   // shows the plant at t - visual delay, so t <= s.time() + visual delay. Reads the steps of
   // `s` not read yet. Throws std::logic_error when `s` is not this camera's trial (another
   // dt or delay, or fewer steps than already read), when more than kMaxReadGapSeconds of

@@ -2,7 +2,7 @@
 // Sim state -> draw list: the subject's view of one plant.
 //
 // The scene draws only what it is given: the DISPLAYED state (already delayed by the visual
-// delay: sim::Simulation::displayedAt), so nothing on screen gives away the true, undelayed
+// delay: sim::Simulation::shownAt), so nothing on screen gives away the true, undelayed
 // state, and the camera's aim (ui/follow_camera.h, itself a function of the displayed
 // history), so the same frame time draws the same picture live and in `render --db`. The
 // metres-to-pixels scale is fixed once, when the scene is made, from the plant's parameters

@@ -75,7 +75,7 @@ void stepTo(sim::Simulation& s, double t) {
 }
 
 // The aim equals eq. (1) integrated by RK4 (a tenth of a physics step) over the displayed
-// base position itself, read from Simulation::displayedAt, within 1e-9 m; and it stays
+// base position itself, read from Simulation::shownAt, within 1e-9 m; and it stays
 // within the exact bound 2 max|x'| / w of the displayed base (the error's step response
 // (1 + w t) e^(-w t) is positive with integral 2 / w). The reference runs in plant time
 // u = t - delay, where the display's samples are a step apart (a held display jumps at the
@@ -93,7 +93,7 @@ void expectTheFilterOfTheDisplayedHistory(sim::Interpolation interp) {
     // The displayed base over plant time [k dt, (k+1) dt]; a held one is constant there.
     const double mid = (k + 0.5) * dt;
     const auto shown = [&](double u) {
-      return s.displayedAt((interp == sim::Interpolation::Hold ? mid : u) + delay)[0];
+      return s.shownAt((interp == sim::Interpolation::Hold ? mid : u) + delay).state[0];
     };
     const auto f = [&](double u, double aa, double vv, double& da, double& dv) {
       da = vv;
@@ -112,7 +112,7 @@ void expectTheFilterOfTheDisplayedHistory(sim::Interpolation interp) {
     const double t = (k + 1) * dt + delay;  // the display time that shows plant time (k+1) dt
     const double aim = camera.aimAt(s, t).x;
     ASSERT_NEAR(aim, a, 1e-9) << "t = " << t;
-    worst = std::max(worst, std::abs(s.displayedAt(t)[0] - aim));
+    worst = std::max(worst, std::abs(s.shownAt(t).state[0] - aim));
   }
   EXPECT_LE(worst, 2 * 0.8 / kRate);
   EXPECT_GT(worst, 0.2);  // it does lag: the bound is not vacuous here

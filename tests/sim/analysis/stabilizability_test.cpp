@@ -15,6 +15,7 @@
 // "fails Kalman's test") are asserted as the mechanics give them; README "Stability analysis".
 
 #include "sim/analysis/stabilizability.h"
+#include "app/paper_claims.h"
 
 #include <gtest/gtest.h>
 
@@ -31,7 +32,9 @@ constexpr double g = 9.81;
 
 // The rows of the group under test. The whole table takes ~50 s to compute (critical-delay
 // bisections, searches), ~10 min under the sanitizers: it is computed in two groups, one test
-// case each (ctest runs them as two processes, in parallel), each group once.
+// case each (ctest runs them as two processes, in parallel), each group once. Those two cases
+// are the slow suite (`ctest -L slow`, tests/sim/analysis/CMakeLists.txt); the default suite
+// runs the last case, the rows that proofs and closed forms decide (about 15 s).
 const std::vector<StabilizabilityRow>* g_rows = nullptr;
 
 std::vector<StabilizabilityRow> computeRows(const std::vector<std::string>& only) {
@@ -91,7 +94,8 @@ void checkNoStableValueBehindANegativeVerdict() {
     std::string gains;
     for (const auto& [name, value] : r.best_gains)
       gains += name + "=" + std::to_string(value) + " ";
-    EXPECT_GE(r.best, -1e-6) << r.model << " " << r.delay << ": " << r.method << " at " << gains;
+    EXPECT_GE(r.best, -1e-6) << r.model << " " << r.delay << ": " << methodName(r.method) << " at "
+                             << gains;
   }
   for (const auto& r : table()) {
     if (r.stabilizable && r.delay != "none" && r.delay.rfind("digital", 0) != 0) {
@@ -101,32 +105,40 @@ void checkNoStableValueBehindANegativeVerdict() {
 }
 
 void checkNoDelayProofsBall() {
-  for (const char* m : {"1.1.1", "1.4.1"}) EXPECT_EQ(row(m, "none").method, "any spectrum") << m;
+  for (const char* m : {"1.1.1", "1.4.1"})
+    EXPECT_EQ(row(m, "none").method, Method::AnySpectrum) << m;
   for (const char* m : {"1.2.1", "1.3.1"}) {
-    EXPECT_EQ(row(m, "none").method, "Gauss-Lucas") << m;
+    EXPECT_EQ(row(m, "none").method, Method::GaussLucas) << m;
     EXPECT_NEAR(row(m, "none").best, 0.0, 1e-12) << m;  // the centroid of the roots stays at 0
   }
 }
 
 void checkNoDelayProofsPendulumCart() {
-  EXPECT_EQ(row("2.4.1", "none").method, "any spectrum");
+  EXPECT_EQ(row("2.4.1", "none").method, Method::AnySpectrum);
   for (const char* m : {"2.1.1", "2.2.1", "2.3.1"})
-    EXPECT_EQ(row(m, "none").method, "Hurwitz sign") << m;
+    EXPECT_EQ(row(m, "none").method, Method::HurwitzSign) << m;
+}
+
+// The paper's claim for the row (app/paper_claims.h, data beside the engine) agrees with it;
+// a row no paper makes a claim about agrees.
+bool agreesWithPaper(const StabilizabilityRow& r) {
+  const auto claim = app::paperClaim(r.model, r.delay);
+  return !claim || app::agreesWith(r, *claim);
 }
 
 void checkCriticalDelaysAreTheClosedForms() {
   const double l = 0.3;
   EXPECT_NEAR(row("stick", "discrete").tau_crit, std::sqrt(l / (3 * g)), 1e-6 * 0.1);  // eq. 5.1
-  EXPECT_TRUE(row("stick", "discrete").agrees);
+  EXPECT_TRUE(agreesWithPaper(row("stick", "discrete")));
   // n = 2: sqrt(2 l / (9 g)) = 0.0824 s, not eq. 5.2's sqrt(2 l / (3 g)) = 0.143 s.
   EXPECT_NEAR(row("stick", "gamma:2").tau_crit, std::sqrt(2 * l / (9 * g)), 1e-6 * 0.08);
-  EXPECT_FALSE(row("stick", "gamma:2").agrees);
+  EXPECT_FALSE(agreesWithPaper(row("stick", "gamma:2")));
   // 1.4.2: (24 theta1 / (m2 g^2))^(1/4) = 0.6386 s with theta1 = m1 l1^2 / 12 = 2/3 kg m^2;
   // the paper's 0.32 s is what l1 = 0.5 m would give.
   const double t142 = std::pow(24 * (2.0 / 3.0) / (1.0 * g * g), 0.25);
   EXPECT_NEAR(row("1.4.2", "discrete").tau_crit, t142, 1e-6 * t142);
-  EXPECT_EQ(row("1.4.2", "discrete").method, "maximal multiplicity");
-  EXPECT_FALSE(row("1.4.2", "discrete").agrees);
+  EXPECT_EQ(row("1.4.2", "discrete").method, Method::MaximalMultiplicity);
+  EXPECT_FALSE(agreesWithPaper(row("1.4.2", "discrete")));
   // 1.1.2: stable for every delay (paper 000 sec. 3.1).
   EXPECT_TRUE(std::isinf(row("1.1.2", "discrete").tau_crit));
   // Reaction wheel, analogue: sqrt(2) / alpha.
@@ -145,8 +157,8 @@ void checkCriticalDelaysAreTheClosedForms() {
 void checkCriticalDelay242() {
   EXPECT_GT(row("2.4.2", "discrete").tau_crit, 0.3);
   EXPECT_LT(row("2.4.2", "discrete").tau_crit, 0.4);
-  EXPECT_EQ(row("2.4.2", "discrete").method, "maximal multiplicity");
-  EXPECT_FALSE(row("2.4.2", "discrete").agrees);
+  EXPECT_EQ(row("2.4.2", "discrete").method, Method::MaximalMultiplicity);
+  EXPECT_FALSE(agreesWithPaper(row("2.4.2", "discrete")));
 }
 
 // Paper 000 sec. 4.3 says model 2.3 fails Kalman's test; (A, B) is controllable (rank 6).
@@ -220,6 +232,36 @@ TEST(Stabilizability, PendulumCartAgreesWithTheMechanics) {
   {
     SCOPED_TRACE("NeutralAndAdvancedModelsAreRecognised");
     checkNeutralAndAdvancedModelsAreRecognised();
+  }
+}
+
+// The rows without a numerical search (proofs without delay, closed-form critical delays, the
+// wheel's analogue and digital rows): the default suite's share of the two cases above, which
+// assert these rows again beside the searched ones (1.2.2, 1.3.2, 2.x.2).
+TEST(Stabilizability, ProofsAndClosedFormsAgreeWithTheMechanics) {
+  const auto rows = computeRows({"1.1.1", "1.1.2", "1.2.1", "1.3.1", "1.4.1", "1.4.2", "2.1.1",
+                                 "2.2.1", "2.3.1", "2.4.1", "stick", "reaction-wheel"});
+  g_rows = &rows;
+  checkEveryModelIsListedOnce(14);
+  {
+    SCOPED_TRACE("VerdictsAreThoseOfTheMechanics");
+    checkVerdictsAreThoseOfTheMechanics();
+  }
+  {
+    SCOPED_TRACE("NoStableValueBehindANegativeVerdict");
+    checkNoStableValueBehindANegativeVerdict();
+  }
+  {
+    SCOPED_TRACE("NoDelayProofsBall");
+    checkNoDelayProofsBall();
+  }
+  {
+    SCOPED_TRACE("NoDelayProofsPendulumCart");
+    checkNoDelayProofsPendulumCart();
+  }
+  {
+    SCOPED_TRACE("CriticalDelaysAreTheClosedForms");
+    checkCriticalDelaysAreTheClosedForms();
   }
 }
 
