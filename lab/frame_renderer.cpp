@@ -46,13 +46,15 @@ double FrameRenderer::lastFrameTime() const {
 
 void FrameRenderer::renderDue(const sim::Simulation& s) {
   namespace fs = std::filesystem;
+  // The camera reads every step (its history is shorter than a frame period at low fps).
+  if (!camera_) camera_.emplace(s, scene_->cameraRate());
+  camera_->follow(s);
   for (;;) {
     const double t = frameTime(frames_);
     if (t > opt_.to + 1e-9 || t > s.time() + kTimeSlack) return;
     if (s.failure() != nullptr && t > s.failureTime() + kTimeSlack) return;
     const auto t0 = std::chrono::steady_clock::now();
     const sim::Simulation::Shown shown = s.shownAt(t);
-    if (!camera_) camera_.emplace(s, scene_->cameraRate());
     const ui::View view = scene_->build(shown.state, camera_->aimAt(s, t), opt_.overlay, list_);
     renderer_->render(list_, view);
     surface_->present();

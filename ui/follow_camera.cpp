@@ -71,12 +71,16 @@ void FollowCamera::readUpTo(const sim::Simulation& s, std::int64_t newest) {
   newest_ = newest;
 }
 
-CameraAim FollowCamera::aimAt(const sim::Simulation& s, double t) {
+void FollowCamera::follow(const sim::Simulation& s) {
   if (s.dt() != dt_ || s.spec().visual_delay != delay_) {
     throw std::logic_error("FollowCamera: asked for another trial's aim (dt or delay differ)");
   }
+  if (rate_ != 0.0) readUpTo(s, s.stepIndex());
+}
+
+CameraAim FollowCamera::aimAt(const sim::Simulation& s, double t) {
+  follow(s);
   if (rate_ == 0.0) return {x0_};
-  readUpTo(s, s.stepIndex());
   const double u = t - delay_;  // the plant time the frame shows
   if (u <= 0.0) return {x0_};
   const auto k = static_cast<std::int64_t>(std::floor(u / dt_ + kStepSnap));

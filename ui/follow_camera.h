@@ -56,6 +56,10 @@ class FollowCamera {
   // dt or delay, or fewer steps than already read), when more than kMaxReadGapSeconds of
   // steps went unread, for a t later than the history or older than the camera keeps.
   CameraAim aimAt(const sim::Simulation& s, double t);
+  // Reads the steps of `s` not read yet, with the checks of aimAt: for a caller that asks
+  // for an aim less often than every kMaxReadGapSeconds (`render --fps 0.5` calls this after
+  // every step and aimAt per frame).
+  void follow(const sim::Simulation& s);
 
   double rate() const { return rate_; }
 

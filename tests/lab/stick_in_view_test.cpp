@@ -6,7 +6,7 @@
 // as tall as most of the stick leaning at the failure angle.
 //
 // Cheap enough for the sanitizer suite: small frames at 0.5 frames per second of sim time
-// and two seeds per protocol (StickInView/Protocols); four more seeds per protocol in
+// and one seed per protocol (StickInView/Protocols); three more seeds per protocol in
 // StickInView/MoreSeeds, the slow suite (`ctest -L slow` runs it, `ctest -LE slow` does not).
 
 #include <gtest/gtest.h>
@@ -141,8 +141,10 @@ void expectEveryFrameShowsTheStick(const Session& c) {
 }
 
 constexpr const char* kStickProtocols[] = {"stick-critical-delay", "stick-length"};
-constexpr int kSeeds[] = {1, 2};
-constexpr int kMoreSeeds[] = {3, 4, 5, 6};  // the slow suite (tests/lab/CMakeLists.txt)
+// One seed per protocol in the default suite (a session and a render of each of its trials
+// take 40-60 s under the sanitizers); more in the slow suite (tests/lab/CMakeLists.txt).
+constexpr int kSeeds[] = {1};
+constexpr int kMoreSeeds[] = {2, 3, 4};
 
 class StickInView : public ::testing::TestWithParam<std::tuple<const char*, int>> {};
 TEST_P(StickInView, EveryFrameOfEveryTrialShowsTheWholeStick) {
