@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/app/run_command.h"
+#include "tests/data/csv_reader.h"
 
 namespace balance {
 namespace {
@@ -30,40 +31,9 @@ std::string tempPath(const std::string& name) {
   return ::testing::TempDir() + "balancelab_analyze_" + std::to_string(::getpid()) + "_" + name;
 }
 
-// A CSV file as rows of named fields.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int column(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-  double number(std::size_t row, const std::string& name) const {
-    return std::stod(rows[row][column(name)]);
-  }
-};
-
-Csv readCsv(const std::string& path) {
-  Csv c;
-  std::ifstream f(path);
-  std::string line;
-  bool first = true;
-  while (std::getline(f, line)) {
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    std::string field;
-    while (std::getline(s, field, ',')) fields.push_back(field);
-    if (first) {
-      c.header = fields;
-      first = false;
-    } else {
-      c.rows.push_back(fields);
-    }
-  }
-  return c;
+// The CSV files as the tests' own RFC 4180 reader gives them (not the writer's code).
+testing::Csv readCsv(const std::string& path) {
+  return testing::parseCsv(testing::readFile(path));
 }
 
 // Bad input: exit code 2 and exactly one line on stderr naming the option.
@@ -113,7 +83,7 @@ TEST(AnalyzeCli, RightmostRootOnTheDCurveIsOnTheImaginaryAxis) {
   const auto d =
       runBalancelab("analyze dcurves " + kStick + " --delay 0.05 --x P --y D --out " + path);
   ASSERT_EQ(d.exit_code, 0) << d.err;
-  const Csv c = readCsv(path);
+  const testing::Csv c = readCsv(path);
   std::remove(path.c_str());
   ASSERT_EQ(c.header,
             (std::vector<std::string>{"branch", "zero_frequency", "omega_rad_s", "P", "D"}));
@@ -154,7 +124,7 @@ TEST(AnalyzeCli, ChartCsvJsonAndPictureAgree) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["points"], 231);
-  const Csv c = readCsv(csv);
+  const testing::Csv c = readCsv(csv);
   ASSERT_EQ(c.rows.size(), 231u);
   int stable = 0;
   for (std::size_t i = 0; i < c.rows.size(); ++i) {
@@ -274,7 +244,7 @@ TEST(AnalyzeCli, SweepClassifiesEveryPoint) {
   EXPECT_EQ(j["rest"].get<int>() + j["bounded"].get<int>() + j["transient"].get<int>() +
                 j["falls"].get<int>(),
             9);
-  const Csv c = readCsv(csv);
+  const testing::Csv c = readCsv(csv);
   std::remove(csv.c_str());
   ASSERT_EQ(c.rows.size(), 9u);
   for (const auto& row : c.rows) {
@@ -310,7 +280,7 @@ TEST(AnalyzeCli, SimulatedTrajectoryFollowsTheRightmostRoot) {
         runBalancelab("simulate " + kStick + " --delay 0.05 --gains " + std::string(gains) +
                       " --init phi=1e-6 --duration 5 --out " + series);
     ASSERT_EQ(s.exit_code, 0) << s.err;
-    const Csv c = readCsv(series);
+    const testing::Csv c = readCsv(series);
     std::remove(series.c_str());
     ASSERT_GE(c.rows.size(), 4901u);
     const std::size_t i1 = 2000, i2 = 4900;  // t = 2 s and 4.9 s

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_command.h"
+#include "tests/protocols/bad_protocol.h"
 
 namespace balance {
 namespace {
@@ -35,17 +36,7 @@ TEST(CheckCli, BundledProtocolsPass) {
 }
 
 TEST(CheckCli, ReportsEveryProblemWithItsPosition) {
-  const std::string bad = writeTemp("bad.toml",
-                                    "[study]\n"
-                                    "name = \"bad\"\n"
-                                    "version = \"1\"\n"
-                                    "[defaults]\n"
-                                    "plant = \"stick-cart\"\n"
-                                    "actuation = \"force\"\n"
-                                    "visual_delay = -0.5\n"             // 7:16 out of range
-                                    "model.gains = { P = 1, Q = 2 }\n"  // 8:24 no gain Q
-                                    "[[blocks]]\n"
-                                    "ordr = \"shuffled\"\n");  // 10:1 unknown key
+  const std::string bad = writeTemp("bad.toml", testing::kBadProtocol);
   const std::string good = kLibrary + "quickstart.toml";
   const auto r = runBalancelab("check " + bad + " " + good);
   EXPECT_EQ(r.exit_code, 2);

@@ -23,23 +23,7 @@ namespace balance {
 namespace {
 
 using testing::runBalancelab;
-
-// A shell command line (for setpriv, ulimit), captured like runBalancelab.
-testing::CommandResult runShell(const std::string& cmd) {
-  const std::string err_path =
-      ::testing::TempDir() + "balancelab_shell_stderr_" + std::to_string(::getpid());
-  testing::CommandResult r;
-  FILE* p = ::popen((cmd + " 2>" + err_path).c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = testing::readFile(err_path);
-  std::remove(err_path.c_str());
-  return r;
-}
+using testing::runShell;
 
 const std::string kBall =
     "simulate --model 1.4.2 --delay 0.08 --gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983 "

@@ -21,6 +21,7 @@ namespace {
 
 using testing::CommandResult;
 using testing::runBalancelab;
+using testing::runShell;
 
 const std::string kBin = BALANCELAB_BIN;
 const std::string kLibrary = std::string(BALANCE_SOURCE_DIR) + "/protocols/library/";
@@ -35,24 +36,6 @@ std::string temp(const std::string& name) {
   std::filesystem::remove_all(p);
   for (const char* s : {"-wal", "-shm"}) std::filesystem::remove(p + s);
   return p;
-}
-
-// A shell command line, captured like runBalancelab (stderr to a file).
-CommandResult runShell(const std::string& cmd) {
-  static int counter = 0;
-  const std::string err_path = ::testing::TempDir() + "balancelab_rel_stderr_" +
-                               std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  CommandResult r;
-  FILE* p = ::popen((cmd + " 2>" + err_path).c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = testing::readFile(err_path);
-  std::remove(err_path.c_str());
-  return r;
 }
 
 int lines(const std::string& s) {

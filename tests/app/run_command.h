@@ -25,14 +25,14 @@ inline std::string readFile(const std::string& path) {
   return s.str();
 }
 
-// `args` is appended to the binary's path as shell words (quote as needed).
-inline CommandResult runBalancelab(const std::string& args) {
+// A shell command line (for setpriv, ulimit, timeout), stdout captured and stderr through a
+// file (a pipe for both could block on a full stderr).
+inline CommandResult runShell(const std::string& cmd) {
   static int counter = 0;
   const std::string err_path = ::testing::TempDir() + "balancelab_stderr_" +
                                std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string cmd = std::string(BALANCELAB_BIN) + " " + args + " 2>" + err_path;
   CommandResult r;
-  FILE* p = ::popen(cmd.c_str(), "r");
+  FILE* p = ::popen((cmd + " 2>" + err_path).c_str(), "r");
   if (p == nullptr) return r;
   std::array<char, 4096> buf{};
   std::size_t n = 0;
@@ -42,6 +42,11 @@ inline CommandResult runBalancelab(const std::string& args) {
   r.err = readFile(err_path);
   std::remove(err_path.c_str());
   return r;
+}
+
+// `args` is appended to the binary's path as shell words (quote as needed).
+inline CommandResult runBalancelab(const std::string& args) {
+  return runShell(std::string(BALANCELAB_BIN) + " " + args);
 }
 
 }  // namespace balance::testing

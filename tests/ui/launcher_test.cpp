@@ -20,6 +20,7 @@
 #include "app/launcher.h"
 #include "data/trial_reader.h"
 #include "tests/app/run_command.h"
+#include "tests/protocols/bad_protocol.h"
 #include "tests/ui/fixtures.h"
 #include "tests/ui/window_fixtures.h"
 
@@ -46,18 +47,8 @@ std::string write(const std::string& name, const std::string& text) {
   return testing::writeFile(temp(name), text);
 }
 
-// Three problems, at known places (as tests/app/check_cli_test.cpp).
-constexpr const char* kBad =
-    "[study]\n"
-    "name = \"bad\"\n"
-    "version = \"1\"\n"
-    "[defaults]\n"
-    "plant = \"stick-cart\"\n"
-    "actuation = \"force\"\n"
-    "visual_delay = -0.5\n"             // 7:16 out of range
-    "model.gains = { P = 1, Q = 2 }\n"  // 8:24 no gain Q
-    "[[blocks]]\n"
-    "ordr = \"shuffled\"\n";  // 10:1 unknown key
+// Three problems, at known places (tests/protocols/bad_protocol.h).
+constexpr const char* kBad = testing::kBadProtocol;
 
 // Two 1 s trials of the ball on a see-saw under angle control, the model subject's gains of
 // quickstart.toml, two declared subject fields.
