@@ -226,12 +226,11 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
     }
   }
   if (!(r.holdout_vaf > o.min_holdout_vaf)) {
-    return withoutEstimates(r, IdentifyQuality::WorseThanConstant,
-                            "the fitted law predicts the held-out last " +
-                                fmt("%.0f", 100 * o.holdout) +
-                                " % of the trial no better than a constant (VAF " +
-                                fmt("%.1f", 100 * r.holdout_vaf) + " %, below the " +
-                                fmt("%g", 100 * o.min_holdout_vaf) + " % a law must explain)");
+    return withoutEstimates(
+        r, IdentifyQuality::WorseThanConstant,
+        "the fitted law predicts the held-out last " + fmt("%.0f", 100 * o.holdout) +
+            " % of the trial no better than a constant (VAF " + fmt("%.1f", 100 * r.holdout_vaf) +
+            " %, below the " + fmt("%g", 100 * o.min_holdout_vaf) + " % a law must explain)");
   }
   const double edge = 0.5 * dt;
   if (fit.tau >= o.tau_max - edge || (o.tau_min > 0.0 && fit.tau <= o.tau_min + edge)) {

@@ -88,11 +88,11 @@ struct IdentifyOptions {
   // Gains to fit, by the papers' names (sim/gains.h; scaled aliases such as pphi allowed).
   // Empty: every primary gain of the plant and scheme.
   std::vector<std::string> gains;
-  double tau_min = 0.0;       // s, search range of tau_s
-  double tau_max = 0.5;       // s
-  int ar_max = 10;            // highest AR order tried
-  double lag_max = 0.3;       // s, pd-lag: largest lag time constant tried
-  double holdout = 0.2;       // fraction of the trial held out at its end
+  double tau_min = 0.0;  // s, search range of tau_s
+  double tau_max = 0.5;  // s
+  int ar_max = 10;       // highest AR order tried
+  double lag_max = 0.3;  // s, pd-lag: largest lag time constant tried
+  double holdout = 0.2;  // fraction of the trial held out at its end
   // A law that explains less of the held-out variance than this is no better than a constant:
   // an input unrelated to what was seen reaches a VAF of a few 1/sqrt(held-out samples) by
   // chance (4e-4 on a 10 s white-noise input), a subject's law 0.3 or more (identify_test).
