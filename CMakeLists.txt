@@ -25,6 +25,7 @@ endif()
 include(cmake/warnings.cmake)
 include(cmake/ccache.cmake)
 include(cmake/sanitize.cmake)
+include(cmake/unity.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

@@ -42,6 +42,7 @@ target_include_directories(balance_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURR
 target_link_libraries(balance_app PUBLIC balance_sim balance_data balance_protocols balance_figures
                       CLI11::CLI11 nlohmann_json::nlohmann_json balance_resource_paths)
 balance_warnings(balance_app)
+balance_unity(balance_app)
 # The GUI commands (render, window, run --window, the set-up screen) need lab/ and ui/.
 if(BALANCE_BUILD_UI)
   target_sources(balance_app PRIVATE cmd_render.cpp cmd_run_window.cpp cmd_window.cpp launcher.cpp

@@ -18,7 +18,7 @@ namespace {
 
 constexpr long long kMaxPoints = 4'000'000;  // ~0.5 GB of cells and spectra at most
 
-struct Args {
+struct ChartArgs {
   TrialOptions trial;
   std::vector<std::string> fixed;
   std::string x, y;
@@ -29,7 +29,7 @@ struct Args {
   bool no_dcurves = false;
 };
 
-int run(const Args& a) {
+int runChart(const ChartArgs& a) {
   a.pictures.check();
   TrialOptions t = a.trial;
   t.gains.insert(t.gains.end(), a.fixed.begin(), a.fixed.end());
@@ -140,7 +140,7 @@ int run(const Args& a) {
 }  // namespace
 
 void addAnalyzeChart(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<ChartArgs>();
   CLI::App* cmd = analyze.add_subcommand("chart",
                                          "Stability chart over two gains (rightmost root / "
                                          "spectral radius and unstable roots per point)");
@@ -154,7 +154,7 @@ void addAnalyzeChart(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();
   cmd->add_flag("--no-dcurves", args->no_dcurves, "do not draw the D-curves");
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runChart(*args); });
 }
 
 }  // namespace balance::app

@@ -17,7 +17,7 @@ namespace balance::app {
 
 namespace {
 
-struct Args {
+struct CriticalArgs {
   TrialOptions trial;
   std::string tau_min = "0.001", tau_max = "10";
   std::string threads = "0";
@@ -54,7 +54,8 @@ std::string gainsText(const nlohmann::ordered_json& j) {
   return s;
 }
 
-int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::string>& names) {
+int digitalRun(const CriticalArgs& a, const AnalysisModel& m,
+               const std::vector<std::string>& names) {
   sim::SearchOptions o;
   o.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
   const sim::DigitalCritical c = sim::criticalSamplingPeriod(
@@ -84,7 +85,7 @@ int digitalRun(const Args& a, const AnalysisModel& m, const std::vector<std::str
   return 0;
 }
 
-int run(const Args& a) {
+int runCritical(const CriticalArgs& a) {
   TrialOptions t = a.trial;
   if (!t.model.empty() && t.model.size() == 5 && t.model[4] == '1') {
     throw UsageError("--model", "model " + t.model +
@@ -224,7 +225,7 @@ int run(const Args& a) {
 }  // namespace
 
 void addAnalyzeCriticalDelay(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<CriticalArgs>();
   CLI::App* cmd = analyze.add_subcommand(
       "critical-delay",
       "The largest delay for which some gain set is stable (best gains, bisected on tau)");
@@ -239,7 +240,7 @@ void addAnalyzeCriticalDelay(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runCritical(*args); });
 }
 
 }  // namespace balance::app

@@ -14,7 +14,7 @@ namespace balance::app {
 
 namespace {
 
-struct Args {
+struct DCurvesArgs {
   TrialOptions trial;
   std::vector<std::string> fixed;
   std::string x, y;
@@ -24,7 +24,7 @@ struct Args {
   bool json = false;
 };
 
-int run(const Args& a) {
+int runDCurves(const DCurvesArgs& a) {
   TrialOptions t = a.trial;
   t.gains.insert(t.gains.end(), a.fixed.begin(), a.fixed.end());
   const AnalysisModel m = buildAnalysisModel(t);
@@ -130,7 +130,7 @@ int run(const Args& a) {
 }  // namespace
 
 void addAnalyzeDCurves(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<DCurvesArgs>();
   CLI::App* cmd = analyze.add_subcommand(
       "dcurves", "D-curves: where a root crosses the imaginary axis, in two gains");
   addModelOptions(*cmd, args->trial, {true, false, false});
@@ -143,7 +143,7 @@ void addAnalyzeDCurves(CLI::App& analyze, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "CSV: branch, zero_frequency, omega, x, y");
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runDCurves(*args); });
 }
 
 }  // namespace balance::app

@@ -17,13 +17,13 @@ namespace balance::app {
 
 namespace {
 
-struct Args {
+struct DesignArgs {
   TrialOptions trial;
   std::string root;
   bool json = false;
 };
 
-int run(const Args& a) {
+int runDesign(const DesignArgs& a) {
   const AnalysisModel m = buildAnalysisModel(a.trial);
   std::vector<std::string> names;
   const int n = m.characteristic.P0.degree();
@@ -101,14 +101,14 @@ int run(const Args& a) {
 }  // namespace
 
 void addAnalyzeDesign(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<DesignArgs>();
   CLI::App* cmd = analyze.add_subcommand("design",
                                          "Gains from theory: the root of maximal multiplicity "
                                          "(fastest decay), or a multiple root at --root");
   addModelOptions(*cmd, args->trial, {false, true, false});
   cmd->add_option("--root", args->root, "place a multiple root here instead (1/s, e.g. -2)");
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runDesign(*args); });
 }
 
 }  // namespace balance::app

@@ -17,7 +17,7 @@ namespace balance::app {
 
 namespace {
 
-struct Args {
+struct RootsArgs {
   TrialOptions trial;
   std::string count = "6";
   std::string nodes = "0";
@@ -30,7 +30,7 @@ nlohmann::ordered_json gainsJson(const AnalysisModel& m) {
   return g;
 }
 
-int digital(const Args& a, const AnalysisModel& m) {
+int digital(const RootsArgs& a, const AnalysisModel& m) {
   sim::StateSpace ss = sim::stateSpace(*m.plant, m.actuation);
   Eigen::RowVectorXd K = sim::feedbackRow(ss, *m.plant, m.gains);
   const int dropped = sim::dropUnobserved(ss, K);
@@ -115,7 +115,7 @@ void rejectNonRetarded(const AnalysisModel& m, const sim::Characteristic& ch,
   }
 }
 
-int run(const Args& a) {
+int runRoots(const RootsArgs& a) {
   const AnalysisModel m = buildAnalysisModel(a.trial);
   if (m.sampling) return digital(a, m);
   const auto active = activeGainNames(m, m.gains, {});
@@ -232,7 +232,7 @@ int run(const Args& a) {
 }  // namespace
 
 void addAnalyzeRoots(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<RootsArgs>();
   CLI::App* cmd = analyze.add_subcommand(
       "roots", "Rightmost characteristic roots (re, im, residual) of the closed loop");
   addModelOptions(*cmd, args->trial, {});
@@ -240,7 +240,7 @@ void addAnalyzeRoots(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--nodes", args->nodes, "Chebyshev nodes (0 = chosen from the root bounds)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runRoots(*args); });
 }
 
 }  // namespace balance::app

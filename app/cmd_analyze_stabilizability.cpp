@@ -17,14 +17,14 @@ namespace balance::app {
 
 namespace {
 
-struct Args {
+struct StabilizabilityArgs {
   std::string threads = "0";
   bool quick = false;
   std::vector<std::string> only;
   bool json = false;
 };
 
-int run(const Args& a) {
+int runStabilizability(const StabilizabilityArgs& a) {
   sim::StabilizabilityOptions o;
   o.search.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
   const std::vector<std::string> known = {
@@ -100,7 +100,7 @@ int run(const Args& a) {
 }  // namespace
 
 void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<StabilizabilityArgs>();
   CLI::App* cmd = analyze.add_subcommand("stabilizability",
                                          "Which paper models can be stabilized, how, and up to "
                                          "which delay (about 10 min; --quick: 1 min)");
@@ -113,7 +113,7 @@ void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--only", args->only, "only these rows, e.g. 1.4.2,stick (default: all)")
       ->delimiter(',');
   cmd->add_flag("--json", args->json, "print one JSON array");
-  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runStabilizability(*args); });
 }
 
 }  // namespace balance::app

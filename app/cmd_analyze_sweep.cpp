@@ -21,7 +21,7 @@ namespace {
 
 constexpr long long kMaxPoints = 4'000'000;
 
-struct Args {
+struct SweepArgs {
   TrialOptions trial;
   std::vector<std::string> fixed;
   std::string x, y, out;
@@ -31,7 +31,7 @@ struct Args {
   bool json = false;
 };
 
-int run(const Args& a) {
+int runSweep(const SweepArgs& a) {
   a.pictures.check();
   TrialOptions t = a.trial;
   t.gains.insert(t.gains.end(), a.fixed.begin(), a.fixed.end());
@@ -141,7 +141,7 @@ int run(const Args& a) {
 }  // namespace
 
 void addAnalyzeSweep(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd = analyze.add_subcommand("sweep",
                                          "Simulate a gain grid under digital control with "
                                          "quantization/saturation and classify each point");
@@ -157,7 +157,7 @@ void addAnalyzeSweep(CLI::App& analyze, int& exit_code) {
   args->pictures.addOptions(*cmd);
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runSweep(*args); });
 }
 
 }  // namespace balance::app

@@ -18,7 +18,7 @@ namespace balance::app {
 
 namespace {
 
-struct CheckArgs {
+struct ProtocolCheckArgs {
   std::vector<std::string> files;
   bool json = false;
   bool keys_markdown = false;
@@ -63,7 +63,7 @@ std::string minutes(double s) {
   return o.str();
 }
 
-int runCheck(const CheckArgs& a) {
+int runProtocolCheck(const ProtocolCheckArgs& a) {
   if (a.keys_markdown) {
     if (!a.files.empty()) throw UsageError("--keys-markdown", "takes no protocol file");
     std::cout << protocols::trialKeysMarkdown();
@@ -118,7 +118,7 @@ int runCheck(const CheckArgs& a) {
 }  // namespace
 
 void addCheckCommand(CLI::App& root, int& exit_code) {
-  auto args = std::make_shared<CheckArgs>();
+  auto args = std::make_shared<ProtocolCheckArgs>();
   CLI::App* cmd = root.add_subcommand(
       "check", "Validate protocol files: every problem as file:line:column: message, exit code 2");
   cmd->add_option("FILE", args->files, "protocol files (TOML; protocols/README.md)");
@@ -126,7 +126,7 @@ void addCheckCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--keys-markdown", args->keys_markdown,
                 "print the table of trial keys (markdown, as in protocols/README.md) and exit");
   cmd->footer("\nExample: balancelab check protocols/library/*.toml");
-  cmd->callback([args, &exit_code] { exit_code = runCheck(*args); });
+  cmd->callback([args, &exit_code] { exit_code = runProtocolCheck(*args); });
 }
 
 }  // namespace balance::app

@@ -52,11 +52,7 @@ double proportional(const std::vector<double>& a, const std::vector<double>& b) 
 }
 
 std::string term(const Characteristic& ch, const Affine& a, int k) {
-  // Appended, not `"a" + std::to_string(k) + " = "`: GCC 12 at -O3 reports a false
-  // -Wrestrict in that operator+ (GCC bug 105651), an error under -Werror.
-  std::string s = "a";
-  s += std::to_string(k);
-  s += " = ";
+  std::string s = "a" + std::to_string(k) + " = ";
   char buf[64];
   bool first = true;
   if (a.alpha != 0.0) {

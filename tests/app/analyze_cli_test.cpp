@@ -17,6 +17,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::CommandResult;
 using testing::runBalancelab;
@@ -411,5 +412,6 @@ TEST(AnalyzeCli, EverySubcommandHasHelp) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

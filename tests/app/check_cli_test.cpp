@@ -12,6 +12,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 
@@ -78,5 +79,6 @@ TEST(CheckCli, MissingFileAndNoFile) {
   EXPECT_EQ(runBalancelab("check --help").exit_code, 0);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

@@ -21,6 +21,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 using testing::runShell;
@@ -287,5 +288,6 @@ TEST(ExportCli, BadArgumentsExit2) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

@@ -18,6 +18,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::CommandResult;
 using testing::runBalancelab;
@@ -340,5 +341,6 @@ TEST(ReliabilityCli, SmallMistakesGetOneClearLine) {
   EXPECT_LT(r.err.size(), 2500u);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

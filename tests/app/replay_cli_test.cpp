@@ -11,6 +11,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 
@@ -69,5 +70,6 @@ TEST(ReplayCli, AChangedLogIsReportedWithExitCode1) {
   EXPECT_NEAR(j["max_state_diff"].get<double>(), 1e-6, 1e-12);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

@@ -19,6 +19,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::readFile;
 using testing::runBalancelab;
@@ -239,5 +240,6 @@ TEST(RunCli, BadInputsAndTheirExitCodes) {
   EXPECT_EQ(runBalancelab("run --help").exit_code, 0);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

@@ -9,6 +9,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 
@@ -128,5 +129,6 @@ TEST(SimulateCli, HelpListsEveryPlantActuationParameterAndGain) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

@@ -18,6 +18,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 const Plant& stick() {
   static const auto p = makePlant(PlantKind::StickCart);
@@ -91,6 +92,7 @@ void BM_Fig8Sweep(benchmark::State& st) {
 }
 BENCHMARK(BM_Fig8Sweep)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 

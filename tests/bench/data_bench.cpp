@@ -23,6 +23,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 std::string benchPath(const std::string& name) {
   const char* dir = std::getenv("BALANCE_BENCH_DIR");
@@ -183,6 +184,7 @@ void BM_VectorPush(benchmark::State& st) {
 }
 BENCHMARK(BM_VectorPush)->Unit(benchmark::kMicrosecond);
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data
 

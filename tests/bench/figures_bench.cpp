@@ -14,6 +14,7 @@
 
 namespace balance::figures {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr int kPoints = 200;
 
@@ -61,6 +62,7 @@ void BM_ChartFile(benchmark::State& st) {
 }
 BENCHMARK(BM_ChartFile)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::figures
 

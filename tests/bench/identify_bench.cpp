@@ -12,6 +12,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 const TrialSamples& trial() {
   static const TrialSamples t = testing::caseTrial(testing::stickCase(60), 1);
@@ -42,6 +43,7 @@ void BM_Bootstrap200BothCores(benchmark::State& st) {
 }
 BENCHMARK(BM_Bootstrap200BothCores)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 

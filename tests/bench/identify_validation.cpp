@@ -28,6 +28,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 struct TrialOutcome {
   bool fell = false;
@@ -135,6 +136,7 @@ void runCase(const testing::IdentifyCase& k, int trials, int replicates, int cov
   std::fflush(stdout);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 

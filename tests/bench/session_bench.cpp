@@ -17,6 +17,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // The session's trials are long enough never to end within a benchmark run.
 const std::string kProtocol =
@@ -83,6 +84,7 @@ void BM_Schedule(benchmark::State& st) {
 }
 BENCHMARK(BM_Schedule);
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols
 

@@ -12,6 +12,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 std::string oneSession(const std::string& name, long steps) {
   const std::string path = testing::tempDb(name);
@@ -89,5 +90,6 @@ TEST(Check, FindsDamage) {
   EXPECT_TRUE(damaged);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

@@ -28,6 +28,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using Clock = std::chrono::steady_clock;
 using testing::RawDb;
@@ -591,5 +592,6 @@ TEST(CrashSafety, ADiskThatFillsAtTheTrialsEndStillMarksTheTrial) {
   EXPECT_EQ(db.text("SELECT status FROM trials"), "interrupted");
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

@@ -22,6 +22,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // Open options whose one-line notices go to `f`.
 OpenOptions noticesTo(std::function<void(const std::string&)> f) {
@@ -279,5 +280,6 @@ TEST(Recovery, ATrialLeftRunningInAFailedSessionIsReportedAsSuch) {
       << notice;
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

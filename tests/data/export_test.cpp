@@ -18,6 +18,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 struct Logged {
   std::string path;
@@ -260,5 +261,6 @@ TEST(TableWriter, SignificantDigitsAreThoseOfPrintf) {
   EXPECT_EQ(testing::readFile(path), want);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

@@ -13,6 +13,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::RawDb;
 
@@ -152,5 +153,6 @@ TEST(Merge, ANonDatabaseSourceStopsBeforeAnythingIsWritten) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

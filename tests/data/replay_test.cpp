@@ -13,6 +13,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // A model-subject trial using every part of the input path: fractional visual delay, gamma
 // kernel, noise, threshold, quantization, saturation, sampling and motor delay.
@@ -190,5 +191,6 @@ TEST(Replay, UnknownTrial) {
   EXPECT_THROW(replayTrial(reader, 9), std::invalid_argument);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

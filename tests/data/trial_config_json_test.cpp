@@ -12,6 +12,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 bool sameBits(double a, double b) {
   return std::memcmp(&a, &b, sizeof(double)) == 0;
@@ -148,5 +149,6 @@ TEST(TrialConfigJson, BadInputIsNamed) {
   EXPECT_NE(errorOf("[1, 2").find("not valid JSON"), std::string::npos);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

@@ -19,6 +19,7 @@
 
 namespace balance::data {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::RawDb;
 
@@ -323,5 +324,6 @@ TEST(TrialStoreErrors, ADirectory) {
   EXPECT_NE(e.find("is a directory"), std::string::npos) << e;
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data

@@ -16,6 +16,7 @@
 
 namespace balance::figures {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 const Color kRed = Color::rgb8(200, 30, 30), kBlue = Color::rgb8(30, 60, 200),
             kGreen = Color::rgb8(40, 120, 60), kYellow = Color::rgb8(250, 220, 40);
@@ -217,5 +218,6 @@ TEST(Figure, BadAxesAndGridsAreRefused) {
   EXPECT_THROW(Figure(4, 4), std::invalid_argument);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::figures

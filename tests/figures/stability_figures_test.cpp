@@ -12,6 +12,7 @@
 
 namespace balance::figures {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 Color pixel(const Rendered& r, double x, double y) {
   const auto* p = r.image.pixel(static_cast<int>(std::floor(r.layout.px(x))),
@@ -93,5 +94,6 @@ TEST(StabilityFigures, SweepClassesAndTheLinearBoundary) {
   EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "transient stabilization"));
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::figures

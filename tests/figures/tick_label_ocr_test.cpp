@@ -29,6 +29,7 @@
 
 namespace balance::figures {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // Crop margin around a label's ink (px): less than the 4 px between a label and its tick.
 constexpr int kMargin = 3;
@@ -290,5 +291,6 @@ TEST(TickLabelOcr, ACutLabelIsCaught) {
   EXPECT_EQ(checked, 1);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::figures

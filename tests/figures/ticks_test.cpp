@@ -10,6 +10,7 @@
 
 namespace balance::figures {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(Ticks, NiceStepIsOneTwoTwoAndAHalfOrFiveTimesAPowerOfTen) {
   EXPECT_DOUBLE_EQ(niceStep(150.0, 6), 25.0);  // raw 25
@@ -72,5 +73,6 @@ TEST(Ticks, ZeroPrintsWithoutASign) {
   EXPECT_EQ(t.front().label, "-30");
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::figures

@@ -17,6 +17,7 @@
 
 namespace balance::image {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 std::string bytesOf(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -91,5 +92,6 @@ TEST(PngIo, ANonPngFileFailsNamingTheFile) {
   EXPECT_THROW(readPng(temp("missing.png")), std::runtime_error);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::image

@@ -12,6 +12,7 @@
 
 namespace balance::app {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 namespace fs = std::filesystem;
 
@@ -120,5 +121,6 @@ TEST(ResourcePaths, ThisTestProgramFindsTheSourceTreesProtocols) {
   EXPECT_TRUE(fs::exists(found.path / "quickstart.toml"));
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::app

@@ -13,6 +13,7 @@
 
 namespace balance::lab {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr std::int64_t kMs = 1'000'000;
 
@@ -156,5 +157,6 @@ TEST(InputLatency, OldestEventOfAFrameToItsPresentation) {
   EXPECT_DOUBLE_EQ(d.max, 16.0);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::lab

@@ -12,6 +12,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::framePng;
 using testing::runBalancelab;
@@ -101,5 +102,6 @@ TEST(RenderCli, OutIsRequired) {
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

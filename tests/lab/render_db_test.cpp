@@ -14,6 +14,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::framePng;
 using testing::runBalancelab;
@@ -147,5 +148,6 @@ TEST(RenderDb, BadArgumentsSayWhatToFix) {
   EXPECT_NE(both.err.find("from the database"), std::string::npos) << both.err;
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

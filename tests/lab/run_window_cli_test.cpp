@@ -17,6 +17,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 namespace fs = std::filesystem;
@@ -99,5 +100,6 @@ TEST(RunWindowCli, ScriptedSessionRunsUnattendedInTheWindowUnderXvfb) {
   EXPECT_GT(reader.frames(sessions[0].id).size(), 30u);  // two 1 s trials at 60 Hz: ~120
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

@@ -29,6 +29,7 @@
 
 namespace balance::lab {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 testing::XvfbServer& xvfb() {
   // Two 1280-px windows side by side for the two-window test (console on "a second monitor").
@@ -486,5 +487,6 @@ TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing
   EXPECT_EQ(trials[0].outcome.value_or(""), "succeeded");
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::lab

@@ -26,6 +26,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 namespace fs = std::filesystem;
@@ -162,5 +163,6 @@ INSTANTIATE_TEST_SUITE_P(MoreSeeds, StickInView,
                                             ::testing::ValuesIn(kMoreSeeds)),
                          kName);
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

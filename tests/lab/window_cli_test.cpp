@@ -10,6 +10,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 
@@ -46,5 +47,6 @@ TEST(WindowCli, NoDisplayIsAClearOneLineError) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

@@ -22,6 +22,7 @@
 
 namespace balance::lab {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 testing::XvfbServer& xvfb() {
   return testing::sharedXvfb();
@@ -322,5 +323,6 @@ TEST_F(VirtualJoystickWindow, LatencyPatchFlashesAndItsSoftwareLatencyIsMeasured
   std::printf("software latency (event -> present): %.2f ms, %.2f ms\n", lat[0], lat[1]);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::lab

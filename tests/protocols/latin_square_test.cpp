@@ -12,6 +12,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(LatinSquare, RowsPerSize) {
   EXPECT_EQ(latinSquareRows(1), 1);
@@ -55,5 +56,6 @@ TEST(LatinSquare, BalancedForPositionsAndCarryOver) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

@@ -16,6 +16,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 Protocol bundled(const std::string& name) {
   return loadProtocolOrThrow(std::string(BALANCE_SOURCE_DIR) + "/protocols/library/" + name +
@@ -136,5 +137,6 @@ TEST(BundledModelSubjects, StickLengthLimitAt130ms) {
   EXPECT_NEAR(hi, 1.175, 5e-3);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

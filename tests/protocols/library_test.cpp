@@ -12,6 +12,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 const std::string kLibrary = std::string(BALANCE_SOURCE_DIR) + "/protocols/library";
 
@@ -126,5 +127,6 @@ TEST(ProtocolLibrary, TheEveryKeyExampleOfTheReadmeIsValid) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

@@ -18,6 +18,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 std::vector<std::string> corpus() {
   std::vector<std::string> out;
@@ -181,5 +182,6 @@ TEST(ProtocolFuzz, RandomBytesNeverCrashTheParser) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

@@ -11,6 +11,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // A valid protocol; tests append to it or replace lines. Line numbers are 1-based.
 const std::string kHead =
@@ -321,5 +322,6 @@ TEST(ProtocolParser, UnreadableFile) {
   EXPECT_THROW(loadProtocolOrThrow("/nonexistent/protocol.toml"), InputError);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

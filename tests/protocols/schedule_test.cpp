@@ -14,6 +14,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 std::string conditions(int n) {
   std::string s;
@@ -160,5 +161,6 @@ TEST(Schedule, JsonHoldsOrderAndSeed) {
   EXPECT_EQ(j["blocks"][3]["staircase"]["parameter"], "visual_delay");
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

@@ -14,6 +14,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(InputScript, HoldsTheLatestSampleNotLaterThanTheStep) {
   const auto s = InputScript::parse("# a comment\n\nt,u\n0.1,0.5\n0.25,-1\n1.0,0.125\n", "s.csv");
@@ -100,5 +101,6 @@ TEST(InputScript, RefusesWhatIsNotARegularFileOfAScriptsSize) {
   EXPECT_NE(loadProblem("/nonexistent/script.csv").find("no such file"), std::string::npos);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

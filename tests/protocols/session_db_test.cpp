@@ -15,6 +15,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 const std::string kText =
     "[study]\nname = \"db\"\nversion = \"1\"\n"
@@ -142,5 +143,6 @@ TEST(SessionWithDatabase, AbortedSessionKeepsWhatWasRecorded) {
   for (const char* s : {"", "-wal", "-shm", ".lock"}) std::remove((path + s).c_str());
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

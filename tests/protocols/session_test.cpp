@@ -15,6 +15,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // The stick of stick-critical-delay.toml with a model subject whose gains are stable for
 // total delays below 0.12 s: every trial here survives its 2 s.
@@ -416,5 +417,6 @@ TEST(Session, RefusesSessionsThatCannotRun) {
   EXPECT_EQ(s.results()[0].condition, "b");  // row 1 of the 2-condition square: b, a
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

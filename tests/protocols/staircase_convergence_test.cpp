@@ -35,6 +35,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 Protocol bundled() {
   return loadProtocolOrThrow(std::string(BALANCE_SOURCE_DIR) +
@@ -167,5 +168,6 @@ TEST(StaircaseConvergence, ModelSubjectOnTheStickFindsItsCriticalDelay) {
   EXPECT_GT(a, predicted + final_step);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

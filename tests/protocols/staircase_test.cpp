@@ -11,6 +11,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double kTol = 1e-12;  // levels are sums of a few decimal steps
 
@@ -161,5 +162,6 @@ TEST(Staircase, RuleTexts) {
   EXPECT_EQ(staircaseRuleName(s), "2-down/1-up");
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

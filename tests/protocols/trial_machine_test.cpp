@@ -9,6 +9,7 @@
 
 namespace balance::protocols {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TrialTiming timing(double countdown, double feedback, double rest) {
   TrialTiming t;
@@ -107,5 +108,6 @@ TEST(TrialMachine, Names) {
   EXPECT_EQ(outcomeName(TrialOutcome::Succeeded), "succeeded");
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols

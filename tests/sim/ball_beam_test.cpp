@@ -12,6 +12,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81;
 
@@ -118,5 +119,6 @@ TEST(BallBeam, FailurePredicate) {
   EXPECT_EQ(makePlant(PlantKind::BallBeam, {{"l1", 3.0}, {"x_max", 0.5}})->params()[5].value, 0.5);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -17,6 +17,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using C = std::complex<double>;
 constexpr double g = 9.81;
@@ -195,5 +196,6 @@ TEST(Characteristic, ReactionWheelIsEquation12) {
       rw.bodyInertia() * rw.parameters().J_d);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

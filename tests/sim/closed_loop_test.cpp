@@ -21,6 +21,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81;
 
@@ -190,5 +191,6 @@ TEST(ClosedLoop, GammaKernelApproachesTheDiscreteDelay) {
   EXPECT_LT(prev_err, first_err / 10);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

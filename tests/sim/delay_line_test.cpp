@@ -8,6 +8,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double dt = 1e-3;
 
@@ -71,5 +72,6 @@ TEST(DelayLine, HistoryBeforeStartIsTheInitialState) {
   EXPECT_EQ(got[1], -0.5);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -15,6 +15,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // A scripted input: a few sines, so every plant moves without falling too early.
 double script(long k) {
@@ -90,5 +91,6 @@ TEST(Determinism, ModelSubjectNoiseIsFixedBySeed) {
   EXPECT_NE(run(7), run(8));
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

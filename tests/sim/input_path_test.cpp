@@ -8,6 +8,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(InputMapping, GainDeadZoneAndClamp) {
   const InputMapping m{2.0, 0.1};
@@ -58,5 +59,6 @@ TEST(ActuatorPath, RejectsPeriodsThatAreNotWholeSteps) {
   EXPECT_THROW(ActuatorPath(a, 0.001), SpecError);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -10,6 +10,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // The kernel's step response is its CDF: for w_n (gamma, shape n+1, rate n/tau) that is
 // P(n+1, n t / tau) = 1 - e^-x sum_{i<=n} x^i/i!, x = n t / tau. The chain is stepped exactly
@@ -102,5 +103,6 @@ TEST(LagChain, PoissonTailAgreesWithTheFiniteSum) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -11,6 +11,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(ModelCode, AllSixteenRoundTrip) {
   int count = 0;
@@ -127,5 +128,6 @@ TEST(TrialConfig, ResolveChecksStateNames) {
   EXPECT_THROW(resolve(c), SpecError);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

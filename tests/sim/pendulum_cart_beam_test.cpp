@@ -13,6 +13,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81, m1 = 2.0, m2 = 1.0, l1 = 2.0, m3 = 0.1, l3 = 1.0;
 
@@ -114,11 +115,13 @@ TEST(PendulumCartBeam, FailurePredicate) {
   EXPECT_EQ(p->failure(s), nullptr);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // The fused hot-path evaluation equals the Lagrangian pieces it was expanded from.
 TEST(PendulumCartBeam, FusedDynamicsEqualsThePieces) {
@@ -135,5 +138,6 @@ TEST(PendulumCartBeam, FusedDynamicsEqualsThePieces) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -13,6 +13,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81, l = 0.3, L = 0.2015, J_A = 0.033, J_d = 0.0044546, m = 0.64, m_d = 0.23;
 
@@ -67,5 +68,6 @@ TEST(ReactionWheelPendulum, ScaledGainsAreEquations6And7) {
                std::invalid_argument);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -14,6 +14,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double kA = 0.02;       // rad/s, the see-saw's rate (the ball stays near the centre)
 constexpr double kTau = 0.0425;   // s, visual delay (not a whole number of steps)
@@ -75,5 +76,6 @@ TEST(ShownAt, ZeroDelayShowsThePresentationsOwnState) {
   EXPECT_EQ(s.shownAt(0.6).t, s.time());
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -12,6 +12,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81, m = 0.1, l = 0.3;
 
@@ -76,5 +77,6 @@ TEST(StickCart, AccelerationControlDrivesTheBase) {
   EXPECT_LT(s.state()[1], 0.0);  // pushing the base forward tips the stick back
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -14,6 +14,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 SubjectModelSpec coloured(double sd, double tau) {
   SubjectModelSpec m;
@@ -117,5 +118,6 @@ TEST(ModelSubject, WhiteNoiseIsUnchangedWhenTheNewOptionsAreOff) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -10,6 +10,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TrialConfig stick(double dt, double duration) {
   TrialConfig c;  // stick on a cart, force, no model subject
@@ -77,5 +78,6 @@ TEST(TrialBudget, TheSimulationRefusesAHugeHistoryInsteadOfAllocatingIt) {
   EXPECT_NO_THROW(Simulation(ok.plant, ok.spec));
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -15,6 +15,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // Every record a run hands out, as plain numbers.
 struct Recorder : StepSink {
@@ -151,5 +152,6 @@ TEST(TrialRunner, StepsToReachIsTheLoopsCount) {
   EXPECT_EQ(stepsToReach(1.0, 0.3), 4);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

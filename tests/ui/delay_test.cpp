@@ -23,6 +23,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr int kW = 320, kH = 180;
 constexpr double kDt = 1e-3;       // s, physics step
@@ -125,5 +126,6 @@ TEST(VisualDelay, InputStepAppearsOnScreenExactlyTauLater) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

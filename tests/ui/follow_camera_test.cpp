@@ -16,6 +16,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(FollowStep, AUnitStepIsFollowedWithoutOvershoot) {
   // At rest at 0, the input 1 from t = 0: a(t) = 1 - (1 + w t) e^(-w t), a'(t) = w^2 t e^(-w t).
@@ -221,5 +222,6 @@ TEST(FollowCamera, MisuseIsALogicError) {
   EXPECT_EQ(still.aimAt(s, s.time()).x, 0.7);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

@@ -11,6 +11,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 std::int64_t nowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -129,5 +130,6 @@ TEST_F(VirtualJoystick, UnplugReportsLostReplugReportsBack) {
   EXPECT_NEAR(g.value(), -20000.0 / 32768.0, 1e-12);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

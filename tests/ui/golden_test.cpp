@@ -19,6 +19,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr int kW = 640, kH = 360;
 
@@ -209,11 +210,13 @@ TEST(Renderer, EdgesAreAntiAliasedWithTheRightCoverage) {
   EXPECT_GE(partial, 2);  // intermediate values exist (no hard, aliased edge)
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(OsMesaSurface, CaptureEqualsGlReadPixels) {
   const auto plant = sim::makePlant(sim::PlantKind::ReactionWheel);
@@ -224,5 +227,6 @@ TEST(OsMesaSurface, CaptureEqualsGlReadPixels) {
   EXPECT_TRUE(a.rgba == b.rgba);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

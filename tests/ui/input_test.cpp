@@ -13,6 +13,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr std::int64_t kMs = 1'000'000;
 
@@ -161,11 +162,13 @@ TEST(KeyboardInput, ArrowsHoldPlusMinusLevel) {
   EXPECT_EQ(tl.size(), n);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 TEST(EventClock, ADelayBetweenTheTwoReadsNeverMakesEventsEarly) {
   // Readings are taken SDL first, steady second: a reader preempted in between sees a
@@ -179,5 +182,6 @@ TEST(EventClock, ADelayBetweenTheTwoReadsNeverMakesEventsEarly) {
   EXPECT_LE(c.toSteady(20), start + 22 * kMs + 200'000);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

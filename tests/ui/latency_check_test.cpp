@@ -8,6 +8,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr std::int64_t kMs = 1'000'000;
 
@@ -62,5 +63,6 @@ TEST(LatencyCheck, PatchFollowsTheUndelayedInputAndTimesEachCrossing) {
   EXPECT_FLOAT_EQ(c.latenciesMs()[1], 9.0f);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

@@ -17,6 +17,7 @@
 
 namespace balance {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 
@@ -93,5 +94,6 @@ TEST(LauncherCli, UnderXvfbTheSetUpScreenOpens) {
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance

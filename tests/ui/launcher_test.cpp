@@ -26,6 +26,7 @@
 
 namespace balance::app {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 namespace fs = std::filesystem;
 
@@ -422,5 +423,6 @@ TEST_F(LauncherWindowTest, ABadProtocolShowsItsProblemsThenAPickedOneItsStudyAnd
   savePng(w, "launcher.png");
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::app

@@ -18,6 +18,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr int kW = 1280, kH = 720;
 
@@ -335,5 +336,6 @@ TEST(Scenes, OverlayAddsTargetMessageAndCountdown) {
   EXPECT_EQ(plain.find("message"), nullptr);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

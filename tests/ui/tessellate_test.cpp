@@ -11,6 +11,7 @@
 
 namespace balance::ui {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // Integral of alpha over the triangles: alpha is linear over each, so its integral is the
 // triangle's area times the mean of its vertices' alphas.
@@ -120,5 +121,6 @@ TEST(Tessellate, PackColorIsRgbaLittleEndian) {
   EXPECT_EQ(packColor({0, 0, 1, 0.5f}), 0x80FF0000u);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui

@@ -14,6 +14,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 Polynomial fromRoots(const std::vector<std::complex<double>>& roots) {
   std::vector<std::complex<double>> c{1.0};
@@ -87,5 +88,6 @@ TEST(ArgumentCount, LineNearAMultipleRoot) {
   EXPECT_EQ(countRootsRightOf(f, d->s - 5.0).right, 5);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -19,6 +19,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81;
 
@@ -141,5 +142,6 @@ TEST(BestStability, SearchCannotBeatTheVerifiedDesign) {
   EXPECT_NEAR(b.abscissa, b.design_s, 1e-12);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

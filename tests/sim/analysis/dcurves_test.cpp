@@ -16,6 +16,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81;
 
@@ -122,5 +123,6 @@ TEST(DCurves, ReactionWheelIsEquations13And14) {
   EXPECT_GT(n, 50);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -13,6 +13,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 const std::vector<std::string> kWheelGains{"Pphi", "Dphi", "Dpsi"};
 
@@ -45,5 +46,6 @@ TEST(DigitalDesign, ReactionWheelCriticalPeriod) {
   EXPECT_LT(c.below.radius, 1.0);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -17,6 +17,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using testing::IdentifyCase;
 
@@ -214,5 +215,6 @@ TEST(Identify, PdaFindsNoAccelerationGainWhereThereIsNone) {
   EXPECT_LT(std::abs(a->value), 0.05 * 0.22 * 0.1);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

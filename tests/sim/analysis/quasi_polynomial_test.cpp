@@ -13,6 +13,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using C = std::complex<double>;
 constexpr double g = 9.81;
@@ -112,5 +113,6 @@ TEST(QuasiPolynomial, TypesAsInPaper000) {
   EXPECT_NEAR(closedLoop(velocity, all(Actuation::Velocity), d).neutralRatio(), 0.35, 1e-12);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

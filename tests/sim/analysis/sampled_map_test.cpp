@@ -14,6 +14,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 struct Wheel {
   std::shared_ptr<const Plant> plant = makePlant(PlantKind::ReactionWheel);
@@ -145,5 +146,6 @@ TEST(SampledMap, VelocitySchemeJumpsMatchTheSimulator) {
   EXPECT_LT(worst, 1e-5);
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -18,6 +18,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 using C = std::complex<double>;
 constexpr double g = 9.81;
@@ -197,5 +198,6 @@ TEST(Spectrum, RootRadiusBoundConfinesTheRightRoots) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

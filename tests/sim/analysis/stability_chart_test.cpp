@@ -15,6 +15,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81;
 
@@ -96,5 +97,6 @@ TEST(StabilityChart, DigitalChartIsTheSampledMapsSpectralRadius) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -27,6 +27,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 constexpr double g = 9.81;
 
@@ -265,5 +266,6 @@ TEST(Stabilizability, ProofsAndClosedFormsAgreeWithTheMechanics) {
   }
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

@@ -16,6 +16,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 // Where the analogue loop has a state-space form (no jump: effort, acceleration, or no mass
 // coupling to the driven coordinate), det(lambda I - A - B K) is Delta at tau = 0 (E = 1) up
@@ -127,5 +128,6 @@ TEST(StateSpace, UnobservedIntegratorsAreDropped) {
   EXPECT_EQ(sw.size(), 3);  // phi, phi_dot, psi_dot: paper 003 eq. 11
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim

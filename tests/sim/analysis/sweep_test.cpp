@@ -15,6 +15,7 @@
 
 namespace balance::sim {
 namespace {
+namespace BALANCE_UNITY_ID {
 
 struct Wheel {
   std::shared_ptr<const Plant> plant = makePlant(PlantKind::ReactionWheel);
@@ -139,5 +140,6 @@ TEST(Robustness, StableSetThinsTowardsTheCriticalDelay) {
   EXPECT_LT(previous, 1e-6);  // at 0.8 tau_crit: Px to better than one part in a million
 }
 
+}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
