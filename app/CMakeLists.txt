@@ -25,6 +25,9 @@ add_library(balance_app STATIC
   cmd_analyze_critical.cpp
   cmd_analyze_dcurves.cpp
   cmd_analyze_design.cpp
+  cmd_analyze_identify.cpp
+  identify_record.cpp
+  identify_samples.cpp
   cmd_analyze_roots.cpp
   cmd_analyze_stabilizability.cpp
   cmd_analyze_sweep.cpp

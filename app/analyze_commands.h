@@ -19,6 +19,7 @@ void addAnalyzeCriticalDelay(CLI::App& analyze, int& exit_code);
 void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code);
 void addAnalyzeSweep(CLI::App& analyze, int& exit_code);
 void addAnalyzeDesign(CLI::App& analyze, int& exit_code);
+void addAnalyzeIdentify(CLI::App& analyze, int& exit_code);
 
 // Shared output helpers.
 std::string formatNumber(double v, int digits = 6);

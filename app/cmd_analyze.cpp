@@ -28,7 +28,8 @@ void addAnalyzeCommand(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand(
       "analyze",
       "Stability analysis: characteristic roots, stability charts, D-curves, critical delays, "
-      "stabilizability of every paper model, simulation sweeps, gain design");
+      "stabilizability of every paper model, simulation sweeps, gain design, subject "
+      "identification");
   // Not require_subcommand(1): with it, CLI11 reports a misspelt subcommand ('analyze
   // frobnicate') as "A subcommand is required" before it names the stray word; with (0, 1) the
   // stray word is named, and a bare 'analyze' gets the list below.
@@ -47,6 +48,7 @@ void addAnalyzeCommand(CLI::App& root, int& exit_code) {
   addAnalyzeStabilizability(*cmd, exit_code);
   addAnalyzeSweep(*cmd, exit_code);
   addAnalyzeDesign(*cmd, exit_code);
+  addAnalyzeIdentify(*cmd, exit_code);
 }
 
 }  // namespace balance::app

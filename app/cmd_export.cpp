@@ -108,6 +108,7 @@ int runExport(const ExportArgs& a) {
     j["samples"] = r.samples;
     j["events"] = r.events;
     j["frames"] = r.frames;
+    j["identifications"] = r.identifications;
     j["files"] = r.files;
     std::cout << j.dump(2) << '\n';
   } else {

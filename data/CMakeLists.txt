@@ -6,7 +6,9 @@ find_package(nlohmann_json 3.11 REQUIRED)
 
 # data/schema.sql is compiled in as a string (re-run CMake when it changes).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql BALANCE_SCHEMA_SQL)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS schema.sql)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema_identifications.sql BALANCE_IDENTIFICATIONS_SQL)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS schema.sql
+             schema_identifications.sql)
 configure_file(schema_sql.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/data/schema_sql.h @ONLY)
 
 add_library(balance_data STATIC
@@ -15,6 +17,7 @@ add_library(balance_data STATIC
   database.cpp
   database_create.cpp
   health_check.cpp
+  identifications.cpp
   digest.cpp
   export.cpp
   merge.cpp

@@ -15,6 +15,7 @@
 #include "data/database_create.h"
 #include "data/health_check.h"
 #include "data/recovery.h"
+#include "data/schema_sql.h"
 
 namespace balance::data {
 
@@ -45,7 +46,7 @@ void recognise(Db& db) {
       throw DatabaseError(path + ": a balancelab database with an invalid schema version (" +
                           std::to_string(version) + "): it is damaged; restore a copy");
     }
-    // version == kSchemaVersion: nothing to migrate (version 1 is the first).
+    // An older version is read as it is; a writer migrates it (migrate()).
     return;
   }
   if (app_id == 0 && objects == 0) {
@@ -56,6 +57,19 @@ void recognise(Db& db) {
   throw DatabaseError(path + ": not a balancelab database (an SQLite file with application_id " +
                       hex32(app_id) + " and " + std::to_string(objects) +
                       " schema objects): give a .db written by balancelab, or a new file name");
+}
+
+// Brings a file of an older schema version up to kSchemaVersion, in one transaction: every
+// step adds, none changes what version 1 stored, so a version-1 reader's data stay as they are.
+void migrate(Db& db) {
+  const int from = schemaVersion(db);
+  if (from >= kSchemaVersion) return;
+  const std::string what = "migrating the schema from version " + std::to_string(from) + " to " +
+                           std::to_string(kSchemaVersion);
+  Transaction tx(db);
+  if (from < 2) db.exec(kIdentificationsSql, what);
+  db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), what);
+  tx.commit(what);
 }
 
 bool hasWal(const std::string& path) {
@@ -102,6 +116,10 @@ void setWriterPragmas(Db& db, const OpenOptions& o) {
 }
 
 }  // namespace
+
+int schemaVersion(Db& db) {
+  return static_cast<int>(db.queryInt("PRAGMA user_version", kRecognising));
+}
 
 std::string randomUuid() {
   // An identifier, not a simulation's randomness: the OS entropy source, not sim/rng.h.
@@ -231,6 +249,7 @@ Database openDatabase(const std::string& path, OpenMode mode, const OpenOptions&
     }
     checkBeforeWriting(db);
     setWriterPragmas(db, options);
+    migrate(db);
   }
   db.exec("PRAGMA foreign_keys = ON", "enabling foreign keys");
 

@@ -5,8 +5,11 @@
 //
 // Schema history (PRAGMA user_version):
 //   1  first version (data/schema.sql)
-// A file with a newer version is refused (it was written by a newer balancelab); an older one
-// is migrated in place when opened for writing (none exists yet: version 1 is the first).
+//   2  adds the identifications table (data/schema_identifications.sql)
+// A file with a newer version is refused (it was written by a newer balancelab). An older one
+// is read as it is (a reader never writes to upgrade it: a version-1 file has no
+// identifications, and readers see none) and migrated in place, in one transaction, when it is
+// opened for writing (OpenMode::Write).
 
 #include <cstdint>
 #include <functional>
@@ -18,7 +21,7 @@
 
 namespace balance::data {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 inline constexpr std::int32_t kApplicationId = 0x424C6162;  // "BLab"
 
 enum class OpenMode {
@@ -39,6 +42,9 @@ struct Database {
   std::unique_ptr<Db> db;
   bool live_writer = false;  // Read/Inspect: another process is writing it now
 };
+
+// The schema version of an open database (PRAGMA user_version).
+int schemaVersion(Db& db);
 
 // Throws DatabaseError (one line: the file, what is wrong, what to do).
 Database openDatabase(const std::string& path, OpenMode mode, const OpenOptions& options = {});

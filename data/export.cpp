@@ -336,6 +336,17 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   report.files.push_back(ev.path());
   report.files.push_back(fr.path());
 
+  // The trials' stored identifications (analyze identify; none in a version-1 file).
+  TableWriter idw(dir + "identifications" + ext(o.format), o.format,
+                  exportedNames(identificationColumns()));
+  std::vector<std::int64_t> ids;
+  for (const TrialRecord& t : trials) ids.push_back(t.id);
+  for (const IdentificationRow& r : reader.identifications(ids))
+    writeRow(idw, identificationColumns(), r);
+  idw.close();
+  report.identifications = idw.rows();
+  report.files.push_back(idw.path());
+
   Json meta;
   meta["database"] = db_path;
   meta["schema_version"] = kSchemaVersion;

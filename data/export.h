@@ -5,6 +5,8 @@
 //   trials.csv   one row per trial: condition, outcome, survival time, RMS of each state,
 //                mean and SD of the input and of the mv
 //   events.csv, frames.csv   one row per event / displayed frame
+//   identifications.csv      one row per stored identification of an exported trial
+//                            (data/identifications.h; header only when there is none)
 //   sessions.json            provenance of every exported session
 // With TableFormat::Jsonl the tables are .jsonl files instead (one JSON object per line).
 
@@ -29,6 +31,7 @@ struct ExportReport {
   std::int64_t samples = 0;
   std::int64_t events = 0;
   std::int64_t frames = 0;
+  std::int64_t identifications = 0;
   std::vector<std::string> files;
 };
 

@@ -272,6 +272,21 @@ std::vector<EventRow> TrialReader::events(std::int64_t session_id) {
                   session_id, "reading events");
 }
 
+std::vector<IdentificationRow> TrialReader::identifications(
+    const std::vector<std::int64_t>& trial_ids) {
+  std::vector<IdentificationRow> out;
+  if (!hasIdentifications(db())) return out;
+  const auto columns = identificationColumns();
+  for (const std::int64_t id : trial_ids) {
+    for (auto& r : readRows(db(), columns,
+                            "FROM identifications WHERE trial_id = ?1 ORDER BY identification_id",
+                            id, "reading identifications")) {
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
 std::vector<FrameRow> TrialReader::frames(std::int64_t session_id) {
   return readRows(db(), frameColumns(), "FROM frames WHERE session_id = ?1 ORDER BY frame_id",
                   session_id, "reading frames");

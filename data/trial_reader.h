@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "data/database.h"
+#include "data/identifications.h"
 #include "data/row_columns.h"
 #include "data/trial_row.h"
 
@@ -123,6 +124,9 @@ class TrialReader {
   // Samples of a trial in step order.
   void forEachSample(std::int64_t trial_id, const std::function<void(const StoredSample&)>& f);
   std::vector<EventRow> events(std::int64_t session_id);
+  // The stored identifications of these trials (data/identifications.h), oldest first; none
+  // in a version-1 file, which has no such table.
+  std::vector<IdentificationRow> identifications(const std::vector<std::int64_t>& trial_ids);
   std::vector<FrameRow> frames(std::int64_t session_id);
 
   // A consistent snapshot for a sequence of reads (a read transaction), while a live writer

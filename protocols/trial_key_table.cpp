@@ -241,6 +241,16 @@ const std::vector<TrialKey>& table() {
       number(
           "model.noise_period", "s", leftOpen(0, 10), "the noise is redrawn every period",
           [](TrialSpec& s) -> double& { return s.config.noise_period; }, "a multiple of `dt`"),
+      number("model.noise_tau", "s", closed(0, 100),
+             "coloured motor noise instead of held noise: an Ornstein-Uhlenbeck process (white "
+             "noise through a first-order low-pass of this time constant) of standard deviation "
+             "`model.noise`, stepped every physics step; `noise_period` is then not used. 0: "
+             "white, held noise",
+             [](TrialSpec& s) -> double& { return s.config.noise_tau; }),
+      number("model.output_lag", "s", closed(0, 10),
+             "a first-order lag of this time constant (a neuromuscular lag) on the model's "
+             "command, noise included. 0: none",
+             [](TrialSpec& s) -> double& { return s.config.output_lag; }),
       named("model.thresholds", "SI", atLeast(0), EntryNames::State, "state name = threshold",
             "phi = 0.05",
             "perception thresholds (paper 001 sec. 6): below it a perceived component reads 0",

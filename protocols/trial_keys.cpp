@@ -313,7 +313,7 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
     if (c.kernel.kind == sim::DelayKernel::Kind::Gamma && !(c.reaction_delay > 0.0)) {
       out.push_back({"model.kernel", "a gamma kernel needs model.reaction_delay > 0 (its mode)"});
     }
-    if (c.motor_noise > 0.0 && !wholeSteps(c.noise_period, c.dt)) {
+    if (c.motor_noise > 0.0 && c.noise_tau == 0.0 && !wholeSteps(c.noise_period, c.dt)) {
       out.push_back({"model.noise_period", "noise_period = " + fmt(c.noise_period) +
                                                " s is not a multiple of dt = " + fmt(c.dt) + " s"});
     }

@@ -43,6 +43,7 @@ add_library(balance_sim STATIC
   analysis/method.cpp
   analysis/ar_noise.cpp
   analysis/identify.cpp
+  analysis/identify_chart.cpp
   analysis/identify_bootstrap.cpp
   analysis/identify_fit.cpp
   analysis/identify_terms.cpp

@@ -76,6 +76,7 @@ IdentifyResult withoutEstimates(IdentifyResult r, IdentifyQuality q, std::string
   r.lag = 0.0;
   r.noise = ArNoise{};
   r.noise_sd = 0.0;
+  r.prediction = Eigen::VectorXd();
   return notIdentified(std::move(r), q, std::move(reason));
 }
 
@@ -205,6 +206,8 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
   // Fit quality over the window, then on the held-out end after a refit without it.
   const Eigen::VectorXd law = identify_detail::lawOutput(s, S, fit);
   r.samples_fitted = L;
+  r.prediction = law;
+  r.prediction.head(k0).setConstant(std::numeric_limits<double>::quiet_NaN());
   r.vaf = vaf(mv, law, k0, n);
   r.vaf_one_step =
       1.0 - fit.J / static_cast<double>(L) / variance(Eigen::VectorXd(mv.segment(k0, L)));
@@ -226,12 +229,11 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
     }
   }
   if (!(r.holdout_vaf > o.min_holdout_vaf)) {
-    return withoutEstimates(r, IdentifyQuality::WorseThanConstant,
-                            "the fitted law predicts the held-out last " +
-                                fmt("%.0f", 100 * o.holdout) +
-                                " % of the trial no better than a constant (VAF " +
-                                fmt("%.1f", 100 * r.holdout_vaf) + " %, below the " +
-                                fmt("%g", 100 * o.min_holdout_vaf) + " % a law must explain)");
+    return withoutEstimates(
+        r, IdentifyQuality::WorseThanConstant,
+        "the fitted law predicts the held-out last " + fmt("%.0f", 100 * o.holdout) +
+            " % of the trial no better than a constant (VAF " + fmt("%.1f", 100 * r.holdout_vaf) +
+            " %, below the " + fmt("%g", 100 * o.min_holdout_vaf) + " % a law must explain)");
   }
   const double edge = 0.5 * dt;
   if (fit.tau >= o.tau_max - edge || (o.tau_min > 0.0 && fit.tau <= o.tau_min + edge)) {
@@ -255,6 +257,14 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
     }
     if (o.model.form == ControllerForm::PDLag) {
       r.lag_ci = identify_detail::basicInterval(d, static_cast<int>(terms.size()) + 1, fit.lag);
+    }
+    for (const Eigen::VectorXd& p : d.params) {
+      IdentifyResult::Draw draw;
+      draw.tau_s = p[0];
+      for (std::size_t j = 0; j < terms.size(); ++j)
+        draw.gains.push_back(p[static_cast<long>(j) + 1] / terms[j].scale);
+      draw.lag = p[p.size() - 1];
+      r.draws.push_back(std::move(draw));
     }
   }
 

@@ -58,6 +58,10 @@
 
 namespace balance::sim {
 
+// The estimator's name and version, stored with every result (identifications.method): bump
+// it when a change would alter the estimates.
+inline constexpr const char* kIdentifyMethod = "identify/1";
+
 enum class ControllerForm { PD, PDA, PDLag, Gamma };
 
 struct ControllerModel {
@@ -76,6 +80,12 @@ struct TrialSamples {
   Eigen::MatrixXd perceived;  // steps x state size: StepRecord::displayed
   Eigen::VectorXd mv_cmd;     // steps: StepRecord::mv_cmd (mv units)
   double fall_time = std::numeric_limits<double>::quiet_NaN();  // s; NaN: did not fall
+  // A device trial: mv_cmd holds the subject's own output in mv units, gain * u (u the logged
+  // normalized input, the map u -> mv_cmd inverted without its dead zone, which belongs to
+  // the plant's side of the loop), and the bootstrap drives its replicates through the
+  // device's path, u = law / gain clamped to [-1, 1], then the dead zone and gain
+  // (sim/input_path.h). false: mv_cmd is the model subject's command, as logged.
+  bool device_input = false;
   long steps() const { return static_cast<long>(mv_cmd.size()); }
 };
 
@@ -88,11 +98,11 @@ struct IdentifyOptions {
   // Gains to fit, by the papers' names (sim/gains.h; scaled aliases such as pphi allowed).
   // Empty: every primary gain of the plant and scheme.
   std::vector<std::string> gains;
-  double tau_min = 0.0;       // s, search range of tau_s
-  double tau_max = 0.5;       // s
-  int ar_max = 10;            // highest AR order tried
-  double lag_max = 0.3;       // s, pd-lag: largest lag time constant tried
-  double holdout = 0.2;       // fraction of the trial held out at its end
+  double tau_min = 0.0;  // s, search range of tau_s
+  double tau_max = 0.5;  // s
+  int ar_max = 10;       // highest AR order tried
+  double lag_max = 0.3;  // s, pd-lag: largest lag time constant tried
+  double holdout = 0.2;  // fraction of the trial held out at its end
   // A law that explains less of the held-out variance than this is no better than a constant:
   // an input unrelated to what was seen reaches a VAF of a few 1/sqrt(held-out samples) by
   // chance (4e-4 on a 10 s white-noise input), a subject's law 0.3 or more (identify_test).
@@ -155,6 +165,18 @@ struct IdentifyResult {
   long samples_fitted = 0;    // L, the window
   int replicates = 0;         // bootstrap replicates refitted
   int replicates_failed = 0;  // fell too early or could not be refitted
+
+  // The fitted law's output (mv units) at every step, the model's prediction of mv_cmd
+  // without its noise; NaN before the fitted window (the first tau_max + a few steps).
+  Eigen::VectorXd prediction;
+
+  // Every refitted bootstrap replicate (the 95 % region on the chart, the stable fraction).
+  struct Draw {
+    double tau_s = 0.0;         // s
+    std::vector<double> gains;  // in `gains` order and units
+    double lag = 0.0;           // s, pd-lag
+  };
+  std::vector<Draw> draws;
 };
 
 // Identifies the subject's controller; throws SpecError for options the plant lacks (unknown

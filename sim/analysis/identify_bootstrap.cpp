@@ -43,6 +43,7 @@ TrialSamples simulateReplicate(const TrialSamples& trial, const std::vector<Term
   TrialSamples out;
   out.plant = trial.plant;
   out.spec = trial.spec;
+  out.device_input = trial.device_input;
   out.perceived.resize(n, trial.perceived.cols());
   out.mv_cmd.resize(n);
 
@@ -101,6 +102,14 @@ TrialSamples simulateReplicate(const TrialSamples& trial, const std::vector<Term
       u = ((1 - f) * S.row(a) + f * S.row(b)).dot(fit.theta);
     }
     const double mv = u + nextNoise();
+    if (trial.device_input && gain != 0.0) {
+      // The hand's input, limited to the device's range, then the trial's dead zone and gain.
+      const double hand = std::clamp(mv / gain, -1.0, 1.0);
+      const StepRecord& rec = sim.step(hand);
+      out.perceived.row(k) = rec.displayed.transpose();
+      out.mv_cmd[k] = gain * hand;
+      continue;
+    }
     const StepRecord& rec = sim.stepCommanded(mv, gain != 0.0 ? mv / gain : mv);
     out.perceived.row(k) = rec.displayed.transpose();
     out.mv_cmd[k] = rec.mv_cmd;

@@ -14,6 +14,7 @@ balance_test(app_test
     run_cli_test.cpp
     analyze_cli_test.cpp
     reliability_cli_test.cpp
+    identify_cli_test.cpp
   LIBS
     balance_app
     balance_data

@@ -12,6 +12,7 @@ balance_test(data_test
     merge_test.cpp
     check_test.cpp
     database_open_test.cpp
+    schema_migration_test.cpp
   LIBS
     balance_data
     SQLite::SQLite3

@@ -46,7 +46,7 @@ TEST(TrialStore, WritesASessionExactly) {
 
   RawDb db(path);
   EXPECT_EQ(db.text("PRAGMA integrity_check"), "ok");
-  EXPECT_EQ(db.integer("PRAGMA user_version"), 1);
+  EXPECT_EQ(db.integer("PRAGMA user_version"), kSchemaVersion);
   EXPECT_EQ(db.integer("PRAGMA application_id"), 0x424C6162);
   const auto s = db.rows(
       "SELECT status, seed, protocol_sha256, subject_fields_json, app_version, "
@@ -288,7 +288,7 @@ TEST(TrialStoreErrors, ANewerSchemaVersion) {
   sqlite3_exec(db, "PRAGMA user_version = 7", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   const std::string e = openError(path);
-  EXPECT_NE(e.find("newer balancelab (schema version 7; this balancelab reads up to 1)"),
+  EXPECT_NE(e.find("newer balancelab (schema version 7; this balancelab reads up to 2)"),
             std::string::npos)
       << e;
 }

@@ -97,6 +97,34 @@ TEST(ProtocolParser, OutOfRangeAtTheValue) {
   expectOnly(kHead + "params = { m1 = -2.0 }\n", 16, 17, "m1");
 }
 
+// The model subject's coloured noise and output lag (sim/subject_model.h), in [defaults.model]
+// and per condition; noise_period is not checked against dt when the noise is coloured.
+TEST(ProtocolParser, ModelNoiseTauAndOutputLag) {
+  const auto r = parseProtocol(kHead.substr(0, kHead.find("\n[[blocks]]")) +
+                                   "model.noise = 0.02\nmodel.noise_tau = 0.1\n"
+                                   "model.noise_period = 0.0123\nmodel.output_lag = 0.05\n"
+                                   "\n[[blocks]]\nname = \"main\"\n"
+                                   "[[blocks.conditions]]\nname = \"a\"\n"
+                                   "[[blocks.conditions]]\nname = \"b\"\n"
+                                   "model = { noise_tau = 0.3, output_lag = 0 }\n",
+                               "p.toml");
+  ASSERT_TRUE(r.protocol.has_value()) << dump(r.diagnostics);
+  const auto& cs = r.protocol->blocks[0].conditions;
+  ASSERT_EQ(cs.size(), 2u);
+  EXPECT_DOUBLE_EQ(cs[0].spec.config.noise_tau, 0.1);
+  EXPECT_DOUBLE_EQ(cs[0].spec.config.output_lag, 0.05);
+  EXPECT_DOUBLE_EQ(cs[1].spec.config.noise_tau, 0.3);
+  EXPECT_DOUBLE_EQ(cs[1].spec.config.output_lag, 0.0);
+  EXPECT_DOUBLE_EQ(cs[1].spec.config.motor_noise, 0.02);
+  // Out of range and wrong type, at the value.
+  expectOnly(kHead + "model.noise_tau = -0.1\n", 16, 19,
+             "model.noise_tau = -0.1 is out of range: it must be in [0, 100] s");
+  expectOnly(kHead + "model = { output_lag = 20 }\n", 16, 24,
+             "model.output_lag = 20 is out of range: it must be in [0, 10] s");
+  expectOnly(kHead + "model.output_lag = \"fast\"\n", 16, 20,
+             "model.output_lag must be a number (s)");
+}
+
 TEST(ProtocolParser, GainThePlantLacksUnderTheConditionsActuation) {
   // Under angle control the see-saw angle is driven: it has no gains (paper 000 eq. 23).
   expectOnly(kHead + "actuation = \"angle\"\nmodel.gains = { Px = 0.09, Dx = 0.16, Dpsi = 1.0 }\n",

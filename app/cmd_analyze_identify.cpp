@@ -1,0 +1,358 @@
+// balancelab analyze identify: a stored trial's subject identified (sim/analysis/identify.h):
+// delay, gains with 95 % intervals, fit quality, and the fitted point's place on the stability
+// chart (identify_chart.h); stored in the database's identifications table (schema version
+// 2), and drawn with --png. --session / --subject identify every trial of theirs, one CSV row
+// per trial.
+
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "app/analyze_commands.h"
+#include "app/cli_util.h"
+#include "app/identify_record.h"
+#include "data/database.h"
+#include "data/database_error.h"
+#include "figures/identify_figure.h"
+#include "sim/spec_error.h"
+
+namespace balance::app {
+
+namespace {
+
+struct Args {
+  std::string db;
+  std::string trial, session, subject;
+  std::string model = "pd";
+  std::vector<std::string> gains;
+  std::string bootstrap = "200";
+  std::string seed = "1";
+  std::string tau_max = "0.5";
+  std::string threads = "0";
+  std::string chart_points = "41";
+  std::string out, png;
+  bool json = false;
+  bool no_store = false;
+};
+
+std::string fmt(double v, int digits = 4) {
+  return formatNumber(v, digits);
+}
+
+std::string range(const sim::Interval& i, int digits = 4) {
+  if (!std::isfinite(i.lo)) return "(none)";
+  return "[" + fmt(i.lo, digits) + ", " + fmt(i.hi, digits) + "]";
+}
+
+IdentifiedTrial identifyOne(data::TrialReader& reader, const Args& a, const sim::IdentifyOptions& o,
+                            std::int64_t id, bool single, const std::string& subject) {
+  IdentifiedTrial t;
+  t.trial = loadTrialSamples(reader, a.db, id, single);
+  t.subject = subject;
+  t.options = o;
+  try {
+    if (!o.gains.empty()) {
+      // A gain the trial's plant lacks is the argument's fault, not the samples'.
+      named("--gains", [&] {
+        sim::IdentifyOptions probe = o;
+        probe.min_duration = std::numeric_limits<double>::infinity();  // checks, no fit
+        return sim::identify(t.trial.samples, probe);
+      });
+    }
+    t.result = sim::identify(t.trial.samples, o);
+  } catch (const sim::SpecError& e) {
+    // The options are checked before: what is left is the stored samples' (a NaN state).
+    throw data::DatabaseError(a.db + ": trial " + std::to_string(id) +
+                              " cannot be identified from its samples (" + e.what() + ")");
+  }
+  sim::PlacementOptions po;
+  po.threads = o.threads;
+  t.chart = sim::placeOnChart(t.trial.samples, t.result, po);
+  return t;
+}
+
+void printOne(const IdentifiedTrial& t, std::ostream& out) {
+  const sim::IdentifyResult& r = t.result;
+  const data::TrialRecord& rec = t.trial.record;
+  out << "trial " << rec.id << " (" << rec.plant << ", " << rec.actuation
+      << (t.trial.samples.device_input ? ", device input" : ", model subject") << "; model "
+      << sim::formatControllerModel(r.model) << "): " << sim::qualityName(r.quality) << '\n';
+  if (r.quality != sim::IdentifyQuality::Ok) {
+    out << "  " << r.reason << '\n';
+    return;
+  }
+  out << "  tau_s     " << fmt(r.tau_s) << " s  " << range(r.tau_ci) << " bootstrap 95 %, "
+      << range(r.tau_profile) << " profile likelihood\n";
+  out << "  tau_total " << fmt(t.chart.placed ? t.chart.tau_total : r.tau_total)
+      << " s (+ visual delay " << fmt(t.trial.samples.spec.visual_delay) << " s, motor delay "
+      << fmt(t.trial.samples.spec.actuator.motor_delay) << " s)\n";
+  for (const auto& g : r.gains) {
+    out << "  " << g.name << std::string(g.name.size() < 9 ? 10 - g.name.size() : 1, ' ')
+        << fmt(g.value) << " " << g.unit << "  " << range(g.ci) << '\n';
+  }
+  if (r.model.form == sim::ControllerForm::PDLag)
+    out << "  lag       " << fmt(r.lag) << " s  " << range(r.lag_ci) << '\n';
+  out << "  noise AR(" << r.noise.order() << "), sd " << fmt(r.noise_sd, 3) << " " << rec.mv_unit
+      << "; VAF " << fmt(r.vaf, 3) << " (one-step " << fmt(r.vaf_one_step, 3) << "), held-out VAF "
+      << fmt(r.holdout_vaf, 3) << " (" << fmt(r.holdout_vaf_one_step, 3) << "); AIC "
+      << fmt(r.aic, 7) << ", BIC " << fmt(r.bic, 7) << '\n';
+  const sim::ChartPlacement& c = t.chart;
+  if (!c.placed) {
+    out << "  chart: not placed: " << c.note << '\n';
+  } else {
+    out << "  chart: " << sim::loopVerdictName(c.point.verdict) << ", rightmost root "
+        << fmt(c.point.rightmost.real()) << " " << (c.point.rightmost.imag() < 0 ? "-" : "+") << " "
+        << fmt(std::abs(c.point.rightmost.imag())) << "i 1/s";
+    if (c.replicates > 0)
+      out << "; " << fmt(100 * c.stable_fraction, 3) << " % of " << c.replicates
+          << " bootstrap replicates stable";
+    out << '\n';
+    for (const auto& m : c.margins) {
+      const auto pct = [](double v) {
+        return std::isfinite(v) ? fmt(100 * v, 3) + " %" : std::string("beyond 100 %");
+      };
+      out << "  margin " << m.gain << ": stable from " << pct(m.rel_down) << " to +"
+          << pct(m.rel_up) << " (boundaries " << fmt(m.boundary_down) << ", " << fmt(m.boundary_up)
+          << ")\n";
+    }
+    if (std::isfinite(c.tau_crit)) {
+      out << "  critical delay tau_crit " << fmt(c.tau_crit) << " s: the subject's delay is "
+          << fmt(c.delay_ratio, 3) << " of it\n";
+    } else if (!c.tau_crit_verdict.empty()) {
+      out << "  critical delay: " << c.tau_crit_verdict << '\n';
+    }
+    if (!c.note.empty()) out << "  note: " << c.note << '\n';
+  }
+  if (!t.trial.note.empty()) out << "  warning: " << t.trial.note << '\n';
+}
+
+void writePicture(const std::string& path, const IdentifiedTrial& t, int points, int threads) {
+  const sim::IdentifyResult& r = t.result;
+  const sim::TrialSamples& s = t.trial.samples;
+  figures::IdentifyPicture p;
+  p.title = "trial " + std::to_string(t.trial.record.id) + ": " + t.trial.record.plant +
+            ", model " + sim::formatControllerModel(r.model) + ", tau_s = " + fmt(r.tau_s, 3) +
+            " s";
+  for (long k = 0; k < s.steps(); ++k) {
+    p.t.push_back(static_cast<double>(k) * s.spec.dt);
+    p.logged.push_back(s.mv_cmd[k]);
+    p.predicted.push_back(k < r.prediction.size() ? r.prediction[k] : std::nan(""));
+  }
+  p.mv_label = (s.device_input ? "gain x input [" : "mv_cmd [") + t.trial.record.mv_unit + "]";
+  if (r.gains.size() < 2) throw UsageError("--png", "the chart needs two estimated gains");
+  const sim::IdentifiedLoop loop = sim::IdentifiedLoop::of(s, r);
+  // The chart spans the point +-100 % of each gain, widened to hold every replicate.
+  const auto span = [&](int i) {
+    const double v = r.gains[static_cast<std::size_t>(i)].value;
+    double lo = v - std::max(std::abs(v), 1e-9), hi = v + std::max(std::abs(v), 1e-9);
+    for (const auto& d : r.draws) {
+      lo = std::min(lo, d.gains[static_cast<std::size_t>(i)]);
+      hi = std::max(hi, d.gains[static_cast<std::size_t>(i)]);
+    }
+    return std::pair{lo, hi};
+  };
+  const auto [xl, xh] = span(0);
+  const auto [yl, yh] = span(1);
+  p.chart = sim::identifiedChart(loop, r, 0, 1, xl, xh, yl, yh, points, threads);
+  p.chart_labels.title = "stability chart at the fitted delay " +
+                         fmt(t.chart.placed ? t.chart.tau_total : r.tau_total, 3) + " s";
+  p.chart_labels.x = r.gains[0].name + " [" + r.gains[0].unit + "]";
+  p.chart_labels.y = r.gains[1].name + " [" + r.gains[1].unit + "]";
+  p.fit = {r.gains[0].value, r.gains[1].value};
+  for (const auto& d : r.draws) p.replicates.push_back({d.gains[0], d.gains[1]});
+  if (r.gains.size() > 2) p.note = "the other gains held at their fitted values";
+  try {
+    figures::writeIdentifyPng(path, p);
+  } catch (const std::exception& e) {
+    throw UsageError("--png", e.what());
+  }
+}
+
+// Stores every result in one transaction (the file migrated to schema version 2 first if it
+// is older: data/database.h).
+void store(const std::string& db, std::vector<IdentifiedTrial>& trials) {
+  data::Database d;
+  try {
+    d = data::openDatabase(db, data::OpenMode::Write);
+  } catch (const data::DatabaseError& e) {
+    throw data::DatabaseError(std::string(e.what()) +
+                              " (--no-store identifies without storing the results)");
+  }
+  data::Transaction tx(*d.db);
+  for (IdentifiedTrial& t : trials) {
+    data::IdentificationRow row = identificationRow(t);
+    t.stored_id = data::insertIdentification(*d.db, row);
+  }
+  tx.commit("storing the identifications");
+}
+
+int run(const Args& a) {
+  const int given = !a.trial.empty() + !a.session.empty() + !a.subject.empty();
+  if (given != 1) throw UsageError("--trial", "give exactly one of --trial, --session, --subject");
+  sim::IdentifyOptions o;
+  o.model = named("--model", [&] { return sim::parseControllerModel(a.model); });
+  for (const std::string& item : a.gains) {
+    std::size_t from = 0;
+    while (from <= item.size()) {
+      const std::size_t comma = std::min(item.find(',', from), item.size());
+      if (comma > from) o.gains.push_back(item.substr(from, comma - from));
+      from = comma + 1;
+    }
+  }
+  o.bootstrap = static_cast<int>(parseCount(a.bootstrap, "--bootstrap"));
+  if (o.bootstrap > 100000) throw UsageError("--bootstrap", "at most 100000 replicates");
+  o.seed = parseCount(a.seed, "--seed");
+  o.tau_max = parseNumber(a.tau_max, "--tau-max");
+  if (!(o.tau_max > 0.0 && o.tau_max <= 2.0)) throw UsageError("--tau-max", "must be in (0, 2] s");
+  o.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
+  const auto points = static_cast<int>(parseCount(a.chart_points, "--chart-points"));
+  if (points < 2 || points > 400) throw UsageError("--chart-points", "must be in 2..400");
+  const bool single = !a.trial.empty();
+  if (!single && !a.png.empty())
+    throw UsageError("--png", "draws one trial: give --trial, not --session or --subject");
+  if (!a.png.empty() && figures::formatOf(a.png) != figures::FigureFormat::Png)
+    throw UsageError("--png", quoteCut(a.png) + " does not end in .png");
+
+  std::vector<IdentifiedTrial> done;
+  {
+    data::TrialReader reader(a.db);
+    std::vector<std::pair<std::int64_t, std::string>> ids;  // trial, subject
+    std::vector<data::SessionRecord> sessions = reader.sessions();
+    const auto subjectOf = [&](std::int64_t session) {
+      for (const auto& s : sessions) {
+        if (s.id == session) return s.subject;
+      }
+      return std::string();
+    };
+    if (single) {
+      ids.emplace_back(static_cast<std::int64_t>(parseCount(a.trial, "--trial")), "");
+    } else if (!a.session.empty()) {
+      const auto sid = static_cast<std::int64_t>(parseCount(a.session, "--session"));
+      if (!reader.session(sid)) {
+        throw UsageError("--session", "no session " + a.session + " in " + a.db +
+                                          " (sessions.json of `balancelab export` lists them)");
+      }
+      data::TrialSelection sel;
+      sel.session = sid;
+      for (const auto& t : reader.trials(sel)) ids.emplace_back(t.id, subjectOf(sid));
+    } else {
+      bool found = false;
+      for (const auto& s : sessions) {
+        if (s.subject != a.subject) continue;
+        found = true;
+        data::TrialSelection sel;
+        sel.session = s.id;
+        for (const auto& t : reader.trials(sel)) ids.emplace_back(t.id, s.subject);
+      }
+      if (!found)
+        throw UsageError("--subject", "no subject " + quoteCut(a.subject) + " in " + a.db);
+    }
+    for (const auto& [id, subject] : ids) {
+      IdentifiedTrial t = identifyOne(reader, a, o, id, single, subject);
+      if (single) {
+        const auto sr = reader.session(t.trial.record.session_id);
+        t.subject = sr ? sr->subject : "";
+      }
+      done.push_back(std::move(t));
+    }
+  }
+  if (single) {
+    const sim::IdentifyResult& r = done[0].result;
+    if (r.quality == sim::IdentifyQuality::TooShort || r.quality == sim::IdentifyQuality::FellEarly)
+      throw UsageError("--trial", "trial " + a.trial + " cannot be identified: " + r.reason);
+  }
+  if (!a.no_store) store(a.db, done);
+  if (!a.png.empty()) {
+    if (done[0].result.quality != sim::IdentifyQuality::Ok) {
+      throw UsageError("--png", "trial " + a.trial + " was not identified (" +
+                                    std::string(sim::qualityName(done[0].result.quality)) +
+                                    "): nothing to draw");
+    }
+    writePicture(a.png, done[0], points, o.threads);
+  }
+  if (!a.out.empty() || !single) {
+    if (a.out.empty() && a.json) {
+      nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+      for (const auto& t : done) arr.push_back(identifiedJson(t));
+      std::cout << arr.dump(2) << '\n';
+      return 0;
+    }
+    if (a.out.empty()) {
+      // The table to stdout: through a temporary file of the one CSV writer.
+      const std::string tmp = "/tmp/balancelab_identify_" + std::to_string(::getpid()) + ".csv";
+      {
+        data::TableWriter w(tmp, data::TableFormat::Csv, identifiedTableColumns(done));
+        writeIdentifiedTable(w, done);
+        w.close();
+      }
+      std::FILE* f = std::fopen(tmp.c_str(), "r");
+      char buf[8192];
+      std::size_t n = 0;
+      while (f != nullptr && (n = std::fread(buf, 1, sizeof buf, f)) > 0)
+        std::cout.write(buf, static_cast<std::streamsize>(n));
+      if (f != nullptr) std::fclose(f);
+      std::remove(tmp.c_str());
+      return 0;
+    }
+    try {
+      data::TableWriter w(a.out, data::TableFormat::Csv, identifiedTableColumns(done));
+      writeIdentifiedTable(w, done);
+      w.close();
+    } catch (const std::exception& e) {
+      throw UsageError("--out", e.what());
+    }
+    if (!single) {
+      std::cout << "identified " << done.size() << " trials of " << a.db << ": " << a.out << '\n';
+      return 0;
+    }
+  }
+  if (a.json) {
+    nlohmann::ordered_json j = identifiedJson(done[0]);
+    if (!a.png.empty()) j["png"] = a.png;
+    std::cout << j.dump(2) << '\n';
+  } else {
+    printOne(done[0], std::cout);
+    if (done[0].stored_id > 0)
+      std::cout << "stored as identification " << done[0].stored_id << " in " << a.db << '\n';
+    if (!a.png.empty()) std::cout << "picture: " << a.png << '\n';
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addAnalyzeIdentify(CLI::App& analyze, int& exit_code) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = analyze.add_subcommand(
+      "identify",
+      "Identify a stored trial's subject: own delay and gains with 95 % intervals, fit quality, "
+      "and the point's place on the stability chart; stored in the database");
+  cmd->add_option("DB", args->db, "the database")->required();
+  cmd->add_option("--trial", args->trial, "one trial id (trials.csv: trial_id)");
+  cmd->add_option("--session", args->session, "every trial of a session (CSV, one row each)");
+  cmd->add_option("--subject", args->subject, "every trial of a subject code (CSV)");
+  cmd->add_option("--model", args->model, "the controller: pd, pda, pd-lag, gamma:N")
+      ->capture_default_str();
+  cmd->add_option("--gains", args->gains,
+                  "the gains to fit, by the papers' names, e.g. P,D (default: every gain of the "
+                  "plant and scheme)");
+  cmd->add_option("--bootstrap", args->bootstrap, "parametric bootstrap replicates (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seeds the bootstrap")->capture_default_str();
+  cmd->add_option("--tau-max", args->tau_max, "longest own delay searched (s)")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();
+  cmd->add_option("--out", args->out, "write the CSV (one row per trial) to this file");
+  cmd->add_option("--png", args->png, "draw the input, the prediction and the chart (one trial)");
+  cmd->add_option("--chart-points", args->chart_points, "--png: grid points per chart axis")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "print JSON (an array for --session/--subject)");
+  cmd->add_flag("--no-store", args->no_store, "do not store the results in the database");
+  cmd->callback([args, &exit_code] { exit_code = run(*args); });
+}
+
+}  // namespace balance::app
