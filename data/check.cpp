@@ -1,6 +1,7 @@
 #include "data/check.h"
 
 #include "data/database.h"
+#include "data/identifications.h"
 
 namespace balance::data {
 
@@ -22,6 +23,10 @@ CheckReport checkDatabase(const std::string& path) {
   for (const char* table : {"studies", "subjects", "sessions", "trials", "trial_params", "samples",
                             "frames", "events"}) {
     r.counts[table] = db.queryInt(std::string("SELECT count(*) FROM ") + table, "counting rows");
+  }
+  if (hasIdentifications(db)) {  // schema version 2
+    r.counts["identifications"] =
+        db.queryInt("SELECT count(*) FROM identifications", "counting rows");
   }
   for (auto [table, out] :
        {std::pair{"sessions", &r.sessions_by_status}, std::pair{"trials", &r.trials_by_status}}) {

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "data/database.h"
 #include "tests/app/run_command.h"
 #include "tests/data/csv_reader.h"
 
@@ -123,7 +124,7 @@ TEST(ExportCli, CheckReportsCountsAndExitsZero) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["ok"], true);
   EXPECT_EQ(j["integrity"][0], "ok");
-  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["schema_version"], data::kSchemaVersion);
   EXPECT_EQ(j["counts"]["samples"], 1000);
   EXPECT_EQ(j["trials_by_status"]["ended"], 1);
 }

@@ -148,6 +148,8 @@ TEST(IdentifyCli, ADeviceTrialDrivenByAScriptedDelayedPdLawIsIdentifiedAsTheMode
                              "[[blocks.conditions]]\nname = \"c\"\n";
   auto r = runBalancelab("run " + protocol + " --subject S01 --seed 5 --quiet --db " + model_db);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The protocol's coloured noise is in the trial's config: it replays bit for bit.
+  EXPECT_EQ(runBalancelab("replay " + model_db + " --trial 1").exit_code, 0);
   std::vector<double> u, phi_model;
   {
     data::TrialReader reader(model_db);

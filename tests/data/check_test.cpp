@@ -7,6 +7,7 @@
 
 #include <fstream>
 
+#include "data/database.h"
 #include "data/trial_store.h"
 #include "tests/data/store_fixtures.h"
 
@@ -28,7 +29,8 @@ TEST(Check, ASoundFile) {
   const std::string path = oneSession("check_ok", 500);
   const CheckReport r = checkDatabase(path);
   EXPECT_TRUE(r.ok());
-  EXPECT_EQ(r.schema_version, 1);
+  EXPECT_EQ(r.schema_version, kSchemaVersion);
+  EXPECT_EQ(r.counts.at("identifications"), 0);
   EXPECT_EQ(r.counts.at("samples"), 500);
   EXPECT_EQ(r.counts.at("trials"), 1);
   EXPECT_EQ(r.trials_by_status.at("ended"), 1);

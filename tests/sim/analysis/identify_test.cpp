@@ -149,6 +149,29 @@ TEST(Identify, BootstrapIntervalsAreDeterministicForAnyThreadCount) {
   EXPECT_NE(identify(t, o).tau_ci.lo, one.tau_ci.lo);  // another seed, other replicates
 }
 
+// A device trial's replicates go through the device's path (u = law / gain clamped, the dead
+// zone, the gain): with gain 1, no dead zone and |u| < 1 that path is the identity, so the
+// intervals equal the model trial's bit for bit; a dead zone changes the replicates' loop.
+TEST(Identify, ADeviceTrialsBootstrapDrivesTheDevicesInputPath) {
+  const IdentifyCase k = testing::stickCase(20);
+  TrialSamples t = testing::caseTrial(k, 9);
+  ASSERT_EQ(t.spec.mapping.gain, 1.0);
+  IdentifyOptions o = k.options;
+  o.bootstrap = 12;
+  const IdentifyResult model = identify(t, o);
+  t.device_input = true;
+  const IdentifyResult device = identify(t, o);
+  ASSERT_EQ(device.quality, IdentifyQuality::Ok) << device.reason;
+  EXPECT_EQ(device.tau_s, model.tau_s);
+  EXPECT_EQ(device.tau_ci.lo, model.tau_ci.lo);
+  EXPECT_EQ(device.tau_ci.hi, model.tau_ci.hi);
+  t.spec.mapping.dead_zone = 0.02;  // of the input range: a fifth of the law's typical |u|
+  const IdentifyResult zoned = identify(t, o);
+  EXPECT_EQ(zoned.tau_s, model.tau_s);  // the fit itself does not see the dead zone
+  EXPECT_TRUE(zoned.tau_ci.lo != model.tau_ci.lo || zoned.tau_ci.hi != model.tau_ci.hi ||
+              zoned.replicates != model.replicates);
+}
+
 TEST(Identify, SaysWhyATrialCannotBeIdentified) {
   const IdentifyCase k = testing::stickCase(20);
   IdentifyOptions o = k.options;
