@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "app/analyze_commands.h"
@@ -37,6 +38,7 @@ struct Args {
   std::string out, png;
   bool json = false;
   bool no_store = false;
+  bool no_critical_delay = false;
 };
 
 std::string fmt(double v, int digits = 4) {
@@ -49,7 +51,8 @@ std::string range(const sim::Interval& i, int digits = 4) {
 }
 
 IdentifiedTrial identifyOne(data::TrialReader& reader, const Args& a, const sim::IdentifyOptions& o,
-                            std::int64_t id, bool single, const std::string& subject) {
+                            std::int64_t id, bool single, const std::string& subject,
+                            std::map<std::string, sim::CriticalDelay>& critical) {
   IdentifiedTrial t;
   t.trial = loadTrialSamples(reader, a.db, id, single);
   t.subject = subject;
@@ -71,6 +74,8 @@ IdentifiedTrial identifyOne(data::TrialReader& reader, const Args& a, const sim:
   }
   sim::PlacementOptions po;
   po.threads = o.threads;
+  po.critical_delay = !a.no_critical_delay;
+  po.critical_cache = &critical;  // one scan per plant and delay kernel
   t.chart = sim::placeOnChart(t.trial.samples, t.result, po);
   return t;
 }
@@ -214,8 +219,16 @@ int run(const Args& a) {
   const bool single = !a.trial.empty();
   if (!single && !a.png.empty())
     throw UsageError("--png", "draws one trial: give --trial, not --session or --subject");
-  if (!a.png.empty() && figures::formatOf(a.png) != figures::FigureFormat::Png)
-    throw UsageError("--png", quoteCut(a.png) + " does not end in .png");
+  if (!a.png.empty()) {
+    const bool png = [&] {
+      try {
+        return figures::formatOf(a.png) == figures::FigureFormat::Png;
+      } catch (const std::invalid_argument&) {
+        return false;
+      }
+    }();
+    if (!png) throw UsageError("--png", quoteCut(a.png) + " does not end in .png");
+  }
 
   std::vector<IdentifiedTrial> done;
   {
@@ -251,8 +264,9 @@ int run(const Args& a) {
       if (!found)
         throw UsageError("--subject", "no subject " + quoteCut(a.subject) + " in " + a.db);
     }
+    std::map<std::string, sim::CriticalDelay> critical;
     for (const auto& [id, subject] : ids) {
-      IdentifiedTrial t = identifyOne(reader, a, o, id, single, subject);
+      IdentifiedTrial t = identifyOne(reader, a, o, id, single, subject, critical);
       if (single) {
         const auto sr = reader.session(t.trial.record.session_id);
         t.subject = sr ? sr->subject : "";
@@ -352,6 +366,8 @@ void addAnalyzeIdentify(CLI::App& analyze, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print JSON (an array for --session/--subject)");
   cmd->add_flag("--no-store", args->no_store, "do not store the results in the database");
+  cmd->add_flag("--no-critical-delay", args->no_critical_delay,
+                "skip the plant's critical delay (a gamma kernel's scan takes seconds)");
   cmd->callback([args, &exit_code] { exit_code = run(*args); });
 }
 

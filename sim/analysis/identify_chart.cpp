@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <thread>
 
@@ -224,7 +225,16 @@ ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
     c.dead_time = gamma ? loop.dead_time : 0.0;  // discrete: tau_crit of the total delay
     c.tau_max = o.critical_tau_max;
     c.search.threads = threadCount(o.threads);
-    const CriticalDelay cd = criticalDelay(loop.reduced, c);
+    CriticalDelay cd;
+    if (o.critical_cache != nullptr) {
+      const std::string key = criticalDelayKey(loop.reduced, c);
+      const auto it = o.critical_cache->find(key);
+      cd = it != o.critical_cache->end()
+               ? it->second
+               : o.critical_cache->emplace(key, criticalDelay(loop.reduced, c)).first->second;
+    } else {
+      cd = criticalDelay(loop.reduced, c);
+    }
     p.tau_crit_verdict = verdictName(cd.verdict);
     if (cd.verdict == DelayVerdict::Critical) {
       p.tau_crit = cd.tau_crit;
@@ -236,6 +246,30 @@ ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
     }
   }
   return p;
+}
+
+std::string criticalDelayKey(const Characteristic& reduced, const CriticalDelaySpec& s) {
+  std::string k;
+  char b[40];
+  const auto put = [&](double v) {
+    std::snprintf(b, sizeof b, "%a,", v);  // hexadecimal: exact
+    k += b;
+  };
+  const auto poly = [&](const Polynomial& p) {
+    for (double c : p.coefficients()) put(c);
+    k += ';';
+  };
+  poly(reduced.P0);
+  for (const CharacteristicTerm& t : reduced.terms) {
+    k += t.gain + ':';
+    poly(t.B);
+  }
+  k += formatKernel(s.kernel) + ';';
+  put(s.dead_time);
+  put(s.tau_min);
+  put(s.tau_max);
+  k += std::to_string(s.scan_points);
+  return k;
 }
 
 ChartResult identifiedChart(const IdentifiedLoop& loop, const IdentifyResult& r, int x_gain,

@@ -21,9 +21,11 @@
 
 #include <complex>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "sim/analysis/critical_delay.h"
 #include "sim/analysis/identify.h"
 #include "sim/analysis/quasi_polynomial.h"
 #include "sim/analysis/stability_chart.h"
@@ -78,7 +80,7 @@ struct ChartPlacement {
   double stable_fraction = std::numeric_limits<double>::quiet_NaN();
   // The plant's critical delay for a PD law of the same gains (discrete kernel: of the total
   // delay; gamma:N: of the kernel's mode with the trial's dead time), NaN when there is none.
-  std::string tau_crit_verdict;  // critical, always_stable, never_stable (verdictName)
+  std::string tau_crit_verdict;  // verdictName(): "critical delay", "stabilizable at every ..."
   double tau_crit = std::numeric_limits<double>::quiet_NaN();
   double delay_ratio = std::numeric_limits<double>::quiet_NaN();  // tau_total / tau_crit
 };
@@ -88,7 +90,15 @@ struct PlacementOptions {
   bool critical_delay = true;
   double critical_tau_max = 2.0;  // s, the critical-delay scan's upper end
   int threads = 0;                // replicates shared among threads (0: both cores)
+  // Remembers the plant's critical delay by its characteristic function, kernel and dead time
+  // (criticalDelayKey), so the trials of one condition pay for its scan once (seconds for a
+  // gamma kernel, whose optimum is found by a numerical search). nullptr: no memory.
+  std::map<std::string, CriticalDelay>* critical_cache = nullptr;
 };
+
+// What the plant's critical delay depends on, as text: the characteristic function's
+// coefficients (bit-exact), the kernel, the dead time and the scan's end.
+std::string criticalDelayKey(const Characteristic& reduced, const CriticalDelaySpec& s);
 
 ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
                             const PlacementOptions& o = {});

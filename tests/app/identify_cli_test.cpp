@@ -6,10 +6,13 @@
 //
 // The truth (tests/sim/analysis/identify_cases.h, stickCase): the stick l = 1 m under force,
 // P = 1.5 N/rad, D = 0.22 N s/rad, tau_s = 60.7 ms + 20 ms visual delay, coloured motor noise
-// 0.02 N with a 0.1 s time constant. Tolerances, as the unit tests state them: |tau_s error|
-// <= 20 ms at 30 s (the goal), every gain within 4 of its asymptotic standard errors
-// (a consistent estimator misses that on fewer than 1 trial in 10^4); the plant's critical
-// delay sqrt(l / 3g) (paper 001 eq. 5.1) to 1e-6 s.
+// 0.02 N with a 0.1 s time constant, 20 s trials (shorter than the 30 s and 60 s, to
+// keep each case within seconds under the sanitizers). Tolerances: |tau_s error| <= 20 ms (the
+// issue's goal at 30 s; at 30 s the unit tests measured p95 errors of 0.5 ms, so a 20 s trial
+// meets it with a wide margin), every gain within 4 of its asymptotic standard errors (the
+// likelihood's own precision for this trial's length: a consistent estimator misses that on
+// fewer than 1 trial in 10^4); the plant's critical delay sqrt(l / 3g) (paper 001 eq. 5.1) to
+// 1e-6 s.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -74,11 +77,11 @@ void expectTruth(const nlohmann::json& j) {
 }
 
 TEST(IdentifyCli, AModelTrialIsIdentifiedStoredDrawnAndExported) {
-  const std::string db = temp("model.db"), png = temp("fit.png"), out = temp("export");
-  ASSERT_EQ(runBalancelab(kStick + " --duration 30 --seed 3 --db " + db).exit_code, 0);
-  const auto r =
-      runBalancelab("analyze identify " + db +
-                    " --trial 1 --bootstrap 4 --seed 2 --chart-points 9 --json --png " + png);
+  const std::string db = temp("model.db"), png = temp("fit") + ".png", out = temp("export");
+  ASSERT_EQ(runBalancelab(kStick + " --duration 20 --seed 3 --db " + db).exit_code, 0);
+  const auto r = runBalancelab(
+      "analyze identify " + db +
+      " --trial 1 --gains P,D --bootstrap 4 --seed 2 --chart-points 9 --json --png " + png);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   expectTruth(j);
@@ -90,7 +93,7 @@ TEST(IdentifyCli, AModelTrialIsIdentifiedStoredDrawnAndExported) {
   EXPECT_EQ(c["verdict"], "stable");
   EXPECT_LT(c["rightmost"]["re"].get<double>(), 0.0);
   EXPECT_NEAR(c["tau_crit"].get<double>(), std::sqrt(1.0 / (3 * 9.81)), 1e-6);
-  EXPECT_EQ(c["margins"].size(), 2u);
+  ASSERT_EQ(c["margins"].size(), 2u);
   // The saddle-node boundary of P is m g = 0.981 N/rad (paper 001 eq. 3.2), whatever D is.
   EXPECT_NEAR(c["margins"][0]["boundary_down"].get<double>(), 0.1 * 9.81, 1e-5);
   EXPECT_EQ(j["bootstrap"]["replicates"].get<int>() + j["bootstrap"]["failed"].get<int>(), 4);
@@ -111,19 +114,6 @@ TEST(IdentifyCli, AModelTrialIsIdentifiedStoredDrawnAndExported) {
   EXPECT_EQ(csv.at(0, "chart_verdict"), "stable");
   EXPECT_EQ(csv.at(0, "model"), "pd");
   EXPECT_EQ(nlohmann::json::parse(csv.at(0, "options_json"))["bootstrap"], 4);
-  // A second run adds a row; --no-store adds none.
-  ASSERT_EQ(runBalancelab("analyze identify " + db +
-                          " --trial 1 --gains P,D --bootstrap 0 --model pd-lag")
-                .exit_code,
-            0);
-  ASSERT_EQ(
-      runBalancelab("analyze identify " + db + " --trial 1 --gains P,D --bootstrap 0 --no-store")
-          .exit_code,
-      0);
-  data::TrialReader reader(db);
-  const auto rows = reader.identifications({1});
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[1].model, "pd-lag");
   std::filesystem::remove_all(out);
   std::remove(png.c_str());
 }
@@ -139,7 +129,7 @@ TEST(IdentifyCli, ADeviceTrialDrivenByAScriptedDelayedPdLawIsIdentifiedAsTheMode
   const std::string model_db = temp("law_model.db"), device_db = temp("law_device.db");
   std::ofstream(protocol) << "[study]\nname = \"identify\"\nversion = \"1\"\n"
                              "[defaults]\nplant = \"stick-cart\"\nactuation = \"force\"\n"
-                             "params = { l = 1.0 }\nduration = 30.0\nvisual_delay = 0.02\n"
+                             "params = { l = 1.0 }\nduration = 20.0\nvisual_delay = 0.02\n"
                              "countdown = 0\nfeedback = 0\nrest = 0\n"
                              "input = { gain = 1.0, dead_zone = 0.0 }\n"
                              "[defaults.model]\ngains = { P = 1.5, D = 0.22 }\n"
@@ -161,7 +151,7 @@ TEST(IdentifyCli, ADeviceTrialDrivenByAScriptedDelayedPdLawIsIdentifiedAsTheMode
       phi_model.push_back(s.perceived[2]);
     });
   }
-  ASSERT_EQ(u.size(), 30000u);
+  ASSERT_EQ(u.size(), 20000u);
   {
     std::ofstream f(script);
     f << "t,u\n";
@@ -188,10 +178,10 @@ TEST(IdentifyCli, ADeviceTrialDrivenByAScriptedDelayedPdLawIsIdentifiedAsTheMode
     ASSERT_EQ(k, phi_model.size());
     ASSERT_EQ(same, k);  // the premise: the same closed loop, bit for bit
   }
-  const auto m =
-      runBalancelab("analyze identify " + model_db + " --trial 1 --gains P,D --bootstrap 0 --json");
-  const auto d = runBalancelab("analyze identify " + device_db +
-                               " --trial 1 --gains P,D --bootstrap 0 --json");
+  // The chart is the first test's; here the estimates (no critical-delay scan).
+  const std::string options = " --trial 1 --gains P,D --bootstrap 0 --no-critical-delay --json";
+  const auto m = runBalancelab("analyze identify " + model_db + options);
+  const auto d = runBalancelab("analyze identify " + device_db + options);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   ASSERT_EQ(d.exit_code, 0) << d.err;
   const auto jm = nlohmann::json::parse(m.out), jd = nlohmann::json::parse(d.out);
@@ -208,10 +198,9 @@ TEST(IdentifyCli, ADeviceTrialDrivenByAScriptedDelayedPdLawIsIdentifiedAsTheMode
 
 TEST(IdentifyCli, ASessionAndASubjectGiveOneCsvRowPerTrial) {
   const std::string db = temp("many.db"), csv_path = temp("many.csv");
-  ASSERT_EQ(runBalancelab(kStick + " --duration 12 --seed 3 --subject S07 --db " + db).exit_code,
-            0);
+  ASSERT_EQ(runBalancelab(kStick + " --duration 8 --seed 3 --subject S07 --db " + db).exit_code, 0);
   ASSERT_EQ(runBalancelab(kStick + " --duration 3 --seed 4 --subject S07 --db " + db).exit_code, 0);
-  // Session 1 (12 s): identified; its one row in --out.
+  // Session 1 (8 s): identified; its one row in --out.
   auto r = runBalancelab("analyze identify " + db +
                          " --session 1 --gains P,D --bootstrap 0 --out " + csv_path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -221,9 +210,10 @@ TEST(IdentifyCli, ASessionAndASubjectGiveOneCsvRowPerTrial) {
   EXPECT_EQ(csv.at(0, "subject"), "S07");
   EXPECT_NEAR(csv.number(0, "P"), kP, 0.5);
   EXPECT_NE(csv.at(0, "P_margin_down"), "");
+  EXPECT_NEAR(csv.number(0, "tau_crit"), std::sqrt(1.0 / (3 * 9.81)), 1e-6);
   // The subject: both sessions, to stdout; the 3 s trial is a row that says why.
   r = runBalancelab("analyze identify " + db +
-                    " --subject S07 --gains P,D --bootstrap 0 --no-store");
+                    " --subject S07 --gains P,D --bootstrap 0 --no-store --no-critical-delay");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   csv = testing::parseCsv(r.out);
   ASSERT_EQ(csv.rows.size(), 2u);
@@ -231,6 +221,9 @@ TEST(IdentifyCli, ASessionAndASubjectGiveOneCsvRowPerTrial) {
   EXPECT_NE(csv.at(1, "reason").find("3.00 s of samples"), std::string::npos);
   EXPECT_EQ(csv.at(1, "tau_s"), "");
   EXPECT_EQ(csv.at(1, "P"), "");
+  EXPECT_EQ(csv.at(0, "quality"), "ok");
+  EXPECT_EQ(csv.at(0, "tau_crit"), "");  // --no-critical-delay
+  EXPECT_EQ(csv.at(0, "chart_verdict"), "stable");
   std::remove(db.c_str());
   std::remove(csv_path.c_str());
 }
@@ -246,6 +239,8 @@ TEST(IdentifyCli, BadInputIsOneLine) {
   expectOneLine(runBalancelab("analyze identify " + db), 2, "exactly one of --trial");
   expectOneLine(runBalancelab("analyze identify " + db + " --session 1 --png x.png"), 2, "--png");
   expectOneLine(runBalancelab("analyze identify " + db + " --session 9"), 2, "no session 9");
+  expectOneLine(runBalancelab("analyze identify " + db + " --trial 1 --png fit.jpg"), 2,
+                "does not end in .png");
   std::ofstream(text) << "hello\n";
   expectOneLine(runBalancelab("analyze identify " + text + " --trial 1"), 3,
                 "not a balancelab database");
@@ -258,10 +253,11 @@ TEST(IdentifyCli, BadInputIsOneLine) {
   for (const auto& f : {db, text, short_db}) std::remove(f.c_str());
 }
 
-// Storing migrates a version-1 file (schema 2 adds the table); --no-store leaves it as it was.
+// Storing migrates a version-1 file (schema 2 adds the table); --no-store leaves it as it was;
+// each run stores its own row.
 TEST(IdentifyCli, StoringMigratesAVersion1FileAndNoStoreLeavesIt) {
   const std::string db = temp("v1.db");
-  ASSERT_EQ(runBalancelab(kStick + " --duration 8 --seed 3 --db " + db).exit_code, 0);
+  ASSERT_EQ(runBalancelab(kStick + " --duration 6 --seed 3 --db " + db).exit_code, 0);
   python("import sqlite3; c = sqlite3.connect('" + db +
          "'); c.executescript('DROP INDEX identifications_by_trial; DROP TABLE identifications; "
          "PRAGMA user_version = 1')");
@@ -270,15 +266,27 @@ TEST(IdentifyCli, StoringMigratesAVersion1FileAndNoStoreLeavesIt) {
     return data::schemaVersion(reader.db());
   };
   ASSERT_EQ(version(), 1);
-  ASSERT_EQ(
-      runBalancelab("analyze identify " + db + " --trial 1 --gains P,D --bootstrap 0 --no-store")
-          .exit_code,
-      0);
+  ASSERT_EQ(runBalancelab("analyze identify " + db +
+                          " --trial 1 --gains P,D --bootstrap 0 --no-critical-delay --no-store")
+                .exit_code,
+            0);
   EXPECT_EQ(version(), 1);
-  const auto r = runBalancelab("analyze identify " + db + " --trial 1 --gains P,D --bootstrap 0");
+  const auto r = runBalancelab("analyze identify " + db +
+                               " --trial 1 --gains P,D --bootstrap 0 --no-critical-delay");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("stored as identification 1"), std::string::npos) << r.out;
   EXPECT_EQ(version(), 2);
+  // Identified again, with other options: another row, beside the first.
+  ASSERT_EQ(runBalancelab("analyze identify " + db +
+                          " --trial 1 --gains P,D --bootstrap 0 --no-critical-delay --tau-max 0.3")
+                .exit_code,
+            0);
+  data::TrialReader reader(db);
+  const auto rows = reader.identifications({1});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].model, "pd");
+  EXPECT_EQ(rows[1].model, "pd");
+  EXPECT_EQ(nlohmann::json::parse(rows[1].options_json)["tau_max"], 0.3);
   std::remove(db.c_str());
 }
 

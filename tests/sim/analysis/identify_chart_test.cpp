@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <complex>
+#include <map>
 
 #include "sim/spec_error.h"
 #include "tests/sim/analysis/identify_cases.h"
@@ -64,7 +65,10 @@ double amp(double w) {
 TEST(IdentifyChart, StickPointMarginsMatchPaper001ClosedForms) {
   const double tau_s = 0.0607, tau = tau_s + 0.02, P = 1.5, D = 0.22;
   const StickFit f = stickFit(tau_s, P, D);
-  const ChartPlacement p = placeOnChart(f.trial, f.result);
+  std::map<std::string, CriticalDelay> cache;
+  PlacementOptions o;
+  o.critical_cache = &cache;
+  const ChartPlacement p = placeOnChart(f.trial, f.result, o);
   ASSERT_TRUE(p.placed) << p.note;
   EXPECT_DOUBLE_EQ(p.tau_total, tau);
   EXPECT_EQ(p.point.verdict, LoopVerdict::Stable);
@@ -97,9 +101,15 @@ TEST(IdentifyChart, StickPointMarginsMatchPaper001ClosedForms) {
   EXPECT_NEAR(p.margins[1].boundary_down, std::min(D1, D2), 1e-5 * D);
   EXPECT_NEAR(p.margins[1].boundary_up, std::max(D1, D2), 1e-5 * D);
   // The plant's critical delay for a delayed PD law: sqrt(l / 3 g), eq. 5.1.
-  EXPECT_EQ(p.tau_crit_verdict, "critical");
+  EXPECT_EQ(p.tau_crit_verdict, "critical delay");  // verdictName, as analyze critical-delay
   EXPECT_NEAR(p.tau_crit, std::sqrt(kL / (3 * kG)), 1e-6);
   EXPECT_NEAR(p.delay_ratio, tau / std::sqrt(kL / (3 * kG)), 1e-5);
+  // Another trial of the same plant (other gains and delay) takes the remembered tau_crit.
+  ASSERT_EQ(cache.size(), 1u);
+  const StickFit g = stickFit(0.05, 1.3, 0.2);
+  o.margins = false;
+  EXPECT_EQ(placeOnChart(g.trial, g.result, o).tau_crit, p.tau_crit);
+  EXPECT_EQ(cache.size(), 1u);
 }
 
 TEST(IdentifyChart, UnstablePointsAndTheStableFractionOfTheReplicates) {

@@ -153,11 +153,11 @@ TEST(Identify, BootstrapIntervalsAreDeterministicForAnyThreadCount) {
 // zone, the gain): with gain 1, no dead zone and |u| < 1 that path is the identity, so the
 // intervals equal the model trial's bit for bit; a dead zone changes the replicates' loop.
 TEST(Identify, ADeviceTrialsBootstrapDrivesTheDevicesInputPath) {
-  const IdentifyCase k = testing::stickCase(20);
+  const IdentifyCase k = testing::stickCase(12);
   TrialSamples t = testing::caseTrial(k, 9);
   ASSERT_EQ(t.spec.mapping.gain, 1.0);
   IdentifyOptions o = k.options;
-  o.bootstrap = 12;
+  o.bootstrap = 10;  // the fewest that give an interval
   const IdentifyResult model = identify(t, o);
   t.device_input = true;
   const IdentifyResult device = identify(t, o);
