@@ -57,7 +57,7 @@ std::vector<Point> covarianceEllipse(const std::vector<Point>& points, double ra
   const double tr = sxx + syy, det = sxx * syy - sxy * sxy;
   const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
   const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
-  if (!(l2 > 0.0)) return out;
+  if (!(l2 > 1e-12 * l1)) return out;  // a degenerate (line) cloud has no ellipse
   const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
   const double a = std::sqrt(radius2 * l1), b = std::sqrt(radius2 * l2);
   for (int k = 0; k <= 96; ++k) {
