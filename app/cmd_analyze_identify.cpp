@@ -117,12 +117,14 @@ void printOne(const IdentifiedTrial& t, std::ostream& out) {
           << " bootstrap replicates stable";
     out << '\n';
     for (const auto& m : c.margins) {
-      const auto pct = [](double v) {
-        return std::isfinite(v) ? fmt(100 * v, 3) + " %" : std::string("beyond 100 %");
+      // Searched within 100 % of the fitted value either way: beyond it, "none within".
+      const auto pct = [](double v, const char* beyond) {
+        return std::isfinite(v) ? (v > 0 ? "+" : "") + fmt(100 * v, 3) + " %" : std::string(beyond);
       };
-      out << "  margin " << m.gain << ": stable from " << pct(m.rel_down) << " to +"
-          << pct(m.rel_up) << " (boundaries " << fmt(m.boundary_down) << ", " << fmt(m.boundary_up)
-          << ")\n";
+      const auto at = [](double v) { return std::isfinite(v) ? fmt(v) : std::string("none"); };
+      out << "  margin " << m.gain << ": stable from " << pct(m.rel_down, "beyond -100 %") << " to "
+          << pct(m.rel_up, "beyond +100 %") << " (boundaries " << at(m.boundary_down) << ", "
+          << at(m.boundary_up) << ")\n";
     }
     if (std::isfinite(c.tau_crit)) {
       out << "  critical delay tau_crit " << fmt(c.tau_crit) << " s: the subject's delay is "

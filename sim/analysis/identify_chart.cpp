@@ -85,7 +85,7 @@ IdentifiedLoop IdentifiedLoop::of(const TrialSamples& trial, const IdentifyResul
   if (period > kDigitalSteps * trial.spec.dt) {
     throw SpecError("digital control (sampling period " + std::to_string(period) +
                     " s): the subject's own delay is not a whole number of periods, which the "
-                    "sampled-data map needs; not placed");
+                    "sampled-data map needs");
   }
   IdentifiedLoop loop;
   loop.plant = trial.plant;
@@ -107,7 +107,7 @@ IdentifiedLoop IdentifiedLoop::of(const TrialSamples& trial, const IdentifyResul
         [&](const CharacteristicTerm& t) { return t.coordinate == g.coordinate && t.order == 0; });
     if (!has_p) {
       throw SpecError("acceleration gain " + g.name +
-                      " without the position gain of its coordinate: not placed");
+                      " without the position gain of its coordinate");
     }
   }
   return loop;
