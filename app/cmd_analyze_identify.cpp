@@ -109,9 +109,11 @@ void printOne(const IdentifiedTrial& t, std::ostream& out) {
   if (!c.placed) {
     out << "  chart: not placed: " << c.note << '\n';
   } else {
-    out << "  chart: " << sim::loopVerdictName(c.point.verdict) << ", rightmost root "
+    out << "  chart: " << sim::loopVerdictName(c.point.verdict)
+        << (c.digital ? ", largest multiplier " : ", rightmost root ")
         << fmt(c.point.rightmost.real()) << " " << (c.point.rightmost.imag() < 0 ? "-" : "+") << " "
-        << fmt(std::abs(c.point.rightmost.imag())) << "i 1/s";
+        << fmt(std::abs(c.point.rightmost.imag()))
+        << (c.digital ? "i (spectral radius " + fmt(std::abs(c.point.rightmost)) + ")" : "i 1/s");
     if (c.replicates > 0)
       out << "; " << fmt(100 * c.stable_fraction, 3) << " % of " << c.replicates
           << " bootstrap replicates stable";

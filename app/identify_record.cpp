@@ -180,9 +180,12 @@ Json identifiedJson(const IdentifiedTrial& t) {
   chart["placed"] = c.placed;
   chart["note"] = c.note;
   if (c.placed) {
+    chart["control"] = c.digital ? "digital" : "analogue";
     chart["verdict"] = sim::loopVerdictName(c.point.verdict);
+    // Digital control: the largest multiplier z of the sampled map (|z| < 1 stable).
     chart["rightmost"] = {{"re", num(c.point.rightmost.real())},
-                          {"im", num(c.point.rightmost.imag())}};
+                          {"im", num(c.point.rightmost.imag())},
+                          {"abs", num(std::abs(c.point.rightmost))}};
     chart["margins"] = marginsJson(c.margins);
     chart["stable_fraction"] = num(c.stable_fraction);
     chart["replicates"] = c.replicates;

@@ -8,7 +8,9 @@
 
 #include "sim/analysis/argument_count.h"
 #include "sim/analysis/critical_delay.h"
+#include "sim/analysis/sampled_map.h"
 #include "sim/analysis/spectrum.h"
+#include "sim/analysis/state_space.h"
 #include "sim/parallel.h"
 #include "sim/spec_error.h"
 
@@ -82,10 +84,10 @@ IdentifiedLoop IdentifiedLoop::of(const TrialSamples& trial, const IdentifyResul
   if (!trial.plant) throw SpecError("placing a fit on the chart needs the trial's plant");
   if (r.gains.empty()) throw SpecError("the trial was not identified: no gains to place");
   const double period = trial.spec.actuator.sampling_period;
-  if (period > kDigitalSteps * trial.spec.dt) {
+  const bool digital = period > kDigitalSteps * trial.spec.dt;
+  if (digital && r.model.form != ControllerForm::PD) {
     throw SpecError("digital control (sampling period " + std::to_string(period) +
-                    " s): the subject's own delay is not a whole number of periods, which the "
-                    "sampled-data map needs");
+                    " s) is placed for the pd model only, not " + formatControllerModel(r.model));
   }
   IdentifiedLoop loop;
   loop.plant = trial.plant;
@@ -93,6 +95,7 @@ IdentifiedLoop IdentifiedLoop::of(const TrialSamples& trial, const IdentifyResul
   loop.model = r.model;
   loop.terms = r.gains;
   loop.dead_time = trial.spec.visual_delay + trial.spec.actuator.motor_delay;
+  loop.period = digital ? period : 0.0;
   std::vector<std::string> active;
   for (const GainEstimate& g : r.gains) {
     if (g.order > 1) continue;  // pda's acceleration gains: built on their P term below
@@ -113,14 +116,28 @@ IdentifiedLoop IdentifiedLoop::of(const TrialSamples& trial, const IdentifyResul
   return loop;
 }
 
-QuasiPolynomial IdentifiedLoop::at(double tau_s, const std::vector<double>& gains,
-                                   double lag) const {
+namespace {
+
+Gains physicalGains(const std::vector<GainEstimate>& terms, const std::vector<double>& gains) {
   Gains g;
   for (std::size_t j = 0; j < terms.size(); ++j) {
     const GainEstimate& t = terms[j];
     if (t.order == 0) g.P[t.coordinate] = t.scale * gains[j];
     if (t.order == 1) g.D[t.coordinate] = t.scale * gains[j];
   }
+  return g;
+}
+
+}  // namespace
+
+int IdentifiedLoop::delayPeriods(double tau_s) const {
+  return std::max(0, static_cast<int>(std::lround((tau_s + dead_time) / period)));
+}
+
+QuasiPolynomial IdentifiedLoop::at(double tau_s, const std::vector<double>& gains,
+                                   double lag) const {
+  if (digital()) throw SpecError("a digital loop has no quasi-polynomial: use its sampled map");
+  const Gains g = physicalGains(terms, gains);
   const DelayKernel kernel = model.form == ControllerForm::Gamma
                                  ? DelayKernel{DelayKernel::Kind::Gamma, model.gamma_n}
                                  : DelayKernel{};
@@ -166,6 +183,25 @@ LoopStability loopStability(const QuasiPolynomial& f) {
   return s;
 }
 
+LoopStability loopStability(const IdentifiedLoop& loop, double tau_s,
+                            const std::vector<double>& gains, double lag) {
+  if (!loop.digital()) return loopStability(loop.at(tau_s, gains, lag));
+  StateSpace ss = stateSpace(*loop.plant, loop.actuation);
+  Eigen::RowVectorXd K = feedbackRow(ss, *loop.plant, physicalGains(loop.terms, gains));
+  dropUnobserved(ss, K);  // drifting components: multiplier 1, read by nothing
+  const SampledMap map = sampledMap(ss, K, loop.period, loop.delayPeriods(tau_s));
+  const Multipliers mu = multipliers(map.G);
+  LoopStability s;
+  if (!mu.z.empty()) s.rightmost = mu.z[0];
+  s.abscissa = std::log(mu.radius) / loop.period;
+  for (const auto& z : mu.z) s.unstable += std::abs(z) > 1.0;
+  s.verdict = !std::isfinite(mu.radius)          ? LoopVerdict::Undetermined
+              : std::abs(mu.radius - 1.0) < 1e-9 ? LoopVerdict::Marginal
+              : mu.radius < 1.0                  ? LoopVerdict::Stable
+                                                 : LoopVerdict::Unstable;
+  return s;
+}
+
 ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
                             const PlacementOptions& o) {
   ChartPlacement p;
@@ -181,9 +217,23 @@ ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
     return p;
   }
   p.placed = true;
+  p.digital = loop.digital();
   p.tau_total = r.tau_s + loop.dead_time;
   const std::vector<double> v = values(r);
-  p.point = loopStability(loop.at(r.tau_s, v, r.lag));
+  p.point = loopStability(loop, r.tau_s, v, r.lag);
+  // The many loops of the margins and replicates: the argument principle alone (analogue), or
+  // the spectral radius (digital).
+  const auto stable = [&](double tau, const std::vector<double>& g, double lag) {
+    return loop.digital() ? loopStability(loop, tau, g, lag).verdict == LoopVerdict::Stable
+                          : stableByCount(loop.at(tau, g, lag));
+  };
+  if (loop.digital()) {
+    const double periods = p.tau_total / loop.period;
+    p.note = "digital control: the total delay " + std::to_string(p.tau_total) + " s taken as " +
+             std::to_string(loop.delayPeriods(r.tau_s)) + " sampling periods of " +
+             std::to_string(loop.period) + " s (" + std::to_string(periods) +
+             " exactly); rightmost root: the largest multiplier";
+  }
 
   if (o.margins && p.point.verdict == LoopVerdict::Stable) {
     for (std::size_t j = 0; j < v.size(); ++j) {
@@ -194,7 +244,7 @@ ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
         return [&, sign](double t) {
           std::vector<double> w = v;
           w[j] = v[j] * (1.0 + sign * t);
-          return stableByCount(loop.at(r.tau_s, w, r.lag));
+          return stable(r.tau_s, w, r.lag);
         };
       };
       if (v[j] != 0.0) {
@@ -208,17 +258,17 @@ ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
   }
 
   if (!r.draws.empty()) {
-    std::vector<char> stable(r.draws.size(), 0);
+    std::vector<char> ok(r.draws.size(), 0);
     parallelFor(static_cast<int>(r.draws.size()), threadCount(o.threads), [&](int i) {
       const IdentifyResult::Draw& d = r.draws[static_cast<std::size_t>(i)];
-      stable[static_cast<std::size_t>(i)] = stableByCount(loop.at(d.tau_s, d.gains, d.lag));
+      ok[static_cast<std::size_t>(i)] = stable(d.tau_s, d.gains, d.lag);
     });
     p.replicates = static_cast<int>(r.draws.size());
-    p.stable_fraction = static_cast<double>(std::count(stable.begin(), stable.end(), 1)) /
+    p.stable_fraction = static_cast<double>(std::count(ok.begin(), ok.end(), 1)) /
                         static_cast<double>(p.replicates);
   }
 
-  if (o.critical_delay) {
+  if (o.critical_delay && !loop.digital()) {
     CriticalDelaySpec c;
     const bool gamma = r.model.form == ControllerForm::Gamma;
     c.kernel = gamma ? DelayKernel{DelayKernel::Kind::Gamma, r.model.gamma_n} : DelayKernel{};
@@ -281,6 +331,7 @@ ChartResult identifiedChart(const IdentifiedLoop& loop, const IdentifyResult& r,
   }
   if (points < 2) throw SpecError("the chart needs at least 2 points per axis");
   ChartResult c;
+  c.digital = loop.digital();
   c.reduced = loop.reduced;
   c.removed_zero_roots = loop.reduced.removed_zero_roots;
   c.x_n = c.y_n = points;
@@ -291,15 +342,15 @@ ChartResult identifiedChart(const IdentifiedLoop& loop, const IdentifyResult& r,
       std::vector<double> w = v;
       w[static_cast<std::size_t>(x_gain)] = x_lo + (x_hi - x_lo) * i / (points - 1);
       w[static_cast<std::size_t>(y_gain)] = y_lo + (y_hi - y_lo) * j / (points - 1);
-      const QuasiPolynomial f = loop.at(r.tau_s, w, r.lag);
-      const LoopStability s = loopStability(f);
+      const LoopStability s = loopStability(loop, r.tau_s, w, r.lag);
       ChartCell& cell = c.cells[static_cast<std::size_t>(j) * points + i];
       cell.x = w[static_cast<std::size_t>(x_gain)];
       cell.y = w[static_cast<std::size_t>(y_gain)];
       cell.abscissa = s.abscissa;
       cell.unstable = s.unstable;
       cell.rightmost = s.rightmost;
-      cell.type = f.type();
+      cell.type = loop.digital() ? DelayType::Retarded : loop.at(r.tau_s, w, r.lag).type();
+      cell.radius = loop.digital() ? std::abs(s.rightmost) : 0.0;
       cell.certified = s.verdict != LoopVerdict::Undetermined;
       cell.on_boundary = s.verdict == LoopVerdict::Marginal;
     }

@@ -16,8 +16,12 @@
 // Stability: the spectrum (sim/analysis/spectrum.h) and the argument principle
 // (argument_count.h) must agree, as `analyze roots` decides it.
 //
-// Digital control (a sampling period) is not placed: the subject's own delay is not a whole
-// number of sampling periods, and the sampled-data map needs one (`placed` false, `note`).
+// Digital control (a sampling period T longer than the physics step, paper 003): the loop is
+// the sampled-data map G (sim/analysis/sampled_map.h, eq. 16-18) with the PD gains and the
+// total delay rounded to d = round(tau_total / T) whole periods (the map needs whole periods;
+// `note` says by how much it was rounded); stable when its spectral radius is < 1, the
+// "rightmost root" is then the largest multiplier z and the abscissa ln|z| / T. Only `pd` is
+// placed under digital control, and tau_crit is not computed for it.
 
 #include <complex>
 #include <limits>
@@ -40,9 +44,16 @@ struct IdentifiedLoop {
   std::vector<GainEstimate> terms;  // names, coordinates, orders, scales (values unused)
   double dead_time = 0.0;           // s, visual delay + motor delay
   Characteristic reduced;           // the characteristic function with the fitted PD gains
+  double period = 0.0;              // s, digital control's sampling period (0: analogue)
 
-  // Throws SpecError for a trial this cannot place (digital control, no gains).
+  bool digital() const { return period > 0.0; }
+  // Digital control: the delay in whole sampling periods for this own delay.
+  int delayPeriods(double tau_s) const;
+
+  // Throws SpecError for a trial this cannot place (no gains; digital control of another
+  // model than pd).
   static IdentifiedLoop of(const TrialSamples& trial, const IdentifyResult& r);
+  // The analogue loop's quasi-polynomial (throws SpecError under digital control).
   QuasiPolynomial at(double tau_s, const std::vector<double>& gains, double lag) const;
 };
 
@@ -56,6 +67,10 @@ struct LoopStability {
   int unstable = 0;  // roots right of the axis (spectrum)
 };
 LoopStability loopStability(const QuasiPolynomial& f);
+// Either kind of loop at these parameters: the quasi-polynomial's roots, or the sampled map's
+// multipliers (rightmost = the largest multiplier, abscissa = ln(radius) / T).
+LoopStability loopStability(const IdentifiedLoop& loop, double tau_s,
+                            const std::vector<double>& gains, double lag);
 
 struct GainMargin {
   std::string gain;  // the estimate's name
@@ -72,7 +87,8 @@ struct GainMargin {
 
 struct ChartPlacement {
   bool placed = false;
-  std::string note;  // why it was not placed, or what to beware of
+  bool digital = false;  // placed by the sampled map: point.rightmost is the largest multiplier
+  std::string note;      // why it was not placed, or what to beware of
   double tau_total = std::numeric_limits<double>::quiet_NaN();  // s, tau_s + dead time
   LoopStability point;
   std::vector<GainMargin> margins;  // only for a stable point

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <complex>
 #include <map>
@@ -208,11 +210,40 @@ TEST(IdentifyChart, WhatIsNotPlacedSaysWhy) {
   ChartPlacement p = placeOnChart(f.trial, f.result);
   EXPECT_FALSE(p.placed);
   EXPECT_NE(p.note.find("too_short"), std::string::npos) << p.note;
-  f = stickFit(0.06, 1.5, 0.22);
+  f = stickFit(0.06, 1.5, 0.22, ControllerForm::PDLag);
   f.trial.spec.actuator.sampling_period = 0.01;
   p = placeOnChart(f.trial, f.result);
   EXPECT_FALSE(p.placed);
   EXPECT_NE(p.note.find("digital control"), std::string::npos) << p.note;
+}
+
+// Digital control (paper 003): the stick's phi loop sampled with period T and the total delay
+// one period, by hand: with w0^2 = 6 g / l and b = 6 / (m l) (eq. 3.1: phi'' = w0^2 phi - b Q),
+// the exact step over T is Phi = [[ch, sh / w0], [w0 sh, ch]], Gamma = -b [(ch - 1) / w0^2,
+// sh / w0]; the held Q_i = K x_(i-1), so [x_(i+1); x_i] = [[Phi, Gamma K], [I, 0]] [x_i; x_(i-1)].
+// Its spectral radius is the placement's largest multiplier.
+TEST(IdentifyChart, DigitalControlIsPlacedByTheSampledMapsSpectralRadius) {
+  const double T = 0.04;
+  for (const auto& [P, D] : {std::pair{1.5, 0.22}, std::pair{1.2, 0.15}, std::pair{0.9, 0.22}}) {
+    StickFit f = stickFit(T - 0.02, P, D);  // + 0.02 s visual delay: one period
+    f.trial.spec.actuator.sampling_period = T;
+    PlacementOptions o;
+    o.margins = false;
+    const ChartPlacement p = placeOnChart(f.trial, f.result, o);
+    ASSERT_TRUE(p.placed) << p.note;
+    EXPECT_NE(p.note.find("1 sampling periods"), std::string::npos) << p.note;
+    const double w0 = std::sqrt(6 * kG / kL), b = 6 / (kM * kL);
+    const double ch = std::cosh(w0 * T), sh = std::sinh(w0 * T);
+    Eigen::Matrix4d G = Eigen::Matrix4d::Zero();
+    G.topLeftCorner<2, 2>() << ch, sh / w0, w0 * sh, ch;
+    const Eigen::Vector2d Gamma(-b * (ch - 1) / (w0 * w0), -b * sh / w0);
+    G.topRightCorner<2, 2>() = Gamma * Eigen::RowVector2d(P, D);
+    G.bottomLeftCorner<2, 2>() = Eigen::Matrix2d::Identity();
+    const double radius = G.eigenvalues().cwiseAbs().maxCoeff();
+    EXPECT_NEAR(std::abs(p.point.rightmost), radius, 1e-9) << "P " << P << " D " << D;
+    EXPECT_EQ(p.point.verdict, radius < 1 ? LoopVerdict::Stable : LoopVerdict::Unstable);
+    EXPECT_TRUE(std::isnan(p.tau_crit));  // not computed under digital control
+  }
 }
 
 }  // namespace
