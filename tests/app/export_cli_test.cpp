@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "data/database.h"
 #include "tests/app/run_command.h"
 #include "tests/data/csv_reader.h"
 
@@ -108,7 +109,7 @@ TEST(ExportCli, CheckReportsCountsAndExitsZero) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["ok"], true);
   EXPECT_EQ(j["integrity"][0], "ok");
-  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["schema_version"], data::kSchemaVersion);
   EXPECT_EQ(j["counts"]["samples"], 1000);
   EXPECT_EQ(j["trials_by_status"]["ended"], 1);
 }
@@ -200,11 +201,11 @@ TEST(ExportCli, ANewerSchema) {
   const std::string db = temp("newer.db");
   ASSERT_EQ(runBalancelab(kBall + " --duration 0.1 --db " + db).exit_code, 0);
   ASSERT_EQ(std::system((std::string(BALANCE_PYTHON3) + " -c \"import sqlite3; sqlite3.connect('" +
-                         db + "').execute('PRAGMA user_version = 2')\"")
+                         db + "').execute('PRAGMA user_version = 3')\"")
                             .c_str()),
             0);
   expectOneLine(runBalancelab("export " + db + " --out " + temp("y")), 3,
-                "written by a newer balancelab (schema version 2");
+                "written by a newer balancelab (schema version 3");
   expectOneLine(runBalancelab(kBall + " --duration 0.1 --db " + db), 3, "upgrade balancelab");
 }
 
