@@ -10,10 +10,12 @@ add_library(balance_app STATIC
   cli_util.cpp
   cmd_check.cpp
   cmd_export.cpp
+  cmd_plot.cpp
   cmd_replay.cpp
   cmd_run.cpp
   cmd_simulate.cpp
   paper_claims.cpp
+  progress_line.cpp
   size_option.cpp
   stop_signals.cpp
   session_provenance.cpp

@@ -1,4 +1,4 @@
-// balancelab export: a database to CSV/JSON Lines for analysis; export merge: databases from
+// balancelab export: a database to CSV/JSON Lines, or one HDF5 or MATLAB file, for analysis; export merge: databases from
 // several machines into one; export check: integrity and contents (README "The trial
 // database").
 
@@ -11,8 +11,11 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "data/check.h"
 #include "data/export.h"
+#include "data/hdf5_export.h"
+#include "data/mat_export.h"
 #include "data/merge.h"
 #include "data/trial_reader.h"
 
@@ -26,6 +29,7 @@ struct ExportArgs {
   std::string db;
   std::string out;
   std::string format = "csv";
+  std::string layout = "wide";
   std::string trials;
   std::string session;
   bool json = false;
@@ -67,20 +71,37 @@ std::vector<std::pair<std::int64_t, std::int64_t>> parseTrialList(const std::str
 int runExport(const ExportArgs& a) {
   if (a.db.empty())
     throw UsageError("DB", "give the database to export (or: export merge, export check)");
-  if (a.out.empty()) throw UsageError("--out", "give the directory to write the files into");
+  const bool one_file = a.format == "hdf5" || a.format == "mat";
+  if (!one_file && a.format != "csv" && a.format != "jsonl") {
+    throw UsageError("--format", quoteCut(a.format) + " is not one of csv, jsonl, hdf5, mat");
+  }
+  if (a.layout != "wide" && a.layout != "narrow") {
+    throw UsageError("--layout", quoteCut(a.layout) + " is not one of wide, narrow");
+  }
+  if (one_file && a.layout != "wide") {
+    throw UsageError("--layout", "applies to csv and jsonl; --format " + a.format +
+                                     " keeps each trial's samples apart from its metadata anyway");
+  }
   struct stat st {};
-  if (::stat(a.out.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
+  const bool exists = ::stat(a.out.c_str(), &st) == 0;
+  if (a.out.empty()) {
+    throw UsageError("--out", one_file ? "give the file to write (e.g. lab." +
+                                             std::string(a.format == "mat" ? "mat" : "h5") + ")"
+                                       : "give the directory to write the files into");
+  }
+  if (one_file && (exists ? S_ISDIR(st.st_mode) : a.out.back() == '/')) {
+    throw UsageError("--out", quoteCut(a.out) + " is a directory; --format " + a.format +
+                                  " writes one file: give its name, e.g. " + a.out +
+                                  (a.out.back() == '/' ? "" : "/") + "lab." +
+                                  (a.format == "mat" ? "mat" : "h5"));
+  }
+  if (!one_file && exists && !S_ISDIR(st.st_mode)) {
     throw UsageError("--out", quoteCut(a.out) + " is not a directory: give a folder for the files");
   }
   data::ExportOptions o;
   o.out_dir = a.out;
-  if (a.format == "csv") {
-    o.format = data::TableFormat::Csv;
-  } else if (a.format == "jsonl") {
-    o.format = data::TableFormat::Jsonl;
-  } else {
-    throw UsageError("--format", quoteCut(a.format) + " is not one of csv, jsonl");
-  }
+  o.format = a.format == "jsonl" ? data::TableFormat::Jsonl : data::TableFormat::Csv;
+  o.layout = a.layout == "narrow" ? data::SampleLayout::Narrow : data::SampleLayout::Wide;
   if (!a.session.empty())
     o.selection.session = static_cast<std::int64_t>(parseCount(a.session, "--session"));
   if (!a.trials.empty()) o.selection.trial_ranges = parseTrialList(a.trials);
@@ -98,7 +119,16 @@ int runExport(const ExportArgs& a) {
     throw UsageError("--trials", "'" + a.trials + "' selects no trial of " + a.db);
   }
   // A write that fails (a full disk) is a file problem: data::ExportError, exit 3 (main.cpp).
-  const data::ExportReport r = data::exportDatabase(reader, a.db, o);
+  ProgressLine progress("balancelab export", "samples");
+  o.progress = [&](std::int64_t done, std::int64_t total) { progress.update(done, total); };
+  data::ExportReport r;
+  if (one_file) {
+    const data::FileExportOptions f{a.out, o.selection, o.progress};
+    r = a.format == "hdf5" ? data::exportHdf5(reader, a.db, f) : data::exportMat(reader, a.db, f);
+  } else {
+    r = data::exportDatabase(reader, a.db, o);
+  }
+  progress.finish();
   if (a.json) {
     Json j;
     j["database"] = a.db;
@@ -221,11 +251,19 @@ void addExportCommand(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand(
       "export",
       "Export a trial database for analysis (samples.csv, trials.csv, events.csv, "
-      "frames.csv, sessions.json); 'export merge' and 'export check' below");
+      "frames.csv, sessions.json; or one HDF5 or MATLAB file); 'export merge' and 'export "
+      "check' below");
   cmd->require_subcommand(0, 1);
   cmd->add_option("DB", ex->db, "the database (.db written by balancelab)");
-  cmd->add_option("--out", ex->out, "directory for the files (created if missing)");
-  cmd->add_option("--format", ex->format, "csv or jsonl (JSON Lines)")->capture_default_str();
+  cmd->add_option("--out", ex->out,
+                  "directory for the files (created if missing); with hdf5 or mat: the file");
+  cmd->add_option("--format", ex->format,
+                  "csv, jsonl (JSON Lines), hdf5 (one .h5 file) or mat (one MATLAB v7 file)")
+      ->capture_default_str();
+  cmd->add_option("--layout", ex->layout,
+                  "samples.csv: wide (trial columns on every row) or narrow (trial_id only; "
+                  "join trials.csv: for large studies)")
+      ->capture_default_str();
   cmd->add_option("--trials", ex->trials, "trial ids to export, e.g. 3,5-9 (default: all)");
   cmd->add_option("--session", ex->session, "only this session id");
   cmd->add_flag("--json", ex->json, "print a JSON summary");

@@ -13,6 +13,7 @@ void addSimulateCommand(CLI::App& root, int& exit_code);
 void addRenderCommand(CLI::App& root, int& exit_code);
 void addWindowCommand(CLI::App& root, int& exit_code);
 void addExportCommand(CLI::App& root, int& exit_code);
+void addPlotCommand(CLI::App& root, int& exit_code);
 void addReplayCommand(CLI::App& root, int& exit_code);
 void addRunCommand(CLI::App& root, int& exit_code);
 void addCheckCommand(CLI::App& root, int& exit_code);

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   useWindowedRun(&uiWindowedRun());
 #endif
   addExportCommand(app, exit_code);
+  addPlotCommand(app, exit_code);
   addReplayCommand(app, exit_code);
   addRunCommand(app, exit_code);
   addCheckCommand(app, exit_code);

@@ -3,6 +3,10 @@
 find_package(OpenSSL REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# The single-file exports: HDF5 (Debian's libhdf5-dev, serial) and MATLAB v7 (libmatio-dev).
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 # data/schema.sql is compiled in as a string (re-run CMake when it changes).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql BALANCE_SCHEMA_SQL)
@@ -12,14 +16,19 @@ configure_file(schema_sql.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/data/schema
 add_library(balance_data STATIC
   atomic_file.cpp
   check.cpp
+  column_table.cpp
   database.cpp
   database_create.cpp
   health_check.cpp
   digest.cpp
   export.cpp
+  export_tables.cpp
+  hdf5_export.cpp
+  mat_export.cpp
   merge.cpp
   recovery.cpp
   replay.cpp
+  sample_columns.cpp
   sqlite_db.cpp
   sqlite_sink.cpp
   store_writer.cpp
@@ -33,5 +42,6 @@ add_library(balance_data STATIC
 target_include_directories(balance_data PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_data PUBLIC balance_sim balance_protocols Threads::Threads
-                      PRIVATE OpenSSL::Crypto SQLite::SQLite3 nlohmann_json::nlohmann_json)
+                      PRIVATE OpenSSL::Crypto SQLite::SQLite3 nlohmann_json::nlohmann_json
+                              PkgConfig::HDF5 PkgConfig::MATIO)
 balance_warnings(balance_data)

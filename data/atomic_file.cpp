@@ -36,17 +36,31 @@ AtomicFile::AtomicFile(std::string path)
 }
 
 AtomicFile::~AtomicFile() {
-  if (f_ != nullptr) {
-    std::fclose(f_);
-    ::unlink(temp_.c_str());
-  }
+  if (f_ != nullptr) std::fclose(f_);
+  if (f_ != nullptr || handed_over_) ::unlink(temp_.c_str());
 }
 
-void AtomicFile::commit() {
-  std::FILE* f = f_;
+const std::string& AtomicFile::handOverPath() {
+  if (f_ != nullptr) std::fclose(f_);
   f_ = nullptr;
+  handed_over_ = true;
+  return temp_;
+}
+
+namespace {
+
+// Flushes, syncs and closes a file written through f, or syncs one written by name at `temp`
+// (f null); false with err set on failure.
+bool syncAndClose(std::FILE* f, const std::string& temp, int& err) {
+  if (f == nullptr) {
+    const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);
+    bool ok = fd >= 0 && ::fsync(fd) == 0;
+    err = ok ? 0 : errno;
+    if (fd >= 0) ::close(fd);
+    return ok;
+  }
   bool ok = std::fflush(f) == 0 && std::ferror(f) == 0;
-  int err = ok ? 0 : errno;
+  err = ok ? 0 : errno;
   if (ok && ::fsync(::fileno(f)) != 0) {
     ok = false;
     err = errno;
@@ -55,6 +69,17 @@ void AtomicFile::commit() {
     ok = false;
     err = errno;
   }
+  return ok;
+}
+
+}  // namespace
+
+void AtomicFile::commit() {
+  std::FILE* f = f_;
+  f_ = nullptr;
+  handed_over_ = false;
+  int err = 0;
+  bool ok = syncAndClose(f, temp_, err);
   if (ok && ::rename(temp_.c_str(), path_.c_str()) != 0) {
     ok = false;
     err = errno;

@@ -27,6 +27,10 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::FILE* file() { return f_; }
+  // For a library that writes a file by its name (HDF5, matio): closes file() and returns the
+  // temporary file's path, which the library may truncate and write; commit() then syncs and
+  // renames it as usual.
+  const std::string& handOverPath();
   // Flushes, syncs and closes, then renames onto the final path. Throws ExportError on a
   // write error (a full disk, a file-size limit); the temporary file is removed then.
   void commit();
@@ -36,6 +40,7 @@ class AtomicFile {
   std::string path_;
   std::string temp_;
   std::FILE* f_ = nullptr;
+  bool handed_over_ = false;  // written by name, not through f_
 };
 
 // The process's umask, read without changing it (umask(2) would race other threads).

@@ -6,10 +6,11 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <type_traits>
 
+#include "data/export_tables.h"
 #include "data/trial_summary.h"
 
 namespace balance::data {
@@ -56,102 +57,33 @@ void mkdirs(const std::string& dir) {
   }
 }
 
-// kIdentity's cells; the trials table has the session's uuid after its id.
-void writeIdentity(TableWriter& w, const SessionRecord& s, const TrialRecord& t,
-                   bool with_uuid = false) {
-  w.text(s.study);
-  w.text(s.subject);
-  w.integer(s.id);
-  if (with_uuid) w.text(s.uuid);
-  w.integer(s.session_number);
-  w.integer(t.block);
-  w.text(t.block_name);
-  w.integer(t.id);
-  w.integer(t.index);
-  w.integer(t.practice ? 1 : 0);
-  w.integer(t.repetition);
-  w.text(t.condition_name);
-}
-
-void writeCondition(TableWriter& w, const TrialRecord& t, const std::vector<std::string>& params) {
-  w.text(t.plant);
-  w.text(t.actuation);
-  w.text(t.mv_unit);
-  w.integer(t.model_subject ? 1 : 0);
-  w.number(t.dt);
-  w.number(t.duration);
-  w.number(t.reaction_delay);
-  w.text(t.kernel);
-  w.number(t.visual_delay);
-  w.text(t.visual_interpolation);
-  w.number(t.input_gain);
-  w.number(t.dead_zone);
-  w.number(t.sampling_period);
-  w.number(t.quantum);
-  w.number(t.saturation);
-  w.number(t.motor_delay);
-  w.number(t.motor_noise);
-  w.number(t.noise_period);
-  w.text(t.seed);
-  for (const auto& g : t.gains) w.number(g);
-  for (const std::string& name : params) {
-    const auto it = std::find_if(t.params.begin(), t.params.end(),
-                                 [&](const TrialParam& p) { return p.name == name; });
-    if (it != t.params.end()) {
-      w.number(it->value);
-    } else {
-      w.missing();
-    }
-  }
-}
-
-// The exported columns' names (a table's own row id stays out).
-template <typename Row>
-std::vector<std::string> exportedNames(std::span<const RowColumn<Row>> columns) {
-  std::vector<std::string> names;
-  for (const auto& c : columns) {
-    if (c.exported) names.emplace_back(c.name);
-  }
-  return names;
-}
-
-// One row's exported cells, in column order.
-template <typename Row>
-void writeRow(TableWriter& w, std::span<const RowColumn<Row>> columns, const Row& row) {
-  for (const auto& c : columns) {
-    if (!c.exported) continue;
-    std::visit(
-        [&](auto field) {
-          const auto& v = row.*field;
-          using T = std::remove_cvref_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
-            if (v) {
-              w.integer(*v);
-            } else {
-              w.missing();
-            }
-          } else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, int>) {
-            w.integer(v);
-          } else if constexpr (std::is_same_v<T, double> ||
-                               std::is_same_v<T, std::optional<double>>) {
-            w.number(v);
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            w.text(v);
-          } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-            w.textOrMissing(v);
-          } else {
-            static_assert(std::is_same_v<T, bool>);
-            w.integer(v ? 1 : 0);
-          }
-        },
-        c.field);
-  }
-  w.endRow();
-}
-
 std::string ext(TableFormat f) {
   return f == TableFormat::Csv ? ".csv" : ".jsonl";
 }
+
+// One file per table in `dir`: <name>.csv or <name>.jsonl.
+class TableFiles : public TableDestination {
+ public:
+  TableFiles(std::string dir, TableFormat format) : dir_(std::move(dir)), format_(format) {}
+  TableSink& open(const std::string& name, std::vector<std::string> columns) override {
+    open_[name] = std::make_unique<TableWriter>(dir_ + name + ext(format_), format_,
+                                                std::move(columns));
+    return *open_[name];
+  }
+  void close(const std::string& name) override {
+    std::unique_ptr<TableWriter> w = std::move(open_.at(name));
+    open_.erase(name);
+    w->close();
+    files_.push_back(w->path());
+  }
+  const std::vector<std::string>& files() const { return files_; }
+
+ private:
+  std::string dir_;
+  TableFormat format_;
+  std::map<std::string, std::unique_ptr<TableWriter>> open_;
+  std::vector<std::string> files_;
+};
 
 Json parsedOr(const std::string& text, Json fallback) {
   try {
@@ -200,9 +132,15 @@ Json sessionJson(const SessionRecord& s, const std::vector<TrialRecord>& trials)
 
 }  // namespace
 
-std::vector<std::string> sampleColumns(const std::vector<std::string>& params) {
-  std::vector<std::string> c = kIdentity;
-  for (const std::string& x : conditionColumns(params)) c.push_back(x);
+std::vector<std::string> sampleColumns(const std::vector<std::string>& params,
+                                       SampleLayout layout) {
+  std::vector<std::string> c;
+  if (layout == SampleLayout::Wide) {
+    c = kIdentity;
+    for (const std::string& x : conditionColumns(params)) c.push_back(x);
+  } else {
+    c.emplace_back("trial_id");
+  }
   for (const char* x : {"step", "t", "input", "mv_cmd", "mv"}) c.emplace_back(x);
   for (const char* x : kStateColumns) c.emplace_back(x);
   for (const char* x : kStateColumns) c.push_back(std::string("perceived_") + x);
@@ -226,30 +164,20 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   mkdirs(o.out_dir);
   ExportReport report;
   reader.beginSnapshot();
-  const std::vector<TrialRecord> trials = reader.trials(o.selection);
-  std::map<std::int64_t, SessionRecord> sessions;
-  const bool everything = !o.selection.session && o.selection.trial_ranges.empty();
-  const bool whole_session = o.selection.session && o.selection.trial_ranges.empty();
-  for (const SessionRecord& s : reader.sessions()) {
-    const bool has_trials = std::any_of(trials.begin(), trials.end(),
-                                        [&](const TrialRecord& t) { return t.session_id == s.id; });
-    if (everything || has_trials || (whole_session && *o.selection.session == s.id)) {
-      sessions[s.id] = s;
-    }
-  }
-  std::set<std::string> param_set;
-  for (const TrialRecord& t : trials) {
-    for (const TrialParam& p : t.params) param_set.insert(p.name);
-  }
-  const std::vector<std::string> params(param_set.begin(), param_set.end());
+  const ExportPlan plan = planExport(reader, o.selection);
   const std::string dir = o.out_dir + "/";
 
-  TableWriter samples(dir + "samples" + ext(o.format), o.format, sampleColumns(params));
+  TableWriter samples(dir + "samples" + ext(o.format), o.format,
+                      sampleColumns(plan.params, o.layout));
   std::vector<TrialSummary> summaries;
-  for (const TrialRecord& t : trials) {
-    const SessionRecord& s = sessions.at(t.session_id);
-    writeIdentity(samples, s, t);
-    writeCondition(samples, t, params);
+  std::int64_t done = 0;
+  for (const TrialRecord& t : plan.trials) {
+    if (o.layout == SampleLayout::Wide) {
+      writeIdentity(samples, plan.sessions.at(t.session_id), t);
+      writeCondition(samples, t, plan.params);
+    } else {
+      samples.integer(t.id);
+    }
     const TableWriter::Fragment prefix = samples.takeFragment();
     TrialSummary sum;
     reader.forEachSample(t.id, [&](const StoredSample& x) {
@@ -275,6 +203,7 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
       }
       samples.endRow();
       sum.add(x);
+      if (o.progress && ++done % kProgressEvery == 0) o.progress(done, plan.planned_samples);
     });
     summaries.push_back(sum);
   }
@@ -282,66 +211,18 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   report.samples = samples.rows();
   report.files.push_back(samples.path());
 
-  TableWriter tw(dir + "trials" + ext(o.format), o.format, trialColumns(params));
-  for (std::size_t i = 0; i < trials.size(); ++i) {
-    const TrialRecord& t = trials[i];
-    const SessionRecord& s = sessions.at(t.session_id);
-    writeIdentity(tw, s, t, true);
-    tw.text(t.condition_json);
-    writeCondition(tw, t, params);
-    tw.text(t.config_json);
-    tw.text(t.status);
-    tw.textOrMissing(t.outcome);
-    tw.number(t.survival_s);
-    tw.text(t.reason);
-    tw.number(t.end_t);
-    if (t.n_samples) {
-      tw.integer(*t.n_samples);
-    } else {
-      tw.integer(summaries[i].samples);  // a running trial: what is logged so far
-    }
-    tw.integer(t.dropped_samples);
-    tw.text(t.started_utc);
-    tw.textOrMissing(t.ended_utc);
-    for (int c = 0; c < 6; ++c) tw.number(summaries[i].rms(c));
-    tw.number(summaries[i].input.mean());
-    tw.number(summaries[i].input.sd());
-    tw.number(summaries[i].mv.mean());
-    tw.number(summaries[i].mv.sd());
-    tw.endRow();
-  }
-  tw.close();
-  report.files.push_back(tw.path());
-
-  TableWriter ev(dir + "events" + ext(o.format), o.format, exportedNames(eventColumns()));
-  TableWriter fr(dir + "frames" + ext(o.format), o.format, exportedNames(frameColumns()));
-  std::set<std::int64_t> trial_ids;
-  for (const TrialRecord& t : trials) trial_ids.insert(t.id);
-  const bool whole_sessions = o.selection.trial_ranges.empty();
-  const auto keep = [&](const std::optional<std::int64_t>& trial) {
-    return trial ? trial_ids.count(*trial) > 0 : whole_sessions;
-  };
-  for (const auto& [id, s] : sessions) {
-    for (const EventRow& e : reader.events(id)) {
-      if (keep(e.trial_id)) writeRow(ev, eventColumns(), e);
-    }
-    for (const FrameRow& f : reader.frames(id)) {
-      if (keep(f.trial_id)) writeRow(fr, frameColumns(), f);
-    }
-  }
-  ev.close();
-  fr.close();
-  report.events = ev.rows();
-  report.frames = fr.rows();
-  report.files.push_back(ev.path());
-  report.files.push_back(fr.path());
+  TableFiles tables(dir, o.format);
+  const TablesWritten n = writeTables(reader, plan, summaries, tables, false);
+  report.events = n.events;
+  report.frames = n.frames;
+  for (const std::string& f : tables.files()) report.files.push_back(f);
 
   Json meta;
   meta["database"] = db_path;
   meta["schema_version"] = kSchemaVersion;
   meta["exported_utc"] = utcNow();
   meta["sessions"] = Json::array();
-  for (const auto& [id, s] : sessions) meta["sessions"].push_back(sessionJson(s, trials));
+  for (const auto& [id, s] : plan.sessions) meta["sessions"].push_back(sessionJson(s, plan.trials));
   reader.endSnapshot();
   const std::string meta_path = dir + "sessions.json";
   AtomicFile mf(meta_path);
@@ -349,8 +230,9 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   std::fwrite(text.data(), 1, text.size(), mf.file());
   mf.commit();
   report.files.push_back(meta_path);
-  report.sessions = static_cast<int>(sessions.size());
-  report.trials = static_cast<int>(trials.size());
+  report.sessions = static_cast<int>(plan.sessions.size());
+  report.trials = static_cast<int>(plan.trials.size());
+  if (o.progress) o.progress(done, plan.planned_samples);
   return report;
 }
 

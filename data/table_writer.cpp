@@ -116,14 +116,6 @@ void TableWriter::number(double v) {
   }
 }
 
-void TableWriter::number(const std::optional<double>& v) {
-  if (v) {
-    number(*v);
-  } else {
-    missing();
-  }
-}
-
 void TableWriter::number(double v, int digits) {
   if (!std::isfinite(v) && format_ == TableFormat::Jsonl) {
     number(v);
@@ -155,14 +147,6 @@ void TableWriter::text(std::string_view s) {
     row_ += '"';
   } else {
     row_.append(s);
-  }
-}
-
-void TableWriter::textOrMissing(const std::optional<std::string>& s) {
-  if (s) {
-    text(*s);
-  } else {
-    missing();
   }
 }
 

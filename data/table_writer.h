@@ -17,31 +17,32 @@
 #include <vector>
 
 #include "data/atomic_file.h"
+#include "data/table_sink.h"
 
 namespace balance::data {
 
 enum class TableFormat { Csv, Jsonl };
 
-class TableWriter {
+class TableWriter : public TableSink {
  public:
   // Throws ExportError when the file cannot be created. The table is written under a
   // temporary name and appears under `path` only when close() succeeds (data/atomic_file.h).
   TableWriter(const std::string& path, TableFormat format, std::vector<std::string> columns);
-  ~TableWriter();
+  ~TableWriter() override;
   TableWriter(const TableWriter&) = delete;
   TableWriter& operator=(const TableWriter&) = delete;
 
   // Cells, in column order.
-  void number(double v);
-  void number(const std::optional<double>& v);
+  using TableSink::integer;
+  using TableSink::number;
+  void number(double v) override;
   // With `digits` significant digits (printf's %.*g): for tables whose text is older than
   // the shortest form (simulate's time series: 17, which round-trips; frames.csv: 9).
   void number(double v, int digits);
-  void integer(std::int64_t v);
-  void text(std::string_view s);
-  void textOrMissing(const std::optional<std::string>& s);
-  void missing();
-  void endRow();
+  void integer(std::int64_t v) override;
+  void text(std::string_view s) override;
+  void missing() override;
+  void endRow() override;
 
   // The cells written since the row began (the row is then empty again), to start later rows
   // with: columns repeated on every sample row are formatted once per trial.

@@ -9,6 +9,7 @@ add_library(balance_figures STATIC
   figure.cpp
   figure_output.cpp
   grid_regions.cpp
+  time_series.cpp
   layers.cpp
   stability_figures.cpp
   text.cpp

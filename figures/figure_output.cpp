@@ -9,10 +9,12 @@
 #include <cctype>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
 #include "figures/figure.h"
+#include "figures/page.h"
 #include "image/png_io.h"
 
 namespace balance::figures {
@@ -81,25 +83,27 @@ FigureFormat formatOf(const std::string& path) {
   throw std::invalid_argument("'" + path + "': a figure file ends in .png, .svg or .pdf");
 }
 
-Rendered Figure::render() const {
-  Surface s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_, height_));
+namespace {
+
+// A drawing of w x h as pixels, or as the file `path` names (formatOf).
+image::Image renderDrawing(int w, int h, const std::function<void(cairo_t*)>& draw) {
+  Surface s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
   check(cairo_surface_status(s.get()), "figure");
   Context cr(cairo_create(s.get()));
-  Rendered r;
-  draw(cr.get(), &r.layout);
+  draw(cr.get());
   check(cairo_status(cr.get()), "figure");
-  r.image = toImage(s.get());
-  return r;
+  return toImage(s.get());
 }
 
-void Figure::save(const std::string& path) const {
+void saveDrawing(const std::string& path, int w, int h,
+                 const std::function<void(cairo_t*)>& draw) {
   const FigureFormat f = formatOf(path);
   if (f == FigureFormat::Png) {
-    image::writePng(path, render().image, image::kCompactPngLevel);
+    image::writePng(path, renderDrawing(w, h, draw), image::kCompactPngLevel);
     return;
   }
-  Surface s(f == FigureFormat::Svg ? cairo_svg_surface_create(path.c_str(), width_, height_)
-                                   : cairo_pdf_surface_create(path.c_str(), width_, height_));
+  Surface s(f == FigureFormat::Svg ? cairo_svg_surface_create(path.c_str(), w, h)
+                                   : cairo_pdf_surface_create(path.c_str(), w, h));
   check(cairo_surface_status(s.get()), path);
   {
     Context cr(cairo_create(s.get()));
@@ -108,6 +112,63 @@ void Figure::save(const std::string& path) const {
   }
   cairo_surface_finish(s.get());
   check(cairo_surface_status(s.get()), path);
+}
+
+}  // namespace
+
+Rendered Figure::render() const {
+  Rendered r;
+  r.image = renderDrawing(width_, height_, [&](cairo_t* cr) { draw(cr, &r.layout); });
+  return r;
+}
+
+void Figure::save(const std::string& path) const {
+  saveDrawing(path, width_, height_, [&](cairo_t* cr) { draw(cr); });
+}
+
+void Page::add(Figure f) {
+  if (f.width() != width_) {
+    throw std::invalid_argument("a figure of width " + std::to_string(f.width()) +
+                                " on a page of width " + std::to_string(width_));
+  }
+  figures_.push_back(std::move(f));
+}
+
+int Page::height() const {
+  int h = 0;
+  for (const Figure& f : figures_) h += f.height();
+  return h;
+}
+
+void Page::draw(cairo_t* cr, std::vector<Layout>* layouts) const {
+  double y = 0;
+  for (const Figure& f : figures_) {
+    cairo_save(cr);
+    cairo_translate(cr, 0, y);
+    cairo_rectangle(cr, 0, 0, f.width(), f.height());
+    cairo_clip(cr);  // a figure paints its background over its whole surface
+    Layout l;
+    f.draw(cr, &l);
+    cairo_restore(cr);
+    if (layouts != nullptr) {
+      l.top += y;
+      l.bottom += y;
+      for (TextBox& t : l.texts) {
+        t.y0 += y;
+        t.y1 += y;
+      }
+      layouts->push_back(l);
+    }
+    y += f.height();
+  }
+}
+
+image::Image Page::render() const {
+  return renderDrawing(width_, std::max(1, height()), [&](cairo_t* cr) { draw(cr); });
+}
+
+void Page::save(const std::string& path) const {
+  saveDrawing(path, width_, std::max(1, height()), [&](cairo_t* cr) { draw(cr); });
 }
 
 }  // namespace balance::figures

@@ -1,0 +1,25 @@
+#pragma once
+// The export as one HDF5 file (docs/data.md "HDF5"), for studies too large for CSV:
+//   /                      attributes: format "balancelab-export", format_version, database,
+//                          schema_version, exported_utc
+//   /trial_<id>/<column>   a trial's samples, one 1-D dataset per column (step int64, the rest
+//                          float64, attribute "unit"), chunked, shuffle + deflate; the group's
+//                          attributes are the trial's row of /trials (config_json included)
+//   /trials, /sessions, /events, /frames   tables: 1-D compound datasets, one member per
+//                          column (int64, float64 or variable-length UTF-8 text), as
+//                          trials.csv, sessions.json, events.csv, frames.csv hold them
+// Values are the database's bit for bit (a NULL state value, SQLite's NaN, is NaN).
+
+#include "data/export.h"
+
+namespace balance::data {
+
+// Throws DatabaseError (reading), ExportError (writing: nothing is left under options.path).
+ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
+                        const FileExportOptions& options);
+
+// Deflate level of the sample datasets (1-9): 1 gave nearly the size of 6 at about three
+// times the speed on this data (docs/data.md "Size and speed").
+inline constexpr int kHdf5Deflate = 1;
+
+}  // namespace balance::data
