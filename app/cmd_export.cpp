@@ -1,6 +1,6 @@
-// balancelab export: a database to CSV/JSON Lines, or one HDF5 or MATLAB file, for analysis; export merge: databases from
-// several machines into one; export check: integrity and contents (README "The trial
-// database").
+// balancelab export: a database to CSV/JSON Lines, or one HDF5 or MATLAB file, for analysis; export
+// merge: databases from several machines into one; export check: integrity and contents (README
+// "The trial database").
 
 #include <sys/stat.h>
 

@@ -61,7 +61,8 @@ figures::Page trialPage(data::TrialReader& reader, const data::TrialRecord& t, i
 
   std::vector<figures::TimePanel> panels;
   for (const data::SampleColumn& c : columns) {
-    if (c.source != data::SampleColumn::Source::State) continue;
+    // the coordinates (their rates would double the page for little at a first look)
+    if (c.source != data::SampleColumn::Source::State || c.state >= 3) continue;
     figures::TimePanel p{label(c.name, c.unit), {}, {}};
     p.series.push_back(line(column(c.name), "true", kTrue, false));
     const int shown = column("perceived_" + c.name);
@@ -97,8 +98,7 @@ figures::Page trialPage(data::TrialReader& reader, const data::TrialRecord& t, i
 
 // Survival time of each trial of a session against its condition (conditions in order of
 // first appearance; a short black line at each condition's mean).
-figures::Page sessionPage(data::TrialReader& reader, std::int64_t session, int width,
-                          int height) {
+figures::Page sessionPage(data::TrialReader& reader, std::int64_t session, int width, int height) {
   data::TrialSelection sel;
   sel.session = session;
   const std::vector<data::TrialRecord> trials = reader.trials(sel);
@@ -145,8 +145,9 @@ figures::Page sessionPage(data::TrialReader& reader, std::int64_t session, int w
 
 int runPlot(const PlotArgs& a) {
   if (a.trial.empty() == a.session.empty()) {
-    throw UsageError("--trial", "give --trial ID (a trial's figure) or --session ID (survival "
-                                "by condition), one of them");
+    throw UsageError("--trial",
+                     "give --trial ID (a trial's figure) or --session ID (survival "
+                     "by condition), one of them");
   }
   if (a.out.empty()) throw UsageError("--out", "give the figure file (.png, .svg or .pdf)");
   try {
@@ -170,7 +171,8 @@ int runPlot(const PlotArgs& a) {
     page = trialPage(reader, *t, w, h);
   } else {
     const auto id = static_cast<std::int64_t>(parseCount(a.session, "--session"));
-    if (!reader.session(id)) throw UsageError("--session", "no session " + a.session + " in " + a.db);
+    if (!reader.session(id))
+      throw UsageError("--session", "no session " + a.session + " in " + a.db);
     page = sessionPage(reader, id, w, std::max(h * 2, 400));
   }
   try {

@@ -52,8 +52,8 @@ void ProgressLine::update(std::int64_t done, std::int64_t total) {
             " of " + groupedCount(total) + " " + unit_ + ")";
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     if (f > 0.01 && f < 1.0) {
-      line += ", " + std::to_string(static_cast<long>(std::ceil(elapsed * (1 - f) / f))) +
-              " s left";
+      line +=
+          ", " + std::to_string(static_cast<long>(std::ceil(elapsed * (1 - f) / f))) + " s left";
     }
   } else {
     line += groupedCount(done) + " " + unit_;

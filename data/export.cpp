@@ -66,8 +66,8 @@ class TableFiles : public TableDestination {
  public:
   TableFiles(std::string dir, TableFormat format) : dir_(std::move(dir)), format_(format) {}
   TableSink& open(const std::string& name, std::vector<std::string> columns) override {
-    open_[name] = std::make_unique<TableWriter>(dir_ + name + ext(format_), format_,
-                                                std::move(columns));
+    open_[name] =
+        std::make_unique<TableWriter>(dir_ + name + ext(format_), format_, std::move(columns));
     return *open_[name];
   }
   void close(const std::string& name) override {

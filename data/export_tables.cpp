@@ -123,9 +123,8 @@ ExportPlan planExport(TrialReader& reader, const TrialSelection& sel) {
   const bool whole_session = sel.session && sel.trial_ranges.empty();
   plan.whole_sessions = sel.trial_ranges.empty();
   for (const SessionRecord& s : reader.sessions()) {
-    const bool has_trials =
-        std::any_of(plan.trials.begin(), plan.trials.end(),
-                    [&](const TrialRecord& t) { return t.session_id == s.id; });
+    const bool has_trials = std::any_of(plan.trials.begin(), plan.trials.end(),
+                                        [&](const TrialRecord& t) { return t.session_id == s.id; });
     if (everything || has_trials || (whole_session && *sel.session == s.id)) {
       plan.sessions[s.id] = s;
     }

@@ -23,7 +23,7 @@ struct ExportPlan {
   std::vector<TrialRecord> trials;
   std::map<std::int64_t, SessionRecord> sessions;
   std::vector<std::string> params;
-  bool whole_sessions = true;  // no trial list: session events (no trial) are exported too
+  bool whole_sessions = true;        // no trial list: session events (no trial) are exported too
   std::int64_t planned_samples = 0;  // for a progress line: the trials' n_samples (or end_t/dt)
 };
 ExportPlan planExport(TrialReader& reader, const TrialSelection& selection);

@@ -18,11 +18,23 @@ namespace {
 constexpr hsize_t kSampleChunk = 65536;
 constexpr hsize_t kTableChunk = 4096;
 
+class Writer;
+
+// What failed, raised only when it did (the message costs nothing otherwise).
+struct Failure {
+  const Writer* writer;
+  std::string doing;
+  [[noreturn]] void raise() const;
+};
+
 // An HDF5 handle closed by its own close function.
 class Handle {
  public:
   Handle(hid_t id, herr_t (*closer)(hid_t), const std::string& what) : id_(id), close_(closer) {
     if (id_ < 0) throw ExportError(what);
+  }
+  Handle(hid_t id, herr_t (*closer)(hid_t), const Failure& f) : id_(id), close_(closer) {
+    if (id_ < 0) f.raise();
   }
   ~Handle() {
     if (id_ >= 0) close_(id_);
@@ -33,7 +45,7 @@ class Handle {
   operator hid_t() const { return id_; }
   // Closes now; the close's own result (HDF5 writes what it cached at close).
   herr_t close() {
-    const herr_t r = close_(id_);
+    const herr_t r = id_ >= 0 ? close_(id_) : 0;
     id_ = -1;
     return r;
   }
@@ -43,27 +55,32 @@ class Handle {
   herr_t (*close_)(hid_t);
 };
 
+// The file being written (its temporary name: AtomicFile removes it when the export fails).
 class Writer {
  public:
   Writer(const std::string& final_path, const std::string& temp_path)
       : path_(final_path),
         file_(H5Fcreate(temp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-              fail("cannot create the file")),
-        text_(H5Tcopy(H5T_C_S1), H5Tclose, fail("string type")) {
+              message("cannot create the file")),
+        text_(H5Tcopy(H5T_C_S1), H5Tclose, message("string type")) {
     check(H5Tset_size(text_, H5T_VARIABLE), "string type");
     check(H5Tset_cset(text_, H5T_CSET_UTF8), "string type");
   }
 
   hid_t file() const { return file_; }
-  // Flushes and closes the file (every object in it closed before).
-  void close() { check(file_.close(), "closing the file"); }
   hid_t textType() const { return text_; }
+  // Writes everything out (every object in the file closed before), then closes the file.
+  void close() {
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "writing the file");
+    check(file_.close(), "closing the file");
+  }
 
-  std::string fail(const std::string& doing) const {
+  std::string message(const std::string& doing) const {
     return "writing '" + path_ + "' failed (HDF5: " + doing + "; disk full?)";
   }
+  Failure fail(const std::string& doing) const { return {this, doing}; }
   void check(herr_t r, const std::string& doing) const {
-    if (r < 0) throw ExportError(fail(doing));
+    if (r < 0) fail(doing).raise();
   }
 
   void textAttribute(hid_t loc, const std::string& name, const std::string& value) {
@@ -87,11 +104,17 @@ class Writer {
   Handle text_;
 };
 
+void Failure::raise() const {
+  throw ExportError(writer->message(doing));
+}
+
 // One growing 1-D dataset of a trial's samples, written a chunk at a time.
 class SampleDataset {
  public:
   SampleDataset(Writer& w, hid_t group, const SampleColumn& c, hsize_t chunk)
-      : w_(w), column_(c), integer_(c.source == SampleColumn::Source::Step),
+      : w_(w),
+        column_(c),
+        integer_(c.source == SampleColumn::Source::Step),
         set_(create(w, group, c, chunk, integer_)) {
     w.textAttribute(set_, "unit", c.unit);
     buffer_.reserve(chunk);
@@ -115,10 +138,9 @@ class SampleDataset {
     w_.check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &written_, nullptr, &n, nullptr),
              column_.name);
     Handle mem(H5Screate_simple(1, &n, nullptr), H5Sclose, w_.fail(column_.name));
-    const herr_t r = integer_ ? H5Dwrite(set_, H5T_NATIVE_INT64, mem, file_space, H5P_DEFAULT,
-                                         steps_.data())
-                              : H5Dwrite(set_, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT,
-                                         buffer_.data());
+    const herr_t r =
+        integer_ ? H5Dwrite(set_, H5T_NATIVE_INT64, mem, file_space, H5P_DEFAULT, steps_.data())
+                 : H5Dwrite(set_, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buffer_.data());
     w_.check(r, "writing " + column_.name);
     written_ = size;
     buffer_.clear();
@@ -126,16 +148,15 @@ class SampleDataset {
   }
 
  private:
-  static Handle create(Writer& w, hid_t group, const SampleColumn& c, hsize_t chunk,
-                       bool integer) {
+  static Handle create(Writer& w, hid_t group, const SampleColumn& c, hsize_t chunk, bool integer) {
     const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
     Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose, w.fail(c.name));
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, w.fail(c.name));
     w.check(H5Pset_chunk(dcpl, 1, &chunk), c.name);
     w.check(H5Pset_shuffle(dcpl), c.name);
     w.check(H5Pset_deflate(dcpl, kHdf5Deflate), c.name);
-    return Handle(H5Dcreate2(group, c.name.c_str(), integer ? H5T_STD_I64LE : H5T_IEEE_F64LE,
-                             space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+    return Handle(H5Dcreate2(group, c.name.c_str(), integer ? H5T_STD_I64LE : H5T_IEEE_F64LE, space,
+                             H5P_DEFAULT, dcpl, H5P_DEFAULT),
                   H5Dclose, w.fail("creating " + c.name));
   }
 
@@ -222,6 +243,11 @@ void writeRowAttributes(Writer& w, hid_t loc, const ColumnTable& t, std::size_t 
 
 ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
                         const FileExportOptions& o) {
+  // HDF5 1.10 leaves a file whose close failed (a full disk, a file-size limit) half-closed,
+  // and its library shutdown at exit then crashes on it: that shutdown is skipped (the
+  // process's memory goes back to the kernel at exit anyway). Called before any other HDF5
+  // function, as it must be; later calls fail harmlessly.
+  H5dont_atexit();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become ExportError, not stderr text
   AtomicFile out(o.path);
   Writer w(o.path, out.handOverPath());
@@ -232,9 +258,9 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
   std::vector<TrialSummary> summaries;
   std::int64_t done = 0;
   for (const TrialRecord& t : plan.trials) {
-    Handle group(H5Gcreate2(w.file(), groupName(t.id).c_str(), H5P_DEFAULT, H5P_DEFAULT,
-                            H5P_DEFAULT),
-                 H5Gclose, w.fail("creating group " + groupName(t.id)));
+    Handle group(
+        H5Gcreate2(w.file(), groupName(t.id).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+        H5Gclose, w.fail("creating group " + groupName(t.id)));
     const hsize_t chunk =
         std::clamp<hsize_t>(static_cast<hsize_t>(t.n_samples.value_or(0)), 1024, kSampleChunk);
     std::vector<SampleDataset> sets;

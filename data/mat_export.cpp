@@ -2,6 +2,7 @@
 
 #include <matio.h>
 
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -69,9 +70,9 @@ Var check(matvar_t* v, const std::string& path) {
 Var charVar(const std::string& s, const std::string& path) {
   if (ascii(s)) {
     size_t dims[2] = {s.empty() ? 0u : 1u, s.size()};
-    return check(Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, dims,
-                               const_cast<char*>(s.data()), 0),
-                 path);
+    return check(
+        Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(s.data()), 0),
+        path);
   }
   std::vector<std::uint16_t> u = utf16(s);
   size_t dims[2] = {1, u.size()};
@@ -121,7 +122,9 @@ class MatFile {
   MatFile& operator=(const MatFile&) = delete;
 
   const std::string& path() const { return path_; }
+  std::size_t written() const { return written_; }
   void write(const Var& v) {
+    ++written_;
     if (Mat_VarWrite(mat_, v.get(), MAT_COMPRESSION_ZLIB) != 0) {
       throw ExportError("writing '" + path_ + "' failed (matio: variable " +
                         std::string(v->name ? v->name : "?") + "; disk full?)");
@@ -136,7 +139,33 @@ class MatFile {
  private:
   std::string path_;
   mat_t* mat_ = nullptr;
+  std::size_t written_ = 0;
 };
+
+// matio 1.5.23 does not report a failed write (a full disk, a file-size limit): the file
+// comes out short. So the file is walked after closing: the 128-byte header, then one tagged
+// element per variable, which must end exactly at the end of the file.
+void verifyMat5(const std::string& temp, const std::string& path, std::size_t variables) {
+  std::FILE* f = std::fopen(temp.c_str(), "rb");
+  if (f == nullptr) throw ExportError("writing '" + path + "' failed (it cannot be read back)");
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  long pos = 128;
+  std::size_t n = 0;
+  while (pos < size) {
+    std::uint32_t tag[2] = {0, 0};
+    if (std::fseek(f, pos, SEEK_SET) != 0 || std::fread(tag, 4, 2, f) != 2) break;
+    const long bytes = static_cast<long>(tag[1]);
+    pos += 8 + (tag[0] == 15 ? bytes : (bytes + 7) / 8 * 8);  // 15: miCOMPRESSED, unpadded
+    ++n;
+  }
+  std::fclose(f);
+  if (pos != size || n != variables) {
+    throw ExportError(
+        "writing '" + path + "' failed (the file came out short: " + std::to_string(size) +
+        " bytes; disk full or a file-size limit?): " + "nothing was left under that name");
+  }
+}
 
 // A table as a 1 x rows struct array named after it.
 Var tableVar(const ColumnTable& t, const std::string& path) {
@@ -180,8 +209,8 @@ Var trialVar(const std::string& name, TrialColumns& d, const ColumnTable& trials
   for (std::size_t c = 0; c < d.columns.size(); ++c, ++f) {
     size_t dims[2] = {d.steps.size(), 1};
     matvar_t* col = d.columns[c].source == SampleColumn::Source::Step
-                        ? Mat_VarCreate(nullptr, MAT_C_INT64, MAT_T_INT64, 2, dims,
-                                        d.steps.data(), MAT_F_DONT_COPY_DATA)
+                        ? Mat_VarCreate(nullptr, MAT_C_INT64, MAT_T_INT64, 2, dims, d.steps.data(),
+                                        MAT_F_DONT_COPY_DATA)
                         : Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
                                         d.values[c].data(), MAT_F_DONT_COPY_DATA);
     Mat_VarSetStructFieldByIndex(v.get(), f, 0, check(col, path).release());
@@ -199,7 +228,8 @@ Var trialVar(const std::string& name, TrialColumns& d, const ColumnTable& trials
 ExportReport exportMat(TrialReader& reader, const std::string& db_path,
                        const FileExportOptions& o) {
   AtomicFile out(o.path);
-  MatFile mat(o.path, out.handOverPath());
+  const std::string temp = out.handOverPath();
+  MatFile mat(o.path, temp);
   ExportReport report;
   reader.beginSnapshot();
   const ExportPlan plan = planExport(reader, o.selection);
@@ -211,8 +241,7 @@ ExportReport exportMat(TrialReader& reader, const std::string& db_path,
   for (const TrialRecord& t : plan.trials) {
     const double bytes = static_cast<double>(t.n_samples.value_or(0)) * 17 * 8;
     if (bytes > kMaxVariableBytes) {
-      throw ExportError("trial " + std::to_string(t.id) + " has " +
-                        std::to_string(*t.n_samples) +
+      throw ExportError("trial " + std::to_string(t.id) + " has " + std::to_string(*t.n_samples) +
                         " samples, more than a MAT 5 variable holds (2 GB): export it with "
                         "--format hdf5");
     }
@@ -253,6 +282,7 @@ ExportReport exportMat(TrialReader& reader, const std::string& db_path,
   Mat_VarSetStructFieldByIndex(info.get(), 4, 0, charVar(exported, o.path).release());
   mat.write(info);
   mat.close();
+  verifyMat5(temp, o.path, mat.written());
   out.commit();
   report.files.push_back(o.path);
   report.sessions = static_cast<int>(plan.sessions.size());

@@ -35,7 +35,8 @@ std::vector<SampleColumn> sampleColumnsOf(const TrialRecord& t) {
   }
   for (int c = 0; c < 6; ++c) {
     if (has[c]) {
-      out.push_back({std::string("perceived_") + kStateColumns[c], stateUnit(c), Src::Perceived, c});
+      out.push_back(
+          {std::string("perceived_") + kStateColumns[c], stateUnit(c), Src::Perceived, c});
     }
   }
   return out;

@@ -95,8 +95,7 @@ image::Image renderDrawing(int w, int h, const std::function<void(cairo_t*)>& dr
   return toImage(s.get());
 }
 
-void saveDrawing(const std::string& path, int w, int h,
-                 const std::function<void(cairo_t*)>& draw) {
+void saveDrawing(const std::string& path, int w, int h, const std::function<void(cairo_t*)>& draw) {
   const FigureFormat f = formatOf(path);
   if (f == FigureFormat::Png) {
     image::writePng(path, renderDrawing(w, h, draw), image::kCompactPngLevel);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -15,8 +16,30 @@ constexpr Color kMarkColors[] = {Color::rgb8(230, 159, 0),  Color::rgb8(0, 158, 
                                  Color::rgb8(86, 180, 233), Color::rgb8(240, 228, 66),
                                  Color::rgb8(120, 120, 120)};
 
-// The panel's value range: every finite value and limit, 5% margin; a flat signal gets +-1.
-std::pair<double, double> range(const TimePanel& p) {
+// How far beyond the data a limit may lie and still set the scale: a limit 4x the largest
+// value would flatten the signal to a line, so it is named in the legend instead.
+constexpr double kLimitReach = 4.0;
+
+// The limits worth drawing: within kLimitReach of the largest finite |value|.
+std::vector<double> visibleLimits(const TimePanel& p) {
+  double peak = 0.0;
+  for (const Series& s : p.series) {
+    for (const Point& q : s.points) {
+      if (std::isfinite(q.y)) peak = std::max(peak, std::abs(q.y));
+    }
+  }
+  std::vector<double> out;
+  for (double l : p.limits) {
+    if (std::isfinite(l) && std::abs(l) <= kLimitReach * peak) out.push_back(l);
+  }
+  return out;
+}
+
+// The panel's value range: every finite value and visible limit, 5% margin; a flat signal
+// gets +-1.
+std::pair<double, double> range(const TimePanel& given) {
+  TimePanel p = given;
+  p.limits = visibleLimits(given);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Series& s : p.series) {
     for (const Point& q : s.points) {
@@ -59,12 +82,18 @@ Page timeSeriesPage(const std::string& title, const std::vector<TimePanel>& give
     f.setX({"t [s]", t0, t1});
     const auto [lo, hi] = range(p);
     f.setY({p.y_label, lo, hi});
-    for (const double l : p.limits) {
-      if (!std::isfinite(l)) continue;
-      f.add(LineLayer{{{t0, l}, {t1, l}}, Color::rgb8(200, 30, 30), 1.0, true, ""});
+    const std::vector<double> limits = visibleLimits(p);
+    for (const double l : limits) {
+      f.add(LineLayer{{{t0, l}, {t1, l}}, Color::rgb8(200, 30, 30), 2.0, true, ""});
     }
-    if (!p.limits.empty()) {
+    if (!limits.empty()) {
       f.addLegend({LegendEntry::Mark::Line, Color::rgb8(200, 30, 30), "failure limit", {}});
+    } else if (!p.limits.empty()) {
+      double far = 0.0;
+      for (double l : p.limits) far = std::max(far, std::abs(l));
+      char text[64];
+      std::snprintf(text, sizeof text, "failure limit +-%g (off scale)", far);
+      f.addLegend({LegendEntry::Mark::Line, Color::rgb8(200, 30, 30), text, {}});
     }
     for (const TimeMark& m : marks) {
       f.add(LineLayer{{{m.t, lo}, {m.t, hi}}, kind_color[m.kind], 1.5, false, ""});

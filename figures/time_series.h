@@ -19,13 +19,15 @@ struct Series {
 };
 
 struct TimePanel {
-  std::string y_label;        // with its unit: "x [m]"
+  std::string y_label;  // with its unit: "x [m]"
   std::vector<Series> series;
-  std::vector<double> limits;  // horizontal lines (a failure limit and its negative)
+  // Horizontal lines (a failure limit and its negative); one more than 4x the largest value
+  // would flatten the signal: it is named in the legend ("off scale") instead of drawn.
+  std::vector<double> limits;
 };
 
 struct TimeMark {
-  double t = 0.0;  // s
+  double t = 0.0;    // s
   std::string kind;  // one colour and one legend entry per kind
 };
 

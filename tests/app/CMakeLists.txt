@@ -5,10 +5,18 @@ find_package(nlohmann_json 3.11 REQUIRED)
 # venv) may lack: prefer /usr/bin.
 find_program(BALANCE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(BALANCE_PYTHON3 python3)
+# The readers of the exports (tests/app/export_readers_test.cpp; scripts/deps.sh installs them):
+# a test whose reader is missing skips with the package to install.
+find_program(BALANCE_OCTAVE octave-cli)
+find_program(BALANCE_RSCRIPT Rscript)
+find_program(BALANCE_FFPROBE ffprobe)
 balance_test(app_test
   SOURCES
     simulate_cli_test.cpp
     export_cli_test.cpp
+    export_readers_test.cpp
+    export_formats_cli_test.cpp
+    plot_cli_test.cpp
     replay_cli_test.cpp
     check_cli_test.cpp
     run_cli_test.cpp
@@ -23,5 +31,8 @@ target_compile_definitions(app_test PRIVATE
   BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
   BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BALANCE_PYTHON3="${BALANCE_PYTHON3}"
+  BALANCE_OCTAVE="$<$<BOOL:${BALANCE_OCTAVE}>:${BALANCE_OCTAVE}>"
+  BALANCE_RSCRIPT="$<$<BOOL:${BALANCE_RSCRIPT}>:${BALANCE_RSCRIPT}>"
+  BALANCE_FFPROBE="$<$<BOOL:${BALANCE_FFPROBE}>:${BALANCE_FFPROBE}>"
   PANDAS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/pandas_load.py")
 add_dependencies(app_test balancelab)
