@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 
 #include "data/column_table.h"
 #include "data/export_tables.h"
@@ -108,65 +109,144 @@ void Failure::raise() const {
   throw ExportError(writer->message(doing));
 }
 
-// One growing 1-D dataset of a trial's samples, written a chunk at a time.
-class SampleDataset {
+// A trial's sample columns, written a chunk at a time into growing 1-D datasets. A column
+// equal bit for bit to an earlier one of the same unit over the whole trial (the displayed
+// state when there is no visual delay, the applied mv when no actuator stage changes it) is
+// stored once: the later name is a hard link to the earlier dataset, which every reader
+// follows as a dataset of its own (h5py, hdf5r, MATLAB's h5read). The column is not written
+// while it stays equal; at its first difference it gets its own dataset, the equal part
+// copied from the earlier one.
+class TrialWriter {
  public:
-  SampleDataset(Writer& w, hid_t group, const SampleColumn& c, hsize_t chunk)
-      : w_(w),
-        column_(c),
-        integer_(c.source == SampleColumn::Source::Step),
-        set_(create(w, group, c, chunk, integer_)) {
-    w.textAttribute(set_, "unit", c.unit);
-    buffer_.reserve(chunk);
+  TrialWriter(Writer& w, hid_t group, std::vector<SampleColumn> columns, hsize_t chunk)
+      : w_(w), group_(group), chunk_(chunk) {
+    cols_.resize(columns.size());
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      cols_[i].column = std::move(columns[i]);
+      cols_[i].values.reserve(chunk);
+    }
   }
 
   void add(const StoredSample& s) {
-    if (integer_) {
-      steps_.push_back(s.step);
-    } else {
-      buffer_.push_back(sampleValue(s, column_));
+    for (Column& c : cols_) {
+      if (c.integer()) {
+        c.steps.push_back(s.step);
+      } else {
+        c.values.push_back(sampleValue(s, c.column));
+      }
     }
+    if (++buffered_ == chunk_) flush();
   }
-  std::size_t buffered() const { return integer_ ? steps_.size() : buffer_.size(); }
 
-  void flush() {
-    const hsize_t n = buffered();
-    if (n == 0) return;
-    const hsize_t size = written_ + n;
-    w_.check(H5Dset_extent(set_, &size), "extending " + column_.name);
-    Handle file_space(H5Dget_space(set_), H5Sclose, w_.fail(column_.name));
-    w_.check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &written_, nullptr, &n, nullptr),
-             column_.name);
-    Handle mem(H5Screate_simple(1, &n, nullptr), H5Sclose, w_.fail(column_.name));
-    const herr_t r =
-        integer_ ? H5Dwrite(set_, H5T_NATIVE_INT64, mem, file_space, H5P_DEFAULT, steps_.data())
-                 : H5Dwrite(set_, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, buffer_.data());
-    w_.check(r, "writing " + column_.name);
-    written_ = size;
-    buffer_.clear();
-    steps_.clear();
+  // Writes what is buffered and links the columns that stayed equal to an earlier one.
+  void finish() {
+    flush();
+    for (Column& c : cols_) {
+      if (c.set) continue;
+      if (c.alias >= 0) {
+        w_.check(
+            H5Lcreate_hard(group_, cols_[static_cast<std::size_t>(c.alias)].column.name.c_str(),
+                           group_, c.column.name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+            "linking " + c.column.name);
+      } else {
+        create(c);  // no samples at all
+      }
+    }
   }
 
  private:
-  static Handle create(Writer& w, hid_t group, const SampleColumn& c, hsize_t chunk, bool integer) {
+  struct Column {
+    SampleColumn column;
+    std::optional<Handle> set;
+    int alias = -1;  // the earlier column this one equals so far (not written)
+    std::vector<double> values;
+    std::vector<std::int64_t> steps;
+    bool integer() const { return column.source == SampleColumn::Source::Step; }
+    bool equals(const Column& o) const {
+      return !integer() && !o.integer() && column.unit == o.column.unit &&
+             std::memcmp(values.data(), o.values.data(), values.size() * sizeof(double)) == 0;
+    }
+  };
+
+  void create(Column& c) {
     const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
-    Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose, w.fail(c.name));
-    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, w.fail(c.name));
-    w.check(H5Pset_chunk(dcpl, 1, &chunk), c.name);
-    w.check(H5Pset_shuffle(dcpl), c.name);
-    w.check(H5Pset_deflate(dcpl, kHdf5Deflate), c.name);
-    return Handle(H5Dcreate2(group, c.name.c_str(), integer ? H5T_STD_I64LE : H5T_IEEE_F64LE, space,
-                             H5P_DEFAULT, dcpl, H5P_DEFAULT),
-                  H5Dclose, w.fail("creating " + c.name));
+    Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose, w_.fail(c.column.name));
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, w_.fail(c.column.name));
+    w_.check(H5Pset_chunk(dcpl, 1, &chunk_), c.column.name);
+    w_.check(H5Pset_shuffle(dcpl), c.column.name);
+    w_.check(H5Pset_deflate(dcpl, kHdf5Deflate), c.column.name);
+    c.set.emplace(
+        H5Dcreate2(group_, c.column.name.c_str(), c.integer() ? H5T_STD_I64LE : H5T_IEEE_F64LE,
+                   space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+        H5Dclose, w_.fail("creating " + c.column.name));
+    w_.textAttribute(*c.set, "unit", c.column.unit);
+  }
+
+  // Rows [first, first + n) of `c`'s dataset from `data`.
+  void write(Column& c, hsize_t first, hsize_t n, const void* data) {
+    const hsize_t size = first + n;
+    w_.check(H5Dset_extent(*c.set, &size), "extending " + c.column.name);
+    Handle file_space(H5Dget_space(*c.set), H5Sclose, w_.fail(c.column.name));
+    w_.check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &first, nullptr, &n, nullptr),
+             c.column.name);
+    Handle mem(H5Screate_simple(1, &n, nullptr), H5Sclose, w_.fail(c.column.name));
+    w_.check(H5Dwrite(*c.set, c.integer() ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE, mem, file_space,
+                      H5P_DEFAULT, data),
+             "writing " + c.column.name);
+  }
+
+  // A column that equalled `from` up to now gets its own dataset: the rows written so far
+  // copied from `from`'s, a chunk at a time.
+  void materialize(Column& c, Column& from) {
+    create(c);
+    std::vector<double> part(chunk_);
+    for (hsize_t first = 0; first < written_; first += chunk_) {
+      const hsize_t n = std::min(chunk_, written_ - first);
+      Handle file_space(H5Dget_space(*from.set), H5Sclose, w_.fail(c.column.name));
+      w_.check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &first, nullptr, &n, nullptr),
+               c.column.name);
+      Handle mem(H5Screate_simple(1, &n, nullptr), H5Sclose, w_.fail(c.column.name));
+      w_.check(H5Dread(*from.set, H5T_NATIVE_DOUBLE, mem, file_space, H5P_DEFAULT, part.data()),
+               "copying " + from.column.name);
+      write(c, first, n, part.data());
+    }
+    c.alias = -1;
+  }
+
+  void flush() {
+    if (buffered_ == 0) return;
+    for (std::size_t j = 0; j < cols_.size(); ++j) {
+      Column& c = cols_[j];
+      if (!c.set) {
+        if (written_ == 0) {
+          for (std::size_t i = 0; i < j && c.alias < 0; ++i) {
+            if (cols_[i].set && c.equals(cols_[i])) c.alias = static_cast<int>(i);
+          }
+        }
+        Column* from = c.alias >= 0 ? &cols_[static_cast<std::size_t>(c.alias)] : nullptr;
+        if (from != nullptr && c.equals(*from)) continue;  // still equal: nothing to write
+        if (from != nullptr) {
+          materialize(c, *from);
+        } else {
+          create(c);
+        }
+      }
+      write(c, written_, buffered_,
+            c.integer() ? static_cast<const void*>(c.steps.data()) : c.values.data());
+    }
+    for (Column& c : cols_) {
+      c.values.clear();
+      c.steps.clear();
+    }
+    written_ += buffered_;
+    buffered_ = 0;
   }
 
   Writer& w_;
-  SampleColumn column_;
-  bool integer_;
-  Handle set_;
-  hsize_t written_ = 0;
-  std::vector<double> buffer_;
-  std::vector<std::int64_t> steps_;
+  hid_t group_;
+  hsize_t chunk_;
+  std::vector<Column> cols_;
+  hsize_t buffered_ = 0, written_ = 0;
 };
 
 std::string groupName(std::int64_t trial_id) {
@@ -263,19 +343,14 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
         H5Gclose, w.fail("creating group " + groupName(t.id)));
     const hsize_t chunk =
         std::clamp<hsize_t>(static_cast<hsize_t>(t.n_samples.value_or(0)), 1024, kSampleChunk);
-    std::vector<SampleDataset> sets;
-    sets.reserve(17);
-    for (const SampleColumn& c : sampleColumnsOf(t)) sets.emplace_back(w, group, c, chunk);
+    TrialWriter samples(w, group, sampleColumnsOf(t), chunk);
     TrialSummary sum;
     reader.forEachSample(t.id, [&](const StoredSample& s) {
-      for (SampleDataset& d : sets) d.add(s);
-      if (sets.front().buffered() == chunk) {
-        for (SampleDataset& d : sets) d.flush();
-      }
+      samples.add(s);
       sum.add(s);
       if (o.progress && ++done % kProgressEvery == 0) o.progress(done, plan.planned_samples);
     });
-    for (SampleDataset& d : sets) d.flush();
+    samples.finish();
     summaries.push_back(sum);
     report.samples += sum.samples;
   }

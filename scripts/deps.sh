@@ -11,7 +11,10 @@ packages=(
   libsdl2-dev libimgui-dev libosmesa6-dev xvfb xauth
   fonts-dejavu-core libxtst-dev
   libcairo2-dev tesseract-ocr tesseract-ocr-eng
+  libhdf5-dev libmatio-dev  # export --format hdf5 / mat
   python3 python3-pandas
+  # the readers the export tests run (tests/app/export_readers_test.cpp); render --video
+  python3-h5py python3-scipy octave r-base-core r-cran-hdf5r ffmpeg
   dpkg-dev file help2man man-db  # the Debian package (CPack), its man pages, their test
 )
 

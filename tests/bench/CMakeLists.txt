@@ -36,3 +36,10 @@ balance_warnings(identify_validation)
 add_executable(figures_bench figures_bench.cpp)
 target_link_libraries(figures_bench PRIVATE balance_figures benchmark::benchmark)
 balance_warnings(figures_bench)
+
+# The export formats' size, export speed and load time (docs/data.md "Size and speed").
+add_executable(export_bench export_bench.cpp)
+target_link_libraries(export_bench PRIVATE balance_data)
+target_compile_definitions(export_bench PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
+add_dependencies(export_bench balancelab)
+balance_warnings(export_bench)

@@ -2,12 +2,15 @@
 # executable (tests/CMakeLists.txt), one source per line.
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # the HDF5 export read back
 balance_test(data_test
   SOURCES
     trial_store_test.cpp
     trial_config_json_test.cpp
     crash_safety_test.cpp
     export_test.cpp
+    hdf5_export_test.cpp
     replay_test.cpp
     merge_test.cpp
     check_test.cpp
@@ -16,4 +19,5 @@ balance_test(data_test
     balance_data
     SQLite::SQLite3
     nlohmann_json::nlohmann_json
+    PkgConfig::HDF5
 )
