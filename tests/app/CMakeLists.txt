@@ -17,6 +17,7 @@ balance_test(app_test
     export_readers_test.cpp
     export_formats_cli_test.cpp
     plot_cli_test.cpp
+    progress_line_test.cpp
     replay_cli_test.cpp
     check_cli_test.cpp
     run_cli_test.cpp
