@@ -1,4 +1,7 @@
-// balancelab render: PNG frames of a trial as the subject saw it, off-screen (OSMesa).
+// balancelab render: PNG frames of a trial as the subject saw it, off-screen (OSMesa), and
+// with --video an MP4 of them (H.264 by Debian's ffmpeg binary, from the PNG frames: the
+// frames come from lab::FrameRenderer unchanged, and the encoder is a program every lab
+// machine has, not a library API to track; see docs/lab.md).
 //
 // The trial is described by the simulate options (app/trial_options.h) and played by the
 // model subject, or it is a logged trial (`--db DB --trial ID`) re-simulated from the
@@ -6,10 +9,14 @@
 // t_i = from + i / fps shows the plant's state at t_i - visual delay, exactly what the
 // subject's screen showed at t_i.
 
+#include <sys/wait.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -18,8 +25,10 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "app/size_option.h"
 #include "app/trial_options.h"
+#include "data/atomic_file.h"
 #include "data/trial_config_json.h"
 #include "data/trial_reader.h"
 #include "lab/frame_renderer.h"
@@ -36,6 +45,7 @@ namespace {
 struct RenderArgs {
   TrialOptions trial;
   std::string out;
+  std::string video;  // FILE.mp4
   std::string fps = "60";
   std::string size = "1280x720";
   std::string from = "0";
@@ -101,9 +111,65 @@ std::optional<ui::TargetZone> loggedTarget(data::TrialReader& reader, const data
 // Draws the frames each step makes due.
 struct FramesSink : sim::StepSink {
   lab::FrameRenderer& frames;
-  explicit FramesSink(lab::FrameRenderer& f) : frames(f) {}
-  void onStep(const sim::Simulation& s, const sim::StepRecord&) override { frames.renderDue(s); }
+  ProgressLine& progress;
+  std::int64_t total;
+  FramesSink(lab::FrameRenderer& f, ProgressLine& p, std::int64_t n)
+      : frames(f), progress(p), total(n) {}
+  void onStep(const sim::Simulation& s, const sim::StepRecord&) override {
+    frames.renderDue(s);
+    progress.update(frames.frames(), total);
+  }
 };
+
+// 'text' for a POSIX shell.
+std::string shellQuoted(const std::string& text) {
+  std::string q = "'";
+  for (const char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The folder the frames of a --video without --out go to: beside the video, removed after.
+std::string framesFolderFor(const std::string& video) {
+  std::string t = video + ".frames-XXXXXX";
+  if (::mkdtemp(t.data()) == nullptr) {
+    throw data::ExportError("cannot write '" + video + "': " + std::strerror(errno));
+  }
+  return t;
+}
+
+// The PNG frames in `dir` as an H.264 MP4 at `fps` (each frame one 1/fps of sim time), written
+// under a temporary name and renamed when ffmpeg succeeded. Throws data::ExportError.
+void encodeVideo(const std::string& dir, double fps, const std::string& video) {
+  data::AtomicFile out(video);
+  const std::string temp = out.handOverPath();
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.17g", fps);
+  // yuv420p (what every player decodes) needs even sizes: pad by one pixel if odd.
+  const std::string cmd = "ffmpeg -nostdin -hide_banner -loglevel error -y -framerate " +
+                          std::string(rate) + " -start_number 0 -i " +
+                          shellQuoted(dir + "/frame_%06d.png") +
+                          " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -preset veryfast "
+                          "-crf 18 -pix_fmt yuv420p -movflags +faststart -f mp4 " +
+                          shellQuoted(temp) + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr)
+    throw data::ExportError("cannot run ffmpeg: " + std::string(std::strerror(errno)));
+  std::string said;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) said += buf;
+  const int status = ::pclose(p);
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (code == 127) {
+    throw data::ExportError("cannot write '" + video +
+                            "': ffmpeg is not installed (Debian: apt-get install ffmpeg)");
+  }
+  if (code != 0) {
+    const std::string first = said.substr(0, said.find('\n'));
+    throw data::ExportError("writing '" + video + "' failed (ffmpeg: " +
+                            (first.empty() ? "exit " + std::to_string(code) : first) + ")");
+  }
+  out.commit();
+}
 
 int runRender(const RenderArgs& a) {
   const bool from_db = !a.db.empty() || !a.trial_id.empty();
@@ -115,6 +181,15 @@ int runRender(const RenderArgs& a) {
     throw UsageError("--db",
                      "a logged trial's physics comes from the database: drop the trial "
                      "options (--plant, --model, --tau, ...)");
+  }
+  if (a.out.empty() && a.video.empty()) {
+    throw UsageError("--out",
+                     "give the folder for the frames (--out DIR), a video (--video "
+                     "FILE.mp4), or both");
+  }
+  if (!a.video.empty() &&
+      (a.video.size() < 4 || a.video.compare(a.video.size() - 4, 4, ".mp4") != 0)) {
+    throw UsageError("--video", quoteCut(a.video) + " does not end in .mp4");
   }
   const double fps = parseNumber(a.fps, "--fps");
   if (fps <= 0 || fps > 1000) throw UsageError("--fps", "must be in (0, 1000] frames per second");
@@ -155,9 +230,18 @@ int runRender(const RenderArgs& a) {
   } else if (from_db) {
     fo.overlay.target = loggedTarget(*reader, *reader->trial(src.trial_id), s.plant());
   }
+  // Without --out the frames of a video go to a temporary folder beside it, removed after.
+  const std::string frames_dir = a.out.empty() ? framesFolderFor(a.video) : a.out;
+  struct RemoveFolder {
+    std::string dir;
+    ~RemoveFolder() {
+      std::error_code ec;
+      if (!dir.empty()) std::filesystem::remove_all(dir, ec);
+    }
+  } remove_frames{a.out.empty() ? frames_dir : std::string()};
   std::unique_ptr<lab::FrameRenderer> frames;
   try {
-    frames = std::make_unique<lab::FrameRenderer>(s.plant(), a.out, fo);
+    frames = std::make_unique<lab::FrameRenderer>(s.plant(), frames_dir, fo);
   } catch (const lab::FrameDirError& e) {
     throw UsageError("--out", e.what());
   } catch (const std::exception& e) {
@@ -166,6 +250,8 @@ int runRender(const RenderArgs& a) {
   }
 
   const auto started = std::chrono::steady_clock::now();
+  const auto expected = static_cast<std::int64_t>(std::floor((fo.to - from) * fps)) + 1;
+  ProgressLine progress("balancelab render", "frames");
   try {
     frames->renderDue(s);
     sim::TrialRun run(s, sim::stepsToReach(fo.to, c.dt));
@@ -182,11 +268,12 @@ int runRender(const RenderArgs& a) {
         while (s.stepIndex() <= x.step) {
           run.stepOnce({x.input});
           frames->renderDue(s);
+          progress.update(frames->frames(), expected);
         }
       });
       if (!gap.empty()) std::cerr << "balancelab render: " << gap << ": frames end there\n";
     } else {
-      FramesSink sink{*frames};
+      FramesSink sink{*frames, progress, expected};
       run.runToEnd(sink);
     }
     frames->finish();
@@ -194,6 +281,8 @@ int runRender(const RenderArgs& a) {
     std::cerr << "balancelab render: " << e.what() << '\n';
     return 1;
   }
+  progress.finish();
+  if (!a.video.empty()) encodeVideo(frames_dir, fps, a.video);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const std::int64_t n = frames->frames();
@@ -220,14 +309,16 @@ int runRender(const RenderArgs& a) {
   j["render_ms_per_frame"] = n > 0 ? 1e3 * frames->renderSeconds() / n : 0.0;
   j["png_wait_ms_per_frame"] = n > 0 ? 1e3 * frames->pngWaitSeconds() / n : 0.0;
   j["wall_s"] = wall;
-  j["out"] = a.out;
+  j["out"] = a.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.out);
+  j["video"] = a.video.empty() ? nlohmann::json(nullptr) : nlohmann::json(a.video);
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
     std::cout << "rendered " << n << " frames (" << size.width << "x" << size.height << ", " << fps
               << " fps of sim time, visual delay " << c.visual_delay << " s"
               << (from_db ? ", trial " + std::to_string(src.trial_id) + " of " + a.db : "")
-              << ") into " << a.out << "/\n"
+              << ") into " << (a.out.empty() ? a.video : a.out + "/")
+              << (!a.out.empty() && !a.video.empty() ? " and " + a.video : "") << "\n"
               << "per frame: render + read-back " << j["render_ms_per_frame"].get<double>()
               << " ms, waiting for the PNG writer " << j["png_wait_ms_per_frame"].get<double>()
               << " ms\n";
@@ -244,7 +335,10 @@ void addRenderCommand(CLI::App& root, int& exit_code) {
       "Write PNG frames of a trial as the subject saw it (with its visual delay), "
       "off-screen; frames are scheduled on sim time");
   addTrialOptions(*cmd, args->trial);
-  cmd->add_option("--out", args->out, "directory for frame_NNNNNN.png and frames.csv")->required();
+  cmd->add_option("--out", args->out, "directory for frame_NNNNNN.png and frames.csv");
+  cmd->add_option("--video", args->video,
+                  "an H.264 video FILE.mp4 of the frames at --fps (sim time = video time; "
+                  "encoded by ffmpeg)");
   cmd->add_option("--fps", args->fps, "frames per second of sim time")->capture_default_str();
   cmd->add_option("--size", args->size, "frame size WxH (px)")->capture_default_str();
   cmd->add_option("--from", args->from, "first frame's sim time (s)")->capture_default_str();
@@ -258,9 +352,9 @@ void addRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", args->json, "print one JSON object instead of the summary");
   cmd->callback([args, cmd, &exit_code] {
     // Any option but render's own describes a trial (app/trial_options.h).
-    static const std::set<std::string> own{"--out",   "--fps",    "--size",    "--from",
-                                           "--to",    "--target", "--message", "--db",
-                                           "--trial", "--json",   "--help"};
+    static const std::set<std::string> own{"--out",  "--video", "--fps",    "--size",
+                                           "--from", "--to",    "--target", "--message",
+                                           "--db",   "--trial", "--json",   "--help"};
     for (const CLI::Option* o : cmd->get_options()) {
       if (o->count() > 0 && own.count(o->get_name()) == 0) args->trial_options_given = true;
     }

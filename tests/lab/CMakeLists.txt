@@ -13,6 +13,7 @@ balance_test(lab_test
     run_window_cli_test.cpp
     render_cli_test.cpp
     render_db_test.cpp
+    render_video_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/ui/x11_screen.cpp
   LIBS
     balance_lab
