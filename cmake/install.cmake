@@ -73,6 +73,8 @@ if(BALANCE_BUILD_UI)
   # ui/font_atlas.h reads DejaVu Sans; SDL opens libGL with dlopen for the window.
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libgl1")
 endif()
+# render --video runs the ffmpeg program (app/cmd_render.cpp); without it only that option fails.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "bash-completion, man-db")
 set(CPACK_GENERATOR DEB)
 include(CPack)
