@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <string_view>
 
 #include "data/column_table.h"
 #include "data/export_tables.h"
@@ -167,8 +168,50 @@ void verifyMat5(const std::string& temp, const std::string& path, std::size_t va
   }
 }
 
-// A table as a 1 x rows struct array named after it.
+// Tables stored as one struct of N x 1 columns rather than a struct array: frames.csv has a
+// row per displayed frame (216,000 in an hour at 60 Hz), and a struct array spends a MATLAB
+// value of its own on every cell.
+constexpr std::string_view kColumnTables[] = {"frames"};
+
+// A table as one 1 x 1 struct of N x 1 columns (double, int64; text as a cell of char).
+Var columnsVar(const ColumnTable& t, const std::string& path) {
+  const std::vector<const char*> fields = fieldList(t.columns());
+  size_t one[2] = {1, 1};
+  Var v = check(Mat_VarCreateStruct2(t.name().c_str(), 2, one, fields.data()), path);
+  const std::size_t n = t.rows();
+  for (std::size_t c = 0; c < t.columns().size(); ++c) {
+    size_t dims[2] = {n, 1};
+    Var col;
+    switch (t.kind(c)) {
+      case ColumnTable::Kind::Integer: {
+        std::vector<std::int64_t> x(n);
+        for (std::size_t r = 0; r < n; ++r) x[r] = t.integerAt(r, c);
+        col = check(Mat_VarCreate(nullptr, MAT_C_INT64, MAT_T_INT64, 2, dims, x.data(), 0), path);
+        break;
+      }
+      case ColumnTable::Kind::Number: {
+        std::vector<double> x(n);
+        for (std::size_t r = 0; r < n; ++r) x[r] = t.numberAt(r, c);
+        col = check(Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, x.data(), 0), path);
+        break;
+      }
+      case ColumnTable::Kind::Text:
+        col = check(Mat_VarCreate(nullptr, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0), path);
+        for (std::size_t r = 0; r < n; ++r) {
+          Mat_VarSetCell(col.get(), static_cast<int>(r), charVar(t.textAt(r, c), path).release());
+        }
+        break;
+    }
+    Mat_VarSetStructFieldByIndex(v.get(), c, 0, col.release());
+  }
+  return v;
+}
+
+// A table as a 1 x rows struct array named after it (or columns, kColumnTables).
 Var tableVar(const ColumnTable& t, const std::string& path) {
+  for (const std::string_view name : kColumnTables) {
+    if (t.name() == name) return columnsVar(t, path);
+  }
   const std::vector<const char*> fields = fieldList(t.columns());
   size_t dims[2] = {1, t.rows()};
   Var v = check(Mat_VarCreateStruct2(t.name().c_str(), 2, dims, fields.data()), path);

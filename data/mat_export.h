@@ -4,8 +4,10 @@
 //   trial_<id>   one struct per trial: its sample columns as N x 1 vectors (step int64, the
 //                rest double), `units` (a struct: the unit of each column), and the trial's
 //                row of `trials` as fields (config_json included)
-//   trials, sessions, events, frames   1 x N struct arrays, one element per row, one field
-//                per column (int64, double or char)
+//   trials, sessions, events   1 x N struct arrays, one element per row, one field per
+//                column (int64, double or char)
+//   frames       one struct of N x 1 columns (a row per displayed frame: a struct array
+//                would spend a MATLAB value on every cell)
 //   export_info  format, format_version, database, schema_version, exported_utc
 // Values are the database's bit for bit. The MAT 5 format limits a variable to 2^31 bytes:
 // a trial of more than ~15 million samples needs the HDF5 export.

@@ -3,7 +3,8 @@
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # the HDF5 export read back
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)  # the HDF5 and MAT exports read back
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 balance_test(data_test
   SOURCES
     trial_store_test.cpp
@@ -11,6 +12,7 @@ balance_test(data_test
     crash_safety_test.cpp
     export_test.cpp
     hdf5_export_test.cpp
+    mat_export_test.cpp
     replay_test.cpp
     merge_test.cpp
     check_test.cpp
@@ -20,4 +22,5 @@ balance_test(data_test
     SQLite::SQLite3
     nlohmann_json::nlohmann_json
     PkgConfig::HDF5
+    PkgConfig::MATIO
 )
