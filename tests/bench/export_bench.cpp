@@ -105,6 +105,18 @@ int run(int argc, char** argv) {
        "import time,scipy.io; t=time.time(); m=scipy.io.loadmat(\"" + dir +
            "/bench.mat\"); print(\"load_s=%f\" % (time.time()-t))"},
   };
+  // Reading alone, the part every format shares: the samples in step order from SQLite.
+  double read_s = 0;
+  {
+    TrialReader reader(db);
+    double sum = 0;
+    const auto t0 = Clock::now();
+    for (const TrialRecord& t : reader.trials()) {
+      reader.forEachSample(t.id, [&](const StoredSample& s) { sum += s.state[0]; });
+    }
+    read_s = seconds(t0);
+    if (sum == 42.0) std::printf(" ");  // keep the loop
+  }
   for (Row& r : rows) {
     TrialReader reader(db);
     const auto t0 = Clock::now();
@@ -129,6 +141,8 @@ int run(int argc, char** argv) {
                 r.format.c_str(), r.bytes / 1e6, double(rows[0].bytes) / double(r.bytes),
                 r.export_s, samples / r.export_s / 1e6, r.load_s);
   }
+  std::printf("\nreading the samples alone: %.2f s (%.2f M samples/s)\n", read_s,
+              samples / read_s / 1e6);
   return 0;
 }
 

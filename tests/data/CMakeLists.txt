@@ -13,6 +13,7 @@ balance_test(data_test
     export_test.cpp
     hdf5_export_test.cpp
     mat_export_test.cpp
+    column_table_test.cpp
     replay_test.cpp
     merge_test.cpp
     check_test.cpp
