@@ -50,8 +50,9 @@ std::string range(const sim::Interval& i, int digits = 4) {
   return "[" + fmt(i.lo, digits) + ", " + fmt(i.hi, digits) + "]";
 }
 
-IdentifiedTrial identifyOne(data::TrialReader& reader, const IdentifyArgs& a, const sim::IdentifyOptions& o,
-                            std::int64_t id, bool single, const std::string& subject,
+IdentifiedTrial identifyOne(data::TrialReader& reader, const IdentifyArgs& a,
+                            const sim::IdentifyOptions& o, std::int64_t id, bool single,
+                            const std::string& subject,
                             std::map<std::string, sim::CriticalDelay>& critical) {
   IdentifiedTrial t;
   t.trial = loadTrialSamples(reader, a.db, id, single);
