@@ -3,7 +3,7 @@
 # header's templates are instantiated and compiled once per eight files. Measured on
 # balance_app under the sanitizers: 462 s of compile CPU as 30 files, 137 s as 4 units
 # (docs/development.md, "How fast the tests are"). The price: names at file scope must be
-# unique within a target, and touching one file recompiles its unit. Test files keep their
+# unique within a target, and touching one file recompiles its unit. Test files (not the benchmarks, which are not unity-built) keep their
 # helpers in `namespace { namespace BALANCE_UNITY_ID {`: a name unique per file in a unity
 # build (CMake's UNITY_BUILD_UNIQUE_ID), empty otherwise (an anonymous namespace in an
 # anonymous namespace). BALANCE_UNITY=OFF compiles file by file (e.g. to find a missing

@@ -224,10 +224,10 @@ TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
   }
   dest.close("frames");
   // The trials' stored identifications (analyze identify; none in a version-1 file).
-  TableSink& id = dest.open("identifications", exportedNames(identificationColumns()));
+  TableSink& idt = dest.open("identifications", exportedNames(identificationColumns()));
   for (const IdentificationRow& r :
        reader.identifications(std::vector<std::int64_t>(trial_ids.begin(), trial_ids.end()))) {
-    writeRow(id, identificationColumns(), r);
+    writeRow(idt, identificationColumns(), r);
     ++n.identifications;
   }
   dest.close("identifications");

@@ -18,7 +18,6 @@
 
 namespace balance::sim {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 const Plant& stick() {
   static const auto p = makePlant(PlantKind::StickCart);
@@ -92,7 +91,6 @@ void BM_Fig8Sweep(benchmark::State& st) {
 }
 BENCHMARK(BM_Fig8Sweep)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 

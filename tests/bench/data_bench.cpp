@@ -23,7 +23,6 @@
 
 namespace balance::data {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 std::string benchPath(const std::string& name) {
   const char* dir = std::getenv("BALANCE_BENCH_DIR");
@@ -184,7 +183,6 @@ void BM_VectorPush(benchmark::State& st) {
 }
 BENCHMARK(BM_VectorPush)->Unit(benchmark::kMicrosecond);
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data
 

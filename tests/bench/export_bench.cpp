@@ -26,7 +26,6 @@
 
 namespace balance::data {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 using Clock = std::chrono::steady_clock;
 
@@ -147,7 +146,6 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::data
 

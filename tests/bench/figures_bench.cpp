@@ -14,7 +14,6 @@
 
 namespace balance::figures {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 constexpr int kPoints = 200;
 
@@ -62,7 +61,6 @@ void BM_ChartFile(benchmark::State& st) {
 }
 BENCHMARK(BM_ChartFile)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::figures
 

@@ -15,7 +15,6 @@
 
 namespace balance::sim {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 const TrialSamples& trial() {
   static const TrialSamples t = testing::caseTrial(testing::stickCase(60), 1);
@@ -55,7 +54,6 @@ void BM_PlaceOnChartWith200Replicates(benchmark::State& st) {
 }
 BENCHMARK(BM_PlaceOnChartWith200Replicates)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 

@@ -28,7 +28,6 @@
 
 namespace balance::sim {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 struct TrialOutcome {
   bool fell = false;
@@ -136,7 +135,6 @@ void runCase(const testing::IdentifyCase& k, int trials, int replicates, int cov
   std::fflush(stdout);
 }
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 

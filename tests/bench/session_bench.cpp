@@ -17,7 +17,6 @@
 
 namespace balance::protocols {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 // The session's trials are long enough never to end within a benchmark run.
 const std::string kProtocol =
@@ -84,7 +83,6 @@ void BM_Schedule(benchmark::State& st) {
 }
 BENCHMARK(BM_Schedule);
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::protocols
 

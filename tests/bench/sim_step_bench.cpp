@@ -9,7 +9,6 @@
 
 namespace balance::sim {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 void BM_BaselineDelayRead(benchmark::State& st) {
   DelayLine d(6, 256);
@@ -69,7 +68,6 @@ BENCHMARK(BM_StepStickCartForce);
 BENCHMARK(BM_StepStickCartForceGamma2);
 BENCHMARK(BM_StepReactionWheelTorque);
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::sim
 

@@ -23,7 +23,6 @@
 
 namespace balance::ui {
 namespace {
-namespace BALANCE_UNITY_ID {
 
 constexpr int kW = 1280, kH = 720;
 
@@ -125,7 +124,6 @@ void BM_EncodePng(benchmark::State& st) {
 }
 BENCHMARK(BM_EncodePng)->Arg(1)->Arg(2)->Arg(6)->Unit(benchmark::kMillisecond);
 
-}  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::ui
 

@@ -17,7 +17,9 @@ ids = db_truth.trial_ids(db)
 checked = 0
 with h5py.File(h5_path, "r") as f:
     assert f.attrs["format"] == "balancelab-export", dict(f.attrs)
-    assert int(f.attrs["schema_version"]) == 1
+    # the schema of the database it was exported from
+    user_version = db.execute("PRAGMA user_version").fetchone()[0]
+    assert int(f.attrs["schema_version"]) == user_version, (f.attrs["schema_version"], user_version)
     trials = pd.DataFrame(f["trials"][:])
     for c in trials.columns:  # h5py gives variable-length text as bytes
         if trials[c].dtype == object:
