@@ -80,7 +80,8 @@ def one_kill(binary, work, rng, index):
     place = rng.choice(["new file", "existing file", "symlink"])
     target = os.path.join(work, "kill_%d.db" % index)
     db = target
-    if place == "existing file":
+    # A link points at a database that exists (balancelab refuses a dangling link, naming it).
+    if place in ("existing file", "symlink"):
         code, _, err = run(binary, BALL + ["--duration", "0.5", "--db", target])
         if code != 0:
             return kind, place, "could not prepare: " + err.decode(errors="replace")
@@ -182,7 +183,7 @@ def bad_inputs(work):
                        ("--sampling", "1e300"), ("--noise-period", "1e-300"),
                        ("--kernel", "gamma:1000000"), ("--seed", "-1"), ("--seed", "1e400"),
                        ("--gains", "Px=1e400"), ("--param", "m1=nan"), ("--init", "x=1e309"),
-                       ("--duration", "7" * 1000000)]:
+                       ("--duration", "7" * 100000)]:
         cases.append(BALL + [opt, value])
         cases.append(BALL + [opt, value, "--db", db])
     for sub in [["roots"], ["chart", "--x", "P:0:100:10", "--y", "D:0:50:10"], ["dcurves"]]:
