@@ -1,6 +1,7 @@
 #include "sim/trial_config.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "sim/gains.h"
 #include "sim/spec_error.h"
@@ -41,6 +42,15 @@ ResolvedTrial resolve(const TrialConfig& c) {
   r.plant = makePlant(c.plant, c.params);
   if (!std::isfinite(c.duration) || c.duration <= 0.0) {
     throw SpecError("trial duration must be a finite number > 0 s");
+  }
+  // A trial shorter than one physics step would run no step and report success.
+  if (std::isfinite(c.dt) && c.dt > 0.0 && c.duration < c.dt) {
+    char b[160];
+    std::snprintf(b, sizeof b,
+                  "trial duration %g s is shorter than one physics step (dt = %g s): give at "
+                  "least one step",
+                  c.duration, c.dt);
+    throw SpecError(b);
   }
   SimulationSpec& s = r.spec;
   s.actuation = c.actuation;

@@ -144,6 +144,8 @@ TEST(ReliabilityCli, ExtremeValuesAreRefusedBeforeTheyCostAnything) {
            {kBall + " --dt 1e-7 --duration 1", "--dt: 1e-07 s makes a delay history"},
            {kBall + " --duration 1e12", "--duration: 1e+12 s makes"},
            {kBall + " --duration 1e12 --db " + db, "--duration: 1e+12 s makes"},
+           {kBall + " --duration 1e-300", "shorter than one physics step"},
+           {kBall + " --duration 1e-300 --db " + db, "shorter than one physics step"},
            {"simulate --model 1.4.2 --delay 1e6 --gains Px=-12,Dx=-4,Ppsi=16,Dpsi=4", "--delay:"},
            {"simulate --model 1.4.2 --delay 1e300 --gains Px=-12,Dx=-4,Ppsi=16,Dpsi=4",
             "--delay: 1e+300 s is longer than the longest delay"},

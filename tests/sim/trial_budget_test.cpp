@@ -74,6 +74,7 @@ TEST(TrialBudget, TheSimulationRefusesAHugeHistoryInsteadOfAllocatingIt) {
   // 5e8 states of 4 doubles would be 16 GB: a SpecError, not std::bad_alloc.
   EXPECT_THROW(Simulation(r.plant, r.spec), SpecError);
   c.dt = 1e-3;
+  c.duration = 1.0;  // at least one step (resolve refuses a trial shorter than dt)
   const ResolvedTrial ok = resolve(c);
   EXPECT_NO_THROW(Simulation(ok.plant, ok.spec));
 }
