@@ -26,15 +26,10 @@ std::string temp(const std::string& name) {
   return p;
 }
 
+// A shell command's output (stdout, then stderr) and exit code (tests/app/run_command.h).
 testing::CommandResult shell(const std::string& cmd) {
-  testing::CommandResult r;
-  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  testing::CommandResult r = testing::runShell(cmd);
+  r.out += r.err;
   return r;
 }
 
