@@ -13,6 +13,7 @@
 #include "app/cli_util.h"
 #include "app/figure_options.h"
 #include "figures/stability_figures.h"
+#include "sim/actuation.h"
 #include "sim/analysis/sweep.h"
 
 namespace balance::app {
@@ -99,9 +100,12 @@ int runSweep(const SweepArgs& a) {
   }
   if (a.pictures.any()) {
     figures::PictureLabels l;
+    // The quantum and the saturation in the mv's unit: a number without it (0.000537) was
+    // read as N mm beside the paper's 0.537 N mm.
+    const std::string unit = " " + sim::manipulatedUnit(m.plant->kind(), m.actuation);
     l.title = m.label + ", T = " + formatNumber(m.sampling->period, 4) +
-              " s, Q_qs = " + formatNumber(s.run.quantum, 4) +
-              ", Q_max = " + formatNumber(s.run.saturation, 4) + ", " +
+              " s, Q_qs = " + formatNumber(s.run.quantum, 4) + unit +
+              ", Q_max = " + formatNumber(s.run.saturation, 4) + unit + ", " +
               formatNumber(s.run.duration, 4) + " s";
     l.x = axisLabel(*m.plant, m.actuation, x.gain);
     l.y = axisLabel(*m.plant, m.actuation, y.gain);
