@@ -7,6 +7,8 @@ find_package(PkgConfig REQUIRED)
 # The single-file exports: HDF5 (Debian's libhdf5-dev, serial) and MATLAB v7 (libmatio-dev).
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+# zlib: the HDF5 export deflates its sample chunks itself, on a second core (shuffle_deflate.h).
+find_package(ZLIB REQUIRED)
 
 # data/schema.sql is compiled in as a string (re-run CMake when it changes).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql BALANCE_SCHEMA_SQL)
@@ -32,6 +34,7 @@ add_library(balance_data STATIC
   recovery.cpp
   replay.cpp
   sample_columns.cpp
+  shuffle_deflate.cpp
   sqlite_db.cpp
   sqlite_sink.cpp
   store_writer.cpp
@@ -46,5 +49,5 @@ target_include_directories(balance_data PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(balance_data PUBLIC balance_sim balance_protocols Threads::Threads
                       PRIVATE OpenSSL::Crypto SQLite::SQLite3 nlohmann_json::nlohmann_json
-                              PkgConfig::HDF5 PkgConfig::MATIO)
+                              PkgConfig::HDF5 PkgConfig::MATIO ZLIB::ZLIB)
 balance_warnings(balance_data)

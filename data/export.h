@@ -43,6 +43,10 @@ struct FileExportOptions {
   std::string path;  // the file; written as <path>.partial-XXXXXX and renamed when complete
   TrialSelection selection;
   ExportProgress progress;  // optional
+  // Threads that compress the HDF5 sample chunks while the database is read; 0 leaves the
+  // compression to HDF5's own filters on the calling thread (the reference the export
+  // benchmark measures against). The file's values are the same for any number.
+  int compress_threads = 2;
 };
 
 struct ExportReport {

@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cstring>
+#include <future>
+#include <memory>
 #include <optional>
 
 #include "data/column_table.h"
 #include "data/export_tables.h"
 #include "data/sample_columns.h"
+#include "data/shuffle_deflate.h"
 
 namespace balance::data {
 
@@ -116,10 +119,15 @@ void Failure::raise() const {
 // follows as a dataset of its own (h5py, hdf5r, MATLAB's h5read). The column is not written
 // while it stays equal; at its first difference it gets its own dataset, the equal part
 // copied from the earlier one.
+//
+// A chunk's columns are compressed (shuffle + deflate, data/shuffle_deflate.h) by worker
+// threads while the next chunk is read from the database, and written with H5Dwrite_chunk on
+// this thread at the next flush (the file is the same for any number of threads;
+// compress_threads = 0 runs HDF5's own filters inline instead, the benchmark's reference).
 class TrialWriter {
  public:
-  TrialWriter(Writer& w, hid_t group, std::vector<SampleColumn> columns, hsize_t chunk)
-      : w_(w), group_(group), chunk_(chunk) {
+  TrialWriter(Writer& w, hid_t group, std::vector<SampleColumn> columns, hsize_t chunk, int threads)
+      : w_(w), group_(group), chunk_(chunk), threads_(static_cast<std::size_t>(threads)) {
     cols_.resize(columns.size());
     for (std::size_t i = 0; i < columns.size(); ++i) {
       cols_[i].column = std::move(columns[i]);
@@ -141,6 +149,7 @@ class TrialWriter {
   // Writes what is buffered and links the columns that stayed equal to an earlier one.
   void finish() {
     flush();
+    drain();
     for (Column& c : cols_) {
       if (c.set) continue;
       if (c.alias >= 0) {
@@ -174,7 +183,7 @@ class TrialWriter {
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, w_.fail(c.column.name));
     w_.check(H5Pset_chunk(dcpl, 1, &chunk_), c.column.name);
     w_.check(H5Pset_shuffle(dcpl), c.column.name);
-    w_.check(H5Pset_deflate(dcpl, kHdf5Deflate), c.column.name);
+    w_.check(H5Pset_deflate(dcpl, static_cast<unsigned>(kSampleDeflate.level)), c.column.name);
     c.set.emplace(
         H5Dcreate2(group_, c.column.name.c_str(), c.integer() ? H5T_STD_I64LE : H5T_IEEE_F64LE,
                    space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
@@ -182,7 +191,62 @@ class TrialWriter {
     w_.textAttribute(*c.set, "unit", c.column.unit);
   }
 
-  // Rows [first, first + n) of `c`'s dataset from `data`.
+  // A chunk compressed by a worker, waiting to be written at row `first` of its column.
+  struct Compressed {
+    std::size_t column;
+    hsize_t first, n;
+    std::vector<unsigned char> bytes;
+  };
+  // The chunk of rows [first, first + n) as a dataset chunk stores it: padded with the fill
+  // value 0 to the chunk size (an edge chunk is stored whole, the extent says where it ends).
+  struct Pending {
+    std::size_t column;
+    hsize_t first, n;
+    std::vector<double> values;
+    std::vector<std::int64_t> steps;
+  };
+
+  // Writes the chunks the workers compressed (in column order, so the file does not depend on
+  // their timing).
+  void drain() {
+    for (auto& job : jobs_) {
+      for (Compressed& c : job.get()) {
+        Column& col = cols_[c.column];
+        const hsize_t size = c.first + c.n;
+        w_.check(H5Dset_extent(*col.set, &size), "extending " + col.column.name);
+        w_.check(H5Dwrite_chunk(*col.set, H5P_DEFAULT, 0, &c.first, c.bytes.size(), c.bytes.data()),
+                 "writing " + col.column.name);
+      }
+    }
+    jobs_.clear();
+  }
+
+  // Hands this chunk's columns to the workers (one share each).
+  void compress(std::vector<Pending> chunks) {
+    const std::size_t workers = threads_;
+    const std::size_t per = (chunks.size() + workers - 1) / std::max<std::size_t>(1, workers);
+    auto shared = std::make_shared<std::vector<Pending>>(std::move(chunks));
+    for (std::size_t from = 0; from < shared->size(); from += per) {
+      const std::size_t to = std::min(shared->size(), from + per);
+      const hsize_t chunk = chunk_;
+      jobs_.push_back(std::async(std::launch::async, [shared, from, to, chunk] {
+        std::vector<Compressed> out;
+        for (std::size_t i = from; i < to; ++i) {
+          Pending& p = (*shared)[i];
+          const bool integer = !p.steps.empty();
+          if (integer)
+            p.steps.resize(chunk, 0);
+          else
+            p.values.resize(chunk, 0.0);
+          const void* data = integer ? static_cast<const void*>(p.steps.data()) : p.values.data();
+          out.push_back({p.column, p.first, p.n, shuffleDeflate(data, 8, chunk, kSampleDeflate)});
+        }
+        return out;
+      }));
+    }
+  }
+
+  // Rows [first, first + n) of `c`'s dataset from `data` (through HDF5's own filters).
   void write(Column& c, hsize_t first, hsize_t n, const void* data) {
     const hsize_t size = first + n;
     w_.check(H5Dset_extent(*c.set, &size), "extending " + c.column.name);
@@ -198,6 +262,7 @@ class TrialWriter {
   // A column that equalled `from` up to now gets its own dataset: the rows written so far
   // copied from `from`'s, a chunk at a time.
   void materialize(Column& c, Column& from) {
+    drain();  // `from`'s chunks are all in the file
     create(c);
     std::vector<double> part(chunk_);
     for (hsize_t first = 0; first < written_; first += chunk_) {
@@ -215,6 +280,7 @@ class TrialWriter {
 
   void flush() {
     if (buffered_ == 0) return;
+    std::vector<Pending> chunks;
     for (std::size_t j = 0; j < cols_.size(); ++j) {
       Column& c = cols_[j];
       if (!c.set) {
@@ -231,9 +297,22 @@ class TrialWriter {
           create(c);
         }
       }
-      write(c, written_, buffered_,
-            c.integer() ? static_cast<const void*>(c.steps.data()) : c.values.data());
+      if (threads_ == 0) {
+        write(c, written_, buffered_,
+              c.integer() ? static_cast<const void*>(c.steps.data()) : c.values.data());
+        continue;
+      }
+      Pending p{j, written_, buffered_, {}, {}};
+      if (c.integer()) {
+        p.steps.swap(c.steps);
+        c.steps.reserve(chunk_);
+      } else {
+        p.values = c.values;  // kept: a later column may still equal this one's chunk
+      }
+      chunks.push_back(std::move(p));
     }
+    drain();  // the previous chunk's (its workers ran while this chunk was read)
+    compress(std::move(chunks));
     for (Column& c : cols_) {
       c.values.clear();
       c.steps.clear();
@@ -247,6 +326,8 @@ class TrialWriter {
   hsize_t chunk_;
   std::vector<Column> cols_;
   hsize_t buffered_ = 0, written_ = 0;
+  std::size_t threads_;  // compressing workers, 0 = HDF5's filters inline
+  std::vector<std::future<std::vector<Compressed>>> jobs_;
 };
 
 std::string groupName(std::int64_t trial_id) {
@@ -343,7 +424,7 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
         H5Gclose, w.fail("creating group " + groupName(t.id)));
     const hsize_t chunk =
         std::clamp<hsize_t>(static_cast<hsize_t>(t.n_samples.value_or(0)), 1024, kSampleChunk);
-    TrialWriter samples(w, group, sampleColumnsOf(t), chunk);
+    TrialWriter samples(w, group, sampleColumnsOf(t), chunk, std::max(0, o.compress_threads));
     TrialSummary sum;
     reader.forEachSample(t.id, [&](const StoredSample& s) {
       samples.add(s);

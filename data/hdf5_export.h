@@ -11,6 +11,7 @@
 // Values are the database's bit for bit (a NULL state value, SQLite's NaN, is NaN).
 
 #include "data/export.h"
+#include "data/shuffle_deflate.h"
 
 namespace balance::data {
 
@@ -18,8 +19,8 @@ namespace balance::data {
 ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
                         const FileExportOptions& options);
 
-// Deflate level of the sample datasets (1-9): 1 gave nearly the size of 6 at about three
-// times the speed on this data (docs/data.md "Size and speed").
-inline constexpr int kHdf5Deflate = 1;
+// How the sample datasets are deflated (docs/data.md "Size and speed"): level 1 gave nearly
+// the size of 6 at about three times the speed on this data.
+inline constexpr DeflateSettings kSampleDeflate{1, 3};
 
 }  // namespace balance::data

@@ -251,17 +251,22 @@ void TrialReader::forEachSample(std::int64_t trial_id,
   StoredSample s;
   while (q.step("reading samples")) {
     s.step = q.columnInt(0);
-    // SQLite stores NaN as NULL.
-    const auto value = [&](int i) { return q.isNull(i) ? std::nan("") : q.columnDouble(i); };
+    // SQLite stores NaN as NULL, and reads NULL as 0.0: only a 0.0 needs the type asked
+    // (a third of the reading time went to asking every value's type).
+    const auto present = [&](int i, double v) { return v != 0.0 || !q.isNull(i); };
+    const auto value = [&](int i) {
+      const double v = q.columnDouble(i);
+      return present(i, v) ? v : std::nan("");
+    };
     s.t = value(1);
     s.input = value(2);
     s.mv_cmd = value(3);
     s.mv = value(4);
     for (int c = 0; c < 6; ++c) {
-      s.has_state[c] = !q.isNull(5 + c);
-      s.state[c] = s.has_state[c] ? q.columnDouble(5 + c) : 0.0;
-      s.has_perceived[c] = !q.isNull(11 + c);
-      s.perceived[c] = s.has_perceived[c] ? q.columnDouble(11 + c) : 0.0;
+      s.state[c] = q.columnDouble(5 + c);
+      s.has_state[c] = present(5 + c, s.state[c]);
+      s.perceived[c] = q.columnDouble(11 + c);
+      s.has_perceived[c] = present(11 + c, s.perceived[c]);
     }
     f(s);
   }

@@ -11,7 +11,7 @@ packages=(
   libsdl2-dev libimgui-dev libosmesa6-dev xvfb xauth
   fonts-dejavu-core libxtst-dev
   libcairo2-dev tesseract-ocr tesseract-ocr-eng
-  libhdf5-dev libmatio-dev  # export --format hdf5 / mat
+  libhdf5-dev libmatio-dev zlib1g-dev  # export --format hdf5 / mat (zlib: our own chunk deflate)
   python3 python3-pandas
   # the readers the export tests run (tests/app/export_readers_test.cpp); render --video
   python3-h5py python3-scipy octave r-base-core r-cran-hdf5r ffmpeg

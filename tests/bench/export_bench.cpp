@@ -11,6 +11,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -63,7 +64,9 @@ double pythonLoad(const std::string& python, const std::string& code) {
 int run(int argc, char** argv) {
   long samples = 1000000;
   std::string dir = "/tmp/balancelab_export_bench";
-  std::string python = "python3";
+  // Debian's Python, where python3-h5py, -scipy and -pandas are (a pyenv's python3 earlier
+  // on PATH has none of them).
+  std::string python = "/usr/bin/python3";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--samples") samples = std::atol(argv[i + 1]);
@@ -143,6 +146,34 @@ int run(int argc, char** argv) {
   }
   std::printf("\nreading the samples alone: %.2f s (%.2f M samples/s)\n", read_s,
               samples / read_s / 1e6);
+  const std::string h5 = dir + "/bench.h5";
+  std::printf("HDF5 into numpy alone (h5py, every column): %.2f s\n",
+              pythonLoad(python, "import time,h5py; t=time.time(); f=h5py.File(\"" + h5 +
+                                     "\"); c=[g[k][:] for n, g in f.items() if "
+                                     "n.startswith(\"trial_\") for k in g]; "
+                                     "print(\"load_s=%f\" % (time.time()-t))"));
+
+  // The HDF5 export's compression on worker threads against HDF5's filters run inline (the
+  // reference), alternating in this run so that the machine's load falls on both alike.
+  constexpr int kReps = 5;
+  std::vector<double> inline_s, threaded_s;
+  for (int rep = 0; rep < kReps; ++rep) {
+    for (const int threads : {0, 2}) {
+      TrialReader reader(db);
+      FileExportOptions o{h5, {}, {}};
+      o.compress_threads = threads;
+      const auto t0 = Clock::now();
+      exportHdf5(reader, db, o);
+      (threads == 0 ? inline_s : threaded_s).push_back(seconds(t0));
+    }
+  }
+  std::sort(inline_s.begin(), inline_s.end());
+  std::sort(threaded_s.begin(), threaded_s.end());
+  const double a = inline_s[kReps / 2], b = threaded_s[kReps / 2];
+  std::printf(
+      "\nHDF5 export, median of %d alternating runs: HDF5's filters inline %.2f s (%.2f M "
+      "samples/s), 2 compressing threads %.2f s (%.2f M samples/s): %.2fx\n",
+      kReps, a, samples / a / 1e6, b, samples / b / 1e6, a / b);
   return 0;
 }
 
