@@ -21,6 +21,8 @@ void addWindowOptions(CLI::App& cmd, WindowOptions& w, const std::string& scope)
   cmd.add_flag("--fullscreen", w.fullscreen, scope + "full screen on --display");
   cmd.add_option("--display", w.display, scope + "display (monitor) index")->capture_default_str();
   cmd.add_flag("--no-console", w.no_console, scope + "the subject's view only");
+  cmd.add_flag("--no-chart-panel", w.no_chart_panel,
+               scope + "no stability-chart panel (no identification after each trial)");
   cmd.add_option("--pace", w.pace,
                  scope + "frame rate (Hz) without vsync (0: the display's refresh rate, else 60)")
       ->capture_default_str();
@@ -48,6 +50,7 @@ void applyWindowOptions(const WindowOptions& w, const std::string& input,
   o.window.fullscreen = w.fullscreen;
   o.window.display = static_cast<int>(parseCount(w.display, "--display"));
   o.console = !w.no_console;
+  o.chart_panel = !w.no_chart_panel;
   o.pacing_hz = parseNumber(w.pace, "--pace");
   if (o.pacing_hz < 0 || o.pacing_hz > 1000) throw UsageError("--pace", "must be in [0, 1000] Hz");
   if (!w.latency_check.empty()) {

@@ -25,6 +25,7 @@ struct WindowOptions {
   bool fullscreen = false;
   std::string display = "0";
   bool no_console = false;
+  bool no_chart_panel = false;
   std::string pace = "0";
   std::string latency_check;  // threshold u: the latency-check patch (empty: off)
 };

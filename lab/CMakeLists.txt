@@ -8,6 +8,7 @@ add_library(balance_lab STATIC
   console_view.cpp
   frame_renderer.cpp
   frame_sink.cpp
+  identify_worker.cpp
   one_trial_protocol.cpp
   session_loop.cpp
   subject_overlay.cpp

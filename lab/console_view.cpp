@@ -43,6 +43,7 @@ const ui::ConsoleModel& ConsoleView::build(const protocols::Session& s, const Lo
   if (f.device_log != nullptr) model_.device.log = *f.device_log;
   model_.timing = f.timing;
   model_.series = sim != nullptr ? f.series : nullptr;
+  model_.chart = f.one_trial ? nullptr : f.chart;
   return model_;
 }
 

@@ -28,7 +28,8 @@ struct LoopFacts {
   const std::vector<std::string>* device_log = nullptr;
   const std::vector<std::string>* notes = nullptr;
   ui::TimingView timing;
-  const ui::LiveSeries* series = nullptr;  // shown while a trial's physics exists
+  const ui::LiveSeries* series = nullptr;         // shown while a trial's physics exists
+  const ui::StabilityChartView* chart = nullptr;  // the chart panel's, if it is on
 };
 
 class ConsoleView {

@@ -95,7 +95,15 @@ SessionLoop::SessionLoop(const protocols::Protocol& protocol, protocols::Session
   }
   session_options.model_subject = opt_.input == "model";
   session_options.auto_start = opt_.auto_start;
-  session_ = std::make_unique<protocols::Session>(protocol, std::move(info), session_sink_,
+  protocols::TrialSink* into = &session_sink_;
+  if (opt_.chart_panel && opt_.console && !opt_.one_trial_console) {
+    IdentifyWorkerOptions wo;
+    wo.seed = info.seed;
+    identify_ = std::make_unique<IdentifyWorker>(wo);
+    capture_sink_ = std::make_unique<CaptureSink>(session_sink_, *identify_);
+    into = capture_sink_.get();
+  }
+  session_ = std::make_unique<protocols::Session>(protocol, std::move(info), *into,
                                                   std::move(session_options));
   facts_.trials_scheduled = scheduledTrials(session_->schedule());
   warmUp();
@@ -388,6 +396,10 @@ const ui::ConsoleModel& SessionLoop::consoleModel() {
   facts_.notes = &notes_;
   facts_.timing = timingView(stats_, period_s_, window_->hasVsync(), lead_ns_, resyncs());
   facts_.series = &series_;
+  if (identify_) {
+    identify_->latest(chart_view_, chart_generation_);  // a copy only when it changed
+    facts_.chart = &chart_view_;
+  }
   return console_view_.build(*session_, facts_);
 }
 

@@ -45,6 +45,7 @@
 
 #include "lab/console_view.h"
 #include "lab/hold.h"
+#include "lab/identify_worker.h"
 #include "lab/realtime/frame_pacer.h"
 #include "lab/realtime/frame_stats.h"
 #include "lab/realtime/input_latency.h"
@@ -92,6 +93,10 @@ struct SessionLoopOptions {
   // Latency-check mode (ui/latency_check.h): the corner patch flips when the device's input
   // crosses this threshold; every flip is logged (`latency_patch`). Needs a device input.
   std::optional<double> latency_threshold;
+  // The console's stability-chart panel (lab/identify_worker.h): each finished trial
+  // identified on a thread of its own and placed on its condition's chart. Only with the
+  // session's console.
+  bool chart_panel = true;
 };
 
 // What one frame did (tests, `window --bench`).
@@ -222,6 +227,12 @@ class SessionLoop {
   InputLatency input_latency_;
   std::int64_t latency_scanned_ns_ = INT64_MIN;  // input events up to here were seen
   bool latency_logged_ = false;
+  // The chart panel's (before session_: the session's sink chain ends in them, and the
+  // session is destroyed first).
+  std::unique_ptr<IdentifyWorker> identify_;
+  std::unique_ptr<CaptureSink> capture_sink_;
+  ui::StabilityChartView chart_view_;
+  std::uint64_t chart_generation_ = 0;
   std::unique_ptr<protocols::Session> session_;
 
   // The scene of the current trial (remade when a trial's plant changes).

@@ -39,6 +39,7 @@ add_library(balance_ui STATIC
   panels/live_series.cpp
   panels/session_panel.cpp
   panels/setup_panel.cpp
+  panels/stability_chart_panel.cpp
   panels/trial_control_panel.cpp
   scenes/plant_scenes.cpp
   scenes/reaction_wheel_scene.cpp

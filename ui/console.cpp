@@ -26,6 +26,7 @@ ConsoleActions Console::draw(const ConsoleModel& m) {
     drawDevicePanel(m.device, 170 + shift);
     drawFrameTimingPanel(m.timing, 330 + shift);
     if (m.series != nullptr) drawLivePlotPanel(*m.series);
+    if (m.chart != nullptr) drawStabilityChartPanel(*m.chart);
   }
   layer_.endFrame();
   return actions;

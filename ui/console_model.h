@@ -72,12 +72,34 @@ struct SessionView {
   std::vector<std::string> notes;       // notes logged so far, newest last
 };
 
+// The stability-chart panel (issue 12): the subject's identified points on the chart of the
+// current condition, computed after each trial on a thread of its own (lab/identify_worker.h).
+struct ChartPointView {
+  int trial = 0;  // 1-based in the session
+  double x = 0, y = 0;
+  // The 95 % bootstrap intervals of the two gains (NaN: none), drawn as the point's region.
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+};
+
+struct StabilityChartView {
+  std::string title;   // "ball-beam, angle: trial 3, tau_s 0.214 s"
+  std::string status;  // "identifying trial 4 ...", "trial 2: too short: ...", ""
+  std::string x_label, y_label;
+  double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
+  int nx = 0, ny = 0;
+  // Roots right of the axis at nx x ny grid points from (x_lo, y_lo) to (x_hi, y_hi),
+  // both ends included, row-major (y outer).
+  std::vector<int> unstable;
+  std::vector<ChartPointView> points;  // this condition's trials, oldest first
+};
+
 struct ConsoleModel {
   TrialView trial;
   const SessionView* session = nullptr;  // set: the session panel replaces the trial panel
   DeviceView device;
   TimingView timing;
-  const LiveSeries* series = nullptr;  // displayed state, input, mv
+  const LiveSeries* series = nullptr;         // displayed state, input, mv
+  const StabilityChartView* chart = nullptr;  // set: the stability-chart panel is drawn
 };
 
 struct ConsoleActions {

@@ -14,6 +14,7 @@ balance_test(lab_test
     render_cli_test.cpp
     render_db_test.cpp
     stick_in_view_test.cpp
+    identify_worker_test.cpp
     render_video_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/ui/x11_screen.cpp
   LIBS

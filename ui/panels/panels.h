@@ -30,6 +30,9 @@ void drawDevicePanel(const DeviceView& d, float top = 170);
 void drawFrameTimingPanel(const TimingView& t, float top = 330);
 // Live plots of the displayed state, the input and the mv (ui/panels/live_plot_panel.cpp).
 void drawLivePlotPanel(const LiveSeries& s);
+// The stability chart of the current condition with the subject's identified points and
+// their 95 % regions (ui/panels/stability_chart_panel.cpp).
+void drawStabilityChartPanel(const StabilityChartView& v);
 // The set-up screen (balancelab with no subcommand): protocol, subject, fields, seed,
 // database, device, Start and Quit, filling the window (ui/panels/setup_panel.cpp).
 void drawSetupPanel(const SetupView& v, SetupFields& f, SetupActions& actions, ControlRects& rects);
