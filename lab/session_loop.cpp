@@ -439,9 +439,12 @@ ui::View SessionLoop::drawSubjectView(std::int64_t start_ns, bool running) {
     last_.predicted_present_t = t_present;
     last_.shown_state_t = shown.t;
     last_.wanted_state_t = shown.t_wanted;
-    // The camera's aim is a function of the shown history too (ui/follow_camera.h).
-    const ui::View view =
-        scene_->build(shown.state, camera_->aimAt(*sim, t_present), overlay_, list_);
+    // The camera's aim is a function of the shown history too (ui/follow_camera.h), at the
+    // display time of the state shown: when the frame's lead is longer than the visual delay
+    // the wanted state is in the future, the simulation shows its newest, and the camera
+    // (which holds no future either) must aim at that one, not at t_present.
+    const double t_aim = shown.t + sim->spec().visual_delay;
+    const ui::View view = scene_->build(shown.state, camera_->aimAt(*sim, t_aim), overlay_, list_);
     if (latency_check_) latency_check_->draw(textView(), list_);  // screen space: any view
     return view;
   }

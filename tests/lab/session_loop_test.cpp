@@ -487,6 +487,58 @@ TEST_F(SessionWindowTest, UnpluggingMidTrialHoldsItLogsDeviceLostAndLosesNothing
   EXPECT_EQ(trials[0].outcome.value_or(""), "succeeded");
 }
 
+// The stick on a cart in the window with no visual delay (stick-critical-delay.toml's
+// staircase starts there): every frame's lead (frame start to presentation) is longer than
+// the delay, so the state it wants is in the future and the simulation shows its newest. The
+// following camera (issue 19) must aim at the state shown: asked at the frame's presentation
+// time instead, it threw "display time ... is after the history" on the first such frame.
+TEST_F(SessionWindowTest, TheStickWithoutVisualDelayRunsItsSessionInTheWindow) {
+  const std::string text = R"(
+[study]
+name = "stick window test"
+version = "1"
+[defaults]
+plant = "stick-cart"
+actuation = "force"
+params = { l = 1.0 }
+duration = 2.0
+countdown = 0.3
+feedback = 0.2
+rest = 0.2
+initial = { phi = 0.02 }
+success.mode = "survive"
+[defaults.model]
+gains = { P = 1.5, D = 0.22 }
+reaction_delay = 0.06
+[[blocks]]
+name = "no delay"
+repetitions = 2
+[[blocks.conditions]]
+visual_delay = 0.0
+)";
+  const protocols::ProtocolLoad load = protocols::parseProtocol(text, "stick-window.toml");
+  ASSERT_TRUE(load.protocol) << "the test's protocol does not parse";
+  protocols::SessionInfo i = info();
+  i.protocol_text = text;
+  i.input_source = "model";
+  SessionLoopOptions o;
+  o.input = "model";
+  o.window.width = 1280;
+  o.window.height = 720;
+  o.auto_start = true;
+  o.close_at_end = true;
+  const auto store = data::openTrialStore(db_);
+  SessionLoop win(*load.protocol, i, *store, protocols::SessionOptions{}, o);
+  int frames = 0;
+  while (frames < 3000 && win.frame()) ++frames;
+  ASSERT_TRUE(win.session().finished()) << "the session did not end in " << frames << " frames";
+  EXPECT_EQ(win.session().status(), "completed");
+  const auto& shortfalls = win.delayShortfallsMs();
+  ASSERT_FALSE(shortfalls.empty());
+  EXPECT_GT(*std::max_element(shortfalls.begin(), shortfalls.end()), 0.0f)
+      << "no frame wanted a state from the future: the case this test is about did not occur";
+}
+
 }  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::lab
