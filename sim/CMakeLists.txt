@@ -47,6 +47,8 @@ add_library(balance_sim STATIC
   analysis/identify_bootstrap.cpp
   analysis/identify_fit.cpp
   analysis/identify_terms.cpp
+  analysis/psychometric.cpp
+  analysis/psychometric_bootstrap.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

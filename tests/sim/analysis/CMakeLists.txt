@@ -20,6 +20,7 @@ balance_test(sim_analysis_test
     stabilizability_test.cpp
     identify_test.cpp
     identify_chart_test.cpp
+    psychometric_test.cpp
   LIBS
     balance_sim
     balance_app  # app/paper_claims: the papers' claims beside the table
