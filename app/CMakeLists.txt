@@ -30,6 +30,8 @@ add_library(balance_app STATIC
   cmd_analyze_identify.cpp
   identify_record.cpp
   identify_samples.cpp
+  subject_trials.cpp
+  cmd_analyze_subject.cpp
   cmd_analyze_roots.cpp
   cmd_analyze_stabilizability.cpp
   cmd_analyze_sweep.cpp

@@ -20,6 +20,7 @@ void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code);
 void addAnalyzeSweep(CLI::App& analyze, int& exit_code);
 void addAnalyzeDesign(CLI::App& analyze, int& exit_code);
 void addAnalyzeIdentify(CLI::App& analyze, int& exit_code);
+void addAnalyzeSubject(CLI::App& analyze, int& exit_code);
 
 // Shared output helpers.
 std::string formatNumber(double v, int digits = 6);

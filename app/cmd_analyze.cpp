@@ -49,6 +49,7 @@ void addAnalyzeCommand(CLI::App& root, int& exit_code) {
   addAnalyzeSweep(*cmd, exit_code);
   addAnalyzeDesign(*cmd, exit_code);
   addAnalyzeIdentify(*cmd, exit_code);
+  addAnalyzeSubject(*cmd, exit_code);
 }
 
 }  // namespace balance::app

@@ -10,6 +10,7 @@ add_library(balance_figures STATIC
   figure_output.cpp
   grid_regions.cpp
   identify_figure.cpp
+  psychometric_figure.cpp
   time_series.cpp
   layers.cpp
   stability_figures.cpp

@@ -29,6 +29,9 @@ constexpr int kSearchEvaluations = 2000;
 // A fitted value within this fraction of its bound interval from an end counts as at it.
 constexpr double kAtBound = 1e-3;
 
+// Stimulus values equal to this relative precision are one level (poolLevels).
+constexpr double kSameLevel = 1e-9;
+
 // ln(p / (1 - p)).
 double logit(double p) {
   return std::log(p / (1.0 - p));
@@ -87,11 +90,17 @@ PsychometricModel parsePsychometricModel(std::string_view text) {
 
 std::vector<StimulusLevel> poolLevels(const std::vector<BinaryTrial>& trials) {
   std::map<double, StimulusLevel> by_x;
+  double scale = 0.0;
+  for (const BinaryTrial& t : trials) scale = std::max(scale, std::abs(t.x));
+  // Levels a staircase reached by different sums of steps (0.02 + 0.04 and 0.06) differ in
+  // their last bits: equal within this, they are one level.
+  const double tol = kSameLevel * scale;
   for (const BinaryTrial& t : trials) {
-    StimulusLevel& l = by_x[t.x];
-    l.x = t.x;
-    ++l.n;
-    l.k += t.success ? 1 : 0;
+    auto it = by_x.lower_bound(t.x - tol);
+    if (it == by_x.end() || it->first > t.x + tol)
+      it = by_x.emplace(t.x, StimulusLevel{t.x, 0, 0}).first;
+    ++it->second.n;
+    it->second.k += t.success ? 1 : 0;
   }
   std::vector<StimulusLevel> out;
   out.reserve(by_x.size());

@@ -53,7 +53,8 @@ struct StimulusLevel {
   int k = 0;       // successes (0 .. n)
 };
 
-// Trials one by one -> levels (equal x pooled; sorted by x).
+// Trials one by one -> levels (equal x pooled, equal to 1e-9 of the largest |x|, so that
+// rounding in a staircase's sums of steps does not split a level; sorted by x).
 struct BinaryTrial {
   double x = 0.0;
   bool success = false;
