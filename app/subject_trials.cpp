@@ -112,10 +112,10 @@ SubjectData loadSubjectData(data::TrialReader& reader, const std::string& db,
                                       " (sessions.json of `balancelab export` lists them)");
   }
   if (session && d.sessions.empty()) {
-    throw UsageError("--session", "session " + std::to_string(*session) + " is not subject " +
-                                      quoteCut(subject) + "'s in " + db);
+    throw UsageError("--session", "subject " + quoteCut(subject) + " has no session " +
+                                      std::to_string(*session) + " in " + db);
   }
-  bool any_finished = false, has_parameter = false;
+  bool any_finished = false, any_counted = false, has_parameter = false;
   for (const std::int64_t sid : d.sessions) {
     data::TrialSelection sel;
     sel.session = sid;
@@ -132,6 +132,7 @@ SubjectData loadSubjectData(data::TrialReader& reader, const std::string& db,
         ++d.practice;
         continue;
       }
+      any_counted = true;
       const std::optional<double> x = trialParameter(t, parameter);
       if (!x || !std::isfinite(*x)) continue;
       has_parameter = true;
@@ -164,7 +165,7 @@ SubjectData loadSubjectData(data::TrialReader& reader, const std::string& db,
     throw UsageError("--subject", whose + " has no finished trials in " + db +
                                       " (every trial aborted, interrupted or still running)");
   }
-  if (d.trials.empty() && d.practice > 0 && !has_parameter) {
+  if (!any_counted) {
     throw UsageError("--subject", whose + " has only practice trials in " + db);
   }
   if (!has_parameter) {

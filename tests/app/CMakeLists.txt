@@ -24,6 +24,7 @@ balance_test(app_test
     analyze_cli_test.cpp
     reliability_cli_test.cpp
     identify_cli_test.cpp
+    subject_cli_test.cpp
   LIBS
     balance_app
     balance_data

@@ -43,3 +43,10 @@ target_link_libraries(export_bench PRIVATE balance_data)
 target_compile_definitions(export_bench PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
 add_dependencies(export_bench balancelab)
 balance_warnings(export_bench)
+
+# The psychometric fits' validation table (docs/analysis.md "Psychometric fits"): a plain program.
+add_executable(psychometric_validation psychometric_validation.cpp)
+target_link_libraries(psychometric_validation PRIVATE balance_sim balance_protocols Threads::Threads)
+target_include_directories(psychometric_validation PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(psychometric_validation PRIVATE BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+balance_warnings(psychometric_validation)
