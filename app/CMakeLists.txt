@@ -11,6 +11,8 @@ add_library(balance_app STATIC
   cmd_check.cpp
   cmd_export.cpp
   cmd_plot.cpp
+  cmd_report.cpp
+  html_report.cpp
   cmd_replay.cpp
   cmd_run.cpp
   cmd_simulate.cpp
@@ -31,6 +33,7 @@ add_library(balance_app STATIC
   identify_record.cpp
   identify_samples.cpp
   subject_trials.cpp
+  subject_fit.cpp
   cmd_analyze_subject.cpp
   cmd_analyze_roots.cpp
   cmd_analyze_stabilizability.cpp

@@ -16,6 +16,7 @@
 #include "app/analysis_options.h"
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
+#include "app/subject_fit.h"
 #include "app/subject_trials.h"
 #include "data/trial_config_json.h"
 #include "figures/psychometric_figure.h"
@@ -42,7 +43,7 @@ struct SubjectArgs {
 };
 
 // The identified own delay: the subject's stored identifications of quality ok.
-struct OwnDelay {
+struct SubjectOwnDelay {
   int trials = 0;
   double median = std::nan("");
   double lo = std::nan(""), hi = std::nan("");  // the one trial's 95 % interval (trials == 1)
@@ -50,18 +51,18 @@ struct OwnDelay {
 };
 
 // The plant's critical delay for a delayed PD law on the subject's first fitted trial.
-struct Theory {
+struct SubjectTheory {
   bool computed = false;
   std::string plant, verdict, gains, note;
   double tau_crit = std::nan("");
 };
 
-std::string num(double v, int digits = 4) {
+std::string subjectNum(double v, int digits = 4) {
   return std::isfinite(v) ? formatNumber(v, digits) : std::string("none");
 }
 
 // "0" (fixed) or "0:0.1" (fitted within bounds).
-sim::RateBounds parseRate(const std::string& text, const char* option) {
+sim::RateBounds parseSubjectRate(const std::string& text, const char* option) {
   const std::size_t colon = text.find(':');
   sim::RateBounds b;
   if (colon == std::string::npos) {
@@ -78,8 +79,8 @@ sim::RateBounds parseRate(const std::string& text, const char* option) {
   return b;
 }
 
-OwnDelay ownDelay(data::TrialReader& reader, const SubjectData& d) {
-  OwnDelay o;
+SubjectOwnDelay subjectOwnDelay(data::TrialReader& reader, const SubjectData& d) {
+  SubjectOwnDelay o;
   std::map<std::int64_t, data::IdentificationRow> latest;  // per trial, the newest
   for (const auto& row : reader.identifications(d.all_trial_ids)) {
     if (row.quality == "ok" && row.tau_s) latest[row.trial_id] = row;
@@ -99,8 +100,8 @@ OwnDelay ownDelay(data::TrialReader& reader, const SubjectData& d) {
   return o;
 }
 
-Theory theory(const data::TrialRecord& t, int threads) {
-  Theory out;
+SubjectTheory subjectTheory(const data::TrialRecord& t, int threads) {
+  SubjectTheory out;
   TrialOptions o;
   o.plant = t.plant;
   o.actuation = t.actuation;
@@ -141,12 +142,12 @@ Theory theory(const data::TrialRecord& t, int threads) {
   return out;
 }
 
-nlohmann::ordered_json intervalJson(const sim::PsychometricInterval& i) {
+nlohmann::ordered_json subjectIntervalJson(const sim::PsychometricInterval& i) {
   if (!std::isfinite(i.lo)) return nullptr;
   return nlohmann::ordered_json::array({i.lo, i.hi});
 }
 
-nlohmann::ordered_json orNull(double v) {
+nlohmann::ordered_json subjectOrNull(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
 }
 
@@ -157,8 +158,8 @@ int runSubject(const SubjectArgs& a) {
     throw UsageError("--direction",
                      quoteCut(a.direction) + ": give auto, increasing or decreasing");
   }
-  o.guess = parseRate(a.guess, "--guess");
-  o.lapse = parseRate(a.lapse, "--lapse");
+  o.guess = parseSubjectRate(a.guess, "--guess");
+  o.lapse = parseSubjectRate(a.lapse, "--lapse");
   if (o.guess.hi + o.lapse.hi >= 1.0)
     throw UsageError("--lapse", "guess + lapse must stay below 1");
   sim::PsychometricBootstrapOptions b;
@@ -180,56 +181,23 @@ int runSubject(const SubjectArgs& a) {
   }
 
   SubjectData d;
-  OwnDelay own;
+  SubjectOwnDelay own;
   {
     data::TrialReader reader(a.db);
     d = loadSubjectData(reader, a.db, a.subject, session, a.parameter);
-    own = ownDelay(reader, d);
+    own = subjectOwnDelay(reader, d);
   }
-  const std::vector<sim::StimulusLevel> levels = sim::poolLevels(binaryTrials(d));
-  if (levels.size() < 2) {
-    throw UsageError("--parameter",
-                     a.parameter + " never varied in the " + std::to_string(d.trials.size()) +
-                         " trials of subject " + quoteCut(a.subject) + " (always " +
-                         formatNumber(levels.front().x) + " " + d.unit + "): nothing to fit");
-  }
-  if (o.model == sim::PsychometricModel::Weibull && levels.front().x < 0.0) {
-    throw UsageError("--model", "the Weibull needs " + a.parameter + " >= 0 (" +
-                                    formatNumber(levels.front().x) + " " + d.unit +
-                                    " occurs): use --model logistic");
-  }
-  // The direction: given, or the one whose fit is the more likely.
-  sim::PsychometricFit fit;
-  std::string direction_note = "given";
-  if (a.direction == "auto") {
-    o.decreasing = true;
-    const sim::PsychometricFit dec = sim::fitPsychometric(levels, o);
-    o.decreasing = false;
-    const sim::PsychometricFit inc = sim::fitPsychometric(levels, o);
-    o.decreasing = dec.log_likelihood >= inc.log_likelihood;
-    fit = o.decreasing ? dec : inc;
-    direction_note = "the more likely of the two";
-  } else {
-    o.decreasing = a.direction == "decreasing";
-    fit = sim::fitPsychometric(levels, o);
-  }
-  const sim::PsychometricBootstrap boot = sim::bootstrapPsychometric(levels, o, fit, b);
-  const Theory th = a.no_critical_delay ? Theory{} : theory(d.first, b.threads);
+  const SubjectFit sf = fitSubject(d, o, a.direction, b);
+  o = sf.options;
+  const std::vector<sim::StimulusLevel>& levels = sf.levels;
+  const sim::PsychometricFit& fit = sf.fit;
+  const sim::PsychometricBootstrap& boot = sf.boot;
+  const std::string direction_note = sf.direction_chosen ? "the more likely of the two" : "given";
+  const SubjectTheory th =
+      a.no_critical_delay ? SubjectTheory{} : subjectTheory(d.first, b.threads);
 
   if (!a.png.empty()) {
-    figures::PsychometricPicture p;
-    p.title = "subject " + a.subject + ": " + std::string(sim::psychometricModelName(o.model)) +
-              " fit, 50 % threshold " + num(fit.threshold50, 3) + " " + d.unit;
-    p.x_label = a.parameter + (d.unit.empty() ? "" : " [" + d.unit + "]");
-    p.levels = levels;
-    p.fit = fit;
-    p.threshold50 = boot.threshold50;
-    for (const auto& s : d.staircases) {
-      if (s.estimate) p.staircase_estimates.push_back(*s.estimate);
-    }
-    p.note = std::to_string(fit.trials) + " trials at " + std::to_string(fit.levels) +
-             " levels; interval: " + std::to_string(boot.replicates) +
-             " bootstrap replicates, seed " + std::to_string(b.seed);
+    const figures::PsychometricPicture p = subjectPicture(d, sf);
     try {
       psychometricFigure(p).save(a.png);
     } catch (const std::exception& e) {
@@ -262,19 +230,19 @@ int runSubject(const SubjectArgs& a) {
   f["lapse_bounds"] = {o.lapse.lo, o.lapse.hi};
   f["threshold_convention"] = "x where F = p (of F, not of P)";
   f["threshold50"] = fit.threshold50;
-  f["threshold50_ci"] = intervalJson(boot.threshold50);
+  f["threshold50_ci"] = subjectIntervalJson(boot.threshold50);
   f["threshold75"] = fit.threshold75;
-  f["threshold75_ci"] = intervalJson(boot.threshold75);
+  f["threshold75_ci"] = subjectIntervalJson(boot.threshold75);
   f["width"] = fit.width;
-  f["width_ci"] = intervalJson(boot.width);
+  f["width_ci"] = subjectIntervalJson(boot.width);
   f["log_likelihood"] = fit.log_likelihood;
   f["deviance"] = fit.deviance;
-  f["deviance_p"] = orNull(boot.deviance_p);
+  f["deviance_p"] = subjectOrNull(boot.deviance_p);
   f["at_bound"] = fit.bound_note;
   f["bootstrap"] = {{"replicates", boot.replicates},
                     {"seed", std::to_string(b.seed)},
                     {"at_bound", boot.at_bound},
-                    {"threshold50_sd", orNull(boot.threshold50_sd)}};
+                    {"threshold50_sd", subjectOrNull(boot.threshold50_sd)}};
   j["fit"] = f;
   nlohmann::ordered_json st = nlohmann::ordered_json::array();
   for (const auto& s : d.staircases) {
@@ -290,7 +258,7 @@ int runSubject(const SubjectArgs& a) {
   }
   j["staircases"] = st;
   j["own_delay"] = {{"identified_trials", own.trials},
-                    {"tau_s_median", orNull(own.median)},
+                    {"tau_s_median", subjectOrNull(own.median)},
                     {"tau_s_ci", own.trials == 1 && std::isfinite(own.lo)
                                      ? nlohmann::ordered_json::array({own.lo, own.hi})
                                      : nlohmann::ordered_json()}};
@@ -298,7 +266,7 @@ int runSubject(const SubjectArgs& a) {
                  {"plant", th.plant},
                  {"gains", th.gains},
                  {"verdict", th.verdict},
-                 {"tau_crit", orNull(th.tau_crit)},
+                 {"tau_crit", subjectOrNull(th.tau_crit)},
                  {"note", th.note}};
   j["reaction_time"] = {{"trials", 0}, {"note", "no reaction-time trials"}};
   if (!a.png.empty()) j["png"] = a.png;
@@ -320,19 +288,24 @@ int runSubject(const SubjectArgs& a) {
   }
   out << sim::psychometricModelName(o.model) << " fit, "
       << (o.decreasing ? "decreasing" : "increasing") << " (" << direction_note << "): alpha "
-      << num(fit.shape.alpha) << ", beta " << num(fit.shape.beta) << ", guess " << num(fit.guess, 3)
-      << (o.guess.fixed() ? " (fixed)" : " (fitted)") << ", lapse " << num(fit.lapse, 3)
+      << subjectNum(fit.shape.alpha) << ", beta " << subjectNum(fit.shape.beta) << ", guess "
+      << subjectNum(fit.guess, 3) << (o.guess.fixed() ? " (fixed)" : " (fitted)") << ", lapse "
+      << subjectNum(fit.lapse, 3)
       << (o.lapse.fixed() ? " (fixed)"
-                          : " (fitted in [" + num(o.lapse.lo, 3) + ", " + num(o.lapse.hi, 3) + "])")
+                          : " (fitted in [" + subjectNum(o.lapse.lo, 3) + ", " +
+                                subjectNum(o.lapse.hi, 3) + "])")
       << '\n';
   const auto ci = [](const sim::PsychometricInterval& i) {
-    return std::isfinite(i.lo) ? " [" + num(i.lo) + ", " + num(i.hi) + "]" : std::string();
+    return std::isfinite(i.lo) ? " [" + subjectNum(i.lo) + ", " + subjectNum(i.hi) + "]"
+                               : std::string();
   };
-  out << "  threshold 50 % (of F) " << num(fit.threshold50) << u << ci(boot.threshold50) << '\n';
-  out << "  threshold 75 % (of F) " << num(fit.threshold75) << u << ci(boot.threshold75) << '\n';
-  out << "  width (F from 5 to 95 %) " << num(fit.width) << u << ci(boot.width) << '\n';
-  out << "  deviance " << num(fit.deviance) << " on " << fit.levels << " levels";
-  if (boot.replicates > 0) out << ", bootstrap p = " << num(boot.deviance_p, 3);
+  out << "  threshold 50 % (of F) " << subjectNum(fit.threshold50) << u << ci(boot.threshold50)
+      << '\n';
+  out << "  threshold 75 % (of F) " << subjectNum(fit.threshold75) << u << ci(boot.threshold75)
+      << '\n';
+  out << "  width (F from 5 to 95 %) " << subjectNum(fit.width) << u << ci(boot.width) << '\n';
+  out << "  deviance " << subjectNum(fit.deviance) << " on " << fit.levels << " levels";
+  if (boot.replicates > 0) out << ", bootstrap p = " << subjectNum(boot.deviance_p, 3);
   out << '\n';
   if (boot.replicates > 0) {
     out << "  95 % intervals: parametric bootstrap, " << boot.replicates << " replicates, seed "
@@ -346,8 +319,8 @@ int runSubject(const SubjectArgs& a) {
     out << "staircase (session " << s.session << ", block " << s.block << " '" << s.block_name
         << "', " << s.rule << ", " << s.trials << " trials): ";
     if (s.estimate) {
-      out << "estimate " << num(*s.estimate) << u << ", the mean of the last " << s.estimate_last
-          << " of " << s.reversals.size() << " reversals\n";
+      out << "estimate " << subjectNum(*s.estimate) << u << ", the mean of the last "
+          << s.estimate_last << " of " << s.reversals.size() << " reversals\n";
     } else {
       out << "no estimate (" << s.reversals.size() << " reversals, " << s.estimate_last
           << " needed)\n";
@@ -357,12 +330,13 @@ int runSubject(const SubjectArgs& a) {
     out << "own delay: no identified trial (balancelab analyze identify --subject " << a.subject
         << " stores them)\n";
   } else if (own.trials == 1) {
-    out << "own delay (identified): tau_s " << num(own.median) << " s"
-        << (std::isfinite(own.lo) ? " [" + num(own.lo) + ", " + num(own.hi) + "]" : "")
+    out << "own delay (identified): tau_s " << subjectNum(own.median) << " s"
+        << (std::isfinite(own.lo) ? " [" + subjectNum(own.lo) + ", " + subjectNum(own.hi) + "]"
+                                  : "")
         << " from 1 trial\n";
   } else {
-    out << "own delay (identified): tau_s median " << num(own.median) << " s over " << own.trials
-        << " trials\n";
+    out << "own delay (identified): tau_s median " << subjectNum(own.median) << " s over "
+        << own.trials << " trials\n";
   }
   if (a.no_critical_delay) {
     out << "theory: not computed (--no-critical-delay)\n";
@@ -371,9 +345,10 @@ int runSubject(const SubjectArgs& a) {
   } else {
     out << "theory: " << th.plant << ", delayed PD on " << th.gains << ": ";
     if (std::isfinite(th.tau_crit)) {
-      out << "tau_crit " << num(th.tau_crit) << " s of total delay";
+      out << "tau_crit " << subjectNum(th.tau_crit) << " s of total delay";
       if (a.parameter == "visual_delay" && own.trials > 0) {
-        out << "; own delay + 50 % threshold = " << num(own.median + fit.threshold50) << " s";
+        out << "; own delay + 50 % threshold = " << subjectNum(own.median + fit.threshold50)
+            << " s";
       }
       out << '\n';
     } else {

@@ -16,12 +16,17 @@ namespace {
 // exactly 0 at a level with a success would otherwise have -inf likelihood, which the search
 // cannot descend from.
 constexpr double kProbabilityFloor = 1e-12;
-// The bounds of alpha and of the logistic's beta, relative to the data's range of x: the
-// threshold within one range beyond the data, the width between 1/100 and 10 ranges.
-constexpr double kAlphaBeyond = 1.0;
-constexpr double kSteepestWidth = 0.01;
-constexpr double kShallowestWidth = 10.0;
-// The Weibull's shape beta: 0.5 (shallower than an exponential) to 50 (a step).
+// The bounds of the threshold and the width, from the levels (psignifit 4's default priors'
+// support, Schuett et al. 2016 sec. 2.4): the threshold within half the range of x beyond the
+// data, the width (5-95 %) from the smallest spacing of the levels (a function steeper than
+// that is a step the levels cannot resolve: with a staircase's few trials an unbounded fit
+// takes it, and its bootstrap, re-drawing from a step, then sees no variation at all) to
+// three ranges.
+constexpr double kAlphaBeyond = 0.5;
+constexpr double kSteepestSpacings = 1.0;
+constexpr double kShallowestRanges = 3.0;
+// The Weibull's shape beta: 0.5 (shallower than an exponential) to 50 (a step); its width
+// is bounded as the logistic's (a shape outside is refused by the objective).
 constexpr double kWeibullBetaLo = 0.5, kWeibullBetaHi = 50.0;
 // Grid of starts before Nelder-Mead.
 constexpr int kGridAlpha = 15, kGridBeta = 9;
@@ -174,14 +179,22 @@ PsychometricFit fitPsychometric(const std::vector<StimulusLevel>& data,
                     " level(s)): a psychometric function needs at least two levels");
   }
   const double range = xmax - xmin;
+  std::vector<double> xs;
+  for (const StimulusLevel& l : data) xs.push_back(l.x);
+  std::sort(xs.begin(), xs.end());
+  double spacing = range;
+  for (std::size_t i = 1; i < xs.size(); ++i) {
+    if (xs[i] > xs[i - 1]) spacing = std::min(spacing, xs[i] - xs[i - 1]);
+  }
+  const Bounded width{kSteepestSpacings * spacing, kShallowestRanges * range};
   // ln 19 * 2: the logistic's width per unit beta.
   const double logistic_width = 2.0 * std::log(19.0);
   Bounded alpha{}, beta{};
   if (o.model == PsychometricModel::Logistic) {
     alpha = {xmin - kAlphaBeyond * range, xmax + kAlphaBeyond * range};
-    beta = {kSteepestWidth * range / logistic_width, kShallowestWidth * range / logistic_width};
+    beta = {width.lo / logistic_width, width.hi / logistic_width};
   } else {
-    alpha = {kSteepestWidth * range, xmax + kAlphaBeyond * range};
+    alpha = {1e-3 * (xmax + kAlphaBeyond * range), xmax + kAlphaBeyond * range};
     beta = {kWeibullBetaLo, kWeibullBetaHi};
   }
   const Bounded guess{o.guess.lo, o.guess.hi}, lapse{o.lapse.lo, o.lapse.hi};
@@ -201,6 +214,10 @@ PsychometricFit fitPsychometric(const std::vector<StimulusLevel>& data,
   const Objective negLL = [&](const std::vector<double>& z) {
     double g = 0.0, l = 0.0;
     const PsychometricShape s = unpack(z, g, l);
+    if (o.model == PsychometricModel::Weibull) {
+      const double w = widthOf(s);
+      if (!(w >= width.lo && w <= width.hi)) return std::numeric_limits<double>::infinity();
+    }
     return -logLikelihood(data, s, g, l);
   };
 
@@ -240,13 +257,19 @@ PsychometricFit fitPsychometric(const std::vector<StimulusLevel>& data,
   fit.trials = trials;
   fit.evaluations = first + r.evaluations + kGridAlpha * kGridBeta;
   std::vector<std::string> notes;
-  if (alpha.atEnd(fit.shape.alpha)) notes.push_back("alpha at its bound");
-  if (beta.atEnd(fit.shape.beta)) {
-    const bool steep = o.model == PsychometricModel::Logistic
-                           ? fit.shape.beta - beta.lo < beta.hi - fit.shape.beta
-                           : fit.shape.beta - beta.lo > beta.hi - fit.shape.beta;
-    notes.push_back(steep ? "beta at its steepest bound (the data are a step)"
-                          : "beta at its shallowest bound");
+  if (alpha.atEnd(fit.shape.alpha))
+    notes.push_back("the threshold at its bound, half a range beyond the levels");
+  // The width at a bound (the Weibull's reaches its bounds through the objective's refusal,
+  // so within 1 %); the Weibull's beta at its own bounds.
+  const double wtol = o.model == PsychometricModel::Logistic ? kAtBound : 1e-2;
+  if (fit.width <= width.lo * (1 + wtol)) {
+    notes.push_back(
+        "the width at its steepest bound, the smallest spacing of the levels (the "
+        "data are a step)");
+  } else if (fit.width >= width.hi * (1 - wtol)) {
+    notes.push_back("the width at its shallowest bound, three ranges of the levels");
+  } else if (o.model == PsychometricModel::Weibull && beta.atEnd(fit.shape.beta)) {
+    notes.push_back("beta at its bound");
   }
   fit.at_bound = !notes.empty();
   for (std::size_t i = 0; i < notes.size(); ++i) fit.bound_note += (i ? "; " : "") + notes[i];

@@ -20,9 +20,11 @@
 //
 // The likelihood is binomial over levels: sum_i k_i ln P(x_i) + (n_i - k_i) ln(1 - P(x_i)).
 // Guess and lapse are fixed (lo == hi) or fitted within bounds (lapse in [0, 0.1] by default,
-// as psignifit's default prior). alpha and beta are bounded too, so data a step function
-// separates perfectly (every trial below a level succeeds, every one above fails) end at the
-// steepest allowed width instead of running off to beta = 0: `at_bound` says so. The search
+// as psignifit's default prior). alpha and beta are bounded too, as psignifit's default priors
+// bound them: the threshold within half the levels' range beyond them, the width from the
+// smallest spacing of the levels to three ranges. So data a step function separates
+// perfectly (every trial below a level succeeds, every one above fails) end at the steepest
+// width the levels resolve instead of running off to beta = 0: `at_bound` says so. The search
 // is a grid over (alpha, beta), then Nelder-Mead (sim/analysis/gain_search.h) in unbounded
 // coordinates (a logistic map onto each bound interval), restarted once from its end.
 //

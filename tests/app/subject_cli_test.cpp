@@ -24,6 +24,7 @@
 #include "data/trial_reader.h"
 #include "image/png_io.h"
 #include "sim/analysis/psychometric.h"
+#include "tests/app/psychometric_session.h"
 #include "tests/app/run_command.h"
 
 namespace balance {
@@ -31,62 +32,6 @@ namespace {
 namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
-
-const char* kProtocol = R"(
-[study]
-name = "psychometric-test"
-version = "1"
-description = "Stick, constant stimuli and a staircase on the visual delay"
-
-[defaults]
-plant = "stick-cart"
-actuation = "force"
-params = { l = 1.0 }
-duration = 8.0
-countdown = 0.0
-feedback = 0.0
-rest = 0.0
-initial = { phi = 0.05 }
-initial_jitter = { phi = 0.02 }
-input = { gain = 1.0, dead_zone = 0.02 }
-success.mode = "survive"
-
-[defaults.model]
-gains = { P = 1.2, D = 0.2 }
-reaction_delay = 0.08
-noise = 0.15
-
-[[blocks]]
-name = "practice"
-practice = true
-
-[[blocks]]
-name = "constant"
-order = "shuffled"
-repetitions = 4
-[[blocks.conditions]]
-visual_delay = 0.01
-[[blocks.conditions]]
-visual_delay = 0.02
-[[blocks.conditions]]
-visual_delay = 0.04
-[[blocks.conditions]]
-visual_delay = 0.06
-
-[[blocks]]
-name = "staircase"
-[blocks.staircase]
-parameter = "visual_delay"
-start = 0.0
-steps = [0.02, 0.01]
-rule = "1-up/1-down"
-harder = "increase"
-min = 0.0
-max = 0.2
-stop_reversals = 6
-max_trials = 16
-estimate_last = 4
-)";
 
 std::string temp(const std::string& name) {
   return ::testing::TempDir() + "balancelab_subject_" + std::to_string(::getpid()) + "_" + name;
@@ -109,7 +54,7 @@ class SubjectCli : public ::testing::Test {
     protocol_ = new std::string(temp("protocol.toml"));
     db_ = new std::string(temp("session.db"));
     removeDb(*db_);
-    std::ofstream(*protocol_) << kProtocol;
+    std::ofstream(*protocol_) << testing::kPsychometricProtocol;
     run_ = new testing::CommandResult(
         runBalancelab("run " + *protocol_ + " --subject S01 --seed 1 --db " + *db_));
   }

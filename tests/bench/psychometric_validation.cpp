@@ -107,8 +107,8 @@ std::vector<StimulusLevel> observe(const Design& d, const protocols::StaircaseSp
   return poolLevels(trials);
 }
 
-void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observers,
-               int replicates, int threads, std::uint64_t seed0) {
+void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observers, int replicates,
+               int threads, std::uint64_t seed0) {
   std::vector<Outcome> out(static_cast<std::size_t>(observers));
   std::atomic<int> next{0};
   PsychometricOptions o;  // analyze subject's defaults
@@ -116,7 +116,8 @@ void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observ
   const auto work = [&] {
     for (int i = next++; i < observers; i = next++) {
       Outcome& x = out[static_cast<std::size_t>(i)];
-      const auto data = observe(d, spec, seed0 + static_cast<std::uint64_t>(i), &x.staircase_estimate);
+      const auto data =
+          observe(d, spec, seed0 + static_cast<std::uint64_t>(i), &x.staircase_estimate);
       for (const auto& l : data) x.trials += l.n;
       x.fit = fitPsychometric(data, o);
       PsychometricBootstrapOptions b;
@@ -133,31 +134,38 @@ void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observ
   const double t50 = thresholdOf(d.truth, 0.5), t75 = thresholdOf(d.truth, 0.75);
   const double width = widthOf(d.truth);
   std::vector<double> e50, e75, w50, st, trials;
-  int c50 = 0, c75 = 0, bound = 0;
+  int c50 = 0, c75 = 0, bound = 0, basic50 = 0;
   for (const Outcome& x : out) {
     e50.push_back(x.fit.threshold50 - t50);
     e75.push_back(x.fit.threshold75 - t75);
     w50.push_back(x.boot.threshold50.hi - x.boot.threshold50.lo);
     c50 += covers(x.boot.threshold50, t50);
     c75 += covers(x.boot.threshold75, t75);
+    // The basic interval from the same replicates (2 theta^ - q_97.5, 2 theta^ - q_2.5).
+    const double q_lo = percentile(x.boot.threshold50_draws, 0.025);
+    const double q_hi = percentile(x.boot.threshold50_draws, 0.975);
+    basic50 += covers({2 * x.fit.threshold50 - q_hi, 2 * x.fit.threshold50 - q_lo}, t50);
     bound += x.fit.at_bound;
     trials.push_back(x.trials);
     if (std::isfinite(x.staircase_estimate)) st.push_back(x.staircase_estimate - t50);
   }
   const double n = observers;
   const double se_cov = 100 * std::sqrt(0.95 * 0.05 / n);
-  std::printf("| %s | %d | %.0f | %.4f s | %.4f s | %+.1f %% | %.1f %% | %.1f %% | %.1f %% | %.4f s | %.1f %% |",
-              d.name.c_str(), observers, mean(trials), t50, width, 100 * mean(e50) / width,
-              100 * sd(e50) / width, 100 * c50 / n, 100 * c75 / n, percentile(w50, 0.5),
-              100 * bound / n);
+  std::printf(
+      "| %s | %d | %.0f | %.4f s | %.4f s | %+.1f %% | %.1f %% | %.1f %% | %.1f %% | %.4f s | %.1f "
+      "%% |",
+      d.name.c_str(), observers, mean(trials), t50, width, 100 * mean(e50) / width,
+      100 * sd(e50) / width, 100 * c50 / n, 100 * c75 / n, percentile(w50, 0.5), 100 * bound / n);
   if (!st.empty()) {
     std::printf(" %+.1f %% (SD %.1f %%) |", 100 * mean(st) / width, 100 * sd(st) / width);
   } else {
     std::printf(" - |");
   }
   std::printf("\n");
-  std::fprintf(stderr, "%s: coverage Monte Carlo SE %.1f %%; threshold75 bias %+.1f %% of width\n",
-               d.name.c_str(), se_cov, 100 * mean(e75) / width);
+  std::fprintf(stderr,
+               "%s: coverage Monte Carlo SE %.1f %%; threshold75 bias %+.1f %% of width; basic "
+               "bootstrap interval's coverage of the 50 %% threshold %.1f %%\n",
+               d.name.c_str(), se_cov, 100 * mean(e75) / width, 100 * basic50 / n);
   std::fflush(stdout);
 }
 
@@ -167,11 +175,16 @@ int run(int argc, char** argv) {
   std::string designs = "constant,staircase";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--observers") observers = std::atoi(v.c_str());
-    else if (k == "--replicates") replicates = std::atoi(v.c_str());
-    else if (k == "--threads") threads = std::atoi(v.c_str());
-    else if (k == "--seed") seed = std::strtoull(v.c_str(), nullptr, 10);
-    else if (k == "--designs") designs = v;
+    if (k == "--observers")
+      observers = std::atoi(v.c_str());
+    else if (k == "--replicates")
+      replicates = std::atoi(v.c_str());
+    else if (k == "--threads")
+      threads = std::atoi(v.c_str());
+    else if (k == "--seed")
+      seed = std::strtoull(v.c_str(), nullptr, 10);
+    else if (k == "--designs")
+      designs = v;
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -185,9 +198,11 @@ int run(int argc, char** argv) {
   }
   std::printf("seed %llu, %d bootstrap replicates per observer (percentile intervals)\n\n",
               static_cast<unsigned long long>(seed), replicates);
-  std::printf("| design | observers | trials (mean) | true 50 %% threshold | width (5-95 %%) | "
-              "bias of the 50 %% threshold / width | SD / width | coverage 50 %% | coverage 75 %% "
-              "| median 95 %% interval (50 %%) | fits at a bound | staircase estimate - threshold, / width |\n");
+  std::printf(
+      "| design | observers | trials (mean) | true 50 %% threshold | width (5-95 %%) | "
+      "bias of the 50 %% threshold / width | SD / width | coverage 50 %% | coverage 75 %% "
+      "| median 95 %% interval (50 %%) | fits at a bound | staircase estimate - threshold, / width "
+      "|\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Design constant{"constant", {}, 0.02, false};
   constant.truth = {PsychometricModel::Logistic, true, 0.15, 0.02};

@@ -214,7 +214,7 @@ TEST(Psychometric, StepDataEndAtTheSteepestWidthBetweenTheLevels) {
   EXPECT_NE(f.bound_note.find("steepest"), std::string::npos) << f.bound_note;
   EXPECT_GT(f.threshold50, 0.10);
   EXPECT_LT(f.threshold50, 0.12);
-  EXPECT_NEAR(f.width, 0.01 * 0.08, 1e-3 * 0.08);
+  EXPECT_NEAR(f.width, 0.02, 1e-3 * 0.02);  // the levels' spacing
 }
 
 TEST(Psychometric, DataThatCannotBeFittedAreRefused) {
