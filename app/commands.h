@@ -18,5 +18,6 @@ void addReplayCommand(CLI::App& root, int& exit_code);
 void addRunCommand(CLI::App& root, int& exit_code);
 void addCheckCommand(CLI::App& root, int& exit_code);
 void addAnalyzeCommand(CLI::App& root, int& exit_code);
+void addReportCommand(CLI::App& root, int& exit_code);
 
 }  // namespace balance::app

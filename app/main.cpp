@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   addRunCommand(app, exit_code);
   addCheckCommand(app, exit_code);
   addAnalyzeCommand(app, exit_code);
+  addReportCommand(app, exit_code);
 #ifdef BALANCE_HAVE_UI
   // No subcommand: the experimenter's set-up screen (app/launcher.h).
   const auto launcher = addLauncher(app);

@@ -25,6 +25,7 @@ balance_test(app_test
     reliability_cli_test.cpp
     identify_cli_test.cpp
     subject_cli_test.cpp
+    report_cli_test.cpp
   LIBS
     balance_app
     balance_data
