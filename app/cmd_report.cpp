@@ -101,6 +101,14 @@ int runReport(const ReportArgs& a) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("--figures", "cannot create " + dir.string() + ": " + ec.message());
+  // The temporary folder goes whatever happens (an unwritable --out, a figure that fails).
+  struct RemoveAfter {
+    std::filesystem::path path;
+    ~RemoveAfter() {
+      std::error_code e;
+      if (!path.empty()) std::filesystem::remove_all(path, e);
+    }
+  } remove_after{keep ? std::filesystem::path() : dir};
   std::vector<std::string> written;
   const auto save = [&](const figures::Figure& f, const std::string& name) {
     const std::string path = (dir / name).string();
@@ -261,7 +269,6 @@ int runReport(const ReportArgs& a) {
     f << page.html();
     if (!f) throw UsageError("--out", "cannot write " + a.out);
   }
-  if (!keep) std::filesystem::remove_all(dir, ec);
   std::cout << "report: " << a.out << '\n';
   if (keep) {
     for (const auto& w : written) std::cout << "figure: " << w << '\n';

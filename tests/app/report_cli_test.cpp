@@ -108,6 +108,16 @@ TEST(ReportCli, ASessionReportIsSelfContainedAndABrowserShowsItsFigures) {
   // The identified trial's row.
   EXPECT_NE(page.find("<tr><td>" + id + "</td><td>pd</td><td>ok</td>"), std::string::npos);
 
+  // Across the subject's sessions (one here): the same sections under the subject's title.
+  const std::string by_subject = tempPath("subject.html");
+  ASSERT_EQ(
+      runBalancelab("report " + db + " --subject S01 --bootstrap 20 --out " + by_subject).exit_code,
+      0);
+  const std::string subject_page = testing::readFile(by_subject);
+  EXPECT_NE(subject_page.find("<h1>balancelab report: subject S01</h1>"), std::string::npos);
+  EXPECT_EQ(countOf(subject_page, "data:image/png;base64,"), 3u);
+  std::remove(by_subject.c_str());
+
   // A real browser renders it.
   const std::string browser = chromium();
   if (browser.empty()) {
