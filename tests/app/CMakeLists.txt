@@ -26,6 +26,7 @@ balance_test(app_test
     identify_cli_test.cpp
     subject_cli_test.cpp
     report_cli_test.cpp
+    html_report_test.cpp
   LIBS
     balance_app
     balance_data
