@@ -253,6 +253,7 @@ int runSubject(const SubjectArgs& a) {
                   {"trials", s.trials},
                   {"reversals", s.reversals},
                   {"estimate_last", s.estimate_last},
+                  {"from_events", s.from_events},
                   {"estimate",
                    s.estimate ? nlohmann::ordered_json(*s.estimate) : nlohmann::ordered_json()}});
   }
@@ -320,7 +321,9 @@ int runSubject(const SubjectArgs& a) {
         << "', " << s.rule << ", " << s.trials << " trials): ";
     if (s.estimate) {
       out << "estimate " << subjectNum(*s.estimate) << u << ", the mean of the last "
-          << s.estimate_last << " of " << s.reversals.size() << " reversals\n";
+          << s.estimate_last << " of " << s.reversals.size() << " reversals"
+          << (s.from_events ? " (the block unfinished: from its trials' staircase events)" : "")
+          << '\n';
     } else {
       out << "no estimate (" << s.reversals.size() << " reversals, " << s.estimate_last
           << " needed)\n";

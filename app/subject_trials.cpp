@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_util.h"
+#include "protocols/protocol_parser.h"
+#include "protocols/staircase.h"
 #include "protocols/trial_keys.h"
 
 namespace balance::app {
@@ -53,15 +56,17 @@ std::string unitOf(const data::TrialRecord& t, const std::string& p) {
   return "";
 }
 
-std::vector<StaircaseEstimate> staircaseEstimates(data::TrialReader& reader, std::int64_t session,
+std::vector<StaircaseEstimate> staircaseEstimates(data::TrialReader& reader,
+                                                  const data::SessionRecord& session,
                                                   const std::string& parameter) {
   std::vector<StaircaseEstimate> out;
-  for (const data::EventRow& e : reader.events(session)) {
+  const std::vector<data::EventRow> events = reader.events(session.id);
+  for (const data::EventRow& e : events) {
     if (e.kind != "staircase_result") continue;
     const nlohmann::json j = nlohmann::json::parse(e.payload_json, nullptr, false);
     if (j.is_discarded() || j.value("parameter", "") != parameter) continue;
     StaircaseEstimate s;
-    s.session = session;
+    s.session = session.id;
     s.block = j.value("block", 0);
     s.rule = j.value("rule", "");
     s.trials = j.value("trials", 0);
@@ -73,6 +78,49 @@ std::vector<StaircaseEstimate> staircaseEstimates(data::TrialReader& reader, std
     }
     if (j.contains("estimate") && j["estimate"].is_number())
       s.estimate = j["estimate"].get<double>();
+    out.push_back(std::move(s));
+  }
+  // A staircase block the session did not finish (interrupted, crashed) has no
+  // staircase_result: its estimate is computed from the trials' `staircase` events (level,
+  // reversal) with the block's estimate_last from the stored protocol text.
+  std::map<int, StaircaseEstimate> unfinished;
+  std::map<int, int> block_of;  // trial index -> block
+  data::TrialSelection sel;
+  sel.session = session.id;
+  for (const data::TrialRecord& t : reader.trials(sel)) block_of[t.index] = t.block;
+  for (const data::EventRow& e : events) {
+    if (e.kind != "staircase") continue;
+    const nlohmann::json j = nlohmann::json::parse(e.payload_json, nullptr, false);
+    if (j.is_discarded() || j.value("parameter", "") != parameter) continue;
+    const auto b = block_of.find(j.value("trial", 0));
+    if (b == block_of.end()) continue;
+    const bool done = std::any_of(out.begin(), out.end(),
+                                  [&](const StaircaseEstimate& r) { return r.block == b->second; });
+    if (done) continue;
+    StaircaseEstimate& s = unfinished[b->second];
+    s.session = session.id;
+    s.block = b->second;
+    s.from_events = true;
+    ++s.trials;
+    if (j.value("reversal", false)) s.reversals.push_back(j.value("level", 0.0));
+  }
+  if (unfinished.empty()) return out;
+  const protocols::ProtocolLoad load =
+      protocols::parseProtocol(session.protocol_text, session.protocol_path);
+  for (auto& [block, s] : unfinished) {
+    const auto i = static_cast<std::size_t>(block - 1);
+    if (load.protocol && i < load.protocol->blocks.size() && load.protocol->blocks[i].staircase) {
+      const protocols::StaircaseSpec& spec = *load.protocol->blocks[i].staircase;
+      s.rule = protocols::staircaseRuleName(spec);
+      s.estimate_last = spec.estimate_last;
+      const auto n = static_cast<std::size_t>(std::max(spec.estimate_last, 1));
+      if (s.reversals.size() >= n) {
+        double sum = 0.0;
+        for (std::size_t k = s.reversals.size() - n; k < s.reversals.size(); ++k)
+          sum += s.reversals[k];
+        s.estimate = sum / static_cast<double>(n);
+      }
+    }
     out.push_back(std::move(s));
   }
   return out;
@@ -152,7 +200,7 @@ SubjectData loadSubjectData(data::TrialReader& reader, const std::string& db,
       }
       d.trials.push_back(std::move(st));
     }
-    for (StaircaseEstimate& s : staircaseEstimates(reader, sid, parameter)) {
+    for (StaircaseEstimate& s : staircaseEstimates(reader, *reader.session(sid), parameter)) {
       for (const SubjectTrial& t : d.trials) {
         if (t.session == sid && t.block == s.block) s.block_name = t.block_name;
       }

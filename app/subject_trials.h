@@ -16,7 +16,9 @@
 // trial's config_json.
 //
 // The staircases' own estimates come from the sessions' `staircase_result` events (the mean
-// of the last reversal levels, as the session computed it: protocols/staircase.h).
+// of the last reversal levels, as the session computed it: protocols/staircase.h); for a
+// staircase block the session did not finish, the same mean is computed from the trials'
+// `staircase` events and the block's estimate_last in the stored protocol text.
 
 #include <cstdint>
 #include <optional>
@@ -46,6 +48,7 @@ struct StaircaseEstimate {
   std::vector<double> reversals;
   int estimate_last = 0;
   std::optional<double> estimate;  // none when fewer reversals than estimate_last
+  bool from_events = false;        // the block unfinished: computed from its `staircase` events
 };
 
 struct SubjectData {

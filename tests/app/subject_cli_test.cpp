@@ -166,6 +166,29 @@ TEST_F(SubjectCli, FitsTheTrialsAsTheTrialsTableCountsThem) {
   for (std::size_t k = rev.size() - 4; k < rev.size(); ++k) mean += rev[k].get<double>() / 4;
   EXPECT_NEAR(st["estimate"].get<double>(), mean, 1e-12);
 
+  // Without the session's staircase_result (a session killed inside the block), the same
+  // estimate from the trials' staircase events and the stored protocol's estimate_last.
+  {
+    const std::string copy = temp("no_result.db");
+    for (const char* x : {"", "-wal"}) {
+      if (std::filesystem::exists(*db_ + x)) std::filesystem::copy_file(*db_ + x, copy + x);
+    }
+    {
+      data::Database d = data::openDatabase(copy, data::OpenMode::Write);
+      d.db->exec("DELETE FROM events WHERE kind = 'staircase_result'", "deleting the result");
+    }
+    const auto c = runBalancelab("analyze subject " + copy +
+                                 " --subject S01 --bootstrap 0 --no-critical-delay --json");
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+    const auto cs = nlohmann::json::parse(c.out)["staircases"];
+    ASSERT_EQ(cs.size(), 1u);
+    EXPECT_TRUE(cs[0]["from_events"].get<bool>());
+    EXPECT_EQ(cs[0]["rule"], st["rule"]);
+    EXPECT_EQ(cs[0]["reversals"], st["reversals"]);
+    EXPECT_NEAR(cs[0]["estimate"].get<double>(), st["estimate"].get<double>(), 1e-12);
+    removeDb(copy);
+  }
+
   // The theory: paper 001 eq. 5.1 for the 1 m stick, a delayed PD law.
   EXPECT_NEAR(j["theory"]["tau_crit"].get<double>(), std::sqrt(1.0 / (3 * 9.81)), 1e-6);
   EXPECT_EQ(j["own_delay"]["identified_trials"], 0);
