@@ -1,5 +1,7 @@
 #include "lab/identify_worker.h"
 
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -66,8 +68,14 @@ void IdentifyWorker::publish(const ui::StabilityChartView& v) {
 }
 
 void IdentifyWorker::run() {
-  // Below the real-time loop: on two cores the identification takes what the loop leaves.
-  setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 10);
+  // Below everything: SCHED_IDLE runs the identification only on a core nothing else wants
+  // (the loop's thread, llvmpipe's rendering threads and Xvfb preempt it). It still costs
+  // frames on a loaded two-core machine (docs/lab.md "Measured": the panel's row); nice 10
+  // measured the same. If the policy is refused, nice 19.
+  sched_param idle{};
+  if (pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle) != 0) {
+    setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
+  }
   for (;;) {
     CapturedTrial t;
     {

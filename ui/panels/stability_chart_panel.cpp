@@ -40,17 +40,26 @@ void drawStabilityChartPanel(const StabilityChartView& v) {
   const float cw = w / static_cast<float>(std::max(1, v.nx - 1));
   const float ch = h / static_cast<float>(std::max(1, v.ny - 1));
   d->PushClipRect(p0, p1, true);
+  // One rectangle per run of equal cells along a row (a few per row, not nx): the panel is
+  // drawn every frame.
+  const auto colour = [](int u) {
+    // stable dark green; one, two, more unstable roots lighter greys
+    return u == 0   ? IM_COL32(40, 120, 60, 255)
+           : u == 1 ? IM_COL32(200, 200, 200, 255)
+           : u == 2 ? IM_COL32(170, 170, 170, 255)
+                    : IM_COL32(140, 140, 140, 255);
+  };
   for (int j = 0; j < v.ny; ++j) {
-    for (int i = 0; i < v.nx; ++i) {
-      const int u = v.unstable[static_cast<std::size_t>(j * v.nx + i)];
-      // stable dark green; one, two, more unstable roots lighter greys
-      const ImU32 c = u == 0   ? IM_COL32(40, 120, 60, 255)
-                      : u == 1 ? IM_COL32(200, 200, 200, 255)
-                      : u == 2 ? IM_COL32(170, 170, 170, 255)
-                               : IM_COL32(140, 140, 140, 255);
-      const float x = p0.x + (static_cast<float>(i) - 0.5f) * cw;
+    const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(v.nx);
+    for (int i = 0; i < v.nx;) {
+      const ImU32 c = colour(v.unstable[row + static_cast<std::size_t>(i)]);
+      int end = i + 1;
+      while (end < v.nx && colour(v.unstable[row + static_cast<std::size_t>(end)]) == c) ++end;
+      const float x0 = p0.x + (static_cast<float>(i) - 0.5f) * cw;
+      const float x1 = p0.x + (static_cast<float>(end) - 0.5f) * cw;
       const float y = p1.y - (static_cast<float>(j) + 0.5f) * ch;
-      d->AddRectFilled(ImVec2(x, y), ImVec2(x + cw + 0.5f, y + ch + 0.5f), c);
+      d->AddRectFilled(ImVec2(x0, y), ImVec2(x1, y + ch + 0.5f), c);
+      i = end;
     }
   }
   d->PopClipRect();
