@@ -166,6 +166,7 @@ int runMerge(const MergeArgs& a) {
     j["duplicates_skipped"] = r.duplicates;
     j["trials_added"] = r.trials_added;
     j["samples_added"] = r.samples_added;
+    j["identifications_added"] = r.identifications_added;
     j["conflicts"] = Json::array();
     for (const auto& c : r.conflicts) {
       j["conflicts"].push_back({{"kind", c.kind},
@@ -181,7 +182,8 @@ int runMerge(const MergeArgs& a) {
     std::cout << j.dump(2) << '\n';
   } else {
     std::cout << "merged into " << r.target << ": " << r.sessions_added << " sessions added ("
-              << r.trials_added << " trials, " << r.samples_added << " samples), " << r.duplicates
+              << r.trials_added << " trials, " << r.samples_added << " samples, "
+              << r.identifications_added << " identifications), " << r.duplicates
               << " already there\n";
     for (const auto& c : r.conflicts)
       std::cout << "conflict (" << c.kind << "): " << c.detail << '\n';

@@ -47,6 +47,12 @@ class Merger {
       : db_(db), source_(std::move(source)), report_(report) {}
 
   void run() {
+    // A version-1 source has no identifications; the target, opened to write, has the table.
+    src_identifications_ =
+        db_.queryInt(
+            "SELECT count(*) FROM src.sqlite_schema WHERE type = 'table' AND name = "
+            "'identifications'",
+            "looking for " + source_ + "'s identifications") > 0;
     std::vector<SourceSession> sessions;
     {
       Statement q(db_,
@@ -180,6 +186,18 @@ class Merger {
                            id_col);
       q.bind(1, session_id).bind(2, s.id).run(std::string("merging ") + table);
     }
+    if (src_identifications_) {
+      // A trial's identifications follow it, in their order, to its new id.
+      const std::string c = columnsOf(db_, "identifications", {"identification_id", "trial_id"});
+      const std::string ci =
+          columnsOf(db_, "identifications", {"identification_id", "trial_id"}, "i.");
+      Statement q(db_, "INSERT INTO main.identifications (trial_id, " + c + ") SELECT m.new, " +
+                           ci +
+                           " FROM src.identifications i JOIN temp.merge_trial_map m ON m.old = "
+                           "i.trial_id ORDER BY i.identification_id");
+      q.run("merging identifications");
+      report_.identifications_added += db_.changes();
+    }
     tx.commit("committing the merged session");
     ++report_.sessions_added;
   }
@@ -194,6 +212,7 @@ class Merger {
   Db& db_;
   std::string source_;
   MergeReport& report_;
+  bool src_identifications_ = false;
 };
 
 }  // namespace

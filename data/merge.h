@@ -33,6 +33,7 @@ struct MergeReport {
   int duplicates = 0;  // sessions already in the target, skipped
   std::int64_t trials_added = 0;
   std::int64_t samples_added = 0;
+  std::int64_t identifications_added = 0;
   std::vector<MergeConflict> conflicts;
 };
 

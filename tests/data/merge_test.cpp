@@ -7,6 +7,8 @@
 
 #include <filesystem>
 
+#include "data/database.h"
+#include "data/identifications.h"
 #include "data/replay.h"
 #include "data/trial_store.h"
 #include "tests/data/store_fixtures.h"
@@ -68,6 +70,38 @@ TEST(Merge, SessionsFromTwoMachinesArriveWhole) {
   TrialReader reader(out);
   EXPECT_TRUE(replayTrial(reader, 3).bit_identical);
   EXPECT_EQ(replayTrial(reader, 3).steps_compared, 400);
+}
+
+// A stored identification of `trial` (data/identifications.h), told apart by its tau_s.
+void identify(const std::string& db, std::int64_t trial, double tau_s, const std::string& model) {
+  Database d = openDatabase(db, OpenMode::Write);
+  IdentificationRow row;
+  row.trial_id = trial;
+  row.method = "identify/1";
+  row.model = model;
+  row.input_path = "model";
+  row.quality = "ok";
+  row.tau_s = tau_s;
+  insertIdentification(*d.db, row);
+}
+
+TEST(Merge, IdentificationsFollowTheirTrialsToTheirNewIds) {
+  const std::string a = machine("merge_ident_a", "S01", 1, 2, 100);
+  const std::string b = machine("merge_ident_b", "S02", 1, 1, 100);
+  identify(a, 2, 0.11, "pd");
+  identify(a, 2, 0.12, "pd-lag");  // the same trial again: both rows, in order
+  identify(b, 1, 0.21, "pd");      // b's trial 1 becomes trial 3
+  const std::string out = testing::tempDb("merge_ident_out");
+  const MergeReport r = mergeDatabases({a, b}, out);
+  EXPECT_EQ(r.identifications_added, 3);
+  RawDb m(out);
+  EXPECT_EQ(m.text("SELECT group_concat(trial_id || ':' || model || ':' || tau_s, ' ') FROM "
+                   "(SELECT * FROM identifications ORDER BY identification_id)"),
+            "2:pd:0.11 2:pd-lag:0.12 3:pd:0.21");
+  EXPECT_EQ(m.integer("SELECT count(*) FROM pragma_foreign_key_check"), 0);
+  // Merged again: the sessions are known, nothing (and no identification) is added twice.
+  EXPECT_EQ(mergeDatabases({a, b}, out).identifications_added, 0);
+  EXPECT_EQ(m.integer("SELECT count(*) FROM identifications"), 3);
 }
 
 TEST(Merge, TheSameSessionTwiceIsKeptOnce) {
