@@ -17,6 +17,7 @@ balance_test(sim_test
     trial_runner_test.cpp
     trial_budget_test.cpp
     determinism_test.cpp
+    report_rate_test.cpp
   LIBS
     balance_sim
     balance_data

@@ -1,0 +1,96 @@
+// Issue 18: under the kinematic schemes the see-saw must follow the subject's hand, not the
+// device's report times. The same smooth command, u = 0.5 sin(2 pi t), reaches the simulation
+// as a script sampled every 1, 4 and 8 ms (protocols/script_input.h holds each sample until the
+// next), the way a joystick reporting at 1000, 250 and 125 Hz delivers a hand's motion.
+//
+// The bound: sampling every T holds each value for T, a mean latency of T / 2 (at most 4 ms
+// here), which shifts a trajectory by that much time and changes nothing else. So the largest
+// |psi'| (the quantity that flings the ball: x psi'^2) agrees within 10 % and the time the
+// plant survives within 5 % between the report intervals.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sim/plant_registry.h"
+#include "sim/simulation.h"
+
+namespace balance::sim {
+namespace {
+namespace BALANCE_UNITY_ID {
+
+struct Outcome {
+  double max_psi_dot = 0.0;  // rad/s, largest |psi'| while the plant has not failed
+  double survival = 0.0;     // s, the failure time, or the trial's length
+};
+
+struct Command {
+  PlantKind plant;
+  Actuation actuation;
+  double gain;      // mv per unit u
+  State initial;    // plant state at t = 0
+  double duration;  // s
+};
+
+constexpr double kDt = 1e-3;
+
+// u = 0.5 sin(2 pi t) sampled every `report` s and held: the value at step k is the sample
+// of the latest report time t_i = floor(t_k / report) report (the script's hold rule).
+Outcome run(const Command& c, double report, const ActuatorSpec& actuator) {
+  SimulationSpec spec;
+  spec.actuation = c.actuation;
+  spec.dt = kDt;
+  spec.mapping.gain = c.gain;
+  spec.mapping.dead_zone = 0.02;  // quickstart.toml's
+  spec.actuator = actuator;
+  spec.initial = c.initial;
+  const auto plant = makePlant(c.plant, {});
+  Simulation s(plant, spec);
+  const int psi_dot = plant->stateIndex("psi_dot");
+  const long per_report = std::lround(report / kDt);
+  const long steps = std::lround(c.duration / kDt);
+  Outcome o;
+  o.survival = c.duration;
+  for (long k = 0; k < steps && s.failure() == nullptr; ++k) {
+    const double t_report = static_cast<double>((k / per_report) * per_report) * kDt;
+    s.step(0.5 * std::sin(2.0 * std::numbers::pi * t_report));
+    if (s.failure() == nullptr) {
+      o.max_psi_dot = std::max(o.max_psi_dot, std::abs(s.state()[psi_dot]));
+    }
+  }
+  if (s.failure() != nullptr) o.survival = s.failureTime();
+  return o;
+}
+
+State ballAt(double x) {
+  State s = State::Zero(4);
+  s[0] = x;
+  return s;
+}
+
+// quickstart.toml: the ball on the see-saw, angle control, input gain 0.3 rad, the ball
+// starting 0.15 m off centre (the protocol's jitter left out).
+const Command kQuickstart{PlantKind::BallBeam, Actuation::Position, 0.3, ballAt(0.15), 15.0};
+
+void expectReportRateIndependent(const Command& c, const ActuatorSpec& actuator) {
+  const Outcome ref = run(c, 1e-3, actuator);
+  for (double report : {4e-3, 8e-3}) {
+    const Outcome o = run(c, report, actuator);
+    EXPECT_NEAR(o.max_psi_dot, ref.max_psi_dot, 0.10 * ref.max_psi_dot)
+        << "report every " << report * 1e3 << " ms: max |psi'| " << o.max_psi_dot << " vs "
+        << ref.max_psi_dot << " rad/s at 1 ms";
+    EXPECT_NEAR(o.survival, ref.survival, 0.05 * ref.survival)
+        << "report every " << report * 1e3 << " ms: survives " << o.survival << " s vs "
+        << ref.survival << " s at 1 ms";
+  }
+}
+
+TEST(ReportRate, QuickstartBallUnderAngleControl) {
+  expectReportRateIndependent(kQuickstart, ActuatorSpec{});
+}
+
+}  // namespace BALANCE_UNITY_ID
+}  // namespace
+}  // namespace balance::sim
