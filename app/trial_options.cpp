@@ -20,8 +20,21 @@ void addPlantOptions(CLI::App& cmd, TrialOptions& o) {
                  "position|velocity|acceleration|force (stick), torque (reaction wheel)");
 }
 
+void addServoOptions(CLI::App& cmd, TrialOptions& o) {
+  cmd.add_option("--servo", o.servo,
+                 "how the see-saw (stick's base) follows the mv under angle/position and velocity "
+                 "control: hand (a servo of natural frequency --servo-wn: the motion does not "
+                 "depend on the device's report rate) or ideal (the papers' schemes)")
+      ->capture_default_str();
+  cmd.add_option("--servo-wn", o.servo_wn,
+                 "natural frequency of the hand servo (rad/s): angle control c'' = wn^2 (mv - c) "
+                 "- 2 wn c' (lag 2/wn), velocity control c'' = wn (mv - c') (lag 1/wn)")
+      ->capture_default_str();
+}
+
 void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
   addPlantOptions(cmd, o);
+  addServoOptions(cmd, o);
   cmd.add_option("--delay", o.delay,
                  "feedback delay tau of the model subject (s). With --kernel gamma:N it is the "
                  "position of the weight's maximum (paper 001 eq. 2.3), not its mean "
@@ -52,7 +65,10 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
       ->capture_default_str();
   cmd.add_option("--noise", o.noise, "motor noise standard deviation (mv units)")
       ->capture_default_str();
-  cmd.add_option("--noise-period", o.noise_period, "motor noise redrawn every period (s)")
+  cmd.add_option("--noise-period", o.noise_period, "motor noise drawn every period (s)")
+      ->capture_default_str();
+  cmd.add_option("--noise-interpolation", o.noise_interpolation,
+                 "between the noise draws: linear (continuous) or hold (jumps every period)")
       ->capture_default_str();
 }
 
@@ -158,6 +174,15 @@ sim::TrialConfig buildTrialConfig(const TrialOptions& o) {
   c.motor_noise = parseNumber(o.noise, "--noise");
   if (c.motor_noise < 0) throw UsageError("--noise", "must be >= 0");
   c.noise_period = parseNumber(o.noise_period, "--noise-period");
+  if (o.noise_interpolation != "linear" && o.noise_interpolation != "hold") {
+    throw UsageError("--noise-interpolation",
+                     "'" + o.noise_interpolation + "' is not linear or hold");
+  }
+  c.noise_interpolation =
+      o.noise_interpolation == "hold" ? sim::Interpolation::Hold : sim::Interpolation::Linear;
+  c.actuator.servo.kind = named("--servo", [&] { return sim::parseServo(o.servo); });
+  c.actuator.servo.wn = parseNumber(o.servo_wn, "--servo-wn");
+  named("--servo-wn", [&] { sim::checkServo(c.actuator.servo, c.actuation, c.dt); });
   // What the trial would cost, before anything is built (sim/trial_budget.h).
   checkTrialBudget(c);
   // What is left (sampling and motor delay as whole steps, ...) is checked by the simulator.

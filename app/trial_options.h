@@ -34,12 +34,17 @@ struct TrialOptions {
   std::string motor_delay = "0";
   std::string noise = "0";
   std::string noise_period = "0.01";
+  std::string noise_interpolation = "linear";  // between the draws: linear or hold
+  std::string servo = "hand";                  // sim/servo.h: hand or ideal
+  std::string servo_wn = "100";                // rad/s, sim::kHandServoWn
 };
 
 // Registers every option above on `cmd`.
 void addTrialOptions(CLI::App& cmd, TrialOptions& o);
 // Only --model, --plant and --actuation (the analysis commands add their own others).
 void addPlantOptions(CLI::App& cmd, TrialOptions& o);
+// --servo and --servo-wn (sim/servo.h), shared by the trial and the analysis commands.
+void addServoOptions(CLI::App& cmd, TrialOptions& o);
 
 // Builds and checks the trial (every name is resolved against the plant). Throws UsageError
 // naming the offending option and what it accepts.

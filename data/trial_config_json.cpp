@@ -92,7 +92,9 @@ std::string trialConfigToJson(const sim::TrialConfig& c) {
   j["actuator"] = {{"saturation", number(c.actuator.saturation)},
                    {"quantum", number(c.actuator.quantum)},
                    {"sampling_period", number(c.actuator.sampling_period)},
-                   {"motor_delay", number(c.actuator.motor_delay)}};
+                   {"motor_delay", number(c.actuator.motor_delay)},
+                   {"servo", std::string(sim::servoName(c.actuator.servo.kind))},
+                   {"servo_wn", number(c.actuator.servo.wn)}};
   j["model_subject"] = c.model_subject;
   j["gains"] = namedValues(c.gains);
   j["reaction_delay"] = number(c.reaction_delay);
@@ -100,6 +102,7 @@ std::string trialConfigToJson(const sim::TrialConfig& c) {
   j["thresholds"] = namedValues(c.thresholds);
   j["motor_noise"] = number(c.motor_noise);
   j["noise_period"] = number(c.noise_period);
+  j["noise_interpolation"] = interpolationName(c.noise_interpolation);
   j["noise_tau"] = number(c.noise_tau);
   j["output_lag"] = number(c.output_lag);
   j["seed"] = c.seed;
@@ -115,6 +118,15 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
     throw ConfigJsonError(std::string("trial config: not valid JSON (") + e.what() + ")");
   }
   sim::TrialConfig c;
+  // A record written before issue 18 has no servo and no noise_interpolation: it ran the
+  // papers' ideal kinematic schemes and held motor noise, and replays so.
+  if (!(j.is_object() && j.contains("actuator") && j["actuator"].is_object() &&
+        j["actuator"].contains("servo"))) {
+    c.actuator.servo.kind = sim::ServoKind::Ideal;
+  }
+  if (!(j.is_object() && j.contains("noise_interpolation"))) {
+    c.noise_interpolation = sim::Interpolation::Hold;
+  }
   // The plant first: actuation names depend on it.
   if (j.is_object() && j.contains("plant")) {
     try {
@@ -140,6 +152,7 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
            "thresholds",
            "motor_noise",
            "noise_period",
+           "noise_interpolation",
            "noise_tau",
            "output_lag",
            "seed",
@@ -160,6 +173,8 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
               if (k == "thresholds") c.thresholds = toNamedValues(v, k);
               if (k == "motor_noise") c.motor_noise = toNumber(v, k);
               if (k == "noise_period") c.noise_period = toNumber(v, k);
+              if (k == "noise_interpolation")
+                c.noise_interpolation = parseInterpolation(toText(v, k));
               if (k == "noise_tau") c.noise_tau = toNumber(v, k);
               if (k == "output_lag") c.output_lag = toNumber(v, k);
               if (k == "initial") c.initial = toNamedValues(v, k);
@@ -180,9 +195,19 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
             });
   }
   if (j.contains("actuator")) {
-    members(j["actuator"], "actuator", {"saturation", "quantum", "sampling_period", "motor_delay"},
+    members(j["actuator"], "actuator",
+            {"saturation", "quantum", "sampling_period", "motor_delay", "servo", "servo_wn"},
             [&](const std::string& k, const Json& v) {
+              if (k == "servo") {
+                try {
+                  c.actuator.servo.kind = sim::parseServo(toText(v, "actuator.servo"));
+                } catch (const sim::SpecError& e) {
+                  throw ConfigJsonError(std::string("trial config: 'actuator.servo': ") + e.what());
+                }
+                return;
+              }
               const double x = toNumber(v, "actuator." + k);
+              if (k == "servo_wn") c.actuator.servo.wn = x;
               if (k == "saturation") c.actuator.saturation = x;
               if (k == "quantum") c.actuator.quantum = x;
               if (k == "sampling_period") c.actuator.sampling_period = x;

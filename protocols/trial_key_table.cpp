@@ -171,7 +171,8 @@ const std::vector<TrialKey>& table() {
       number("input.dead_zone", "1", {0, 1, false, true, false},
              "\\|u\\| below it reads 0, the rest rescaled to stay continuous",
              [](TrialSpec& s) -> double& { return s.config.mapping.dead_zone; }),
-      group("actuator", "digital effects on the mv (paper 003)"),
+      group("actuator",
+            "digital effects on the mv (paper 003) and the servo of the kinematic schemes"),
       number("actuator.saturation", "mv", above(0), "Q_max of paper 003 eq. 19",
              [](TrialSpec& s) -> double& { return s.config.actuator.saturation; }),
       number("actuator.quantum", "mv", atLeast(0),
@@ -186,6 +187,24 @@ const std::vector<TrialKey>& table() {
           "actuator.motor_delay", "s", closed(0, 10), "extra dead time on the mv",
           [](TrialSpec& s) -> double& { return s.config.actuator.motor_delay; },
           "a multiple of `dt`"),
+      choice(
+          "actuator.servo", {"hand", "ideal"},
+          "how the see-saw (the stick's base) follows the mv under angle/position and velocity "
+          "control: `hand`, through a servo of natural frequency `actuator.servo_wn` (angle: "
+          "critically damped second order, velocity: first order; docs/models.md), so the motion "
+          "does not depend on the device's report rate; `ideal`, the papers' schemes (the angle "
+          "reached within one physics step, the velocity set at each step)",
+          [](TrialSpec& s, const std::string& t) {
+            return problemOf([&] { s.config.actuator.servo.kind = sim::parseServo(t); });
+          },
+          [](const TrialSpec& s) {
+            return std::string(sim::servoName(s.config.actuator.servo.kind));
+          }),
+      number(
+          "actuator.servo_wn", "rad/s", leftOpen(0, 2000),
+          "natural frequency wn of the `hand` servo (-3 dB at 0.644 wn under angle control, "
+          "lag 2/wn; velocity: lag 1/wn)",
+          [](TrialSpec& s) -> double& { return s.config.actuator.servo.wn; }, "wn `dt` <= 2"),
       named("initial", "SI", any(), EntryNames::State, "state name = value (m, rad, m/s, rad/s)",
             "phi = 0.05",
             "the initial state, e.g. `initial = { x = 0.2, phi = 0.01 }`; the rest is 0",
@@ -239,13 +258,27 @@ const std::vector<TrialKey>& table() {
              "standard deviation of Gaussian motor noise, seeded by the trial's seed",
              [](TrialSpec& s) -> double& { return s.config.motor_noise; }),
       number(
-          "model.noise_period", "s", leftOpen(0, 10), "the noise is redrawn every period",
+          "model.noise_period", "s", leftOpen(0, 10), "the white noise is drawn every period",
           [](TrialSpec& s) -> double& { return s.config.noise_period; }, "a multiple of `dt`"),
+      choice(
+          "model.noise_interpolation", {"linear", "hold"},
+          "between the draws every `noise_period`: `linear`, straight lines from one draw to "
+          "the next (continuous: no jump for the see-saw to follow), or `hold`, each draw held "
+          "for the period (it jumps; the noise before issue 18)",
+          [](TrialSpec& s, const std::string& t) {
+            s.config.noise_interpolation =
+                t == "hold" ? sim::Interpolation::Hold : sim::Interpolation::Linear;
+            return std::string();
+          },
+          [](const TrialSpec& s) {
+            return std::string(s.config.noise_interpolation == sim::Interpolation::Hold ? "hold"
+                                                                                        : "linear");
+          }),
       number("model.noise_tau", "s", closed(0, 100),
              "coloured motor noise instead of held noise: an Ornstein-Uhlenbeck process (white "
              "noise through a first-order low-pass of this time constant) of standard deviation "
              "`model.noise`, stepped every physics step; `noise_period` is then not used. 0: "
-             "white, held noise",
+             "white noise drawn every `noise_period`",
              [](TrialSpec& s) -> double& { return s.config.noise_tau; }),
       number("model.output_lag", "s", closed(0, 10),
              "a first-order lag of this time constant (a neuromuscular lag) on the model's "

@@ -282,6 +282,13 @@ std::vector<KeyProblem> finalizeTrialSpec(TrialSpec& spec) {
     out.push_back({"actuator.motor_delay", "motor_delay = " + fmt(c.actuator.motor_delay) +
                                                " s is not a multiple of dt = " + fmt(c.dt) + " s"});
   }
+  if (actuation_ok) {
+    try {
+      sim::checkServo(c.actuator.servo, c.actuation, c.dt);
+    } catch (const sim::SpecError& e) {
+      out.push_back({"actuator.servo_wn", e.what()});
+    }
+  }
 
   // The model subject.
   if (spec.model_declared) {

@@ -14,6 +14,7 @@ add_library(balance_sim STATIC
   plant.cpp
   plant_registry.cpp
   reaction_wheel_pendulum.cpp
+  servo.cpp
   simulation.cpp
   trial_runner.cpp
   stick_cart.cpp

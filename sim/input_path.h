@@ -15,6 +15,8 @@
 #include <limits>
 #include <vector>
 
+#include "sim/servo.h"
+
 namespace balance::sim {
 
 struct InputMapping {
@@ -30,6 +32,9 @@ struct ActuatorSpec {
   double quantum = 0.0;          // mv units, Q_qs; 0 = no quantization
   double sampling_period = 0.0;  // s, dt_s; 0 = every physics step (a multiple of dt)
   double motor_delay = 0.0;      // s, extra dead time on the mv (a multiple of dt)
+  // How the driven coordinate follows the applied mv under angle and velocity control
+  // (sim/servo.h): the hand's servo by default, or the papers' ideal schemes.
+  ServoSpec servo;
 };
 
 // Quantization (paper 003 eq. 20) then saturation (eq. 19, corrected).

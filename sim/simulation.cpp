@@ -27,6 +27,7 @@ Simulation::Simulation(std::shared_ptr<const Plant> plant, const SimulationSpec&
       n_(plant_->dof()),
       order_(kinematicOrder(spec.actuation)),
       driven_(order_ >= 0 ? plant_->drivenCoordinate() : -1),
+      servo_(servoActs(spec.actuator.servo, spec.actuation)),
       b_(plant_->effortDirection()),
       actuator_(spec.actuator, spec.dt > 0 ? spec.dt : 1.0),
       history_(1, 1),
@@ -42,6 +43,7 @@ Simulation::Simulation(std::shared_ptr<const Plant> plant, const SimulationSpec&
                     std::string(actuationName(plant_->kind(), spec_.actuation)));
   }
   requireFinite(spec_.visual_delay, 0.0, "visual delay", "s");
+  checkServo(spec_.actuator.servo, spec_.actuation, spec_.dt);
   if (!std::isfinite(spec_.mapping.gain)) throw SpecError("input gain must be finite");
   if (!(spec_.mapping.dead_zone >= 0.0 && spec_.mapping.dead_zone < 1.0)) {
     throw SpecError("dead zone must be in [0, 1) (a fraction of the input range)");
@@ -133,10 +135,21 @@ double Simulation::modelCommand() {
   if (m.motor_noise > 0.0) {
     if (m.noise_tau > 0.0) {
       noise_ = motor_->colouredNoise(rng_.normal());
-    } else if (k_ % noise_steps_ == 0) {
-      noise_ = m.motor_noise * rng_.normal();
+      mv += noise_;
+    } else if (m.noise_interpolation == Interpolation::Hold) {
+      if (k_ % noise_steps_ == 0) noise_ = m.motor_noise * rng_.normal();
+      mv += noise_;
+    } else {
+      // Linear between the draws at the period boundaries: noise_ is the draw at the
+      // current period's start, noise_next_ the one at its end.
+      const std::int64_t phase = k_ % noise_steps_;
+      if (phase == 0) {
+        noise_ = k_ == 0 ? m.motor_noise * rng_.normal() : noise_next_;
+        noise_next_ = m.motor_noise * rng_.normal();
+      }
+      const double s = static_cast<double>(phase) / noise_steps_;
+      mv += noise_ + s * (noise_next_ - noise_);
     }
-    mv += noise_;
   }
   if (m.output_lag > 0.0) mv = motor_->lag(mv);
   return mv;
@@ -207,6 +220,10 @@ State Simulation::derivative(const State& y, double mv, double driven_accel) con
   DofVec qdd(n_);
   if (order_ < 0) {
     qdd = solveSpd(M, F + b_ * mv);
+  } else if (servo_) {
+    const double c_accel =
+        servoAcceleration(spec_.actuator.servo, order_, mv, y[driven_], y[n_ + driven_]);
+    qdd = prescribedSolve(M, &F, driven_, c_accel);
   } else {
     qdd = prescribedSolve(M, &F, driven_, driven_accel);
   }
@@ -221,7 +238,7 @@ void Simulation::integrate(double mv) {
   double accel = 0.0;
   if (order_ == 2) {
     accel = mv;
-  } else if (order_ >= 0) {
+  } else if (order_ >= 0 && !servo_) {
     const double v_new = order_ == 1 ? mv : (mv - x_[driven_]) / dt;
     const double jump = v_new - x_[n_ + driven_];
     if (jump != 0.0) {
@@ -239,7 +256,8 @@ void Simulation::integrate(double mv) {
   const State k3 = derivative(x_ + (0.5 * dt) * k2, mv, accel);
   const State k4 = derivative(x_ + dt * k3, mv, accel);
   x_ += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  if (order_ == 0) x_[driven_] = mv;  // the see-saw (or base) has reached the commanded value
+  if (order_ == 0 && !servo_)
+    x_[driven_] = mv;  // the see-saw (or base) has reached the commanded value
 }
 
 }  // namespace balance::sim

@@ -8,12 +8,15 @@
 // state at t_k, and the displayed state (the plant state at t_k - visual_delay).
 //
 // Kinematic schemes (sim/actuation.h): under acceleration the driven coordinate's second
-// derivative is the mv; under velocity its first derivative is set to the mv at the start
-// of each step; under angle (position) it moves at constant rate to the mv over the step
-// (one physics step of lag). A jump of the driven velocity acts on the other coordinates as
-// an impulse: M_ff dqdot_f = -M_fc dqdot_c (the constraint force is impulsive only along the
-// driven coordinate), which keeps, e.g., the pendulum's absolute angular velocity when the
-// see-saw's rotation rate jumps.
+// derivative is the mv. Under angle and velocity, by default, the driven coordinate follows
+// the mv through the hand's servo (sim/servo.h): its acceleration is a function of the state
+// and the mv, integrated by the same RK4 step, and nothing jumps. With the ideal servo (the
+// papers' schemes): under velocity the driven coordinate's first derivative is set to the mv
+// at the start of each step; under angle (position) it moves at constant rate to the mv over
+// the step (one physics step of lag). A jump of the driven velocity acts on the other
+// coordinates as an impulse: M_ff dqdot_f = -M_fc dqdot_c (the constraint force is impulsive
+// only along the driven coordinate), which keeps, e.g., the pendulum's absolute angular
+// velocity when the see-saw's rotation rate jumps.
 
 #include <cstdint>
 #include <limits>
@@ -106,6 +109,7 @@ class Simulation {
   int n_;       // dof
   int order_;   // kinematic order, -1 for effort
   int driven_;  // driven coordinate, -1 for effort
+  bool servo_;  // the driven coordinate follows the mv through the servo (sim/servo.h)
   DofVec b_;    // effort direction
   ActuatorPath actuator_;
   DelayLine history_;
@@ -114,6 +118,7 @@ class Simulation {
   int noise_steps_ = 1;
   Rng rng_;
   double noise_ = 0.0;
+  double noise_next_ = 0.0;  // the next draw, when the white noise is interpolated linearly
 
   // Gamma kernel of the model subject: a lag chain fed by the displayed state.
   std::optional<LagChain> chain_;

@@ -7,10 +7,18 @@
 // once more by its own reaction delay with a discrete or gamma kernel (sim/delay_kernel.h).
 // Below a perception threshold a perceived component reads zero (paper 001 sec. 6: the
 // mechanism of micro-chaos). Motor noise is Gaussian, added to the commanded mv; the
-// generator is seeded (sim/rng.h). It is either white and held (redrawn every noise_period)
-// or, with noise_tau > 0, coloured: an Ornstein-Uhlenbeck process (first-order low-pass of
-// white noise) with time constant noise_tau and stationary standard deviation motor_noise,
-// stepped exactly every physics step,
+// generator is seeded (sim/rng.h). It is either white, drawn every noise_period, or, with
+// noise_tau > 0, coloured. The white draws are, by default (noise_interpolation = Linear),
+// joined by straight lines: e(t) runs linearly from the draw at t_i = i noise_period to the
+// next one, so it is continuous under every scheme (issue 18: held noise jumped every
+// period, and under angle control each jump flung the see-saw). Its variance is
+// motor_noise^2 ((1 - s)^2 + s^2) at the fraction s of a period: motor_noise^2 at the draws,
+// half of it at mid-period, 2/3 of it on average. The draws are the held noise's deviates,
+// one period ahead (two at t = 0). Hold keeps the held noise (records before issue 18 replay
+// with it). Linear rather than coloured noise by default: it keeps noise_period's meaning and
+// every protocol's noise level, and needs no new time constant. The coloured noise: an
+// Ornstein-Uhlenbeck process (first-order low-pass of white noise) with time constant noise_tau and
+// stationary standard deviation motor_noise, stepped exactly every physics step,
 //   e_{k+1} = a e_k + motor_noise sqrt(1 - a^2) w_k,   a = exp(-dt / noise_tau),
 // e_0 drawn from the stationary law: continuous, no jumps, stationary from t = 0 (real
 // subjects' motor noise is coloured; it is what makes closed-loop identification hard,
@@ -23,6 +31,7 @@
 #include <cstdint>
 
 #include "sim/delay_kernel.h"
+#include "sim/delay_line.h"
 #include "sim/gains.h"
 #include "sim/rng.h"
 #include "sim/types.h"
@@ -35,11 +44,12 @@ struct SubjectModelSpec {
   DelayKernel kernel;         // discrete or gamma:n
   std::array<double, kMaxState> threshold{};  // per state component, state units; 0 = none
   double motor_noise = 0;                     // mv units, standard deviation of the motor noise
-  double noise_period = 0.01;  // s, white noise redrawn every period (a multiple of dt); not
+  double noise_period = 0.01;  // s, white noise drawn every period (a multiple of dt); not
                                // used when noise_tau > 0
-  double noise_tau = 0.0;      // s, time constant of coloured (OU) noise; 0 = white and held
-  double output_lag = 0.0;     // s, first-order lag on the commanded mv; 0 = none
-  std::uint64_t seed = 1;      // seeds the motor noise
+  Interpolation noise_interpolation = Interpolation::Linear;  // between the draws
+  double noise_tau = 0.0;   // s, time constant of coloured (OU) noise; 0 = white and held
+  double output_lag = 0.0;  // s, first-order lag on the commanded mv; 0 = none
+  std::uint64_t seed = 1;   // seeds the motor noise
 };
 
 // The PD law applied to a perceived state, after the perception threshold.

@@ -70,6 +70,7 @@ ResolvedTrial resolve(const TrialConfig& c) {
     }
     m.motor_noise = c.motor_noise;
     m.noise_period = c.noise_period;
+    m.noise_interpolation = c.noise_interpolation;
     m.noise_tau = c.noise_tau;
     m.output_lag = c.output_lag;
     m.seed = c.seed;

@@ -36,10 +36,13 @@ struct TrialConfig {
   DelayKernel kernel;           // discrete or gamma:n
   NamedValues thresholds;       // perception thresholds by state name (phi, phi_dot, ...)
   double motor_noise = 0.0;     // mv units
-  double noise_period = 0.01;   // s, white noise held over each period
-  double noise_tau = 0.0;       // s, coloured (OU) noise time constant; 0 = white
-  double output_lag = 0.0;      // s, first-order lag on the model's command; 0 = none
-  std::uint64_t seed = 1;       // seeds the model's noise
+  double noise_period = 0.01;   // s, white noise drawn every period
+  // Between the draws: linear (continuous, the default) or hold (jumps; records before
+  // issue 18). sim/subject_model.h.
+  Interpolation noise_interpolation = Interpolation::Linear;
+  double noise_tau = 0.0;   // s, coloured (OU) noise time constant; 0 = white
+  double output_lag = 0.0;  // s, first-order lag on the model's command; 0 = none
+  std::uint64_t seed = 1;   // seeds the model's noise
 
   NamedValues initial;  // initial state by state name (x, psi_dot, ...); rest zero
 };

@@ -18,6 +18,7 @@ balance_test(sim_test
     trial_budget_test.cpp
     determinism_test.cpp
     report_rate_test.cpp
+    servo_test.cpp
   LIBS
     balance_sim
     balance_data

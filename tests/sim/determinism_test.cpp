@@ -23,9 +23,10 @@ double script(long k) {
   return 0.3 * std::sin(1.7 * t) + 0.1 * std::sin(7.3 * t + 0.4);
 }
 
-std::string hashRun(PlantKind kind, Actuation a, double gain) {
+std::string hashRun(PlantKind kind, Actuation a, double gain, ServoKind servo = ServoKind::Hand) {
   SimulationSpec spec;
   spec.actuation = a;
+  spec.actuator.servo.kind = servo;
   spec.mapping.gain = gain;
   spec.visual_delay = 0.0805;  // fractional: exercises the interpolation
   spec.initial = State::Zero(2 * makePlant(kind)->dof());
@@ -47,14 +48,16 @@ struct Case {
   const char* golden;
 };
 
-// Golden hashes (x86-64, IEEE double, no FMA contraction: -ffp-contract=off).
+// Golden hashes (x86-64, IEEE double, no FMA contraction: -ffp-contract=off). The ball's
+// angle and the stick's velocity runs re-pinned for issue 18: the hand servo (sim/servo.h)
+// became the default of the angle/position and velocity schemes.
 const Case kCases[] = {
     {PlantKind::BallBeam, Actuation::Position, 0.05,
-     "a0fd752cc61dc0bfc2309e063deba40e4dd90d139ef7afd5843a78c2b0598a61"},
+     "5a4f23079b5b2686cbf6830df27777f08dfda2bf4b0ec4e7079df2b90c25c93c"},
     {PlantKind::PendulumCartBeam, Actuation::Acceleration, 0.5,
      "c7f7e9fce9fb095014db3cdbd9551a6504baacbbf7abc754db33787813232c09"},
     {PlantKind::StickCart, Actuation::Velocity, 0.2,
-     "9b118141d754efee7f07d453c7fff0694a982925a382537c4ca77457d807096a"},
+     "c269c114b207e479c705ebad38aba47f8309bde8bf57d82fc6a571e56d08c8a5"},
     {PlantKind::ReactionWheel, Actuation::Effort, 0.01,
      "3ca8a93926ae399ed7b23e317d4ca0baea7b37b67b8730ade2ec8d14b4097f86"},
 };
@@ -66,6 +69,15 @@ TEST(Determinism, ScriptedRunsAreBitIdenticalAndGolden) {
     EXPECT_EQ(a, b) << plantName(c.plant);
     EXPECT_EQ(a, c.golden) << plantName(c.plant) << " hash " << a;
   }
+}
+
+// The papers' ideal schemes (actuator.servo = "ideal") are bit for bit what every angle and
+// velocity trial ran before issue 18: the hashes pinned before the servo.
+TEST(Determinism, IdealSchemesKeepTheirHashesFromBeforeTheServo) {
+  EXPECT_EQ(hashRun(PlantKind::BallBeam, Actuation::Position, 0.05, ServoKind::Ideal),
+            "a0fd752cc61dc0bfc2309e063deba40e4dd90d139ef7afd5843a78c2b0598a61");
+  EXPECT_EQ(hashRun(PlantKind::StickCart, Actuation::Velocity, 0.2, ServoKind::Ideal),
+            "9b118141d754efee7f07d453c7fff0694a982925a382537c4ca77457d807096a");
 }
 
 // Model-subject runs with noise are fixed by the seed, and a different seed differs.

@@ -91,12 +91,14 @@ TEST(PendulumCartBeam, HangingPendulumHasTheAnalyticPeriod) {
                                period, Actuation::Position);
 }
 
-// A jump of the see-saw's rotation rate keeps the pendulum's absolute angular velocity
-// (psi_dot + phi_dot) at the equilibrium: the impulsive update M_ff dqd_f = -M_fc dqd_c.
+// Under the ideal velocity scheme a jump of the see-saw's rotation rate keeps the pendulum's
+// absolute angular velocity (psi_dot + phi_dot) at the equilibrium: the impulsive update M_ff dqd_f
+// = -M_fc dqd_c.
 TEST(PendulumCartBeam, VelocityJumpKeepsAbsoluteAngularVelocity) {
   SimulationSpec spec;
   spec.actuation = Actuation::Velocity;
   spec.dt = 1e-6;  // one tiny step: the jump itself, negligible smooth motion
+  spec.actuator.servo.kind = ServoKind::Ideal;  // the papers' scheme: the rate jumps
   Simulation s(makePlant(PlantKind::PendulumCartBeam), spec);
   s.step(0.3);  // psi_dot := 0.3 rad/s
   EXPECT_NEAR(s.state()[4], 0.3, 1e-12);

@@ -12,7 +12,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "sim/plant_registry.h"
 #include "sim/simulation.h"
@@ -76,8 +78,14 @@ const Command kQuickstart{PlantKind::BallBeam, Actuation::Position, 0.3, ballAt(
 
 void expectReportRateIndependent(const Command& c, const ActuatorSpec& actuator) {
   const Outcome ref = run(c, 1e-3, actuator);
+  std::printf("%s, %s: report 1 ms: max |psi'| %.4g rad/s, survives %.4g s\n",
+              std::string(plantName(c.plant)).c_str(),
+              std::string(actuationName(c.plant, c.actuation)).c_str(), ref.max_psi_dot,
+              ref.survival);
   for (double report : {4e-3, 8e-3}) {
     const Outcome o = run(c, report, actuator);
+    std::printf("  report %g ms: max |psi'| %.4g rad/s, survives %.4g s\n", report * 1e3,
+                o.max_psi_dot, o.survival);
     EXPECT_NEAR(o.max_psi_dot, ref.max_psi_dot, 0.10 * ref.max_psi_dot)
         << "report every " << report * 1e3 << " ms: max |psi'| " << o.max_psi_dot << " vs "
         << ref.max_psi_dot << " rad/s at 1 ms";
@@ -87,8 +95,44 @@ void expectReportRateIndependent(const Command& c, const ActuatorSpec& actuator)
   }
 }
 
+State pendulumCartAt(double x) {
+  State s = State::Zero(6);
+  s[0] = x;
+  return s;
+}
+
+// The default actuator: the hand's servo (sim/servo.h) under angle and velocity control.
 TEST(ReportRate, QuickstartBallUnderAngleControl) {
   expectReportRateIndependent(kQuickstart, ActuatorSpec{});
+}
+
+TEST(ReportRate, BallUnderVelocityControl) {
+  expectReportRateIndependent({PlantKind::BallBeam, Actuation::Velocity, 1.0, ballAt(0.15), 15.0},
+                              ActuatorSpec{});
+}
+
+TEST(ReportRate, PendulumCartUnderAngleControl) {
+  expectReportRateIndependent(
+      {PlantKind::PendulumCartBeam, Actuation::Position, 0.3, pendulumCartAt(0.15), 15.0},
+      ActuatorSpec{});
+}
+
+TEST(ReportRate, PendulumCartUnderVelocityControl) {
+  expectReportRateIndependent(
+      {PlantKind::PendulumCartBeam, Actuation::Velocity, 1.0, pendulumCartAt(0.15), 15.0},
+      ActuatorSpec{});
+}
+
+// The papers' ideal angle scheme is kept (actuator.servo = "ideal") and still shows the
+// artefact the servo removes: at 8 ms reports each report's step becomes a 1 ms burst.
+TEST(ReportRate, IdealAngleSchemeFollowsTheReports) {
+  ActuatorSpec ideal;
+  ideal.servo.kind = ServoKind::Ideal;
+  const Outcome at1 = run(kQuickstart, 1e-3, ideal);
+  const Outcome at8 = run(kQuickstart, 8e-3, ideal);
+  // A step of the sine's largest slope over 8 ms, carried out in 1 ms: about 8 times psi'.
+  EXPECT_GT(at8.max_psi_dot, 5.0 * at1.max_psi_dot);
+  EXPECT_LT(at8.survival, 0.8 * at1.survival);
 }
 
 }  // namespace BALANCE_UNITY_ID

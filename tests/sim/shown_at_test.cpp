@@ -29,6 +29,8 @@ Simulation ramp(double tau) {
   spec.dt = kDt;
   spec.visual_delay = tau;
   spec.visual_interpolation = Interpolation::Linear;
+  // The papers' ideal angle scheme: psi equals the commanded ramp at every step, exactly.
+  spec.actuator.servo.kind = ServoKind::Ideal;
   spec.initial = State::Zero(4);
   Simulation s(makePlant(PlantKind::BallBeam), spec);
   for (int k = 0; k < kSteps; ++k) s.step(kA * (k + 1) * kDt);  // mapping gain 1: mv = u

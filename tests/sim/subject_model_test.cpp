@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "sim/plant_registry.h"
@@ -106,9 +108,10 @@ TEST(ModelSubject, UsesTheColouredNoiseAndTheLagAsWritten) {
   EXPECT_EQ(runStick(m, 3000).mv_cmd, r.mv_cmd);  // fixed by the seed
 }
 
-TEST(ModelSubject, WhiteNoiseIsUnchangedWhenTheNewOptionsAreOff) {
+TEST(ModelSubject, HeldWhiteNoiseIsUnchanged) {
   SubjectModelSpec m;
   m.motor_noise = 0.02;
+  m.noise_interpolation = Interpolation::Hold;
   const StickRun r = runStick(m, 2000);
   Rng rng(9);
   double held = 0;
@@ -116,6 +119,31 @@ TEST(ModelSubject, WhiteNoiseIsUnchangedWhenTheNewOptionsAreOff) {
     if (k % 10 == 0) held = 0.02 * rng.normal();  // redrawn every 10 ms, held in between
     ASSERT_NEAR(r.mv_cmd[k], r.law[k] + held, 1e-13) << k;
   }
+}
+
+// The default white noise: the same draws every 10 ms, joined by straight lines (issue 18),
+// so no step changes it by more than one tenth of two draws' difference.
+TEST(ModelSubject, WhiteNoiseIsLinearBetweenTheDraws) {
+  SubjectModelSpec m;
+  m.motor_noise = 0.02;
+  const StickRun r = runStick(m, 2000);
+  Rng rng(9);
+  double from = 0.02 * rng.normal();
+  double to = 0.02 * rng.normal();
+  double largest_step = 0.0, previous = from;
+  for (std::size_t k = 0; k < r.mv_cmd.size(); ++k) {
+    if (k > 0 && k % 10 == 0) {
+      from = to;
+      to = 0.02 * rng.normal();
+    }
+    const double e = from + (static_cast<double>(k % 10) / 10.0) * (to - from);
+    ASSERT_NEAR(r.mv_cmd[k], r.law[k] + e, 1e-13) << k;
+    largest_step = std::max(largest_step, std::abs(e - previous));
+    previous = e;
+  }
+  // Held noise steps by up to ~6 sd at a redraw; this one by a tenth of that per step.
+  EXPECT_LT(largest_step, 0.1 * 6.0 * 0.02);
+  EXPECT_EQ(runStick(m, 2000).mv_cmd, r.mv_cmd);  // fixed by the seed
 }
 
 }  // namespace BALANCE_UNITY_ID
