@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 
+#include "app/analyze_commands.h"
 #include "app/cli_util.h"
 #include "sim/gains.h"
 #include "sim/spec_error.h"
@@ -12,6 +13,7 @@ namespace balance::app {
 
 void addModelOptions(CLI::App& cmd, TrialOptions& o, ModelOptionSet which) {
   addPlantOptions(cmd, o);
+  addServoOptions(cmd, o);
   cmd.add_option(
          "--delay", o.delay,
          "feedback delay tau (s); with --kernel gamma:N the weight's mode (paper 001 eq. 2.3)")
@@ -59,7 +61,8 @@ AnalysisModel buildAnalysisModel(const TrialOptions& o) {
   m.config = buildTrialConfig(checked);
   m.plant = sim::makePlant(m.config.plant, m.config.params);
   m.actuation = m.config.actuation;
-  m.characteristic = sim::characteristic(*m.plant, m.actuation);
+  m.servo = m.config.actuator.servo;
+  m.characteristic = sim::characteristic(*m.plant, m.actuation, m.servo);
   m.gains = sim::makeGains(*m.plant, m.actuation, m.config.gains);
   m.delay.kernel = m.config.kernel;
   m.delay.tau = m.config.reaction_delay;
@@ -94,6 +97,26 @@ AnalysisModel buildAnalysisModel(const TrialOptions& o) {
     throw UsageError("--kernel", "a gamma kernel needs --delay > 0 (its mode)");
   }
   return m;
+}
+
+std::string servoLabel(const AnalysisModel& m, bool modelled) {
+  const int r = sim::kinematicOrder(m.actuation);
+  if (r != 0 && r != 1) return "";
+  return modelled && m.servo.kind == sim::ServoKind::Hand ? "hand" : "ideal";
+}
+
+std::string servoLine(const AnalysisModel& m, bool modelled) {
+  const std::string label = servoLabel(m, modelled);
+  if (label.empty()) return "";
+  if (label == "hand") {
+    return "actuator: the hand servo, wn = " + formatNumber(m.servo.wn, 6) +
+           " rad/s, included in the analysis (--servo ideal: the papers' scheme)";
+  }
+  if (m.servo.kind == sim::ServoKind::Hand) {
+    return "actuator: this analysis takes the papers' ideal scheme; the hand servo that simulate "
+           "uses by default is not modelled here";
+  }
+  return "actuator: the papers' ideal scheme (--servo ideal)";
 }
 
 std::vector<std::string> activeGainNames(const AnalysisModel& m, const sim::Gains& g,

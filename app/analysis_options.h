@@ -34,7 +34,8 @@ struct AnalysisModel {
   sim::TrialConfig config;
   std::shared_ptr<const sim::Plant> plant;
   sim::Actuation actuation = sim::Actuation::Effort;
-  sim::Characteristic characteristic;     // full (characteristic())
+  sim::ServoSpec servo;                   // --servo, --servo-wn (kinematic schemes)
+  sim::Characteristic characteristic;     // full (characteristic()), the servo included
   sim::LoopDelay delay;                   // reaction delay + dead time (visual + motor delay)
   std::optional<sim::Sampling> sampling;  // digital control
   sim::Gains gains;                       // --gains, physical units
@@ -59,6 +60,14 @@ AxisRange parseAxis(const AnalysisModel& m, const std::string& text, const std::
 
 // "Px [N/m]" for axis labels.
 std::string axisLabel(const sim::Plant& p, sim::Actuation a, const sim::GainAxis& ax);
+
+// How the analysis takes the driven coordinate under angle/velocity control (sim/servo.h):
+// "hand" (the servo's states included), "ideal" (the papers' scheme), "" when the scheme has
+// no servo (torque/force, acceleration). `modelled` false: this analysis ignores the servo.
+std::string servoLabel(const AnalysisModel& m, bool modelled = true);
+// The line the text output prints for it ("" when servoLabel is ""), e.g. "actuator: the hand
+// servo, wn = 100 rad/s, included in the analysis".
+std::string servoLine(const AnalysisModel& m, bool modelled = true);
 
 // Describes the loop's delay for output ("discrete 0.08 s", "gamma:2, mode 0.05 s").
 std::string delayDescription(const AnalysisModel& m);

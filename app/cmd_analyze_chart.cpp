@@ -51,6 +51,7 @@ int runChart(const ChartArgs& a) {
   }
   sim::ChartSpec s;
   s.ch = m.characteristic;
+  s.servo = m.servo;
   s.plant = m.plant.get();
   s.actuation = m.actuation;
   s.fixed = m.gains;
@@ -109,6 +110,7 @@ int runChart(const ChartArgs& a) {
   }
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m, true).empty()) j["servo"] = servoLabel(m, true);
   j["delay"] = delayDescription(m);
   j["control"] = r.digital ? "digital" : "analogue";
   j["x"] = {{"gain", x.gain.name}, {"lo", x.lo}, {"hi", x.hi}, {"points", x.n}};
@@ -126,6 +128,7 @@ int runChart(const ChartArgs& a) {
   if (a.json) {
     std::cout << j.dump(2) << '\n';
   } else {
+    if (const std::string sl = servoLine(m, true); !sl.empty()) std::cout << sl << '\n';
     std::cout << m.label << ", " << delayDescription(m) << ": " << points << " points, " << stable
               << " stable";
     if (uncertified) std::cout << ", " << uncertified << " not certified";

@@ -63,6 +63,7 @@ int digitalRun(const CriticalArgs& a, const AnalysisModel& m,
       parseNumber(a.tau_max, "--tau-max"), o);
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m, false).empty()) j["servo"] = servoLabel(m, false);
   j["control"] = "digital, sampling period = delay";
   j["found"] = c.found;
   j["tau_crit"] = c.found ? nlohmann::ordered_json(c.period_crit) : nlohmann::ordered_json();
@@ -74,6 +75,7 @@ int digitalRun(const CriticalArgs& a, const AnalysisModel& m,
     std::cout << j.dump(2) << '\n';
     return 0;
   }
+  if (const std::string sl = servoLine(m, false); !sl.empty()) std::cout << sl << '\n';
   std::cout << m.label << ", digital control with the delay equal to the sampling period:\n";
   if (c.found) {
     std::cout << "critical period T = tau = " << formatNumber(c.period_crit, 10) << " s ("
@@ -120,6 +122,7 @@ int runCritical(const CriticalArgs& a) {
   const sim::CriticalDelay c = sim::criticalDelay(ch, s);
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m).empty()) j["servo"] = servoLabel(m);
   j["kernel"] = sim::formatKernel(m.delay.kernel);
   j["dead_time_s"] = m.delay.dead_time;
   j["gains"] = names;
@@ -182,6 +185,7 @@ int runCritical(const CriticalArgs& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
+  if (const std::string sl = servoLine(m, true); !sl.empty()) std::cout << sl << '\n';
   std::cout << m.label << " (" << sim::formatKernel(m.delay.kernel) << " delay), gains ";
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;

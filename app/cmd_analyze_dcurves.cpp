@@ -93,6 +93,7 @@ int runDCurves(const DCurvesArgs& a) {
   }
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m, true).empty()) j["servo"] = servoLabel(m, true);
   j["delay"] = delayDescription(m);
   j["x"] = x.gain.name;
   j["y"] = y.gain.name;
@@ -110,6 +111,7 @@ int runDCurves(const DCurvesArgs& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
+  if (const std::string sl = servoLine(m, true); !sl.empty()) std::cout << sl << '\n';
   std::cout << m.label << ", " << delayDescription(m) << ": " << curves.size()
             << " D-curve branch(es) in " << x.gain.name << " [" << formatNumber(s.window.x_lo)
             << ", " << formatNumber(s.window.x_hi) << "] x " << y.gain.name << " ["

@@ -32,6 +32,7 @@ int runDesign(const DesignArgs& a) {
   }
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m, !m.sampling).empty()) j["servo"] = servoLabel(m, !m.sampling);
   j["delay"] = delayDescription(m);
   sim::Gains gains;
   if (m.sampling) {
@@ -83,6 +84,7 @@ int runDesign(const DesignArgs& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
+  if (const std::string sl = servoLine(m, !m.sampling); !sl.empty()) std::cout << sl << '\n';
   std::cout << m.label << ", " << delayDescription(m) << " (" << j["method"].get<std::string>()
             << "):\n  --gains " << list << '\n';
   if (m.sampling) {

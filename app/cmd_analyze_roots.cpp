@@ -31,7 +31,7 @@ nlohmann::ordered_json gainsJson(const AnalysisModel& m) {
 }
 
 int digital(const RootsArgs& a, const AnalysisModel& m) {
-  sim::StateSpace ss = sim::stateSpace(*m.plant, m.actuation);
+  sim::StateSpace ss = sim::stateSpace(*m.plant, m.actuation, m.servo);
   Eigen::RowVectorXd K = sim::feedbackRow(ss, *m.plant, m.gains);
   const int dropped = sim::dropUnobserved(ss, K);
   const sim::SampledMap map = sim::sampledMap(ss, K, m.sampling->period, m.sampling->delay_steps);
@@ -40,6 +40,7 @@ int digital(const RootsArgs& a, const AnalysisModel& m) {
   for (const auto& z : mu.z) outside += std::abs(z) > 1.0;
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m, true).empty()) j["servo"] = servoLabel(m, true);
   j["control"] = "digital";
   j["sampling_period_s"] = m.sampling->period;
   j["delay_periods"] = m.sampling->delay_steps;
@@ -59,6 +60,7 @@ int digital(const RootsArgs& a, const AnalysisModel& m) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
+  if (const std::string sl = servoLine(m, true); !sl.empty()) std::cout << sl << '\n';
   std::cout << m.label << ", digital control: T = " << m.sampling->period << " s, delay "
             << m.sampling->delay_steps << " period(s), map of size " << map.G.rows()
             << " (paper 003 eq. 16-18)\n";
@@ -130,18 +132,23 @@ int runRoots(const RootsArgs& a) {
 
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m, true).empty()) j["servo"] = servoLabel(m, true);
   j["control"] = "analogue";
   j["delay"] = delayDescription(m);
   j["gains"] = gainsJson(m);
   j["type"] = sim::delayTypeName(sp.type);
   j["removed_zero_roots"] = ch.removed_zero_roots;
   j["abscissa"] = sp.abscissa;
-  // Stable only if the spectrum and the argument principle agree and no eigenvalue failed
-  // refinement (a failed one stands for a root we could not place).
+  // Stable only if the spectrum and the argument principle agree.
+  const bool counted = ac.valid && !ac.on_line;
   double unrefined_re = -std::numeric_limits<double>::infinity();
   for (const auto& u : sp.unrefined) unrefined_re = std::max(unrefined_re, u.lambda.real());
-  const bool counted = ac.valid && !ac.on_line;
-  const bool agree = counted && ac.right == sp.unstable && sp.rejected == 0;
+  // An eigenvalue that failed refinement stands for a root we could not place; it leaves the
+  // verdict alone only when it lies left of the rightmost root found (the discretization
+  // places roots to 1e-3 in the resolved disk) and the argument principle confirms the count.
+  // The hand servo's poles near -wn give such far-left spurious eigenvalues.
+  const bool rejected_far_left = sp.rejected > 0 && unrefined_re < sp.abscissa - 1.0;
+  const bool agree = counted && ac.right == sp.unstable && (sp.rejected == 0 || rejected_far_left);
   const std::string verdict = !agree                               ? "undetermined"
                               : sp.unstable > 0                    ? "unstable"
                               : sp.on_axis || !(sp.abscissa < 0.0) ? "marginal"
@@ -182,6 +189,7 @@ int runRoots(const RootsArgs& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
+  if (const std::string sl = servoLine(m, true); !sl.empty()) std::cout << sl << '\n';
   std::cout << m.label << ", " << delayDescription(m) << ": " << sim::delayTypeName(sp.type)
             << '\n';
   std::cout << "rightmost roots (1/s):          re              im    residual\n";
@@ -213,9 +221,10 @@ int runRoots(const RootsArgs& a) {
               << (sp.certified ? ", certified" : ", NOT certified") << '\n';
   }
   if (sp.rejected > 0) {
-    std::cout << sp.rejected
-              << " eigenvalue(s) failed refinement and are not listed as roots: the verdict is "
-              << "undetermined\n";
+    std::cout << sp.rejected << " eigenvalue(s) failed refinement and are not listed as roots"
+              << (rejected_far_left ? " (all with Re <= " + formatNumber(unrefined_re, 4) +
+                                          " 1/s, left of the rightmost root: the verdict stands)\n"
+                                    : ": the verdict is undetermined\n");
   }
   if (counted && ac.right != sp.unstable) {
     std::cout << "the argument principle counts " << ac.right << " unstable root(s), the spectrum "

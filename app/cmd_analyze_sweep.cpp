@@ -109,6 +109,7 @@ int runSweep(const SweepArgs& a) {
   }
   nlohmann::ordered_json j;
   j["model"] = m.label;
+  if (!servoLabel(m, false).empty()) j["servo"] = servoLabel(m, false);
   j["sampling_period_s"] = m.sampling->period;
   j["delay_periods"] = m.sampling->delay_steps;
   j["quantum"] = s.run.quantum;
@@ -127,6 +128,7 @@ int runSweep(const SweepArgs& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
+  if (const std::string sl = servoLine(m, false); !sl.empty()) std::cout << sl << '\n';
   std::cout << m.label << ": " << points << " points x " << s.run.duration << " s: rest "
             << counts["rest"] << ", bounded " << counts["bounded"] << ", transient "
             << counts["transient"] << ", falls " << counts["falls"] << "; linearly stable "

@@ -96,7 +96,7 @@ DelayType Characteristic::type(const Gains& g) const {
   return m == n ? DelayType::Neutral : DelayType::Advanced;
 }
 
-Characteristic characteristic(const Plant& plant, Actuation a) {
+Characteristic characteristic(const Plant& plant, Actuation a, const ServoSpec& servo) {
   const LinearPlant lin = plant.linearization();
   const int n = plant.dof();
   const int r = kinematicOrder(a);
@@ -124,12 +124,20 @@ Characteristic characteristic(const Plant& plant, Actuation a) {
     for (std::size_t i = 0; i < f.size(); ++i) {
       for (std::size_t j = 0; j < f.size(); ++j) A[i][j] = entry(lin, f[i], f[j]);
     }
-    ch.P0 = Polynomial::monomial(r) * det(A);
+    // lambda^r c = mv, or with the servo S(lambda) c = g mv.
+    Polynomial S = Polynomial::monomial(r);
+    double g = 1.0;
+    if (servoActs(servo, a)) {
+      const double wn = servo.wn;
+      S = r == 0 ? Polynomial{wn * wn, 2.0 * wn, 1.0} : Polynomial{0.0, wn, 1.0};
+      g = r == 0 ? wn * wn : wn;
+    }
+    ch.P0 = S * det(A);
     const PolyMatrix adj = adjugate(A);
     for (std::size_t i = 0; i < f.size(); ++i) {
       Polynomial w;
       for (std::size_t j = 0; j < f.size(); ++j) w = w + adj[i][j] * entry(lin, f[j], c);
-      W[f[i]] = w;
+      W[f[i]] = w * g;
     }
   }
   for (const auto& info : gainTable(plant, a)) {

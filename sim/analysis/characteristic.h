@@ -10,6 +10,9 @@
 //   kinematic (the driven coordinate c obeys c^(r) = mv, r = 0, 1, 2):
 //                   Delta = lambda^r det A_ff + E k^T adj(A_ff) a_fc,
 // where k_i = P_i + D_i lambda and a_fc = M0_fc lambda^2 + S0_fc. Each B_g is a polynomial.
+// With the hand's servo (sim/servo.h) the driven coordinate obeys S(lambda) c = g mv instead
+// of lambda^r c = mv: angle S = (lambda + wn)^2, g = wn^2; velocity S = lambda (lambda + wn),
+// g = wn; so Delta = S det A_ff + g E k^T adj(A_ff) a_fc.
 // This reproduces paper 000 eq. 25 and 29 (with eq. 22's psi-dot read as psi-double-dot),
 // paper 001 eq. 3.5 and paper 003 eq. 12; the tests compare them term by term.
 //
@@ -25,6 +28,7 @@
 #include "sim/analysis/polynomial.h"
 #include "sim/gains.h"
 #include "sim/plant.h"
+#include "sim/servo.h"
 
 namespace balance::sim {
 
@@ -57,7 +61,10 @@ struct Characteristic {
   DelayType type(const Gains& g) const;
 };
 
-Characteristic characteristic(const Plant& plant, Actuation a);
+// `servo` applies under angle and velocity control only; the default is the papers' ideal
+// schemes.
+Characteristic characteristic(const Plant& plant, Actuation a,
+                              const ServoSpec& servo = ServoSpec{ServoKind::Ideal, kHandServoWn});
 
 std::string delayTypeName(DelayType t);
 

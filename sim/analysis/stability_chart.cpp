@@ -76,7 +76,7 @@ ChartResult stabilityChart(const ChartSpec& s) {
     d = s.sampling->delay_steps;
     if (!(T > 0.0) || d < 0)
       throw SpecError("sampling period must be > 0 and the delay >= 0 periods");
-    ss = stateSpace(*s.plant, s.actuation);
+    ss = stateSpace(*s.plant, s.actuation, s.servo);
     Gains pattern = s.fixed;  // which components any grid point reads
     gainRef(pattern, s.x.gain) = 1.0;
     gainRef(pattern, s.y.gain) = 1.0;

@@ -48,7 +48,8 @@ struct ChartSpec {
   Characteristic ch;             // the full characteristic function (characteristic())
   const Plant* plant = nullptr;  // needed for digital control (its state space)
   Actuation actuation = Actuation::Effort;
-  Gains fixed;  // physical units; the axes' entries are ignored
+  ServoSpec servo{ServoKind::Ideal, kHandServoWn};  // digital control's state space (sim/servo.h)
+  Gains fixed;                                      // physical units; the axes' entries are ignored
   ChartAxis x, y;
   LoopDelay delay;
   std::optional<Sampling> sampling;

@@ -7,7 +7,7 @@
 
 namespace balance::sim {
 
-StateSpace stateSpace(const Plant& plant, Actuation a) {
+StateSpace stateSpace(const Plant& plant, Actuation a, const ServoSpec& servo) {
   const LinearPlant lin = plant.linearization();
   const int n = plant.dof();
   const Eigen::MatrixXd M = lin.M0, S = lin.S0;
@@ -43,7 +43,33 @@ StateSpace stateSpace(const Plant& plant, Actuation a) {
     Sfc[i] = S(f[i], c);
   }
   const Eigen::MatrixXd Minv = Mff.inverse();
-  if (ss.order == 2) {
+  if (servoActs(servo, a)) {
+    // x = (q, qdot): c'' = a_c x + b_c u from the servo, the free coordinates driven by it.
+    ss.servo = true;
+    ss.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    ss.A.topRightCorner(n, n).setIdentity();
+    const double wn = servo.wn;
+    double b_c = 0.0;
+    if (ss.order == 0) {
+      ss.A(n + c, c) = -wn * wn;
+      ss.A(n + c, n + c) = -2.0 * wn;
+      b_c = wn * wn;
+    } else {
+      ss.A(n + c, n + c) = -wn;
+      b_c = wn;
+    }
+    const Eigen::MatrixXd rows = -Minv * Sfall;
+    const Eigen::VectorXd bf = -Minv * Mfc;
+    ss.B = Eigen::VectorXd::Zero(2 * n);
+    ss.B[n + c] = b_c;
+    for (int i = 0; i < nf; ++i) {
+      ss.A.row(n + f[i]) = bf[i] * ss.A.row(n + c);
+      ss.A.row(n + f[i]).head(n) += rows.row(i);
+      ss.B[n + f[i]] = bf[i] * b_c;
+    }
+    ss.J = Eigen::VectorXd::Zero(2 * n);
+    for (int i = 0; i < 2 * n; ++i) ss.plant_state.push_back(i);
+  } else if (ss.order == 2) {
     // x = (q, qdot): all coordinates with c'' = u.
     ss.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
     ss.A.topRightCorner(n, n).setIdentity();
@@ -107,8 +133,8 @@ State plantStateOf(const StateSpace& ss, const Plant& plant, const Eigen::Vector
   for (int j = 0; j < ss.size(); ++j) {
     if (ss.plant_state[j] >= 0) s[ss.plant_state[j]] = x[j];
   }
-  if (ss.order == 0) s[ss.driven] = u;
-  if (ss.order == 1) s[n + ss.driven] = u;
+  if (ss.order == 0 && !ss.servo) s[ss.driven] = u;
+  if (ss.order == 1 && !ss.servo) s[n + ss.driven] = u;
   return s;
 }
 

@@ -14,6 +14,10 @@
 //                        J: qdot_f += -M_ff^-1 M_fc du (as the simulator does, sim/simulation.h).
 // angle/position (r = 0): x = (q_f, qdot_f),     c = u, q_f'' = -M_ff^-1 (S_ff q_f + S_fc u);
 //                        a jump of c moves the free coordinates: J: q_f += -M_ff^-1 M_fc du.
+// With the hand's servo under angle or velocity control (sim/servo.h) the driven coordinate
+// is a state again, x = (q, qdot) as under acceleration, with its acceleration from the servo:
+//   angle:    c'' = wn^2 (u - c) - 2 wn c',     velocity: c'' = wn (u - c'),
+//   q_f'' = -M_ff^-1 (S_f. q + M_fc c'');       no jump (J = 0).
 // Where M_fc != 0 (the pendulum-cart) the analogue loop under r = 0, 1 feeds back derivatives
 // of the delayed state (neutral/advanced, paper 000 eq. 25, 29) and has no such form; the
 // sampled-data loop does, through J.
@@ -27,6 +31,7 @@
 #include "sim/actuation.h"
 #include "sim/gains.h"
 #include "sim/plant.h"
+#include "sim/servo.h"
 
 namespace balance::sim {
 
@@ -37,12 +42,16 @@ struct StateSpace {
   std::vector<int> plant_state;  // plant State index ([q, qdot]) of each component
   int driven = -1;               // driven coordinate under a kinematic scheme, else -1
   int order = -1;                // kinematic order r, -1 for effort
+  bool servo = false;            // the driven coordinate follows u through the servo
 
   int size() const { return static_cast<int>(A.rows()); }
   bool jumps() const { return J.size() > 0 && J.lpNorm<Eigen::Infinity>() > 0.0; }
 };
 
-StateSpace stateSpace(const Plant& plant, Actuation a);
+// `servo` applies under angle and velocity control only; the default is the papers' ideal
+// schemes.
+StateSpace stateSpace(const Plant& plant, Actuation a,
+                      const ServoSpec& servo = ServoSpec{ServoKind::Ideal, kHandServoWn});
 
 // The PD law's row K (u = K x) for these gains. A gain on a quantity that is not a state
 // component (the driven coordinate under a kinematic scheme) is a SpecError.

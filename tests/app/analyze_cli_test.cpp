@@ -378,29 +378,63 @@ TEST(AnalyzeCli, RejectsAGridTooLarge) {
       "grid too large");
 }
 
-// Models 2.1.2 and 2.2.2 of paper 000: the delay reaches the highest derivative. Advanced, or
+// Models 2.1.2 and 2.2.2 of paper 000 (the ideal schemes, --servo ideal): the delay reaches
+// the highest derivative. Advanced, or
 // neutral with the chain of roots at Re >= 0: no finite set of rightmost roots exists, and
 // asking for them is an error that says why.
 TEST(AnalyzeCli, RejectsRootsOfNeutralAndAdvancedLoops) {
-  const auto neutral =
-      runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=1");
+  const auto neutral = runBalancelab(
+      "analyze roots --model 2.2.2 --servo ideal --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=1");
   expectUsageError(neutral, "neutral");
   EXPECT_NE(neutral.err.find("Dphi"), std::string::npos) << neutral.err;
-  expectUsageError(runBalancelab("analyze roots --model 2.1.2 --delay 0.1 --gains Pphi=1,Dphi=1"),
-                   "advanced");
+  expectUsageError(
+      runBalancelab("analyze roots --model 2.1.2 --servo ideal --delay 0.1 --gains Pphi=1,Dphi=1"),
+      "advanced");
   // A smaller Dphi moves the chain left of the axis (|r_n / q_n| < 1): strongly stable
   // neutral, analysed, with the chain's asymptote in the output.
   const auto strongly = runBalancelab(
-      "analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=0.3 --json");
+      "analyze roots --model 2.2.2 --servo ideal --delay 0.1 --gains Px=1,Dx=1,Pphi=1,Dphi=0.3 "
+      "--json");
   ASSERT_EQ(strongly.exit_code, 0) << strongly.err;
   const auto sj = nlohmann::json::parse(strongly.out);
   EXPECT_EQ(sj["type"], "neutral");
   EXPECT_LT(sj["essential_spectrum_re"].get<double>(), 0.0);
   // Without the gain on the highest derivative the same model is retarded and analysed.
-  const auto retarded =
-      runBalancelab("analyze roots --model 2.2.2 --delay 0.1 --gains Px=1,Dx=1,Pphi=1 --json");
+  const auto retarded = runBalancelab(
+      "analyze roots --model 2.2.2 --servo ideal --delay 0.1 --gains Px=1,Dx=1,Pphi=1 --json");
   ASSERT_EQ(retarded.exit_code, 0) << retarded.err;
   EXPECT_EQ(nlohmann::json::parse(retarded.out)["type"], "retarded");
+}
+
+// By default the analysis includes the hand servo of simulate (sim/servo.h) and says so: the
+// servo's states make every kinematic loop retarded (2.1.2 with the gains that make the ideal
+// loop advanced), and the ball's roots under angle control are those of the characteristic
+// function with the servo.
+TEST(AnalyzeCli, KinematicAnalysisIncludesTheServoAndSaysSo) {
+  const auto cart =
+      runBalancelab("analyze roots --model 2.1.2 --delay 0.1 --gains Pphi=1,Dphi=1 --json");
+  ASSERT_EQ(cart.exit_code, 0) << cart.err;
+  const auto cj = nlohmann::json::parse(cart.out);
+  EXPECT_EQ(cj["servo"], "hand");
+  EXPECT_EQ(cj["type"], "retarded");
+  const auto text =
+      runBalancelab("analyze roots --model 1.1.2 --delay 0.1 --gains Px=0.09,Dx=0.16");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("actuator: the hand servo, wn = 100 rad/s"), std::string::npos)
+      << text.out;
+  const auto ideal = runBalancelab(
+      "analyze roots --model 1.1.2 --servo ideal --delay 0.1 --gains Px=0.09,Dx=0.16 --json");
+  ASSERT_EQ(ideal.exit_code, 0) << ideal.err;
+  EXPECT_EQ(nlohmann::json::parse(ideal.out)["servo"], "ideal");
+  // Torque control has no servo: no key.
+  const auto torque = runBalancelab(
+      "analyze roots --model 1.4.2 --delay 0.08 --gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,"
+      "Dpsi=4.41983 --json");
+  ASSERT_EQ(torque.exit_code, 0) << torque.err;
+  EXPECT_FALSE(nlohmann::json::parse(torque.out).contains("servo"));
+  expectUsageError(
+      runBalancelab("analyze roots --model 1.1.2 --servo fast --delay 0.1 --gains Px=1"),
+      "--servo");
 }
 
 TEST(AnalyzeCli, EverySubcommandHasHelp) {

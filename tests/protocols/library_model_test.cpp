@@ -36,7 +36,8 @@ Loop loopOf(const TrialSpec& s) {
   for (const auto& [name, v] : sim::listGains(*plant, s.config.actuation, l.gains)) {
     if (v != 0.0) active.push_back(name);
   }
-  l.ch = sim::characteristic(*plant, s.config.actuation).reduced(active);
+  // The loop the trial runs: with the servo of its actuator (sim/servo.h).
+  l.ch = sim::characteristic(*plant, s.config.actuation, s.config.actuator.servo).reduced(active);
   return l;
 }
 

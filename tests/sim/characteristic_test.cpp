@@ -71,6 +71,33 @@ TEST(Characteristic, Model132IsEquation13) {
   expectBallEquation(Actuation::Acceleration, 4);
 }
 
+// With the hand's servo (sim/servo.h) the see-saw obeys psi'' = wn^2 (mv - psi) - 2 wn psi'
+// under angle control: psi = wn^2 / (lambda + wn)^2 mv, and with x'' = -g psi the loop is
+// lambda^2 (lambda + wn)^2 + wn^2 g E (Dx lambda + Px). Under velocity control psi'' =
+// wn (mv - psi'): lambda^3 (lambda + wn) + wn g E (Dx lambda + Px). Both tend to the ideal
+// schemes' lambda^2 and lambda^3 forms above as wn grows.
+TEST(Characteristic, BallWithTheHandServo) {
+  const auto p = makePlant(PlantKind::BallBeam);
+  const double Px = 0.7, Dx = 0.3, wn = 37.0;
+  const ServoSpec servo{ServoKind::Hand, wn};
+  const auto angle = characteristic(*p, Actuation::Position, servo);
+  EXPECT_EQ(angle.P0.degree(), 4);
+  expectProportional(
+      angle, gainsOf(*p, Actuation::Position, {{"Px", Px}, {"Dx", Dx}}),
+      [&](C l) { return l * l * (l + wn) * (l + wn) + wn * wn * g * E(l) * (Dx * l + Px); }, 1.0);
+  const auto velocity = characteristic(*p, Actuation::Velocity, servo);
+  EXPECT_EQ(velocity.P0.degree(), 4);
+  expectProportional(
+      velocity, gainsOf(*p, Actuation::Velocity, {{"Px", Px}, {"Dx", Dx}}),
+      [&](C l) { return l * l * l * (l + wn) + wn * g * E(l) * (Dx * l + Px); }, 1.0);
+  // Acceleration control already integrates: the servo does not apply.
+  const auto accel = characteristic(*p, Actuation::Acceleration, servo);
+  EXPECT_EQ(accel.P0.degree(), 4);
+  expectProportional(
+      accel, gainsOf(*p, Actuation::Acceleration, {{"Px", Px}, {"Dx", Dx}}),
+      [&](C l) { return std::pow(l, 4) + g * E(l) * (Dx * l + Px); }, 1.0);
+}
+
 // Model 1.4.2: the D-curves of paper 000 eq. 19-21 must be roots of our function at
 // lambda = i omega (they are where a root crosses the imaginary axis).
 TEST(Characteristic, Model142DCurvesOfEquations19To21AreRoots) {

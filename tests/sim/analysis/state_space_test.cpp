@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "sim/analysis/characteristic.h"
@@ -52,6 +53,44 @@ TEST(StateSpace, ClosedLoopPolynomialIsTheCharacteristicFunction) {
       checked,
       4 + 2 + 2 +
           1);  // ball: all four; cart: torque, acceleration; stick: force, acceleration; wheel
+}
+
+// With the hand's servo every angle and velocity scheme has a state-space form (the driven
+// coordinate is a state, nothing jumps), the pendulum-cart's too (whose ideal analogue loop is
+// neutral or advanced), and it agrees with the characteristic function with the servo, built
+// independently from the polynomial matrices.
+TEST(StateSpace, HandServoLoopIsTheCharacteristicFunctionWithTheServo) {
+  const std::vector<double> values{0.7, -0.4, 1.3, 0.25, -0.9, 0.6};
+  const ServoSpec servo{ServoKind::Hand, 60.0};
+  int checked = 0;
+  for (PlantKind kind : allPlants()) {
+    const auto plant = makePlant(kind);
+    for (Actuation a : {Actuation::Position, Actuation::Velocity}) {
+      const auto schemes = supportedActuations(kind);
+      if (std::find(schemes.begin(), schemes.end(), a) == schemes.end()) continue;
+      const StateSpace ss = stateSpace(*plant, a, servo);
+      EXPECT_FALSE(ss.jumps());
+      EXPECT_EQ(ss.size(), 2 * plant->dof());
+      std::vector<std::pair<std::string, double>> named;
+      std::size_t i = 0;
+      for (const auto& info : gainTable(*plant, a)) {
+        if (!info.alias) named.emplace_back(info.name, values[i++ % values.size()]);
+      }
+      const Gains k = makeGains(*plant, a, named);
+      const Eigen::RowVectorXd K = feedbackRow(ss, *plant, k);
+      const Polynomial ours = characteristicPolynomial(ss.A + ss.B * K);
+      const auto ch = characteristic(*plant, a, servo);
+      const Polynomial delta = ch.P0 + ch.delayedPolynomial(k);
+      ASSERT_EQ(ours.degree(), delta.degree()) << plantName(kind) << " " << actuationName(kind, a);
+      const double lead = delta[delta.degree()];
+      for (int j = 0; j <= ours.degree(); ++j) {
+        EXPECT_NEAR(ours[j], delta[j] / lead, 1e-8 * (1 + std::abs(delta[j] / lead)))
+            << plantName(kind) << " " << actuationName(kind, a) << " lambda^" << j;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3 * 2);  // ball, cart, stick: angle/position and velocity
 }
 
 int pbhRank(const StateSpace& ss, std::complex<double> lambda) {
