@@ -117,7 +117,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{
             "simulate --plant stick-cart --actuation force --delay 0.1 --gains P=1 --init theta=1",
             "--init: unknown state variable 'theta' for plant stick-cart; accepted: x, phi, x_dot, "
-            "phi_dot"}));
+            "phi_dot"},
+        BadInput{"simulate --model 1.1.2 --delay 0.1 --gains Px=0.09 --servo fast",
+                 "--servo: unknown servo 'fast'; accepted: hand"},
+        BadInput{"simulate --model 1.1.2 --delay 0.1 --gains Px=0.09 --servo-wn 5000",
+                 "--servo-wn: servo wn = 5000 rad/s is too fast for the physics step dt = 0.001 s"},
+        BadInput{"simulate --model 1.1.2 --delay 0.1 --gains Px=0.09 --noise-interpolation cubic",
+                 "--noise-interpolation: 'cubic' is not linear or hold"}));
 
 TEST(SimulateCli, HelpListsEveryPlantActuationParameterAndGain) {
   const auto r = runBalancelab("simulate --help");

@@ -118,6 +118,35 @@ TEST(Replay, ColouredNoiseAndOutputLagReplayBitForBit) {
   EXPECT_GT(rc.max_mv_cmd_diff, 0.0);
 }
 
+// The hand servo (sim/servo.h) and the interpolated motor noise come back from the config
+// JSON: a model-subject trial of the ball under angle control replays bit for bit, and
+// another servo frequency is found.
+TEST(Replay, HandServoAndInterpolatedNoiseReplayBitForBit) {
+  sim::TrialConfig c;
+  c.plant = sim::PlantKind::BallBeam;
+  c.actuation = sim::Actuation::Position;
+  c.gains = {{"Px", 0.0896164}, {"Dx", 0.156697}};  // quickstart.toml's model subject
+  c.reaction_delay = 0.1;
+  c.motor_noise = 0.005;
+  c.noise_period = 0.01;
+  c.actuator.servo.wn = 70.5;
+  c.initial = {{"x", 0.15}};
+  c.duration = 3.0;
+  const std::string path = logTrial("replay_servo", c, 3000, false);
+  TrialReader reader(path);
+  ASSERT_EQ(reader.trial(1)->n_samples.value_or(0), 3000) << "the ball fell";
+  const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
+  EXPECT_EQ(r.steps_compared, r.steps_logged);
+  EXPECT_TRUE(r.bit_identical);
+  tamper(path,
+         "UPDATE trials SET config_json = replace(config_json, '\"servo_wn\":70.5', "
+         "'\"servo_wn\":80.5')");
+  TrialReader changed(path);
+  const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
+  EXPECT_FALSE(rc.bit_identical);
+  EXPECT_GT(rc.max_state_diff, 0.0);
+}
+
 TEST(Replay, ADeviceTrialReplaysFromItsLoggedInput) {
   const std::string path = logTrial("replay_device", deviceTrial(), 2000, true);
   TrialReader reader(path);

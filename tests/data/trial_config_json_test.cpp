@@ -41,6 +41,8 @@ void expectSame(const sim::TrialConfig& a, const sim::TrialConfig& b) {
   EXPECT_TRUE(sameBits(a.actuator.quantum, b.actuator.quantum));
   EXPECT_TRUE(sameBits(a.actuator.sampling_period, b.actuator.sampling_period));
   EXPECT_TRUE(sameBits(a.actuator.motor_delay, b.actuator.motor_delay));
+  EXPECT_EQ(a.actuator.servo.kind, b.actuator.servo.kind);
+  EXPECT_TRUE(sameBits(a.actuator.servo.wn, b.actuator.servo.wn));
   EXPECT_EQ(a.model_subject, b.model_subject);
   expectSame(a.gains, b.gains, "gains");
   EXPECT_TRUE(sameBits(a.reaction_delay, b.reaction_delay));
@@ -49,6 +51,7 @@ void expectSame(const sim::TrialConfig& a, const sim::TrialConfig& b) {
   expectSame(a.thresholds, b.thresholds, "thresholds");
   EXPECT_TRUE(sameBits(a.motor_noise, b.motor_noise));
   EXPECT_TRUE(sameBits(a.noise_period, b.noise_period));
+  EXPECT_EQ(a.noise_interpolation, b.noise_interpolation);
   EXPECT_TRUE(sameBits(a.noise_tau, b.noise_tau));
   EXPECT_TRUE(sameBits(a.output_lag, b.output_lag));
   EXPECT_EQ(a.seed, b.seed);
@@ -58,7 +61,7 @@ void expectSame(const sim::TrialConfig& a, const sim::TrialConfig& b) {
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 // A field added to sim::TrialConfig changes its size: add it to data/trial_config_json.cpp
 // and to expectSame above, then update this number.
-static_assert(sizeof(sim::TrialConfig) == 256, "sim::TrialConfig changed: update the JSON");
+static_assert(sizeof(sim::TrialConfig) == 280, "sim::TrialConfig changed: update the JSON");
 #endif
 
 // Every field away from its default, with doubles that have no short decimal form.
@@ -77,6 +80,7 @@ sim::TrialConfig everythingSet() {
   c.actuator.quantum = 0.001;
   c.actuator.sampling_period = 0.002;
   c.actuator.motor_delay = 0.003;
+  c.actuator.servo = {sim::ServoKind::Ideal, 1.0 / 3.0};
   c.model_subject = false;
   c.gains = {{"Px", -0.0}, {"Dphi", std::numeric_limits<double>::max()}};
   c.reaction_delay = 0.25;
@@ -84,6 +88,7 @@ sim::TrialConfig everythingSet() {
   c.thresholds = {{"phi", 0.002}, {"phi_dot", 1e-9}};
   c.motor_noise = 0.07;
   c.noise_period = 0.02;
+  c.noise_interpolation = sim::Interpolation::Hold;
   c.noise_tau = 0.1 + 0.2;
   c.output_lag = 1.0 / 7.0;
   c.seed = std::numeric_limits<std::uint64_t>::max();
@@ -106,6 +111,23 @@ TEST(TrialConfigJson, DefaultsRoundTrip) {
   EXPECT_NE(trialConfigToJson(c).find("\"saturation\":\"inf\""), std::string::npos);
 }
 
+// A record written before issue 18 has no servo and no noise_interpolation: it ran the ideal
+// schemes and held noise, and must replay so (the defaults are now the hand servo and linear
+// noise).
+TEST(TrialConfigJson, RecordsWithoutTheServoReadAsIdealAndHeld) {
+  const sim::TrialConfig old = trialConfigFromJson(
+      R"({"plant":"ball-beam","actuation":"angle","actuator":{"saturation":"inf","quantum":0,)"
+      R"("sampling_period":0,"motor_delay":0},"motor_noise":0.01,"noise_period":0.01})");
+  EXPECT_EQ(old.actuator.servo.kind, sim::ServoKind::Ideal);
+  EXPECT_EQ(old.noise_interpolation, sim::Interpolation::Hold);
+  EXPECT_EQ(trialConfigFromJson("{}").actuator.servo.kind, sim::ServoKind::Ideal);
+  const sim::TrialConfig now;
+  EXPECT_EQ(now.actuator.servo.kind, sim::ServoKind::Hand);
+  EXPECT_EQ(now.noise_interpolation, sim::Interpolation::Linear);
+  EXPECT_EQ(trialConfigFromJson(trialConfigToJson(now)).actuator.servo.kind, sim::ServoKind::Hand);
+  EXPECT_THROW(trialConfigFromJson(R"({"actuator":{"servo":"fast"}})"), ConfigJsonError);
+}
+
 TEST(TrialConfigJson, EveryPlantAndSchemeRoundTrips) {
   for (sim::PlantKind p : sim::allPlants()) {
     for (sim::Actuation a : sim::supportedActuations(p)) {
@@ -119,11 +141,14 @@ TEST(TrialConfigJson, EveryPlantAndSchemeRoundTrips) {
   }
 }
 
-TEST(TrialConfigJson, MissingKeysTakeTheDefaults) {
+TEST(TrialConfigJson, MissingKeysTakeTheDefaultsButForTheServoAndNoise) {
   const sim::TrialConfig c = trialConfigFromJson("{\"plant\": \"stick-cart\", \"duration\": 5}");
   sim::TrialConfig want;
   want.plant = sim::PlantKind::StickCart;
   want.duration = 5;
+  // But for the two keys added by issue 18: absent, they mean what records ran before them.
+  want.actuator.servo.kind = sim::ServoKind::Ideal;
+  want.noise_interpolation = sim::Interpolation::Hold;
   expectSame(want, c);
 }
 
