@@ -63,6 +63,9 @@ Crossing measure(double tau) {
   const auto plant = sim::makePlant(sim::PlantKind::BallBeam);
   sim::SimulationSpec spec;
   spec.actuation = sim::Actuation::Position;
+  // The papers' ideal angle scheme: the step becomes a one-step ramp, so what is measured is
+  // the display's delay alone (the hand servo would add its own lag, sim/servo.h).
+  spec.actuator.servo.kind = sim::ServoKind::Ideal;
   spec.mapping.gain = kAngle;
   spec.visual_delay = tau;
   sim::Simulation s(plant, spec);
