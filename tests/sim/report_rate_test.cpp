@@ -123,6 +123,42 @@ TEST(ReportRate, PendulumCartUnderVelocityControl) {
       ActuatorSpec{});
 }
 
+// The second finding: quickstart's model subject (delay 0.1 s) with motor noise of
+// 0.005 rad. Held noise under the ideal angle scheme jumps the see-saw by up to ~0.02 rad in
+// 1 ms every 10 ms and the ball leaves the beam within 1.1-1.3 s (seeds 1-3); with the hand
+// servo and the linearly interpolated noise (the defaults) it balances for 20 s, max |psi'|
+// below 1 rad/s.
+double noisyQuickstart(ServoKind servo, Interpolation noise, double& max_psi_dot) {
+  SimulationSpec spec;
+  spec.actuation = Actuation::Position;
+  spec.actuator.servo.kind = servo;
+  spec.mapping.gain = 0.3;
+  spec.initial = ballAt(0.15);
+  SubjectModelSpec m;
+  m.gains.P[0] = 0.0896164;  // Px, Dx of quickstart.toml
+  m.gains.D[0] = 0.156697;
+  m.reaction_delay = 0.1;
+  m.motor_noise = 0.005;
+  m.noise_interpolation = noise;
+  m.seed = 1;
+  spec.model = m;
+  Simulation s(makePlant(PlantKind::BallBeam, {}), spec);
+  max_psi_dot = 0.0;
+  while (s.time() < 20.0 && s.failure() == nullptr) {
+    s.stepModel();
+    if (s.time() > 0.1) max_psi_dot = std::max(max_psi_dot, std::abs(s.state()[3]));
+  }
+  return s.failure() != nullptr ? s.failureTime() : s.time();
+}
+
+TEST(ReportRate, ModelSubjectMotorNoiseNoLongerFlingsTheBall) {
+  double held_rate = 0.0, smooth_rate = 0.0;
+  EXPECT_LT(noisyQuickstart(ServoKind::Ideal, Interpolation::Hold, held_rate), 2.0);
+  EXPECT_GE(noisyQuickstart(ServoKind::Hand, Interpolation::Linear, smooth_rate), 20.0 - 1e-9);
+  EXPECT_LT(smooth_rate, 1.0);
+  EXPECT_GT(held_rate, 10.0);
+}
+
 // The papers' ideal angle scheme is kept (actuator.servo = "ideal") and still shows the
 // artefact the servo removes: at 8 ms reports each report's step becomes a 1 ms burst.
 TEST(ReportRate, IdealAngleSchemeFollowsTheReports) {
