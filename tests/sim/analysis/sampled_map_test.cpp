@@ -113,7 +113,8 @@ TEST(SampledMap, MatchesTheSimulatorAtTheSamplingInstants) {
 }
 
 // A kinematic scheme whose held input's jumps move the state (pendulum-cart, see-saw angular
-// velocity as the mv): the map's J term against the simulator's impulsive velocity update.
+// velocity as the mv, the ideal scheme): the map's J term against the simulator's impulsive
+// velocity update.
 TEST(SampledMap, VelocitySchemeJumpsMatchTheSimulator) {
   const auto plant = makePlant(PlantKind::PendulumCartBeam);
   const Actuation a = Actuation::Velocity;
@@ -122,7 +123,8 @@ TEST(SampledMap, VelocitySchemeJumpsMatchTheSimulator) {
   const double T = 0.02;
   State initial = State::Zero(6);
   initial[2] = 1e-6;
-  const SimulationSpec spec = sampledSubject(a, gains, T, initial);
+  SimulationSpec spec = sampledSubject(a, gains, T, initial);
+  spec.actuator.servo.kind = ServoKind::Ideal;  // the papers' scheme: the rate jumps
   Simulation sim(plant, spec);
 
   const StateSpace ss = stateSpace(*plant, a);
