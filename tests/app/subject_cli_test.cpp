@@ -257,8 +257,16 @@ TEST_F(SubjectCli, BadInputIsOneLineWithItsExitCode) {
   expectOneLine(runBalancelab(a + " --subject S99"), 2, "--subject: no subject 'S99'");
   expectOneLine(runBalancelab(a + " --subject S01 --session 7"), 2,
                 "--session: subject 'S01' has no session 7");
+  // The trials counted are the finished non-practice ones (app/subject_trials.h), read from
+  // the file: how many the staircase ran depends on the model subject's physics.
+  long counted = 0;
+  for (const auto& t : data::TrialReader(*db_).trials()) {
+    const std::string o = t.outcome.value_or("");
+    counted += !t.practice && (o == "succeeded" || o == "fell" || o == "timed_out");
+  }
+  ASSERT_GT(counted, 10);
   expectOneLine(runBalancelab(a + " --subject S01 --parameter duration --no-critical-delay"), 2,
-                "--parameter: duration never varied in the 28 trials");
+                "--parameter: duration never varied in the " + std::to_string(counted) + " trials");
   expectOneLine(runBalancelab(a + " --subject S01 --parameter nosuch"), 2,
                 "have no number 'nosuch'");
   expectOneLine(runBalancelab(a + " --subject S01 --model probit"), 2,
