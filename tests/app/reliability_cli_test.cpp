@@ -233,8 +233,10 @@ TEST(ReliabilityCli, ReadingCommandsWorkInAReadOnlyFolder) {
 
 TEST(ReliabilityCli, AReadOnlyFileLeftByACrashSaysItCouldNotBeRecovered) {
   const std::string db = temp("ro_crash.db");
-  // A session killed mid-trial, then the file made read-only (copied off an archive).
-  runShell("timeout -s KILL 1.5 " + kBin + " " + kBall + " --duration 600 --db " + db);
+  // A session killed mid-trial, then the file made read-only (copied off an archive). An
+  // hour of sim time: a Release build runs 600 s in 1.5 s, which let the trial end before
+  // the kill (the no-UI build's run of this test).
+  runShell("timeout -s KILL 1.5 " + kBin + " " + kBall + " --duration 3600 --db " + db);
   ASSERT_TRUE(std::filesystem::exists(db));
   ASSERT_EQ(::chmod(db.c_str(), 0444), 0);
   const std::string out = temp("ro_crash_out");
