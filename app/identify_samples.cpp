@@ -9,6 +9,7 @@
 #include "data/database_error.h"
 #include "data/trial_config_json.h"
 #include "data/trial_row.h"
+#include "sim/analysis/subject_output.h"
 
 namespace balance::app {
 
@@ -60,7 +61,7 @@ StoredTrialSamples loadTrialSamples(data::TrialReader& reader, const std::string
   }
   std::vector<double> perceived, mv;
   const bool device = !c.model_subject;
-  const double gain = c.mapping.gain, dead_zone = c.mapping.dead_zone;
+  const double dead_zone = c.mapping.dead_zone;
   long dead = 0, saturated = 0;
   std::int64_t expected = 0;
   bool gap = false;
@@ -77,10 +78,8 @@ StoredTrialSamples loadTrialSamples(data::TrialReader& reader, const std::string
       const double u = std::clamp(s.input, -1.0, 1.0);
       dead += dead_zone > 0.0 && std::abs(u) <= dead_zone;
       saturated += std::abs(u) >= 1.0;
-      mv.push_back(gain * u);
-    } else {
-      mv.push_back(s.mv_cmd);
     }
+    mv.push_back(sim::subjectOutput(c, s.input, s.mv_cmd));
   });
   if (mv.empty() && require_samples) {
     throw UsageError("--trial", "trial " + std::to_string(trial_id) + " of " + db +

@@ -12,6 +12,7 @@
 
 #include "sim/analysis/identify.h"
 #include "sim/analysis/identify_chart.h"
+#include "sim/analysis/subject_output.h"
 #include "sim/trial_config.h"
 
 namespace balance::lab {
@@ -174,6 +175,13 @@ std::int64_t CaptureSink::beginTrial(const protocols::TrialInfo& t) {
   trial_.index = t.index;
   trial_.condition = t.block_name + (t.condition_name.empty() ? "" : " / " + t.condition_name);
   trial_.config = t.config;
+  // Reserved here, so that the loop's thread does not reallocate while the trial runs (up to
+  // 20 min of steps; longer trials grow past it).
+  const double steps = std::min(t.config.duration / t.config.dt, 1.2e6);
+  if (steps > 0) {
+    trial_.output.reserve(static_cast<std::size_t>(steps));
+    trial_.displayed.reserve(static_cast<std::size_t>(steps) * sim::kMaxState);
+  }
   capturing_ = true;
   return inner_.beginTrial(t);
 }
@@ -184,11 +192,7 @@ void CaptureSink::sample(const sim::StepRecord& r) {
   trial_.width = static_cast<int>(r.displayed.size());
   trial_.displayed.insert(trial_.displayed.end(), r.displayed.data(),
                           r.displayed.data() + r.displayed.size());
-  // The subject's output in mv units: the model's command as logged; a device's gain * u
-  // with u clamped to the device's range (app/identify_samples.h gives the reasons).
-  trial_.output.push_back(trial_.config.model_subject
-                              ? r.mv_cmd
-                              : trial_.config.mapping.gain * std::clamp(r.input, -1.0, 1.0));
+  trial_.output.push_back(sim::subjectOutput(trial_.config, r.input, r.mv_cmd));
 }
 
 void CaptureSink::endTrial(const protocols::TrialResult& r) {
