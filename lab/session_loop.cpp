@@ -53,6 +53,11 @@ SessionLoop::SessionLoop(const protocols::Protocol& protocol, protocols::Session
     latency_check_ = std::make_unique<ui::LatencyCheck>(*opt_.latency_threshold);
   }
   startSdlInput();
+  // Motion queued before this loop (a launcher, an earlier loop) belongs to no trial of it:
+  // drained on the first frame it would become the input at the trial's start.
+  SDL_FlushEvent(SDL_JOYAXISMOTION);
+  SDL_FlushEvent(SDL_CONTROLLERAXISMOTION);
+  if (opt_.input == "joystick") joystick_poller_ = std::make_unique<ui::JoystickPoller>();
   try {
     window_ = std::make_unique<ui::SdlWindow>(opt_.window);
     renderer_ = std::make_unique<ui::GlRenderer>(window_->procAddress());
@@ -72,6 +77,7 @@ SessionLoop::SessionLoop(const protocols::Protocol& protocol, protocols::Session
     console_window_.reset();
     renderer_.reset();
     window_.reset();
+    joystick_poller_.reset();
     device_.reset();
     stopSdlInput();
     throw;
@@ -148,6 +154,7 @@ SessionLoop::~SessionLoop() {
   console_window_.reset();
   renderer_.reset();
   window_.reset();
+  joystick_poller_.reset();
   device_.reset();  // closes the controller before SDL's subsystems go
   stopSdlInput();
 }
@@ -309,6 +316,10 @@ void SessionLoop::logSoftwareLatency() {
                     "per frame with new input: oldest input event (SDL timestamp) "
                     "to that frame's presentation; excludes the visual delay"},
                    {"device", std::string(device_->kind())},
+                   {"joystick_poller",
+                    joystick_poller_ ? (joystick_poller_->realtime() ? "1 ms, real-time priority"
+                                                                     : "1 ms, normal priority")
+                                     : "none: stamped at the frame's pump"},
                    {"frames_with_input", input_latency_.samples()},
                    {"mean_ms", d.mean},
                    {"p50_ms", d.p50},

@@ -58,6 +58,7 @@
 #include "ui/gl/gl_renderer.h"
 #include "ui/input/event_pump.h"
 #include "ui/input/gamepad_input.h"
+#include "ui/input/joystick_poller.h"
 #include "ui/input/mouse_input.h"
 #include "ui/latency_check.h"
 #include "ui/panels/live_series.h"
@@ -223,6 +224,8 @@ class SessionLoop {
   std::unique_ptr<ui::Console> console_;
   ConsoleView console_view_;
   std::unique_ptr<ui::InputDevice> device_;
+  // A joystick's reports stamped as they arrive, not at the frame's pump (issue 18).
+  std::unique_ptr<ui::JoystickPoller> joystick_poller_;
   std::unique_ptr<ui::LatencyCheck> latency_check_;
   InputLatency input_latency_;
   std::int64_t latency_scanned_ns_ = INT64_MIN;  // input events up to here were seen

@@ -16,6 +16,7 @@ balance_test(lab_test
     stick_in_view_test.cpp
     identify_worker_test.cpp
     render_video_test.cpp
+    report_rate_window_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/ui/x11_screen.cpp
   LIBS
     balance_lab

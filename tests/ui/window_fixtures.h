@@ -109,7 +109,15 @@ class VirtualJoystick {
     joy_ = nullptr;
     SDL_JoystickDetachVirtual(index_);
   }
-  void setAxis(Sint16 v) { SDL_JoystickSetVirtualAxis(joy_, 0, v); }
+  // Sets the axis and waits 2 ms: the session loop reads joysticks on a 1 ms thread of its
+  // own (ui/input/joystick_poller.h), so a move is queued by then, as a device's would be,
+  // and the next frame drains it.
+  void setAxis(Sint16 v) {
+    moveAxis(v);
+    SDL_Delay(2);
+  }
+  // Sets the axis, no wait (a reporter thread keeping its own schedule).
+  void moveAxis(Sint16 v) { SDL_JoystickSetVirtualAxis(joy_, 0, v); }
 
  private:
   SDL_Joystick* joy_ = nullptr;
