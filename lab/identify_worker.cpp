@@ -13,6 +13,7 @@
 #include "sim/analysis/identify.h"
 #include "sim/analysis/identify_chart.h"
 #include "sim/analysis/subject_output.h"
+#include "sim/significant.h"
 #include "sim/trial_config.h"
 
 namespace balance::lab {
@@ -20,9 +21,7 @@ namespace balance::lab {
 namespace {
 
 std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
+  return sim::significant(v, 3);
 }
 
 }  // namespace

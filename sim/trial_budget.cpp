@@ -1,16 +1,15 @@
 #include "sim/trial_budget.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "sim/significant.h"
 
 namespace balance::sim {
 
 namespace {
 
 std::string g(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return significant(v, 6);
 }
 
 }  // namespace

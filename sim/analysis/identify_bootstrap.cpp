@@ -6,6 +6,7 @@
 #include <optional>
 #include <thread>
 
+#include "sim/analysis/quantile.h"
 #include "sim/lag_chain.h"
 #include "sim/rng.h"
 
@@ -168,14 +169,8 @@ Interval basicInterval(const BootstrapDraws& d, int i, double estimate) {
   x.reserve(n);
   for (const auto& p : d.params) x.push_back(p[i]);
   std::sort(x.begin(), x.end());
-  const auto quantile = [&](double q) {  // linear interpolation between order statistics
-    const double h = q * static_cast<double>(n - 1);
-    const auto lo = static_cast<std::size_t>(std::floor(h));
-    const std::size_t hi = std::min(n - 1, lo + 1);
-    return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
-  };
-  out.lo = 2 * estimate - quantile(0.975);
-  out.hi = 2 * estimate - quantile(0.025);
+  out.lo = 2 * estimate - sortedQuantile(x, 0.975);
+  out.hi = 2 * estimate - sortedQuantile(x, 0.025);
   return out;
 }
 

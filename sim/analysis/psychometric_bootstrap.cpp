@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/analysis/quantile.h"
 #include "sim/parallel.h"
 #include "sim/rng.h"
 
@@ -14,18 +15,9 @@ std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t index) {
   return seed ^ (0x9e3779b97f4a7c15ULL * (index + 1));
 }
 
-// The p-quantile of sorted values, linear between order statistics (R's type 7).
-double quantile(const std::vector<double>& sorted, double p) {
-  if (sorted.empty()) return std::nan("");
-  const double h = p * static_cast<double>(sorted.size() - 1);
-  const auto i = static_cast<std::size_t>(std::floor(h));
-  const std::size_t j = std::min(i + 1, sorted.size() - 1);
-  return sorted[i] + (h - static_cast<double>(i)) * (sorted[j] - sorted[i]);
-}
-
 PsychometricInterval percentile(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return {quantile(v, 0.025), quantile(v, 0.975)};
+  return {sortedQuantile(v, 0.025), sortedQuantile(v, 0.975)};
 }
 
 }  // namespace

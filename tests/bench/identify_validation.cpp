@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/analysis/quantile.h"
 #include "tests/sim/analysis/identify_cases.h"
 
 namespace balance::sim {
@@ -34,15 +35,6 @@ struct TrialOutcome {
   IdentifyResult r;
   bool with_ci = false;
 };
-
-double percentile(std::vector<double> x, double q) {
-  if (x.empty()) return NAN;
-  std::sort(x.begin(), x.end());
-  const double h = q * static_cast<double>(x.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(x.size() - 1, lo + 1);
-  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
-}
 
 bool covers(const Interval& i, double truth) {
   return i.lo <= truth && truth <= i.hi;
@@ -113,7 +105,7 @@ void runCase(const testing::IdentifyCase& k, int trials, int replicates, int cov
   for (const auto& [name, truth] : k.gains) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s%s %.2f", gains.str().empty() ? "" : ", ", name.c_str(),
-                  100 * percentile(rel[name], 0.95));
+                  100 * quantile(rel[name], 0.95));
     gains << buf;
     if (with_ci > 0) {
       std::snprintf(buf, sizeof buf, ", %s %.0f", name.c_str(), 100.0 * cover[name] / with_ci);
@@ -125,7 +117,7 @@ void runCase(const testing::IdentifyCase& k, int trials, int replicates, int cov
   std::printf("| %s | %d/%d%s%s | %.2f +- %.2f | %.2f | %s |", k.name.c_str(), ok, trials,
               fell > 0 ? (", fell " + std::to_string(fell)).c_str() : "", not_ok.c_str(),
               1e3 * mean, 1e3 * std::sqrt(var / std::max<std::size_t>(1, tau_err.size())),
-              1e3 * percentile(tau_abs, 0.95), gains.str().c_str());
+              1e3 * quantile(tau_abs, 0.95), gains.str().c_str());
   if (with_ci > 0) {
     std::printf(" %d x %d | tau %.0f (profile %.0f)%s |\n", with_ci, replicates,
                 100.0 * tau_cover / with_ci, 100.0 * tau_prof / with_ci, cov.str().c_str());

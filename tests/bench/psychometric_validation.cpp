@@ -35,6 +35,7 @@
 #include "protocols/staircase.h"
 #include "sim/analysis/psychometric.h"
 #include "sim/analysis/psychometric_bootstrap.h"
+#include "sim/analysis/quantile.h"
 #include "sim/rng.h"
 
 namespace balance::sim {
@@ -53,15 +54,6 @@ struct Outcome {
   double staircase_estimate = NAN;
   int trials = 0;
 };
-
-double percentile(std::vector<double> x, double q) {
-  if (x.empty()) return NAN;
-  std::sort(x.begin(), x.end());
-  const double h = q * static_cast<double>(x.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(x.size() - 1, lo + 1);
-  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
-}
 
 double mean(const std::vector<double>& x) {
   double s = 0;
@@ -142,8 +134,8 @@ void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observ
     c50 += covers(x.boot.threshold50, t50);
     c75 += covers(x.boot.threshold75, t75);
     // The basic interval from the same replicates (2 theta^ - q_97.5, 2 theta^ - q_2.5).
-    const double q_lo = percentile(x.boot.threshold50_draws, 0.025);
-    const double q_hi = percentile(x.boot.threshold50_draws, 0.975);
+    const double q_lo = quantile(x.boot.threshold50_draws, 0.025);
+    const double q_hi = quantile(x.boot.threshold50_draws, 0.975);
     basic50 += covers({2 * x.fit.threshold50 - q_hi, 2 * x.fit.threshold50 - q_lo}, t50);
     bound += x.fit.at_bound;
     trials.push_back(x.trials);
@@ -155,7 +147,7 @@ void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observ
       "| %s | %d | %.0f | %.4f s | %.4f s | %+.1f %% | %.1f %% | %.1f %% | %.1f %% | %.4f s | %.1f "
       "%% |",
       d.name.c_str(), observers, mean(trials), t50, width, 100 * mean(e50) / width,
-      100 * sd(e50) / width, 100 * c50 / n, 100 * c75 / n, percentile(w50, 0.5), 100 * bound / n);
+      100 * sd(e50) / width, 100 * c50 / n, 100 * c75 / n, quantile(w50, 0.5), 100 * bound / n);
   if (!st.empty()) {
     std::printf(" %+.1f %% (SD %.1f %%) |", 100 * mean(st) / width, 100 * sd(st) / width);
   } else {
