@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_util.h"
+#include "sim/enum_names.h"
 #include "sim/gains.h"
 #include "sim/model_code.h"
 #include "sim/spec_error.h"
@@ -74,20 +75,11 @@ void addTrialOptions(CLI::App& cmd, TrialOptions& o) {
 
 namespace {
 
-const char* optionOf(sim::BudgetField f) {
-  switch (f) {
-    case sim::BudgetField::Dt:
-      return "--dt";
-    case sim::BudgetField::Duration:
-      return "--duration";
-    case sim::BudgetField::ReactionDelay:
-      return "--delay";
-    case sim::BudgetField::VisualDelay:
-      return "--visual-delay";
-    case sim::BudgetField::MotorDelay:
-      return "--motor-delay";
-  }
-  return "--dt";
+// The option that sets each field (sim::BudgetField's order).
+std::string_view optionOf(sim::BudgetField f) {
+  static constexpr std::string_view kOptions[] = {"--dt", "--duration", "--delay", "--visual-delay",
+                                                  "--motor-delay"};
+  return sim::enumName(f, kOptions);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "data/trial_config_json.h"
+#include "sim/enum_names.h"
 #include "sim/simulation.h"
 #include "sim/trial_runner.h"
 
@@ -23,17 +24,8 @@ double difference(double logged, double replayed, bool& same) {
 }
 
 std::string driveName(ReplayDrive d) {
-  switch (d) {
-    case ReplayDrive::Model:
-      return "model";
-    case ReplayDrive::Input:
-      return "input";
-    case ReplayDrive::Command:
-      return "command";
-    case ReplayDrive::Auto:
-      break;
-  }
-  return "auto";
+  static constexpr std::string_view kNames[] = {"auto", "model", "input", "command"};
+  return std::string(sim::enumName(d, kNames));
 }
 
 sim::Drive simDrive(ReplayDrive d) {

@@ -80,21 +80,24 @@ std::vector<GainInfo> gainTable(const Plant& plant, Actuation a) {
   return t;
 }
 
+const GainInfo& gainNamed(const std::vector<GainInfo>& table, std::string_view name) {
+  const GainInfo* info = nullptr;
+  for (const GainInfo& g : table) {
+    if (g.name == name) info = &g;
+  }
+  if (info != nullptr) return *info;
+  std::string accepted;
+  for (const GainInfo& g : table) accepted += (accepted.empty() ? "" : ", ") + g.name;
+  throw SpecError("unknown gain '" + std::string(name) + "' for this model; accepted: " + accepted);
+}
+
 Gains makeGains(const Plant& plant, Actuation a,
                 const std::vector<std::pair<std::string, double>>& values) {
   const auto table = gainTable(plant, a);
   Gains g;
   std::array<std::string, 2 * kMaxDof> given_as{};
   for (const auto& [name, value] : values) {
-    const GainInfo* info = nullptr;
-    for (const auto& candidate : table) {
-      if (candidate.name == name) info = &candidate;
-    }
-    if (info == nullptr) {
-      std::string accepted;
-      for (const auto& c : table) accepted += (accepted.empty() ? "" : ", ") + c.name;
-      throw SpecError("unknown gain '" + name + "' for this model; accepted: " + accepted);
-    }
+    const GainInfo* info = &gainNamed(table, name);
     if (!std::isfinite(value)) throw SpecError("gain " + name + " is not a finite number");
     std::string& slot = given_as[info->order * kMaxDof + info->coordinate];
     if (!slot.empty()) {

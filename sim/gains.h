@@ -38,6 +38,9 @@ struct GainInfo {
 // Every name accepted for this plant and scheme, primary names first.
 std::vector<GainInfo> gainTable(const Plant& plant, Actuation a);
 
+// The entry of `table` (gainTable's) named `name`. Throws SpecError naming the accepted names.
+const GainInfo& gainNamed(const std::vector<GainInfo>& table, std::string_view name);
+
 // Parses name = value pairs into Gains. Throws SpecError for a name the model lacks (with the
 // accepted names), a non-finite value, or one gain given twice under two names.
 Gains makeGains(const Plant& plant, Actuation a,

@@ -5,6 +5,7 @@
 
 #include "sim/analysis/identify_bootstrap.h"
 #include "sim/analysis/identify_fit.h"
+#include "sim/enum_names.h"
 #include "sim/gains.h"
 #include "sim/spec_error.h"
 
@@ -83,21 +84,9 @@ IdentifyResult withoutEstimates(IdentifyResult r, IdentifyQuality q, std::string
 }  // namespace
 
 std::string_view qualityName(IdentifyQuality q) {
-  switch (q) {
-    case IdentifyQuality::Ok:
-      return "ok";
-    case IdentifyQuality::TooShort:
-      return "too_short";
-    case IdentifyQuality::FellEarly:
-      return "fell_early";
-    case IdentifyQuality::NoExcitation:
-      return "no_excitation";
-    case IdentifyQuality::WorseThanConstant:
-      return "worse_than_constant";
-    case IdentifyQuality::DelayAtBound:
-      return "delay_at_bound";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {
+      "ok", "too_short", "fell_early", "no_excitation", "worse_than_constant", "delay_at_bound"};
+  return enumName(q, kNames);
 }
 
 TrialSamples recordModelTrial(const ResolvedTrial& trial, double duration) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim/analysis/identify_fit.h"
+#include "sim/enum_names.h"
 #include "sim/gains.h"
 #include "sim/spec_error.h"
 
@@ -35,17 +36,9 @@ ControllerModel parseControllerModel(std::string_view text) {
 }
 
 std::string formatControllerModel(const ControllerModel& m) {
-  switch (m.form) {
-    case ControllerForm::PD:
-      return "pd";
-    case ControllerForm::PDA:
-      return "pda";
-    case ControllerForm::PDLag:
-      return "pd-lag";
-    case ControllerForm::Gamma:
-      return "gamma:" + std::to_string(m.gamma_n);
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {"pd", "pda", "pd-lag", "gamma"};
+  const std::string name(enumName(m.form, kNames));
+  return m.form == ControllerForm::Gamma ? name + ":" + std::to_string(m.gamma_n) : name;
 }
 
 namespace identify_detail {
@@ -66,18 +59,7 @@ std::vector<Term> resolveTerms(const Plant& plant, Actuation a, const IdentifyOp
       if (!g.alias) add(g);
     }
   }
-  for (const std::string& name : o.gains) {
-    const GainInfo* info = nullptr;
-    for (const GainInfo& g : table) {
-      if (g.name == name) info = &g;
-    }
-    if (info == nullptr) {
-      std::string accepted;
-      for (const GainInfo& g : table) accepted += (accepted.empty() ? "" : ", ") + g.name;
-      throw SpecError("unknown gain '" + name + "' for this model; accepted: " + accepted);
-    }
-    add(*info);
-  }
+  for (const std::string& name : o.gains) add(gainNamed(table, name));
   if (terms.empty()) throw SpecError("no gain to identify");
   if (o.model.form == ControllerForm::PDA) {
     // One acceleration gain per fed-back coordinate: "A" + its name ("A" alone for the

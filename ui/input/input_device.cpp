@@ -1,29 +1,17 @@
 #include "ui/input/input_device.h"
 
+#include "sim/enum_names.h"
+
 namespace balance::ui {
 
 std::string_view deviceEventName(DeviceEvent::Kind k) {
-  switch (k) {
-    case DeviceEvent::Kind::Lost:
-      return "device_lost";
-    case DeviceEvent::Kind::Back:
-      return "device_back";
-    case DeviceEvent::Kind::Connected:
-      return "device_connected";
-  }
-  return "device";
+  static constexpr std::string_view kNames[] = {"device_lost", "device_back", "device_connected"};
+  return sim::enumName(k, kNames);
 }
 
 std::string_view deviceStateName(DeviceState s) {
-  switch (s) {
-    case DeviceState::Waiting:
-      return "waiting";
-    case DeviceState::Connected:
-      return "connected";
-    case DeviceState::Lost:
-      return "lost";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {"waiting", "connected", "lost"};
+  return sim::enumName(s, kNames);
 }
 
 }  // namespace balance::ui
