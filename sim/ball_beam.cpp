@@ -1,5 +1,6 @@
 #include "sim/ball_beam.h"
 
+#include <array>
 #include <cmath>
 
 namespace balance::sim {
@@ -68,18 +69,24 @@ const char* BallBeam::failure(const State& s) const {
   return nullptr;
 }
 
+std::span<const ParamField<BallBeam::Params>> BallBeam::paramFields() {
+  using P = Params;
+  static constexpr std::array<ParamField<P>, 7> kFields{{
+      {"m1", &P::m1, "kg", "see-saw mass (paper 000 sec. 3.4)"},
+      {"l1", &P::l1, "m", "see-saw length, pivot at its centre (paper 000 sec. 3.4)"},
+      {"m2", &P::m2, "kg", "ball mass (paper 000 sec. 3.4)"},
+      {"rolling", &P::rolling, "1",
+       "ball inertia J/(m2 r^2): 0 point mass (paper), 0.4 solid sphere", false},
+      {"g", &P::g, "m/s^2", "gravitational acceleration"},
+      {"x_max", &P::x_max, "m",
+       "failure when |x| exceeds it (default l1/2: the ball leaves the beam)"},
+      {"psi_max", &P::psi_max, "rad", "see-saw stop: failure when |psi| exceeds it"},
+  }};
+  return kFields;
+}
+
 std::vector<ParamInfo> BallBeam::params() const {
-  return {
-      {"m1", "kg", "see-saw mass (paper 000 sec. 3.4)", p_.m1},
-      {"l1", "m", "see-saw length, pivot at its centre (paper 000 sec. 3.4)", p_.l1},
-      {"m2", "kg", "ball mass (paper 000 sec. 3.4)", p_.m2},
-      {"rolling", "1", "ball inertia J/(m2 r^2): 0 point mass (paper), 0.4 solid sphere",
-       p_.rolling},
-      {"g", "m/s^2", "gravitational acceleration", p_.g},
-      {"x_max", "m", "failure when |x| exceeds it (default l1/2: the ball leaves the beam)",
-       p_.x_max},
-      {"psi_max", "rad", "see-saw stop: failure when |psi| exceeds it", p_.psi_max},
-  };
+  return paramInfos(paramFields(), p_);
 }
 
 }  // namespace balance::sim

@@ -16,6 +16,7 @@
 
 #include <array>
 
+#include "sim/param_fields.h"
 #include "sim/plant.h"
 
 namespace balance::sim {
@@ -46,6 +47,8 @@ class BallBeam final : public Plant {
   LinearPlant linearization() const override;
   const char* failure(const State& s) const override;
   std::vector<ParamInfo> params() const override;
+  // The parameters' table (sim/param_fields.h): params() and the registry's overrides.
+  static std::span<const ParamField<Params>> paramFields();
 
   const Params& parameters() const { return p_; }
   double theta1() const { return theta1_; }

@@ -141,20 +141,26 @@ const char* PendulumCartBeam::failure(const State& s) const {
   return nullptr;
 }
 
+std::span<const ParamField<PendulumCartBeam::Params>> PendulumCartBeam::paramFields() {
+  using P = Params;
+  static constexpr std::array<ParamField<P>, 9> kFields{{
+      {"m1", &P::m1, "kg", "see-saw mass (paper 000)"},
+      {"l1", &P::l1, "m", "see-saw length, pivot at its centre (paper 000)"},
+      {"m2", &P::m2, "kg", "cart mass (paper 000)"},
+      {"m3", &P::m3, "kg", "pendulum (uniform rod) mass (paper 000 sec. 4.1)"},
+      {"l3", &P::l3, "m", "pendulum length (paper 000 sec. 4.1)"},
+      {"g", &P::g, "m/s^2", "gravitational acceleration"},
+      {"x_max", &P::x_max, "m",
+       "failure when |x| exceeds it (default l1/2: the cart leaves the beam)"},
+      {"psi_max", &P::psi_max, "rad", "see-saw stop: failure when |psi| exceeds it"},
+      {"phi_max", &P::phi_max, "rad",
+       "failure when the pendulum's tilt from vertical |psi + phi| exceeds it"},
+  }};
+  return kFields;
+}
+
 std::vector<ParamInfo> PendulumCartBeam::params() const {
-  return {
-      {"m1", "kg", "see-saw mass (paper 000)", p_.m1},
-      {"l1", "m", "see-saw length, pivot at its centre (paper 000)", p_.l1},
-      {"m2", "kg", "cart mass (paper 000)", p_.m2},
-      {"m3", "kg", "pendulum (uniform rod) mass (paper 000 sec. 4.1)", p_.m3},
-      {"l3", "m", "pendulum length (paper 000 sec. 4.1)", p_.l3},
-      {"g", "m/s^2", "gravitational acceleration", p_.g},
-      {"x_max", "m", "failure when |x| exceeds it (default l1/2: the cart leaves the beam)",
-       p_.x_max},
-      {"psi_max", "rad", "see-saw stop: failure when |psi| exceeds it", p_.psi_max},
-      {"phi_max", "rad", "failure when the pendulum's tilt from vertical |psi + phi| exceeds it",
-       p_.phi_max},
-  };
+  return paramInfos(paramFields(), p_);
 }
 
 }  // namespace balance::sim

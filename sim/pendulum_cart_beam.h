@@ -16,6 +16,7 @@
 // acts as the generalized force -Q on psi (eq. 31). Our derivation agrees with the printed
 // signs of both matrices.
 
+#include "sim/param_fields.h"
 #include "sim/plant.h"
 
 namespace balance::sim {
@@ -49,6 +50,8 @@ class PendulumCartBeam final : public Plant {
   LinearPlant linearization() const override;
   const char* failure(const State& s) const override;
   std::vector<ParamInfo> params() const override;
+  // The parameters' table (sim/param_fields.h): params() and the registry's overrides.
+  static std::span<const ParamField<Params>> paramFields();
 
   const Params& parameters() const { return p_; }
   double theta1() const { return theta1_; }

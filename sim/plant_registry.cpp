@@ -17,18 +17,12 @@ namespace {
 constexpr std::array<PlantKind, 4> kPlants{PlantKind::BallBeam, PlantKind::PendulumCartBeam,
                                            PlantKind::StickCart, PlantKind::ReactionWheel};
 
+// The overrides into p, each checked against the plant's table (sim/param_fields.h).
 template <typename P>
-struct Field {
-  std::string_view name;
-  double P::*member;
-  bool positive;  // must be > 0 (masses, lengths, limits); otherwise >= 0
-};
-
-template <typename P, std::size_t N>
-void apply(P& p, const std::array<Field<P>, N>& fields, const ParamOverrides& overrides,
+void apply(P& p, std::span<const ParamField<P>> fields, const ParamOverrides& overrides,
            std::string_view plant) {
   for (const auto& [name, value] : overrides) {
-    const Field<P>* f = nullptr;
+    const ParamField<P>* f = nullptr;
     for (const auto& candidate : fields) {
       if (candidate.name == name) f = &candidate;
     }
@@ -44,6 +38,14 @@ void apply(P& p, const std::array<Field<P>, N>& fields, const ParamOverrides& ov
     }
     p.*(f->member) = value;
   }
+}
+
+// The plant's default parameters with the overrides applied.
+template <typename PlantType>
+typename PlantType::Params withOverrides(const ParamOverrides& o, std::string_view plant) {
+  typename PlantType::Params p;
+  apply(p, PlantType::paramFields(), o, plant);
+  return p;
 }
 
 bool overridden(const ParamOverrides& o, std::string_view name) {
@@ -78,60 +80,19 @@ std::shared_ptr<const Plant> makePlant(PlantKind kind, const ParamOverrides& o) 
   const std::string_view name = plantName(kind);
   switch (kind) {
     case PlantKind::BallBeam: {
-      using P = BallBeam::Params;
-      static constexpr std::array<Field<P>, 7> f{{{"m1", &P::m1, true},
-                                                  {"l1", &P::l1, true},
-                                                  {"m2", &P::m2, true},
-                                                  {"rolling", &P::rolling, false},
-                                                  {"g", &P::g, true},
-                                                  {"x_max", &P::x_max, true},
-                                                  {"psi_max", &P::psi_max, true}}};
-      P p;
-      apply(p, f, o, name);
+      auto p = withOverrides<BallBeam>(o, name);
       if (overridden(o, "l1") && !overridden(o, "x_max")) p.x_max = p.l1 / 2;
       return std::make_shared<BallBeam>(p);
     }
     case PlantKind::PendulumCartBeam: {
-      using P = PendulumCartBeam::Params;
-      static constexpr std::array<Field<P>, 9> f{{{"m1", &P::m1, true},
-                                                  {"l1", &P::l1, true},
-                                                  {"m2", &P::m2, true},
-                                                  {"m3", &P::m3, true},
-                                                  {"l3", &P::l3, true},
-                                                  {"g", &P::g, true},
-                                                  {"x_max", &P::x_max, true},
-                                                  {"psi_max", &P::psi_max, true},
-                                                  {"phi_max", &P::phi_max, true}}};
-      P p;
-      apply(p, f, o, name);
+      auto p = withOverrides<PendulumCartBeam>(o, name);
       if (overridden(o, "l1") && !overridden(o, "x_max")) p.x_max = p.l1 / 2;
       return std::make_shared<PendulumCartBeam>(p);
     }
-    case PlantKind::StickCart: {
-      using P = StickCart::Params;
-      static constexpr std::array<Field<P>, 5> f{{{"m", &P::m, true},
-                                                  {"l", &P::l, true},
-                                                  {"g", &P::g, true},
-                                                  {"phi_max", &P::phi_max, true},
-                                                  {"x_max", &P::x_max, true}}};
-      P p;
-      apply(p, f, o, name);
-      return std::make_shared<StickCart>(p);
-    }
-    case PlantKind::ReactionWheel: {
-      using P = ReactionWheelPendulum::Params;
-      static constexpr std::array<Field<P>, 8> f{{{"l", &P::l, true},
-                                                  {"L", &P::L, true},
-                                                  {"J_A", &P::J_A, true},
-                                                  {"J_d", &P::J_d, true},
-                                                  {"m", &P::m, true},
-                                                  {"m_d", &P::m_d, true},
-                                                  {"g", &P::g, true},
-                                                  {"phi_max", &P::phi_max, true}}};
-      P p;
-      apply(p, f, o, name);
-      return std::make_shared<ReactionWheelPendulum>(p);
-    }
+    case PlantKind::StickCart:
+      return std::make_shared<StickCart>(withOverrides<StickCart>(o, name));
+    case PlantKind::ReactionWheel:
+      return std::make_shared<ReactionWheelPendulum>(withOverrides<ReactionWheelPendulum>(o, name));
   }
   throw SpecError("unknown plant kind");
 }

@@ -65,17 +65,23 @@ const char* ReactionWheelPendulum::failure(const State& s) const {
   return nullptr;
 }
 
+std::span<const ParamField<ReactionWheelPendulum::Params>> ReactionWheelPendulum::paramFields() {
+  using P = Params;
+  static constexpr std::array<ParamField<P>, 8> kFields{{
+      {"l", &P::l, "m", "pivot to wheel axle (paper 003)"},
+      {"L", &P::L, "m", "pivot to the body's centre of mass (paper 003)"},
+      {"J_A", &P::J_A, "kg m^2", "body inertia about the pivot (paper 003)"},
+      {"J_d", &P::J_d, "kg m^2", "wheel inertia about its axle (paper 003)"},
+      {"m", &P::m, "kg", "body mass (paper 003)"},
+      {"m_d", &P::m_d, "kg", "wheel mass (paper 003)"},
+      {"g", &P::g, "m/s^2", "gravitational acceleration"},
+      {"phi_max", &P::phi_max, "rad", "failure when |phi| exceeds it (paper 003: 20 deg)"},
+  }};
+  return kFields;
+}
+
 std::vector<ParamInfo> ReactionWheelPendulum::params() const {
-  return {
-      {"l", "m", "pivot to wheel axle (paper 003)", p_.l},
-      {"L", "m", "pivot to the body's centre of mass (paper 003)", p_.L},
-      {"J_A", "kg m^2", "body inertia about the pivot (paper 003)", p_.J_A},
-      {"J_d", "kg m^2", "wheel inertia about its axle (paper 003)", p_.J_d},
-      {"m", "kg", "body mass (paper 003)", p_.m},
-      {"m_d", "kg", "wheel mass (paper 003)", p_.m_d},
-      {"g", "m/s^2", "gravitational acceleration", p_.g},
-      {"phi_max", "rad", "failure when |phi| exceeds it (paper 003: 20 deg)", p_.phi_max},
-  };
+  return paramInfos(paramFields(), p_);
 }
 
 }  // namespace balance::sim

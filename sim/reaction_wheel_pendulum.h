@@ -8,6 +8,7 @@
 //   T = 1/2 (J_A + l^2 m_d) phidot^2 + 1/2 J_d psidot^2,   V = g (L m + l m_d) cos(phi).
 // Linearized: paper 003 eq. 1 and eq. 2 (eq. 2 as printed lost a dot: J_d psi-double-dot = Q).
 
+#include "sim/param_fields.h"
 #include "sim/plant.h"
 
 namespace balance::sim {
@@ -39,6 +40,8 @@ class ReactionWheelPendulum final : public Plant {
   LinearPlant linearization() const override;
   const char* failure(const State& s) const override;
   std::vector<ParamInfo> params() const override;
+  // The parameters' table (sim/param_fields.h): params() and the registry's overrides.
+  static std::span<const ParamField<Params>> paramFields();
 
   const Params& parameters() const { return p_; }
   // l^2 m_d + J_A (kg m^2): the divisor of the scaled gains of paper 003 eq. 6-7.

@@ -68,14 +68,20 @@ const char* StickCart::failure(const State& s) const {
   return nullptr;
 }
 
+std::span<const ParamField<StickCart::Params>> StickCart::paramFields() {
+  using P = Params;
+  static constexpr std::array<ParamField<P>, 5> kFields{{
+      {"m", &P::m, "kg", "stick mass (paper 001)"},
+      {"l", &P::l, "m", "stick length (paper 001)"},
+      {"g", &P::g, "m/s^2", "gravitational acceleration"},
+      {"phi_max", &P::phi_max, "rad", "failure when |phi| exceeds it"},
+      {"x_max", &P::x_max, "m", "failure when |x| exceeds it (default 1e9: no track limit)"},
+  }};
+  return kFields;
+}
+
 std::vector<ParamInfo> StickCart::params() const {
-  return {
-      {"m", "kg", "stick mass (paper 001)", p_.m},
-      {"l", "m", "stick length (paper 001)", p_.l},
-      {"g", "m/s^2", "gravitational acceleration", p_.g},
-      {"phi_max", "rad", "failure when |phi| exceeds it", p_.phi_max},
-      {"x_max", "m", "failure when |x| exceeds it (default 1e9: no track limit)", p_.x_max},
-  };
+  return paramInfos(paramFields(), p_);
 }
 
 }  // namespace balance::sim

@@ -10,6 +10,7 @@
 // Linearized, this is paper 001 eq. 2.1; eliminating x gives eq. 2.5:
 //   phiddot - 6g/l phi = -6/(m l) Q.
 
+#include "sim/param_fields.h"
 #include "sim/plant.h"
 
 namespace balance::sim {
@@ -38,6 +39,8 @@ class StickCart final : public Plant {
   LinearPlant linearization() const override;
   const char* failure(const State& s) const override;
   std::vector<ParamInfo> params() const override;
+  // The parameters' table (sim/param_fields.h): params() and the registry's overrides.
+  static std::span<const ParamField<Params>> paramFields();
 
   const Params& parameters() const { return p_; }
 
