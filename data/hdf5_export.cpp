@@ -10,6 +10,7 @@
 
 #include "data/column_table.h"
 #include "data/export_tables.h"
+#include "data/file_export_info.h"
 #include "data/sample_columns.h"
 #include "data/shuffle_deflate.h"
 
@@ -447,19 +448,15 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
                  w.fail("opening group"));
     writeRowAttributes(w, group, trials, i);
   }
-  w.textAttribute(w.file(), "format", "balancelab-export");
-  w.scalarAttribute(w.file(), "format_version", H5T_NATIVE_INT64, std::int64_t{1});
-  w.textAttribute(w.file(), "database", db_path);
-  w.scalarAttribute(w.file(), "schema_version", H5T_NATIVE_INT64, std::int64_t{kSchemaVersion});
-  w.textAttribute(w.file(), "exported_utc", exported);
+  const FileExportInfo info{.database = db_path, .exported_utc = exported};
+  w.textAttribute(w.file(), "format", info.format);
+  w.scalarAttribute(w.file(), "format_version", H5T_NATIVE_INT64, info.format_version);
+  w.textAttribute(w.file(), "database", info.database);
+  w.scalarAttribute(w.file(), "schema_version", H5T_NATIVE_INT64, info.schema_version);
+  w.textAttribute(w.file(), "exported_utc", info.exported_utc);
   w.close();
   out.commit();
-  report.files.push_back(o.path);
-  report.sessions = static_cast<int>(plan.sessions.size());
-  report.trials = static_cast<int>(plan.trials.size());
-  report.events = n.events;
-  report.frames = n.frames;
-  report.identifications = n.identifications;
+  countExported(report, o.path, plan, n);
   if (o.progress) o.progress(done, plan.planned_samples);
   return report;
 }

@@ -9,6 +9,7 @@
 
 #include "data/column_table.h"
 #include "data/export_tables.h"
+#include "data/file_export_info.h"
 #include "data/sample_columns.h"
 
 namespace balance::data {
@@ -318,21 +319,17 @@ ExportReport exportMat(TrialReader& reader, const std::string& db_path,
                                "schema_version", "exported_utc",   nullptr};
   size_t one[2] = {1, 1};
   Var info = check(Mat_VarCreateStruct2("export_info", 2, one, info_fields), o.path);
-  Mat_VarSetStructFieldByIndex(info.get(), 0, 0, charVar("balancelab-export", o.path).release());
-  Mat_VarSetStructFieldByIndex(info.get(), 1, 0, int64Var(1, o.path).release());
-  Mat_VarSetStructFieldByIndex(info.get(), 2, 0, charVar(db_path, o.path).release());
-  Mat_VarSetStructFieldByIndex(info.get(), 3, 0, int64Var(kSchemaVersion, o.path).release());
-  Mat_VarSetStructFieldByIndex(info.get(), 4, 0, charVar(exported, o.path).release());
+  const FileExportInfo fields{.database = db_path, .exported_utc = exported};
+  Mat_VarSetStructFieldByIndex(info.get(), 0, 0, charVar(fields.format, o.path).release());
+  Mat_VarSetStructFieldByIndex(info.get(), 1, 0, int64Var(fields.format_version, o.path).release());
+  Mat_VarSetStructFieldByIndex(info.get(), 2, 0, charVar(fields.database, o.path).release());
+  Mat_VarSetStructFieldByIndex(info.get(), 3, 0, int64Var(fields.schema_version, o.path).release());
+  Mat_VarSetStructFieldByIndex(info.get(), 4, 0, charVar(fields.exported_utc, o.path).release());
   mat.write(info);
   mat.close();
   verifyMat5(temp, o.path, mat.written());
   out.commit();
-  report.files.push_back(o.path);
-  report.sessions = static_cast<int>(plan.sessions.size());
-  report.trials = static_cast<int>(plan.trials.size());
-  report.events = n.events;
-  report.frames = n.frames;
-  report.identifications = n.identifications;
+  countExported(report, o.path, plan, n);
   if (o.progress) o.progress(done, plan.planned_samples);
   return report;
 }

@@ -103,6 +103,13 @@ void SqliteSink::push(Record::Kind kind, std::unique_ptr<Control> c, bool wake_w
   if (wake_writer) wake();
 }
 
+Record& SqliteSink::dataSlot(Record::Kind kind) {
+  if (pending_.samples > 0 || pending_.frames > 0) pushOverflowNotice();
+  Record& slot = ring_.next();
+  slot.kind = kind;
+  return slot;
+}
+
 void SqliteSink::pushOverflowNotice() {
   auto c = control();
   c->overflow = pending_;
@@ -177,9 +184,7 @@ void SqliteSink::sample(const sim::StepRecord& r) {
     ++producer_stats_.samples_dropped;
     return;
   }
-  if (pending_.samples > 0 || pending_.frames > 0) pushOverflowNotice();
-  Record& slot = ring_.next();
-  slot.kind = Record::Kind::Sample;
+  Record& slot = dataSlot(Record::Kind::Sample);
   slot.sample = toSampleRow(r);
   ring_.publish();
   ++producer_stats_.samples_queued;
@@ -196,9 +201,7 @@ void SqliteSink::frame(const protocols::FrameRecord& f) {
     ++producer_stats_.frames_dropped;
     return;
   }
-  if (pending_.samples > 0 || pending_.frames > 0) pushOverflowNotice();
-  Record& slot = ring_.next();
-  slot.kind = Record::Kind::Frame;
+  Record& slot = dataSlot(Record::Kind::Frame);
   slot.frame = f;
   ring_.publish();
   noteDepth();

@@ -45,6 +45,9 @@ class SqliteSink final : public TrialStore {
   void noteDepth();
   // Whether a sample or frame fits (waiting for room if block_when_full).
   bool roomForData();
+  // The next slot for a sample or frame (after the notice of any loss before it), its kind
+  // set; the caller fills and publishes it.
+  Record& dataSlot(Record::Kind kind);
   [[noreturn]] void throwFailed() const;
   void checkHealthy() const {
     if (failed_.load(std::memory_order_acquire)) throwFailed();

@@ -35,6 +35,13 @@ std::string orEmptyObject(const std::string& json) {
   return json.empty() ? "{}" : json;
 }
 
+// Parameters 1 and 2 of a frame or event row: its session, and its trial (NULL between
+// trials: a session's own events and frames).
+Statement& bindOwner(Statement& q, std::int64_t session_id, std::int64_t trial_id) {
+  q.bind(1, session_id);
+  return trial_id != 0 ? q.bind(2, trial_id) : q.bindNull(2);
+}
+
 }  // namespace
 
 struct StoreWriter::Statements {
@@ -229,25 +236,13 @@ void StoreWriter::writeSample(const SampleRow& s) {
 }
 
 void StoreWriter::writeFrame(const protocols::FrameRecord& f) {
-  Statement& q = st_->frame;
-  q.bind(1, session_id_);
-  if (trial_id_ != 0) {
-    q.bind(2, trial_id_);
-  } else {
-    q.bindNull(2);
-  }
+  Statement& q = bindOwner(st_->frame, session_id_, trial_id_);
   q.bind(3, f.index).bind(4, f.present_s).bind(5, f.sim_time_shown).bind(6, f.interval_s);
   q.bind(7, f.dropped ? 1 : 0).run("writing frames");
 }
 
 void StoreWriter::writeEvent(const protocols::EventRecord& e) {
-  Statement& q = st_->event;
-  q.bind(1, session_id_);
-  if (trial_id_ != 0) {
-    q.bind(2, trial_id_);
-  } else {
-    q.bindNull(2);
-  }
+  Statement& q = bindOwner(st_->event, session_id_, trial_id_);
   q.bind(3, e.t).bind(4, e.kind).bind(5, orEmptyObject(e.payload_json)).run("writing an event");
 }
 
