@@ -14,12 +14,11 @@ void Console::handleEvent(const SDL_Event& e) {
 ConsoleActions Console::draw(const ConsoleModel& m) {
   ConsoleActions actions;
   layer_.beginFrame();
-  rects_.clear();
   if (visible_) {
     if (m.session != nullptr) {
-      drawSessionPanel(*m.session, actions, rects_, note_);
+      drawSessionPanel(*m.session, actions, layer_.rects(), note_);
     } else {
-      drawTrialControlPanel(m.trial, actions, rects_);
+      drawTrialControlPanel(m.trial, actions, layer_.rects());
     }
     // A session's panel is taller than the trial's: the left column moves down under it.
     const float shift = m.session != nullptr ? kSessionPanelHeight + 20 - 170 : 0;
@@ -33,9 +32,7 @@ ConsoleActions Console::draw(const ConsoleModel& m) {
 }
 
 std::optional<ControlRect> Console::controlRect(std::string_view id) const {
-  const auto it = rects_.find(id);
-  if (it == rects_.end()) return std::nullopt;
-  return it->second;
+  return layer_.controlRect(id);
 }
 
 }  // namespace balance::ui

@@ -39,7 +39,6 @@ class Console {
   SdlWindow& window_;
   ImGuiLayer layer_;
   bool visible_ = true;
-  ControlRects rects_;
   std::array<char, 256> note_{};  // the session panel's note field
 };
 

@@ -44,6 +44,7 @@ void ImGuiLayer::handleEvent(const SDL_Event& e) {
 }
 
 void ImGuiLayer::beginFrame() {
+  rects_.clear();
   ImGui::SetCurrentContext(ctx_);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplSDL2_NewFrame();
@@ -53,6 +54,12 @@ void ImGuiLayer::beginFrame() {
 void ImGuiLayer::endFrame() {
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+std::optional<ControlRect> ImGuiLayer::controlRect(std::string_view id) const {
+  const auto it = rects_.find(id);
+  if (it == rects_.end()) return std::nullopt;
+  return it->second;
 }
 
 }  // namespace balance::ui

@@ -6,8 +6,11 @@
 
 #include <SDL.h>
 
+#include <optional>
 #include <string>
+#include <string_view>
 
+#include "ui/panels/panels.h"
 #include "ui/sdl_window.h"
 
 struct ImGuiContext;
@@ -24,12 +27,17 @@ class ImGuiLayer {
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
   void handleEvent(const SDL_Event& e);
-  // Between the two, the owner's panels are built (ImGui:: calls go to this context).
+  // Between the two, the owner's panels are built (ImGui:: calls go to this context) and
+  // record their controls' rectangles in rects().
   void beginFrame();
   void endFrame();  // renders the frame into the current framebuffer
+  ControlRects& rects() { return rects_; }
+  // A control's rectangle (window px) as drawn in the last frame, if it was drawn.
+  std::optional<ControlRect> controlRect(std::string_view id) const;
 
  private:
   ImGuiContext* ctx_ = nullptr;
+  ControlRects rects_;  // of the frame being built, then of the last one
 };
 
 }  // namespace balance::ui

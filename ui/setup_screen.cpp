@@ -26,16 +26,13 @@ SetupActions SetupScreen::draw(const SetupView& v, SetupFields& f) {
   clear_(GL_COLOR_BUFFER_BIT);
   SetupActions actions;
   layer_.beginFrame();
-  rects_.clear();
-  drawSetupPanel(v, f, actions, rects_);
+  drawSetupPanel(v, f, actions, layer_.rects());
   layer_.endFrame();
   return actions;
 }
 
 std::optional<ControlRect> SetupScreen::controlRect(std::string_view id) const {
-  const auto it = rects_.find(id);
-  if (it == rects_.end()) return std::nullopt;
-  return it->second;
+  return layer_.controlRect(id);
 }
 
 }  // namespace balance::ui

@@ -34,7 +34,6 @@ class SetupScreen {
  private:
   SdlWindow& window_;
   ImGuiLayer layer_;
-  ControlRects rects_;
   void (*clear_color_)(float, float, float, float) = nullptr;
   void (*clear_)(unsigned) = nullptr;
   void (*viewport_)(int, int, int, int) = nullptr;

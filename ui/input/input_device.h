@@ -41,4 +41,22 @@ class InputDevice {
   virtual double value() const = 0;
 };
 
+// A device that is always there (the system's mouse, its keyboard): connected, no id, named
+// by its kind; the derived device's handle() sets value_.
+class SystemInputDevice : public InputDevice {
+ public:
+  explicit SystemInputDevice(std::string_view kind) : kind_(kind) {}
+  std::string_view kind() const override { return kind_; }
+  std::string name() const override { return std::string(kind_); }
+  std::string id() const override { return ""; }
+  DeviceState state() const override { return DeviceState::Connected; }
+  double value() const override { return value_; }
+
+ protected:
+  double value_ = 0;
+
+ private:
+  std::string_view kind_;  // a literal
+};
+
 }  // namespace balance::ui

@@ -18,17 +18,12 @@ struct MouseConfig {
   bool invert = false;
 };
 
-class MouseInput final : public InputDevice {
+class MouseInput final : public SystemInputDevice {
  public:
-  explicit MouseInput(MouseConfig config) : config_(config) {}
+  explicit MouseInput(MouseConfig config) : SystemInputDevice("mouse"), config_(config) {}
 
-  std::string_view kind() const override { return "mouse"; }
-  std::string name() const override { return "mouse"; }
-  std::string id() const override { return ""; }
-  DeviceState state() const override { return DeviceState::Connected; }
   void handle(const SDL_Event& e, std::int64_t t_ns, InputTimeline& out,
               std::vector<DeviceEvent>& events) override;
-  double value() const override { return value_; }
 
   // The window's width (px), for the default centre.
   void setWindowWidth(int w) { window_width_ = w; }
@@ -37,7 +32,6 @@ class MouseInput final : public InputDevice {
  private:
   MouseConfig config_;
   int window_width_ = 0;
-  double value_ = 0;
 };
 
 }  // namespace balance::ui

@@ -39,6 +39,33 @@ bool field(const char* label, const std::string& id, TextField& f, float width, 
   return changed;
 }
 
+// A window's row: its label, a checkbox (`check_id`) and the number of the display it goes
+// to (the field `display_id`_field), a hint, and the field's reason under them.
+struct WindowRow {
+  const char* label;
+  const char* check_text;
+  const char* check_id;
+  const char* display_id;
+  const char* hint;
+};
+bool windowRow(const WindowRow& row, bool& checked, TextField& display, const std::string& error,
+               ControlRects& rects) {
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted(row.label);
+  ImGui::SameLine(kLabelWidth + ImGui::GetStyle().WindowPadding.x);
+  bool edited = ImGui::Checkbox(row.check_text, &checked);
+  recordRect(rects, row.check_id);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(50);
+  const std::string imgui_id = std::string("##") + row.display_id;
+  if (ImGui::InputText(imgui_id.c_str(), display.buf.data(), display.buf.size())) edited = true;
+  recordRect(rects, std::string(row.display_id) + "_field");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", row.hint);
+  reason(error);
+  return edited;
+}
+
 }  // namespace
 
 void drawSetupPanel(const SetupView& v, SetupFields& f, SetupActions& actions,
@@ -123,35 +150,16 @@ void drawSetupPanel(const SetupView& v, SetupFields& f, SetupActions& actions,
     recordRect(rects, "input_" + v.inputs[i]);
   }
   reason(v.input_error);
-  ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted("Session window");
-  ImGui::SameLine(kLabelWidth + ImGui::GetStyle().WindowPadding.x);
-  if (ImGui::Checkbox("full screen on display", &f.fullscreen)) actions.edited = true;
-  recordRect(rects, "fullscreen");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(50);
-  if (ImGui::InputText("##display", f.display.buf.data(), f.display.buf.size())) {
+  if (windowRow({"Session window", "full screen on display", "fullscreen", "display",
+                 "(0: the first; the subject's monitor)"},
+                f.fullscreen, f.display, v.display_error, rects)) {
     actions.edited = true;
   }
-  recordRect(rects, "display_field");
-  ImGui::SameLine();
-  ImGui::TextDisabled("(0: the first; the subject's monitor)");
-  reason(v.display_error);
-  ImGui::AlignTextToFramePadding();
-  ImGui::TextUnformatted("Console");
-  ImGui::SameLine(kLabelWidth + ImGui::GetStyle().WindowPadding.x);
-  if (ImGui::Checkbox("own window on display", &f.console_window)) actions.edited = true;
-  recordRect(rects, "console_window");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(50);
-  if (ImGui::InputText("##console_display", f.console_display.buf.data(),
-                       f.console_display.buf.size())) {
+  if (windowRow({"Console", "own window on display", "console_window", "console_display",
+                 "(the experimenter's monitor; else over the scene, F1 hides it)"},
+                f.console_window, f.console_display, v.console_display_error, rects)) {
     actions.edited = true;
   }
-  recordRect(rects, "console_display_field");
-  ImGui::SameLine();
-  ImGui::TextDisabled("(the experimenter's monitor; else over the scene, F1 hides it)");
-  reason(v.console_display_error);
   ImGui::Separator();
 
   ImGui::BeginDisabled(!v.can_start);
