@@ -60,16 +60,23 @@ unsigned long long parseCount(std::string_view text, std::string_view arg) {
   return v;
 }
 
+std::vector<std::string> splitAtCommas(std::string_view text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    parts.emplace_back(text.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    start = comma == std::string_view::npos ? text.size() + 1 : comma + 1;
+  }
+  return parts;
+}
+
 std::vector<std::pair<std::string, double>> parseAssignments(const std::vector<std::string>& items,
                                                              std::string_view arg) {
   std::vector<std::pair<std::string, double>> out;
   for (const std::string& item : items) {
-    std::size_t start = 0;
-    while (start <= item.size()) {
-      const std::size_t comma = item.find(',', start);
-      const std::string part =
-          item.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      start = comma == std::string::npos ? item.size() + 1 : comma + 1;
+    for (const std::string& part : splitAtCommas(item)) {
       if (part.empty()) continue;
       const std::size_t eq = part.find('=');
       if (eq == std::string::npos || eq == 0) {

@@ -40,6 +40,8 @@ std::optional<std::string> subjectCodeProblem(const std::string& code);
 double parseNumber(std::string_view text, std::string_view arg);
 // A non-negative integer, the whole text.
 unsigned long long parseCount(std::string_view text, std::string_view arg);
+// The items between commas, empty ones too: "a,,b" -> a, "", b; "" -> one empty item.
+std::vector<std::string> splitAtCommas(std::string_view text);
 // "a=1,b=2.5" (also repeated options joined). Throws UsageError naming `arg`.
 std::vector<std::pair<std::string, double>> parseAssignments(const std::vector<std::string>& items,
                                                              std::string_view arg);

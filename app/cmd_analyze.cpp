@@ -8,14 +8,13 @@
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "sim/significant.h"
 
 namespace balance::app {
 
 std::string formatNumber(double v, int digits) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
+  return sim::significant(v, digits);
 }
 
 int threadCount(int requested) {

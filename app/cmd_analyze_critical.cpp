@@ -7,6 +7,7 @@
 
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
+#include "app/subcommand.h"
 #include "sim/analysis/argument_count.h"
 #include "sim/analysis/critical_delay.h"
 #include "sim/analysis/digital_design.h"
@@ -229,9 +230,8 @@ int runCritical(const CriticalArgs& a) {
 }  // namespace
 
 void addAnalyzeCriticalDelay(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<CriticalArgs>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "critical-delay",
+  auto [cmd, args] = addSubcommand(
+      analyze, exit_code, runCritical, "critical-delay",
       "The largest delay for which some gain set is stable (best gains, bisected on tau)");
   addModelOptions(*cmd, args->trial, {false, true, false});
   cmd->add_option("--tau-min", args->tau_min, "scan from (s)")->capture_default_str();
@@ -244,7 +244,6 @@ void addAnalyzeCriticalDelay(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = runCritical(*args); });
 }
 
 }  // namespace balance::app

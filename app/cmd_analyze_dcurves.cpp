@@ -8,6 +8,7 @@
 
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
+#include "app/subcommand.h"
 #include "sim/analysis/dcurves.h"
 
 namespace balance::app {
@@ -132,9 +133,9 @@ int runDCurves(const DCurvesArgs& a) {
 }  // namespace
 
 void addAnalyzeDCurves(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<DCurvesArgs>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "dcurves", "D-curves: where a root crosses the imaginary axis, in two gains");
+  auto [cmd, args] =
+      addSubcommand(analyze, exit_code, runDCurves, "dcurves",
+                    "D-curves: where a root crosses the imaginary axis, in two gains");
   addModelOptions(*cmd, args->trial, {true, false, false});
   cmd->add_option("--x", args->x, "x gain, optionally with a window: GAIN[:LOW:HIGH]")->required();
   cmd->add_option("--y", args->y, "y gain, optionally with a window: GAIN[:LOW:HIGH]")->required();
@@ -145,7 +146,6 @@ void addAnalyzeDCurves(CLI::App& analyze, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "CSV: branch, zero_frequency, omega, x, y");
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = runDCurves(*args); });
 }
 
 }  // namespace balance::app

@@ -7,6 +7,7 @@
 
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
+#include "app/subcommand.h"
 #include "sim/analysis/argument_count.h"
 #include "sim/analysis/best_gains.h"
 #include "sim/analysis/digital_design.h"
@@ -103,14 +104,12 @@ int runDesign(const DesignArgs& a) {
 }  // namespace
 
 void addAnalyzeDesign(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<DesignArgs>();
-  CLI::App* cmd = analyze.add_subcommand("design",
-                                         "Gains from theory: the root of maximal multiplicity "
-                                         "(fastest decay), or a multiple root at --root");
+  auto [cmd, args] = addSubcommand(analyze, exit_code, runDesign, "design",
+                                   "Gains from theory: the root of maximal multiplicity "
+                                   "(fastest decay), or a multiple root at --root");
   addModelOptions(*cmd, args->trial, {false, true, false});
   cmd->add_option("--root", args->root, "place a multiple root here instead (1/s, e.g. -2)");
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = runDesign(*args); });
 }
 
 }  // namespace balance::app

@@ -15,7 +15,9 @@
 
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
+#include "app/figure_options.h"
 #include "app/identify_record.h"
+#include "app/subcommand.h"
 #include "data/database.h"
 #include "data/database_error.h"
 #include "figures/identify_figure.h"
@@ -206,11 +208,8 @@ int runIdentify(const IdentifyArgs& a) {
   sim::IdentifyOptions o;
   o.model = named("--model", [&] { return sim::parseControllerModel(a.model); });
   for (const std::string& item : a.gains) {
-    std::size_t from = 0;
-    while (from <= item.size()) {
-      const std::size_t comma = std::min(item.find(',', from), item.size());
-      if (comma > from) o.gains.push_back(item.substr(from, comma - from));
-      from = comma + 1;
+    for (std::string& name : splitAtCommas(item)) {
+      if (!name.empty()) o.gains.push_back(std::move(name));
     }
   }
   o.bootstrap = static_cast<int>(parseCount(a.bootstrap, "--bootstrap"));
@@ -224,16 +223,7 @@ int runIdentify(const IdentifyArgs& a) {
   const bool single = !a.trial.empty();
   if (!single && !a.png.empty())
     throw UsageError("--png", "draws one trial: give --trial, not --session or --subject");
-  if (!a.png.empty()) {
-    const bool png = [&] {
-      try {
-        return figures::formatOf(a.png) == figures::FigureFormat::Png;
-      } catch (const std::invalid_argument&) {
-        return false;
-      }
-    }();
-    if (!png) throw UsageError("--png", quoteCut(a.png) + " does not end in .png");
-  }
+  if (!a.png.empty()) checkPngFile(a.png, "--png");
 
   std::vector<IdentifiedTrial> done;
   {
@@ -345,12 +335,11 @@ int runIdentify(const IdentifyArgs& a) {
 }  // namespace
 
 void addAnalyzeIdentify(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<IdentifyArgs>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "identify",
+  auto [cmd, args] = addSubcommand(
+      analyze, exit_code, runIdentify, "identify",
       "Identify a stored trial's subject: own delay and gains with 95 % intervals, fit quality, "
       "and the point's place on the stability chart; stored in the database");
-  cmd->add_option("DB", args->db, "the database")->required();
+  addDatabaseArgument(*cmd, args->db);
   cmd->add_option("--trial", args->trial, "one trial id (trials.csv: trial_id)");
   cmd->add_option("--session", args->session, "every trial of a session (CSV, one row each)");
   cmd->add_option("--subject", args->subject, "every trial of a subject code (CSV)");
@@ -373,7 +362,6 @@ void addAnalyzeIdentify(CLI::App& analyze, int& exit_code) {
   cmd->add_flag("--no-store", args->no_store, "do not store the results in the database");
   cmd->add_flag("--no-critical-delay", args->no_critical_delay,
                 "skip the plant's critical delay (a gamma kernel's scan takes seconds)");
-  cmd->callback([args, &exit_code] { exit_code = runIdentify(*args); });
 }
 
 }  // namespace balance::app

@@ -8,6 +8,7 @@
 
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
+#include "app/subcommand.h"
 #include "sim/analysis/argument_count.h"
 #include "sim/analysis/sampled_map.h"
 #include "sim/analysis/spectrum.h"
@@ -241,15 +242,14 @@ int runRoots(const RootsArgs& a) {
 }  // namespace
 
 void addAnalyzeRoots(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<RootsArgs>();
-  CLI::App* cmd = analyze.add_subcommand(
-      "roots", "Rightmost characteristic roots (re, im, residual) of the closed loop");
+  auto [cmd, args] =
+      addSubcommand(analyze, exit_code, runRoots, "roots",
+                    "Rightmost characteristic roots (re, im, residual) of the closed loop");
   addModelOptions(*cmd, args->trial, {});
   cmd->add_option("--count", args->count, "number of roots listed")->capture_default_str();
   cmd->add_option("--nodes", args->nodes, "Chebyshev nodes (0 = chosen from the root bounds)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = runRoots(*args); });
 }
 
 }  // namespace balance::app

@@ -11,6 +11,7 @@
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
 #include "app/paper_claims.h"
+#include "app/subcommand.h"
 #include "sim/analysis/stabilizability.h"
 
 namespace balance::app {
@@ -100,10 +101,9 @@ int runStabilizability(const StabilizabilityArgs& a) {
 }  // namespace
 
 void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
-  auto args = std::make_shared<StabilizabilityArgs>();
-  CLI::App* cmd = analyze.add_subcommand("stabilizability",
-                                         "Which paper models can be stabilized, how, and up to "
-                                         "which delay (about 10 min; --quick: 1 min)");
+  auto [cmd, args] = addSubcommand(analyze, exit_code, runStabilizability, "stabilizability",
+                                   "Which paper models can be stabilized, how, and up to "
+                                   "which delay (about 10 min; --quick: 1 min)");
   cmd->add_option("--threads", args->threads, "threads for the searches (0 = both cores)")
       ->capture_default_str();
   cmd->add_flag("--quick", args->quick,
@@ -113,7 +113,6 @@ void addAnalyzeStabilizability(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--only", args->only, "only these rows, e.g. 1.4.2,stick (default: all)")
       ->delimiter(',');
   cmd->add_flag("--json", args->json, "print one JSON array");
-  cmd->callback([args, &exit_code] { exit_code = runStabilizability(*args); });
 }
 
 }  // namespace balance::app

@@ -11,6 +11,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/subcommand.h"
 #include "protocols/protocol_parser.h"
 #include "protocols/trial_keys.h"
 
@@ -118,15 +119,14 @@ int runProtocolCheck(const ProtocolCheckArgs& a) {
 }  // namespace
 
 void addCheckCommand(CLI::App& root, int& exit_code) {
-  auto args = std::make_shared<ProtocolCheckArgs>();
-  CLI::App* cmd = root.add_subcommand(
-      "check", "Validate protocol files: every problem as file:line:column: message, exit code 2");
+  auto [cmd, args] = addSubcommand(
+      root, exit_code, runProtocolCheck, "check",
+      "Validate protocol files: every problem as file:line:column: message, exit code 2");
   cmd->add_option("FILE", args->files, "protocol files (TOML; protocols/README.md)");
   cmd->add_flag("--json", args->json, "print a JSON report on stdout (problems still on stderr)");
   cmd->add_flag("--keys-markdown", args->keys_markdown,
                 "print the table of trial keys (markdown, as in protocols/README.md) and exit");
   cmd->footer("\nExample: balancelab check protocols/library/*.toml");
-  cmd->callback([args, &exit_code] { exit_code = runProtocolCheck(*args); });
 }
 
 }  // namespace balance::app

@@ -49,12 +49,7 @@ struct CheckArgs {
 // "3,5-9" -> {3,3}, {5,9}.
 std::vector<std::pair<std::int64_t, std::int64_t>> parseTrialList(const std::string& text) {
   std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string part =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    start = comma == std::string::npos ? text.size() + 1 : comma + 1;
+  for (const std::string& part : splitAtCommas(text)) {
     if (part.empty())
       throw UsageError("--trials", quoteCut(text) + " has an empty item; write e.g. 3,5-9");
     const std::size_t dash = part.find('-');

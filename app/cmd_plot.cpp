@@ -11,6 +11,7 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/subcommand.h"
 #include "data/atomic_file.h"
 #include "data/sample_columns.h"
 #include "data/table_writer.h"
@@ -187,18 +188,16 @@ int runPlot(const PlotArgs& a) {
 }  // namespace
 
 void addPlotCommand(CLI::App& root, int& exit_code) {
-  auto a = std::make_shared<PlotArgs>();
-  CLI::App* cmd = root.add_subcommand(
-      "plot",
+  auto [cmd, a] = addSubcommand(
+      root, exit_code, runPlot, "plot",
       "Plot a logged trial (state true and displayed, input, mv against time; limits, events) "
       "or a session's survival time by condition, as PNG, SVG or PDF");
-  cmd->add_option("DB", a->db, "the database")->required();
+  addDatabaseArgument(*cmd, a->db);
   cmd->add_option("--trial", a->trial, "the trial id (trials.csv's trial_id)");
   cmd->add_option("--session", a->session, "a session id: survival time against condition");
   cmd->add_option("--out", a->out, "the figure: FILE.png, FILE.svg or FILE.pdf")->required();
   cmd->add_option("--size", a->size, "page width x height of each panel, px (pt in SVG/PDF)")
       ->capture_default_str();
-  cmd->callback([a, &exit_code] { exit_code = runPlot(*a); });
 }
 
 }  // namespace balance::app

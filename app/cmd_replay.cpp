@@ -10,8 +10,10 @@
 
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/subcommand.h"
 #include "data/replay.h"
 #include "data/trial_config_json.h"
+#include "sim/significant.h"
 
 namespace balance::app {
 
@@ -26,9 +28,7 @@ struct ReplayArgs {
 
 // Differences in the state's own units, printed exactly (they are expected to be 0).
 std::string g17(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
+  return sim::significant(v, 17);
 }
 
 int runReplay(const ReplayArgs& a) {
@@ -93,19 +93,17 @@ int runReplay(const ReplayArgs& a) {
 }  // namespace
 
 void addReplayCommand(CLI::App& root, int& exit_code) {
-  auto args = std::make_shared<ReplayArgs>();
-  CLI::App* cmd = root.add_subcommand(
-      "replay",
+  auto [cmd, args] = addSubcommand(
+      root, exit_code, runReplay, "replay",
       "Re-simulate a logged trial from its parameters, seed and inputs, and report the "
       "largest difference from the logged states (expected: exactly 0)");
-  cmd->add_option("DB", args->db, "the database")->required();
+  addDatabaseArgument(*cmd, args->db);
   cmd->add_option("--trial", args->trial, "the trial id (trials.csv: trial_id)")->required();
   cmd->add_option("--drive", args->drive,
                   "auto (model subject again, or the logged input), model, input, or command "
                   "(the logged commanded mv)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = runReplay(*args); });
 }
 
 }  // namespace balance::app

@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/session_provenance.h"
 #include "app/stop_signals.h"
+#include "app/subcommand.h"
 #include "app/trial_options.h"
 #include "data/digest.h"
 #include "data/table_writer.h"
@@ -221,9 +222,8 @@ int runSimulate(const SimulateArgs& a) {
 }  // namespace
 
 void addSimulateCommand(CLI::App& root, int& exit_code) {
-  auto args = std::make_shared<SimulateArgs>();
-  CLI::App* cmd = root.add_subcommand(
-      "simulate",
+  auto [cmd, args] = addSubcommand(
+      root, exit_code, runSimulate, "simulate",
       "Run one trial with the model subject (delayed PD), headless, as fast as possible");
   addTrialOptions(*cmd, args->trial);
   cmd->add_option("--noise-tau", args->noise_tau,
@@ -246,7 +246,6 @@ void addSimulateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--session", args->session, "session number of that session")
       ->capture_default_str();
   cmd->footer("\n" + modelCatalog());
-  cmd->callback([args, &exit_code] { exit_code = runSimulate(*args); });
 }
 
 }  // namespace balance::app

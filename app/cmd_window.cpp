@@ -13,6 +13,7 @@
 #include "app/cli_util.h"
 #include "app/commands.h"
 #include "app/session_provenance.h"
+#include "app/subcommand.h"
 #include "app/trial_options.h"
 #include "app/window_options.h"
 #include "data/database.h"
@@ -120,11 +121,10 @@ int runWindow(const WindowArgs& a) {
 }  // namespace
 
 void addWindowCommand(CLI::App& root, int& exit_code) {
-  auto args = std::make_shared<WindowArgs>();
-  CLI::App* cmd =
-      root.add_subcommand("window",
-                          "Run one trial in a window in real time, driven by a device or the model "
-                          "subject, with the experimenter console (F1 hides it)");
+  auto [cmd, args] =
+      addSubcommand(root, exit_code, runWindow, "window",
+                    "Run one trial in a window in real time, driven by a device or the model "
+                    "subject, with the experimenter console (F1 hides it)");
   addTrialOptions(*cmd, args->trial);
   cmd->add_option("--input", args->input,
                   "who plays: model, mouse (absolute), mouse-relative, joystick, keyboard (arrows)")
@@ -136,7 +136,6 @@ void addWindowCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--screenshot", args->screenshot, "write the last frame as PNG");
   cmd->add_flag("--bench", args->bench,
                 "print frame timing (intervals, dropped frames, loop CPU per frame) as JSON");
-  cmd->callback([args, &exit_code] { exit_code = runWindow(*args); });
 }
 
 }  // namespace balance::app

@@ -26,6 +26,15 @@ constexpr FileOption kOptions[] = {
 
 }  // namespace
 
+void checkPngFile(const std::string& path, std::string_view arg) {
+  bool png = false;
+  try {
+    png = figures::formatOf(path) == figures::FigureFormat::Png;
+  } catch (const std::invalid_argument&) {
+  }
+  if (!png) throw UsageError(arg, quoteCut(path) + " does not end in .png");
+}
+
 void FigureFiles::addOptions(CLI::App& cmd) {
   cmd.add_option("--png", png, "picture (PNG, 900 x 700 px)");
   cmd.add_option("--svg", svg, "picture (SVG, vector)");

@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -32,5 +33,8 @@ struct FigureFiles {
   // One "picture: FILE" line per file given.
   void print(std::ostream& out) const;
 };
+
+// A command's one PNG picture (`arg`, e.g. --png): throws UsageError unless `path` ends in .png.
+void checkPngFile(const std::string& path, std::string_view arg);
 
 }  // namespace balance::app
