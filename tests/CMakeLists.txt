@@ -31,6 +31,18 @@ function(balance_test name)
                        PROPERTIES ${slow_props})
 endfunction()
 
+# balance_test_runs_balancelab(<name> [WINDOWS]): the program runs the balancelab binary
+# (BALANCELAB_BIN, built before it). WINDOWS: it also opens GL windows itself, whose drivers'
+# allocations at exit LeakSanitizer is told to ignore (ui/lsan_suppressions.cpp).
+function(balance_test_runs_balancelab name)
+  cmake_parse_arguments(R "WINDOWS" "" "" ${ARGN})
+  target_compile_definitions(${name} PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
+  add_dependencies(${name} balancelab)
+  if(R_WINDOWS AND BALANCE_SANITIZE)
+    target_link_libraries(${name} PRIVATE balance_lsan_suppressions)
+  endif()
+endfunction()
+
 add_subdirectory(sim)
 add_subdirectory(image)
 add_subdirectory(figures)

@@ -33,11 +33,10 @@ balance_test(app_test
     nlohmann_json::nlohmann_json
 )
 target_compile_definitions(app_test PRIVATE
-  BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
   BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BALANCE_PYTHON3="${BALANCE_PYTHON3}"
   BALANCE_OCTAVE="$<$<BOOL:${BALANCE_OCTAVE}>:${BALANCE_OCTAVE}>"
   BALANCE_RSCRIPT="$<$<BOOL:${BALANCE_RSCRIPT}>:${BALANCE_RSCRIPT}>"
   BALANCE_FFPROBE="$<$<BOOL:${BALANCE_FFPROBE}>:${BALANCE_FFPROBE}>"
   PANDAS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/pandas_load.py")
-add_dependencies(app_test balancelab)
+balance_test_runs_balancelab(app_test)

@@ -18,34 +18,22 @@
 
 #include "data/database.h"
 #include "tests/app/run_command.h"
+#include "tests/app/stored_trials.h"
 #include "tests/data/csv_reader.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
 namespace BALANCE_UNITY_ID {
 
+using testing::expectOneErrorLine;
+using testing::kBall;
 using testing::runBalancelab;
 using testing::runShell;
 
-const std::string kBall =
-    "simulate --model 1.4.2 --delay 0.08 --gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983 "
-    "--init x=0.1 --noise 0.05 --seed 11";
-
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_cli_" + name + "_" + std::to_string(::getpid());
-  std::filesystem::remove_all(p);
-  for (const char* s : {"-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
-  return p;
-}
+const testing::TempFiles temp{"balancelab_cli"};
 
 // A one-line message on stderr, nothing on stdout.
-void expectOneLine(const testing::CommandResult& r, int code, const std::string& fragment) {
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-}
-
 TEST(ExportCli, SimulateExportRereadGivesTheLoggedValues) {
   const std::string db = temp("roundtrip.db");
   const std::string series = temp("series.csv");
@@ -189,11 +177,12 @@ TEST(ExportCli, AKilledSimulationIsRecoveredOnceWhenNextOpened) {
 TEST(ExportCli, NotABalancelabDatabase) {
   const std::string f = temp("notes.txt");
   std::ofstream(f) << "hello\n";
-  expectOneLine(runBalancelab(kBall + " --duration 0.1 --db " + f), 3, "not a balancelab database");
-  expectOneLine(runBalancelab("export " + f + " --out " + temp("x")), 3,
-                "not a balancelab database");
-  expectOneLine(runBalancelab("export check " + f), 3, "not a balancelab database");
-  expectOneLine(runBalancelab("replay " + f + " --trial 1"), 3, "not a balancelab database");
+  expectOneErrorLine(runBalancelab(kBall + " --duration 0.1 --db " + f), 3,
+                     "not a balancelab database");
+  expectOneErrorLine(runBalancelab("export " + f + " --out " + temp("x")), 3,
+                     "not a balancelab database");
+  expectOneErrorLine(runBalancelab("export check " + f), 3, "not a balancelab database");
+  expectOneErrorLine(runBalancelab("replay " + f + " --trial 1"), 3, "not a balancelab database");
   EXPECT_EQ(testing::readFile(f), "hello\n");
 }
 
@@ -204,9 +193,9 @@ TEST(ExportCli, ANewerSchema) {
                          db + "').execute('PRAGMA user_version = 3')\"")
                             .c_str()),
             0);
-  expectOneLine(runBalancelab("export " + db + " --out " + temp("y")), 3,
-                "written by a newer balancelab (schema version 3");
-  expectOneLine(runBalancelab(kBall + " --duration 0.1 --db " + db), 3, "upgrade balancelab");
+  expectOneErrorLine(runBalancelab("export " + db + " --out " + temp("y")), 3,
+                     "written by a newer balancelab (schema version 3");
+  expectOneErrorLine(runBalancelab(kBall + " --duration 0.1 --db " + db), 3, "upgrade balancelab");
 }
 
 TEST(ExportCli, AReadOnlyDatabase) {
@@ -218,7 +207,7 @@ TEST(ExportCli, AReadOnlyDatabase) {
       ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
   const auto r = runShell(as + BALANCELAB_BIN + " " + kBall + " --duration 0.1 --db " + db);
   ::chmod(db.c_str(), 0644);
-  expectOneLine(r, 3, "read-only");
+  expectOneErrorLine(r, 3, "read-only");
 }
 
 TEST(ExportCli, ADiskThatFillsUpMidSession) {
@@ -230,7 +219,7 @@ TEST(ExportCli, ADiskThatFillsUpMidSession) {
                           std::string(BALANCELAB_BIN) + " " + kBall + " --duration 600 --db " + db +
                           "'";
   const auto r = runShell(cmd);
-  expectOneLine(r, 3, db + ": disk I/O error while");
+  expectOneErrorLine(r, 3, db + ": disk I/O error while");
   EXPECT_NE(r.err.find("everything committed before is kept"), std::string::npos);
   // Without the limit, the file opens, is intact, and holds what was committed.
   const auto check = runBalancelab("export check " + db + " --json");
@@ -256,8 +245,8 @@ TEST(ExportCli, DamageIsReportedWithExitCode3) {
 }
 
 TEST(ExportCli, AMissingFile) {
-  expectOneLine(runBalancelab("export " + temp("nothing.db") + " --out " + temp("z")), 3,
-                "no such database file");
+  expectOneErrorLine(runBalancelab("export " + temp("nothing.db") + " --out " + temp("z")), 3,
+                     "no such database file");
 }
 
 // ---- bad arguments: exit code 2 ----
@@ -285,7 +274,7 @@ TEST(ExportCli, BadArgumentsExit2) {
            {"replay " + db + " --trial 1 --drive fast", "--drive: 'fast' is not one of"},
        }) {
     SCOPED_TRACE(b.args);
-    expectOneLine(runBalancelab(b.args), 2, b.message);
+    expectOneErrorLine(runBalancelab(b.args), 2, b.message);
   }
 }
 

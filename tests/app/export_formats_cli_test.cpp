@@ -11,45 +11,22 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_command.h"
+#include "tests/app/stored_trials.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
 namespace BALANCE_UNITY_ID {
 
+using testing::kBall;
 using testing::runBalancelab;
+using testing::runShell;
 
-const std::string kBall =
-    "simulate --model 1.4.2 --delay 0.08 --gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983 "
-    "--init x=0.1 --noise 0.05 --seed 11";
+const testing::TempFiles temp{"balancelab_formats"};
 
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_formats_" + std::to_string(::getpid()) + "_" + name;
-  std::filesystem::remove_all(p);
-  for (const char* s : {"-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
-  return p;
-}
-
-testing::CommandResult runShell(const std::string& cmd) {
-  const std::string err_path =
-      ::testing::TempDir() + "balancelab_formats_stderr_" + std::to_string(::getpid());
-  testing::CommandResult r;
-  FILE* p = ::popen((cmd + " 2>" + err_path).c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = testing::readFile(err_path);
-  std::remove(err_path.c_str());
-  return r;
-}
-
+// ... and nothing on stdout.
 void expectOneLine(const testing::CommandResult& r, int code, const std::string& fragment) {
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+  testing::expectOneErrorLine(r, code, fragment);
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
@@ -62,20 +39,13 @@ void expectNoFile(const std::string& path) {
   }
 }
 
-class ExportFormatsCli : public ::testing::Test {
+class ExportFormatsCli : public testing::SuiteDatabase<ExportFormatsCli> {
  protected:
   static void SetUpTestSuite() {
     db_ = new std::string(temp("lab.db"));
     ASSERT_EQ(runBalancelab(kBall + " --duration 2 --db " + *db_).exit_code, 0);
   }
-  static void TearDownTestSuite() {
-    std::filesystem::remove(*db_);
-    delete db_;
-  }
-  static std::string* db_;
-  const std::string& db() const { return *db_; }
 };
-std::string* ExportFormatsCli::db_ = nullptr;
 
 TEST_F(ExportFormatsCli, Hdf5AndMatWriteOneFileEachAndReportIt) {
   for (const char* f : {"hdf5", "mat"}) {

@@ -12,6 +12,8 @@
 #include <fstream>
 
 #include "tests/app/run_command.h"
+#include "tests/app/stored_trials.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
@@ -21,13 +23,7 @@ using testing::runBalancelab;
 
 const std::string kReaders = std::string(BALANCE_SOURCE_DIR) + "/tests/app/readers/";
 
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_readers_" + name + "_" + std::to_string(::getpid());
-  std::filesystem::remove_all(p);
-  for (const char* s : {"-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
-  return p;
-}
+const testing::TempFiles temp{"balancelab_readers"};
 
 // A shell command's output (stdout, then stderr) and exit code (tests/app/run_command.h).
 testing::CommandResult shell(const std::string& cmd) {
@@ -62,10 +58,7 @@ class ExportReaders : public ::testing::Test {
     dir_ = new std::string(temp("dir"));
     std::filesystem::create_directories(*dir_);
     db_ = new std::string(*dir_ + "/lab.db");
-    const auto run = runBalancelab("run " + std::string(BALANCE_SOURCE_DIR) +
-                                   "/protocols/library/quickstart.toml --subject S01 --seed 7 "
-                                   "--quiet --db " +
-                                   *db_);
+    const auto run = runBalancelab(testing::kQuickstartRun + *db_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto sim = runBalancelab(
         "simulate --plant stick-cart --actuation force --gains P=1.5,D=0.15,Px=0.02,Dx=0.05 "

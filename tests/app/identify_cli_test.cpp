@@ -28,21 +28,18 @@
 #include "image/png_io.h"
 #include "tests/app/run_command.h"
 #include "tests/data/csv_reader.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
 namespace BALANCE_UNITY_ID {
 
+using testing::expectOneErrorLine;
 using testing::runBalancelab;
 
 constexpr double kTau = 0.0607, kP = 1.5, kD = 0.22;
 
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_identify_" + name + "_" + std::to_string(::getpid());
-  for (const char* s : {"", "-wal", "-shm", ".lock"}) std::remove((p + s).c_str());
-  return p;
-}
+const testing::TempFiles temp{"balancelab_identify"};
 
 const std::string kStick =
     "simulate --plant stick-cart --actuation force --param l=1 --gains P=1.5,D=0.22 "
@@ -51,12 +48,6 @@ const std::string kStick =
 void python(const std::string& code) {
   ASSERT_EQ(std::system((std::string(BALANCE_PYTHON3) + " -c \"" + code + "\"").c_str()), 0)
       << code;
-}
-
-void expectOneLine(const testing::CommandResult& r, int code, const std::string& text) {
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 const nlohmann::json* gain(const nlohmann::json& j, const std::string& name) {
@@ -233,24 +224,26 @@ TEST(IdentifyCli, BadInputIsOneLine) {
   const std::string db = temp("bad.db"), text = temp("text.db"), short_db = temp("short.db");
   ASSERT_EQ(runBalancelab(kStick + " --duration 6 --seed 3 --db " + db).exit_code, 0);
   ASSERT_EQ(runBalancelab(kStick + " --duration 3 --seed 3 --db " + short_db).exit_code, 0);
-  expectOneLine(runBalancelab("analyze identify " + db + " --trial 99"), 2, "no trial 99");
-  expectOneLine(runBalancelab("analyze identify " + short_db + " --trial 1"), 2,
-                "3.00 s of samples; identification needs at least 5 s");
-  expectOneLine(runBalancelab("analyze identify " + db + " --trial 1 --model pid"), 2, "--model");
-  expectOneLine(runBalancelab("analyze identify " + db), 2, "exactly one of --trial");
-  expectOneLine(runBalancelab("analyze identify " + db + " --session 1 --png x.png"), 2, "--png");
-  expectOneLine(runBalancelab("analyze identify " + db + " --session 9"), 2, "no session 9");
-  expectOneLine(runBalancelab("analyze identify " + db + " --trial 1 --png fit.jpg"), 2,
-                "does not end in .png");
+  expectOneErrorLine(runBalancelab("analyze identify " + db + " --trial 99"), 2, "no trial 99");
+  expectOneErrorLine(runBalancelab("analyze identify " + short_db + " --trial 1"), 2,
+                     "3.00 s of samples; identification needs at least 5 s");
+  expectOneErrorLine(runBalancelab("analyze identify " + db + " --trial 1 --model pid"), 2,
+                     "--model");
+  expectOneErrorLine(runBalancelab("analyze identify " + db), 2, "exactly one of --trial");
+  expectOneErrorLine(runBalancelab("analyze identify " + db + " --session 1 --png x.png"), 2,
+                     "--png");
+  expectOneErrorLine(runBalancelab("analyze identify " + db + " --session 9"), 2, "no session 9");
+  expectOneErrorLine(runBalancelab("analyze identify " + db + " --trial 1 --png fit.jpg"), 2,
+                     "does not end in .png");
   std::ofstream(text) << "hello\n";
-  expectOneLine(runBalancelab("analyze identify " + text + " --trial 1"), 3,
-                "not a balancelab database");
-  expectOneLine(runBalancelab("analyze identify " + temp("missing.db") + " --trial 1"), 3,
-                "no such database file");
+  expectOneErrorLine(runBalancelab("analyze identify " + text + " --trial 1"), 3,
+                     "not a balancelab database");
+  expectOneErrorLine(runBalancelab("analyze identify " + temp("missing.db") + " --trial 1"), 3,
+                     "no such database file");
   // A trial whose samples are gone.
   python("import sqlite3; c = sqlite3.connect('" + db +
          "'); c.execute('DELETE FROM samples'); c.commit()");
-  expectOneLine(runBalancelab("analyze identify " + db + " --trial 1"), 2, "has no samples");
+  expectOneErrorLine(runBalancelab("analyze identify " + db + " --trial 1"), 2, "has no samples");
   for (const auto& f : {db, text, short_db}) std::remove(f.c_str());
 }
 

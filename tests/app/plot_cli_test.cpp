@@ -9,26 +9,17 @@
 
 #include "image/png_io.h"
 #include "tests/app/run_command.h"
+#include "tests/app/stored_trials.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
 namespace BALANCE_UNITY_ID {
 
+using testing::expectOneErrorLine;
 using testing::runBalancelab;
 
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_plot_" + std::to_string(::getpid()) + "_" + name;
-  std::filesystem::remove_all(p);
-  for (const char* s : {"-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
-  return p;
-}
-
-void expectOneLine(const testing::CommandResult& r, int code, const std::string& fragment) {
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-}
+const testing::TempFiles temp{"balancelab_plot"};
 
 // Pixels within `tol` of the colour (r, g, b).
 int count(const image::Image& img, int r, int g, int b, int tol = 40) {
@@ -42,14 +33,11 @@ int count(const image::Image& img, int r, int g, int b, int tol = 40) {
   return n;
 }
 
-class PlotCli : public ::testing::Test {
+class PlotCli : public testing::SuiteDatabase<PlotCli> {
  protected:
   static void SetUpTestSuite() {
     db_ = new std::string(temp("lab.db"));
-    const auto r = runBalancelab("run " + std::string(BALANCE_SOURCE_DIR) +
-                                 "/protocols/library/quickstart.toml --subject S01 --seed 7 "
-                                 "--quiet --db " +
-                                 *db_);
+    const auto r = runBalancelab(testing::kQuickstartRun + *db_);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // trial 6: a ball-beam trial that falls (delay 0.3 s), so the limits are in scale
     const auto f = runBalancelab(
@@ -58,14 +46,7 @@ class PlotCli : public ::testing::Test {
         *db_);
     ASSERT_EQ(f.exit_code, 0) << f.err;
   }
-  static void TearDownTestSuite() {
-    std::filesystem::remove(*db_);
-    delete db_;
-  }
-  static std::string* db_;
-  const std::string& db() const { return *db_; }
 };
-std::string* PlotCli::db_ = nullptr;
 
 TEST_F(PlotCli, ATrialPngHasEveryPanelTheLinesAndTheLimits) {
   const std::string out = temp("trial.png");
@@ -111,17 +92,18 @@ TEST_F(PlotCli, ASessionPageShowsEveryCondition) {
 }
 
 TEST_F(PlotCli, BadInputIsOneLine) {
-  expectOneLine(runBalancelab("plot " + db() + " --trial 99 --out " + temp("x.png")), 2,
-                "--trial: no trial 99 in");
-  expectOneLine(runBalancelab("plot " + db() + " --session 7 --out " + temp("x.png")), 2,
-                "--session: no session 7 in");
-  expectOneLine(runBalancelab("plot " + db() + " --trial 1 --out " + temp("x.gif")), 2,
-                "a figure file ends in .png, .svg or .pdf");
-  expectOneLine(runBalancelab("plot " + db() + " --out " + temp("x.png")), 2, "give --trial ID");
-  expectOneLine(runBalancelab("plot " + db() + " --trial 1 --out /nonexistent/dir/x.png"), 3,
-                "/nonexistent/dir/x.png");
-  expectOneLine(runBalancelab("plot " + temp("none.db") + " --trial 1 --out " + temp("x.png")), 3,
-                "no such database file");
+  expectOneErrorLine(runBalancelab("plot " + db() + " --trial 99 --out " + temp("x.png")), 2,
+                     "--trial: no trial 99 in");
+  expectOneErrorLine(runBalancelab("plot " + db() + " --session 7 --out " + temp("x.png")), 2,
+                     "--session: no session 7 in");
+  expectOneErrorLine(runBalancelab("plot " + db() + " --trial 1 --out " + temp("x.gif")), 2,
+                     "a figure file ends in .png, .svg or .pdf");
+  expectOneErrorLine(runBalancelab("plot " + db() + " --out " + temp("x.png")), 2,
+                     "give --trial ID");
+  expectOneErrorLine(runBalancelab("plot " + db() + " --trial 1 --out /nonexistent/dir/x.png"), 3,
+                     "/nonexistent/dir/x.png");
+  expectOneErrorLine(runBalancelab("plot " + temp("none.db") + " --trial 1 --out " + temp("x.png")),
+                     3, "no such database file");
 }
 
 }  // namespace BALANCE_UNITY_ID

@@ -15,41 +15,25 @@
 #include <random>
 
 #include "tests/app/run_command.h"
+#include "tests/app/stored_trials.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
 namespace BALANCE_UNITY_ID {
 
 using testing::CommandResult;
+using testing::expectOneErrorLine;
+using testing::kBall;
 using testing::runBalancelab;
 using testing::runShell;
 
 const std::string kBin = BALANCELAB_BIN;
 const std::string kLibrary = std::string(BALANCE_SOURCE_DIR) + "/protocols/library/";
 const std::string kQuick = kLibrary + "quickstart.toml";
-const std::string kBall =
-    "simulate --model 1.4.2 --delay 0.08 --gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983 "
-    "--init x=0.1 --noise 0.05 --seed 11";
-
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_rel_" + name + "_" + std::to_string(::getpid());
-  std::filesystem::remove_all(p);
-  for (const char* s : {"-wal", "-shm"}) std::filesystem::remove(p + s);
-  return p;
-}
-
-int lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
+const testing::TempFiles temp{"balancelab_rel"};
 
 // One line on stderr with `fragment`, and the exit code.
-void expectOneLine(const CommandResult& r, int code, const std::string& fragment) {
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-}
-
 nlohmann::json check(const std::string& db) {
   const auto r = runBalancelab("export check " + db + " --json");
   return r.out.empty() ? nlohmann::json() : nlohmann::json::parse(r.out);
@@ -68,7 +52,7 @@ TEST(ReliabilityCli, AFileSizeLimitIsADiskErrorNotADeath) {
   const std::string db = temp("fsize.db");
   auto r = runShell("sh -c 'ulimit -f 20000; exec " + kBin + " " + kBall + " --duration 600 --db " +
                     db + "'");
-  expectOneLine(r, 3, db + ": disk I/O error while");
+  expectOneErrorLine(r, 3, db + ": disk I/O error while");
   auto j = check(db);
   EXPECT_EQ(j["trials_by_status"]["running"], nullptr) << j.dump();
   EXPECT_EQ(j["sessions_by_status"]["failed"], 1) << j.dump();
@@ -86,7 +70,7 @@ TEST(ReliabilityCli, AFileSizeLimitIsADiskErrorNotADeath) {
   ASSERT_EQ(runBalancelab(kBall + " --duration 60 --db " + big).exit_code, 0);
   const std::string out = temp("fsize_out");
   r = runShell("sh -c 'ulimit -f 4096; exec " + kBin + " export " + big + " --out " + out + "'");
-  expectOneLine(r, 3, "samples.csv' failed");
+  expectOneErrorLine(r, 3, "samples.csv' failed");
   for (const auto& e : std::filesystem::directory_iterator(out)) {
     ADD_FAILURE() << "left in the export folder: " << e.path();
   }
@@ -163,7 +147,7 @@ TEST(ReliabilityCli, ExtremeValuesAreRefusedBeforeTheyCostAnything) {
        }) {
     SCOPED_TRACE(x.args);
     const CommandResult r = runCapped(x.args);
-    expectOneLine(r, 2, x.names);
+    expectOneErrorLine(r, 2, x.names);
   }
   EXPECT_FALSE(std::filesystem::exists(db));  // nothing was written before the refusal
 }
@@ -206,7 +190,7 @@ TEST(ReliabilityCli, AnEmptyFileIsRefusedByEveryCommand) {
         "export " + db + " --out " + temp("empty_out"), "export check " + db,
         "replay " + db + " --trial 1"}) {
     SCOPED_TRACE(cmd);
-    expectOneLine(runBalancelab(cmd), 3, db + ": an empty file (0 bytes)");
+    expectOneErrorLine(runBalancelab(cmd), 3, db + ": an empty file (0 bytes)");
   }
 }
 
@@ -257,11 +241,11 @@ TEST(ReliabilityCli, AReadOnlyFileLeftByACrashSaysItCouldNotBeRecovered) {
 
 TEST(ReliabilityCli, SimulateStoresOnlyASubjectCode) {
   const std::string db = temp("subject.db");
-  expectOneLine(runBalancelab(kBall + " --duration 0.1 --db " + db + " --subject 'Jane Doe'"), 2,
-                "--subject: 'Jane Doe' is not a subject code");
+  expectOneErrorLine(runBalancelab(kBall + " --duration 0.1 --db " + db + " --subject 'Jane Doe'"),
+                     2, "--subject: 'Jane Doe' is not a subject code");
   const std::string huge(100000, 'A');
   const auto r = runBalancelab(kBall + " --duration 0.1 --db " + db + " --subject " + huge);
-  expectOneLine(r, 2, "(100000 characters) is not a subject code");
+  expectOneErrorLine(r, 2, "(100000 characters) is not a subject code");
   EXPECT_LT(r.err.size(), 400u);  // the value is cut, not quoted whole
   EXPECT_FALSE(std::filesystem::exists(db));
   EXPECT_EQ(runBalancelab(kBall + " --duration 0.1 --db " + db + " --subject S-07").exit_code, 0);
@@ -299,30 +283,30 @@ TEST(ReliabilityCli, ShutdownSignalsAbortTheSessionAndMarkIt) {
 TEST(ReliabilityCli, SmallMistakesGetOneClearLine) {
   const std::string db = temp("small.db");
   const std::string ball = kLibrary + "seesaw-ball.toml";
-  expectOneLine(runBalancelab("run " + ball + " --subject S01 --db " + db +
-                              " --field age=30 --field age=31 --field handedness=left"),
-                2, "--field: 'age' is given twice ('30' and '31')");
+  expectOneErrorLine(runBalancelab("run " + ball + " --subject S01 --db " + db +
+                                   " --field age=30 --field age=31 --field handedness=left"),
+                     2, "--field: 'age' is given twice ('30' and '31')");
   const std::string dir = temp("a_folder");
   std::filesystem::create_directories(dir);
-  expectOneLine(runBalancelab("check " + dir), 2, dir + ": is a folder, not a file");
-  expectOneLine(runBalancelab("run " + dir + " --subject S01 --db " + db), 2,
-                dir + ": is a folder, not a file");
-  expectOneLine(
+  expectOneErrorLine(runBalancelab("check " + dir), 2, dir + ": is a folder, not a file");
+  expectOneErrorLine(runBalancelab("run " + dir + " --subject S01 --db " + db), 2,
+                     dir + ": is a folder, not a file");
+  expectOneErrorLine(
       runBalancelab("run " + kQuick + " --subject S01 --db " + db + " --input script:" + dir), 2,
       "is a folder, not a file: give the path of the input script");
-  expectOneLine(runBalancelab("run /nonexistent/p.toml --subject S01 --db " + db), 2,
-                "/nonexistent/p.toml: cannot read the file");
-  expectOneLine(runBalancelab("run " + kQuick + " --subject S01 --db " + db +
-                              " --input script:/nonexistent.csv"),
-                2, "/nonexistent.csv: cannot read the file");
+  expectOneErrorLine(runBalancelab("run /nonexistent/p.toml --subject S01 --db " + db), 2,
+                     "/nonexistent/p.toml: cannot read the file");
+  expectOneErrorLine(runBalancelab("run " + kQuick + " --subject S01 --db " + db +
+                                   " --input script:/nonexistent.csv"),
+                     2, "/nonexistent.csv: cannot read the file");
   const auto zero = runShell("timeout -s KILL 20 " + kBin + " run " + kQuick +
                              " --subject S01 --db " + db + " --input script:/dev/zero");
-  expectOneLine(zero, 2, "not a regular file");
+  expectOneErrorLine(zero, 2, "not a regular file");
   const std::string fifo = temp("fifo.csv");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const auto blocked = runShell("timeout -s KILL 20 " + kBin + " run " + kQuick +
                                 " --subject S01 --db " + db + " --input script:" + fifo);
-  expectOneLine(blocked, 2, "not a regular file");
+  expectOneErrorLine(blocked, 2, "not a regular file");
   std::remove(fifo.c_str());
   EXPECT_FALSE(std::filesystem::exists(db));
   // A script as a spreadsheet saves it (a byte-order mark) runs.
@@ -335,9 +319,9 @@ TEST(ReliabilityCli, SmallMistakesGetOneClearLine) {
   const std::string nul = temp("nul.csv");
   std::ofstream(nul) << std::string("t,u\n0,0.1") + '\0' + "\n";
   r = runBalancelab("run " + kQuick + " --subject S01 --db " + db + " --input script:" + nul);
-  expectOneLine(r, 2, "u = '0.1");
+  expectOneErrorLine(r, 2, "u = '0.1");
   // A misspelt subcommand is named.
-  expectOneLine(runBalancelab("analyze frobnicate"), 2, "frobnicate");
+  expectOneErrorLine(runBalancelab("analyze frobnicate"), 2, "frobnicate");
   // A huge value is cut in the message.
   const std::string mega(100000, '7');
   r = runBalancelab(kBall + " --duration " + mega + "x");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_command.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
@@ -15,12 +16,7 @@ namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_replaycli_" + name + "_" + std::to_string(::getpid());
-  for (const char* s : {"", "-wal", "-shm", ".lock"}) std::filesystem::remove(p + s);
-  return p;
-}
+const testing::TempFiles temp{"balancelab_replaycli"};
 
 // The stick with a distributed delay, motor noise, quantization, saturation, sampling and a
 // fractional visual delay: every stage a replay has to reproduce.

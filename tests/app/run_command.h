@@ -2,8 +2,10 @@
 // Runs the real balancelab binary (path from CMake) and captures stdout, stderr and the exit
 // code: the CLI is tested as a user meets it.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -47,6 +49,14 @@ inline CommandResult runShell(const std::string& cmd) {
 // `args` is appended to the binary's path as shell words (quote as needed).
 inline CommandResult runBalancelab(const std::string& args) {
   return runShell(std::string(BALANCELAB_BIN) + " " + args);
+}
+
+// The command failed as every command fails on bad input: exit code `code` and one line on
+// stderr that contains `fragment`.
+inline void expectOneErrorLine(const CommandResult& r, int code, const std::string& fragment) {
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
 }
 
 }  // namespace balance::testing

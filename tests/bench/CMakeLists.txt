@@ -40,8 +40,7 @@ balance_warnings(figures_bench)
 # The export formats' size, export speed and load time (docs/data.md "Size and speed").
 add_executable(export_bench export_bench.cpp)
 target_link_libraries(export_bench PRIVATE balance_data)
-target_compile_definitions(export_bench PRIVATE BALANCELAB_BIN="$<TARGET_FILE:balancelab>")
-add_dependencies(export_bench balancelab)
+balance_test_runs_balancelab(export_bench)
 balance_warnings(export_bench)
 
 # The psychometric fits' validation table (docs/analysis.md "Psychometric fits"): a plain program.

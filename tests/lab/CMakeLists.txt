@@ -26,10 +26,5 @@ balance_test(lab_test
   # Issue 19: more seeds of every stick protocol rendered frame by frame.
   SLOW MoreSeeds/StickInView.*
 )
-target_compile_definitions(lab_test PRIVATE
-  BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
-  BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(lab_test balancelab)
-if(BALANCE_SANITIZE)
-  target_link_libraries(lab_test PRIVATE balance_lsan_suppressions)
-endif()
+target_compile_definitions(lab_test PRIVATE BALANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+balance_test_runs_balancelab(lab_test WINDOWS)

@@ -18,9 +18,7 @@ using testing::framePng;
 using testing::runBalancelab;
 namespace fs = std::filesystem;
 
-std::string tempDir(const std::string& name) {
-  return testing::tempPath("render", name);
-}
+const testing::TempFiles tempDir{"render"};
 
 // The ball on the see-saw with no control at all (every gain 0): its motion does not depend
 // on any delay, so a delayed rendering must be the undelayed one shifted in time.

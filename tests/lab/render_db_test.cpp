@@ -20,9 +20,7 @@ using testing::framePng;
 using testing::runBalancelab;
 namespace fs = std::filesystem;
 
-std::string tempPath(const std::string& name) {
-  return testing::tempPath("render_db", name);
-}
+const testing::TempFiles temp{"render_db"};
 
 // Same number of frames, every frame's pixels equal.
 void expectSameFrames(const std::string& a, const std::string& b, int n) {
@@ -43,10 +41,10 @@ const std::string kTrial =
     "--gains Px=-12.1845,Dx=-3.86346,Ppsi=16.3059,Dpsi=4.41983";
 
 TEST(RenderDb, ALoggedTrialRendersAsTheSameTrialFromItsOptions) {
-  const std::string db = tempPath("model.db");
+  const std::string db = temp("model.db");
   const auto sim = runBalancelab("simulate " + kTrial + " --db " + db);
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
-  const std::string a = tempPath("from_db"), b = tempPath("from_options");
+  const std::string a = temp("from_db"), b = temp("from_options");
   const auto ra =
       runBalancelab("render --db " + db + " --trial 1 --fps 30 --size 320x180 --json --out " + a);
   ASSERT_EQ(ra.exit_code, 0) << ra.err;
@@ -64,8 +62,8 @@ TEST(RenderDb, ALoggedTrialRendersAsTheSameTrialFromItsOptions) {
 }
 
 TEST(RenderDb, FramesDrawnDuringAHeadlessSessionEqualTheRenderOfItsDatabase) {
-  const std::string db = tempPath("script.db");
-  const std::string live = tempPath("live"), later = tempPath("later");
+  const std::string db = temp("script.db");
+  const std::string live = temp("live"), later = temp("later");
   const std::string protocol =
       std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
   const std::string script = std::string(BALANCE_SOURCE_DIR) + "/data/scripts/sine-0.5hz.csv";
@@ -91,13 +89,13 @@ TEST(RenderDb, FramesDrawnDuringAHeadlessSessionEqualTheRenderOfItsDatabase) {
 // saw that zone, so the logged trial's frames draw it, found again in the session's stored
 // protocol text (the trials table keeps the block and condition).
 TEST(RenderDb, ALoggedTrialDrawsItsProtocolsTargetZone) {
-  const std::string db = tempPath("zone.db");
+  const std::string db = temp("zone.db");
   const std::string protocol =
       std::string(BALANCE_SOURCE_DIR) + "/protocols/library/quickstart.toml";
   const auto run =
       runBalancelab("run " + protocol + " --subject S02 --seed 5 --quiet --input model --db " + db);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const std::string own = tempPath("own"), given = tempPath("given"), none = tempPath("none");
+  const std::string own = temp("own"), given = temp("given"), none = temp("none");
   const std::string common =
       "render --db " + db + " --trial 1 --fps 5 --size 320x180 --to 1 --json --out ";
   const auto r_own = runBalancelab(common + own);
@@ -119,31 +117,31 @@ TEST(RenderDb, ALoggedTrialDrawsItsProtocolsTargetZone) {
         << "frame " << i;
   }
   // A trial without a protocol (simulate) has no zone, and says nothing about it.
-  const std::string sim_db = tempPath("zone_sim.db");
+  const std::string sim_db = temp("zone_sim.db");
   ASSERT_EQ(runBalancelab("simulate " + kTrial + " --db " + sim_db).exit_code, 0);
   const auto r_sim =
       runBalancelab("render --db " + sim_db + " --trial 1 --fps 5 --size 320x180 --json --out " +
-                    tempPath("sim_out"));
+                    temp("sim_out"));
   ASSERT_EQ(r_sim.exit_code, 0) << r_sim.err;
   EXPECT_TRUE(nlohmann::json::parse(r_sim.out)["target"].is_null());
   EXPECT_EQ(r_sim.err.find("target zone"), std::string::npos) << r_sim.err;
 }
 
 TEST(RenderDb, BadArgumentsSayWhatToFix) {
-  const std::string db = tempPath("bad.db");
+  const std::string db = temp("bad.db");
   ASSERT_EQ(runBalancelab("simulate " + kTrial + " --db " + db).exit_code, 0);
-  const auto no_trial = runBalancelab("render --db " + db + " --out " + tempPath("x"));
+  const auto no_trial = runBalancelab("render --db " + db + " --out " + temp("x"));
   EXPECT_EQ(no_trial.exit_code, 2);
   EXPECT_NE(no_trial.err.find("--trial"), std::string::npos) << no_trial.err;
-  const auto missing = runBalancelab("render --db " + db + " --trial 9 --out " + tempPath("y"));
+  const auto missing = runBalancelab("render --db " + db + " --trial 9 --out " + temp("y"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("no trial 9"), std::string::npos) << missing.err;
   const auto zone =
-      runBalancelab("render --db " + db + " --trial 1 --target 0.1 --out " + tempPath("w"));
+      runBalancelab("render --db " + db + " --trial 1 --target 0.1 --out " + temp("w"));
   EXPECT_EQ(zone.exit_code, 2);
   EXPECT_NE(zone.err.find("LO,HI"), std::string::npos) << zone.err;
   const auto both =
-      runBalancelab("render --db " + db + " --trial 1 --model 1.4.2 --out " + tempPath("z"));
+      runBalancelab("render --db " + db + " --trial 1 --model 1.4.2 --out " + temp("z"));
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.err.find("from the database"), std::string::npos) << both.err;
 }

@@ -12,6 +12,7 @@
 
 #include "image/png_io.h"
 #include "tests/app/run_command.h"
+#include "tests/temp_files.h"
 
 namespace balance {
 namespace {
@@ -19,12 +20,7 @@ namespace BALANCE_UNITY_ID {
 
 using testing::runBalancelab;
 
-std::string temp(const std::string& name) {
-  const std::string p =
-      ::testing::TempDir() + "balancelab_video_" + std::to_string(::getpid()) + "_" + name;
-  std::filesystem::remove_all(p);
-  return p;
-}
+const testing::TempFiles temp{"balancelab_video"};
 
 // A shell command's output (stdout, then stderr) and exit code (tests/app/run_command.h).
 testing::CommandResult shell(const std::string& cmd) {

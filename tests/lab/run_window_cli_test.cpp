@@ -22,9 +22,7 @@ namespace BALANCE_UNITY_ID {
 using testing::runBalancelab;
 namespace fs = std::filesystem;
 
-std::string temp(const std::string& name) {
-  return testing::tempPath("run_window", name);
-}
+const testing::TempFiles temp{"run_window"};
 
 // Two 1 s trials with short phases (the ball on a see-saw, angle control).
 std::string shortProtocol() {

@@ -22,10 +22,5 @@ balance_test(ui_test
     X11::X11
     X11::Xtst
 )
-target_compile_definitions(ui_test PRIVATE
-  BALANCELAB_BIN="$<TARGET_FILE:balancelab>"
-  BALANCE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-add_dependencies(ui_test balancelab)
-if(BALANCE_SANITIZE)
-  target_link_libraries(ui_test PRIVATE balance_lsan_suppressions)
-endif()
+target_compile_definitions(ui_test PRIVATE BALANCE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+balance_test_runs_balancelab(ui_test WINDOWS)

@@ -210,14 +210,6 @@ TEST(Renderer, EdgesAreAntiAliasedWithTheRightCoverage) {
   EXPECT_GE(partial, 2);  // intermediate values exist (no hard, aliased edge)
 }
 
-}  // namespace BALANCE_UNITY_ID
-}  // namespace
-}  // namespace balance::ui
-
-namespace balance::ui {
-namespace {
-namespace BALANCE_UNITY_ID {
-
 TEST(OsMesaSurface, CaptureEqualsGlReadPixels) {
   const auto plant = sim::makePlant(sim::PlantKind::ReactionWheel);
   const Scene scene(*plant, kW, kH);

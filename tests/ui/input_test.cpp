@@ -162,14 +162,6 @@ TEST(KeyboardInput, ArrowsHoldPlusMinusLevel) {
   EXPECT_EQ(tl.size(), n);
 }
 
-}  // namespace BALANCE_UNITY_ID
-}  // namespace
-}  // namespace balance::ui
-
-namespace balance::ui {
-namespace {
-namespace BALANCE_UNITY_ID {
-
 TEST(EventClock, ADelayBetweenTheTwoReadsNeverMakesEventsEarly) {
   // Readings are taken SDL first, steady second: a reader preempted in between sees a
   // larger steady - ticks, which the minimum ignores.

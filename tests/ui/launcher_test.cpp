@@ -40,9 +40,7 @@ testing::XvfbServer& xvfb() {
   return testing::sharedXvfb();
 }
 
-std::string temp(const std::string& name) {
-  return testing::tempPath("launcher", name);
-}
+const testing::TempFiles temp{"launcher"};
 
 std::string write(const std::string& name, const std::string& text) {
   return testing::writeFile(temp(name), text);
