@@ -42,10 +42,7 @@ TEST(Check, ASoundFile) {
 
 TEST(Check, ListsARunningTrialAndTheLiveWriter) {
   const std::string path = testing::tempDb("check_live");
-  auto store = openTrialStore(path);
-  store->beginSession(testing::sessionInfo());
-  store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
-  testing::runModel(testing::ballTorqueConfig(), *store, 250);
+  auto store = testing::storeInATrial(path, 250);
   store->flush();
   const CheckReport r = checkDatabase(path);
   EXPECT_TRUE(r.live_writer);

@@ -400,10 +400,8 @@ struct Timing {
 Timing timeProducer(const std::string& path, std::chrono::milliseconds commit_delay, long steps) {
   StoreOptions o;
   o.extra_commit_delay = commit_delay;
-  auto store = openTrialStore(path, o);
-  store->beginSession(testing::sessionInfo());
   const sim::TrialConfig c = testing::ballTorqueConfig(600.0);
-  store->beginTrial(testing::trialInfo(c));
+  auto store = testing::storeAtATrialStart(path, o, c);
   const sim::ResolvedTrial r = sim::resolve(c);
   sim::Simulation s(r.plant, r.spec);
   Timing out;
@@ -462,10 +460,8 @@ TEST(CrashSafety, AFullQueueDropsSamplesAndSaysSo) {
   constexpr long kSteps = 6000;
   StoreStats stats;
   {
-    auto store = openTrialStore(path, o);
-    store->beginSession(testing::sessionInfo());
     const sim::TrialConfig c = testing::ballTorqueConfig(600.0);
-    store->beginTrial(testing::trialInfo(c));
+    auto store = testing::storeAtATrialStart(path, o, c);
     const sim::ResolvedTrial r = sim::resolve(c);
     sim::Simulation s(r.plant, r.spec);
     for (long k = 0; k < kSteps; ++k) {
@@ -508,9 +504,7 @@ TEST(CrashSafety, AFullDiskStopsTheSessionWithAClearErrorAndKeepsWhatWasCommitte
   std::vector<sim::StepRecord> fed;
   std::string error;
   {
-    auto store = openTrialStore(path, o);
-    store->beginSession(testing::sessionInfo());
-    store->beginTrial(testing::trialInfo(c));
+    auto store = testing::storeAtATrialStart(path, o, c);
     const sim::ResolvedTrial r = sim::resolve(c);
     sim::Simulation s(r.plant, r.spec);
     try {

@@ -32,25 +32,14 @@ OpenOptions noticesTo(std::function<void(const std::string&)> f) {
 }
 
 std::string openError(const std::string& path, OpenMode mode = OpenMode::Write) {
-  try {
-    openDatabase(path, mode, noticesTo([](const std::string&) {}));
-  } catch (const DatabaseError& e) {
-    return e.what();
-  }
-  return "<opened>";
+  return testing::errorText<DatabaseError>(
+      [&] { openDatabase(path, mode, noticesTo([](const std::string&) {})); }, "<opened>");
 }
 
 // A file with one finished session, and one left 'running' as by a killed writer.
 std::string fileLeftByAKill(const std::string& name) {
   const std::string path = testing::tempDb(name);
-  {
-    auto store = openTrialStore(path);
-    store->beginSession(testing::sessionInfo());
-    store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
-    testing::runModel(testing::ballTorqueConfig(), *store, 300);
-    store->endTrial({"timed_out", 0.3, "", ""});
-    store->endSession("completed");
-  }
+  testing::storeOneFinishedTrial(path, 300);
   sqlite3* db = nullptr;
   sqlite3_open(path.c_str(), &db);
   sqlite3_exec(db, "UPDATE trials SET status = 'running'; UPDATE sessions SET status = 'running'",
@@ -233,14 +222,7 @@ TEST(ReadOnly, AFolderThatCannotBeWrittenIsReadImmutable) {
   const std::string dir = ::testing::TempDir() + "balancelab_ro_dir_" + std::to_string(::getpid());
   ::mkdir(dir.c_str(), 0755);
   const std::string path = dir + "/lab.db";
-  {
-    auto store = openTrialStore(path);
-    store->beginSession(testing::sessionInfo());
-    store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
-    testing::runModel(testing::ballTorqueConfig(), *store, 200);
-    store->endTrial({"timed_out", 0.2, "", ""});
-    store->endSession("completed");
-  }
+  testing::storeOneFinishedTrial(path, 200);
   ASSERT_EQ(::chmod(dir.c_str(), 0555), 0);  // as an archive or a share mounted read-only
   const std::string out = testing::runUnprivileged([&] {
     std::string r;

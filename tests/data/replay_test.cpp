@@ -78,6 +78,17 @@ void tamper(const std::string& path, const std::string& sql) {
   sqlite3_close(db);
 }
 
+// After `sql` changes the logged trial 1 at `path`, its model replay is no longer bit-identical:
+// `diff` grows above 0.
+void expectReplayFindsTheChange(const std::string& path, const std::string& sql,
+                                double ReplayReport::*diff) {
+  tamper(path, sql);
+  TrialReader changed(path);
+  const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
+  EXPECT_FALSE(rc.bit_identical);
+  EXPECT_GT(rc.*diff, 0.0);
+}
+
 TEST(Replay, AModelTrialReplaysBitForBit) {
   const std::string path = logTrial("replay_model", everythingModel(), 3000, false);
   TrialReader reader(path);
@@ -109,13 +120,11 @@ TEST(Replay, ColouredNoiseAndOutputLagReplayBitForBit) {
   EXPECT_EQ(r.steps_compared, r.steps_logged);
   EXPECT_TRUE(r.bit_identical);
   EXPECT_EQ(r.max_mv_cmd_diff, 0.0);
-  tamper(path,
-         "UPDATE trials SET config_json = replace(config_json, '\"noise_tau\":0.03', "
-         "'\"noise_tau\":0.06')");
-  TrialReader changed(path);
-  const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
-  EXPECT_FALSE(rc.bit_identical);
-  EXPECT_GT(rc.max_mv_cmd_diff, 0.0);
+  expectReplayFindsTheChange(
+      path,
+      "UPDATE trials SET config_json = replace(config_json, '\"noise_tau\":0.03', "
+      "'\"noise_tau\":0.06')",
+      &ReplayReport::max_mv_cmd_diff);
 }
 
 // The hand servo (sim/servo.h) and the interpolated motor noise come back from the config
@@ -138,13 +147,11 @@ TEST(Replay, HandServoAndInterpolatedNoiseReplayBitForBit) {
   const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
   EXPECT_EQ(r.steps_compared, r.steps_logged);
   EXPECT_TRUE(r.bit_identical);
-  tamper(path,
-         "UPDATE trials SET config_json = replace(config_json, '\"servo_wn\":70.5', "
-         "'\"servo_wn\":80.5')");
-  TrialReader changed(path);
-  const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
-  EXPECT_FALSE(rc.bit_identical);
-  EXPECT_GT(rc.max_state_diff, 0.0);
+  expectReplayFindsTheChange(
+      path,
+      "UPDATE trials SET config_json = replace(config_json, '\"servo_wn\":70.5', "
+      "'\"servo_wn\":80.5')",
+      &ReplayReport::max_state_diff);
 }
 
 TEST(Replay, ADeviceTrialReplaysFromItsLoggedInput) {

@@ -23,12 +23,7 @@ namespace BALANCE_UNITY_ID {
 
 std::string oneTrialFile(const std::string& name) {
   const std::string path = testing::tempDb(name);
-  auto store = openTrialStore(path);
-  store->beginSession(testing::sessionInfo());
-  store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
-  testing::runModel(testing::ballTorqueConfig(), *store, 300);
-  store->endTrial({"timed_out", 0.3, "", ""});
-  store->endSession("completed");
+  testing::storeOneFinishedTrial(path, 300);
   return path;
 }
 

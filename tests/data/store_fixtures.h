@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "data/trial_store.h"
 #include "protocols/trial_sink.h"
 #include "sim/simulation.h"
 #include "sim/trial_config.h"
@@ -124,6 +125,48 @@ inline std::vector<sim::StepRecord> runModel(const sim::TrialConfig& c, protocol
     sink.sample(fed.back());
   }
   return fed;
+}
+
+// A store with options `o` on `path` at the start of its first trial: a session begun
+// (subject, number), the trial of config `c` begun, nothing logged yet.
+inline std::unique_ptr<data::TrialStore> storeAtATrialStart(const std::string& path,
+                                                            const data::StoreOptions& o,
+                                                            const sim::TrialConfig& c,
+                                                            const std::string& subject = "S01",
+                                                            int number = 1) {
+  auto store = data::openTrialStore(path, o);
+  store->beginSession(sessionInfo(subject, number));
+  store->beginTrial(trialInfo(c));
+  return store;
+}
+
+// A store on `path` inside its first trial: a session begun, the trial of ballTorqueConfig()
+// begun and `steps` model steps logged. The caller ends them, or does not (a killed writer).
+inline std::unique_ptr<data::TrialStore> storeInATrial(const std::string& path, long steps,
+                                                       const std::string& subject = "S01",
+                                                       int number = 1) {
+  auto store = storeAtATrialStart(path, {}, ballTorqueConfig(), subject, number);
+  runModel(ballTorqueConfig(), *store, steps);
+  return store;
+}
+
+// One session of one trial of `steps` steps, ended: timed out at steps ms, session completed.
+inline void storeOneFinishedTrial(const std::string& path, long steps,
+                                  const std::string& subject = "S01", int number = 1) {
+  auto store = storeInATrial(path, steps, subject, number);
+  store->endTrial({"timed_out", static_cast<double>(steps) / 1000.0, "", ""});
+  store->endSession("completed");
+}
+
+// The message f() throws as E, or `none` when it returns.
+template <class E, class F>
+std::string errorText(F&& f, const std::string& none) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return none;
 }
 
 // A read-only look at the file with the SQLite C API.

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "sim/plant_registry.h"
+#include "tests/data/store_fixtures.h"
 
 namespace balance::data {
 namespace {
@@ -153,12 +154,7 @@ TEST(TrialConfigJson, MissingKeysTakeTheDefaultsButForTheServoAndNoise) {
 }
 
 std::string errorOf(const std::string& json) {
-  try {
-    trialConfigFromJson(json);
-  } catch (const ConfigJsonError& e) {
-    return e.what();
-  }
-  return "<accepted>";
+  return testing::errorText<ConfigJsonError>([&] { trialConfigFromJson(json); }, "<accepted>");
 }
 
 TEST(TrialConfigJson, BadInputIsNamed) {

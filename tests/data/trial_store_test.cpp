@@ -170,10 +170,7 @@ TEST(TrialStore, TheTrialRowExistsWhileItRuns) {
 TEST(TrialStore, SamplesAreCommittedWithoutBeingAsked) {
   // No flush, no end: the batch cadence alone puts samples in the file.
   const std::string path = testing::tempDb("cadence");
-  auto store = openTrialStore(path);
-  store->beginSession(testing::sessionInfo());
-  store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
-  testing::runModel(testing::ballTorqueConfig(), *store, 300);
+  auto store = testing::storeInATrial(path, 300);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   RawDb db(path);
   EXPECT_EQ(db.integer("SELECT count(*) FROM samples"), 300);
@@ -181,12 +178,7 @@ TEST(TrialStore, SamplesAreCommittedWithoutBeingAsked) {
 
 TEST(TrialStore, ClosingInsideATrialMarksItInterrupted) {
   const std::string path = testing::tempDb("abandon");
-  {
-    auto store = openTrialStore(path);
-    store->beginSession(testing::sessionInfo());
-    store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
-    testing::runModel(testing::ballTorqueConfig(), *store, 123);
-  }
+  testing::storeInATrial(path, 123);  // closed inside the trial
   RawDb db(path);
   const auto t = db.rows("SELECT status, outcome, n_samples, end_t, reason FROM trials")[0];
   EXPECT_EQ(t[0], "interrupted");
@@ -201,12 +193,7 @@ TEST(TrialStore, ClosingInsideATrialMarksItInterrupted) {
 TEST(TrialStore, ReopeningAppendsSessions) {
   const std::string path = testing::tempDb("append");
   for (int n = 1; n <= 3; ++n) {
-    auto store = openTrialStore(path);
-    store->beginSession(testing::sessionInfo("S01", n));
-    store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
-    testing::runModel(testing::ballTorqueConfig(), *store, 10);
-    store->endTrial({"timed_out", 0.01, "", ""});
-    store->endSession("completed");
+    testing::storeOneFinishedTrial(path, 10, "S01", n);
   }
   RawDb db(path);
   EXPECT_EQ(db.integer("SELECT count(*) FROM sessions"), 3);
@@ -253,12 +240,7 @@ TEST(TrialStore, AConfigThatCannotRunIsRefusedAtBeginTrial) {
 // ---- files that cannot be used ----
 
 std::string openError(const std::string& path) {
-  try {
-    openTrialStore(path);
-  } catch (const DatabaseError& e) {
-    return e.what();
-  }
-  return "<opened>";
+  return testing::errorText<DatabaseError>([&] { openTrialStore(path); }, "<opened>");
 }
 
 TEST(TrialStoreErrors, NotADatabase) {

@@ -47,42 +47,39 @@ inline IdentifyCase stickCase(double duration) {
   return k;
 }
 
-// Model 1.4.2 (ball and beam under torque), the four gains of the README's example.
-inline IdentifyCase model142Case(double duration) {
+// A model subject under effort control (torque, force) with coloured motor noise (0.1 s):
+// every gain it uses is fitted, by its name.
+inline IdentifyCase effortCase(const std::string& name, PlantKind plant, double duration,
+                               double visual_delay, double reaction_delay, NamedValues gains,
+                               double motor_noise) {
   IdentifyCase k;
-  k.name = "model 1.4.2, four gains, " + std::to_string(static_cast<int>(duration)) + " s";
+  k.name = name + ", " + std::to_string(static_cast<int>(duration)) + " s";
   TrialConfig& c = k.truth;
-  c.plant = PlantKind::BallBeam;
+  c.plant = plant;
   c.actuation = Actuation::Effort;
   c.duration = duration;
-  c.visual_delay = 0.02;
-  c.reaction_delay = 0.0604;
-  c.gains = {{"Px", -12.1845}, {"Dx", -3.86346}, {"Ppsi", 16.3059}, {"Dpsi", 4.41983}};
-  c.motor_noise = 0.3;  // N m
+  c.visual_delay = visual_delay;
+  c.reaction_delay = reaction_delay;
+  c.gains = std::move(gains);
+  c.motor_noise = motor_noise;
   c.noise_tau = 0.1;
-  k.options.gains = {"Px", "Dx", "Ppsi", "Dpsi"};
+  for (const auto& [gain, value] : c.gains) k.options.gains.push_back(gain);
   k.gains = c.gains;
   k.tau = c.reaction_delay;
   return k;
 }
 
+// Model 1.4.2 (ball and beam under torque), the four gains of the README's example; noise N m.
+inline IdentifyCase model142Case(double duration) {
+  return effortCase("model 1.4.2, four gains", PlantKind::BallBeam, duration, 0.02, 0.0604,
+                    {{"Px", -12.1845}, {"Dx", -3.86346}, {"Ppsi", 16.3059}, {"Dpsi", 4.41983}},
+                    0.3);
+}
+
 // The reaction wheel with paper 003's experimental gains (tau = 0.04 s; scaled names).
 inline IdentifyCase wheelCase(double duration) {
-  IdentifyCase k;
-  k.name = "reaction wheel, paper 003 gains, " + std::to_string(static_cast<int>(duration)) + " s";
-  TrialConfig& c = k.truth;
-  c.plant = PlantKind::ReactionWheel;
-  c.actuation = Actuation::Effort;
-  c.duration = duration;
-  c.visual_delay = 0.0;
-  c.reaction_delay = 0.0403;
-  c.gains = {{"pphi", 79.3}, {"dphi", 12.96}, {"dpsi", 0.2}};
-  c.motor_noise = 0.005;  // N m
-  c.noise_tau = 0.1;
-  k.options.gains = {"pphi", "dphi", "dpsi"};
-  k.gains = c.gains;
-  k.tau = c.reaction_delay;
-  return k;
+  return effortCase("reaction wheel, paper 003 gains", PlantKind::ReactionWheel, duration, 0.0,
+                    0.0403, {{"pphi", 79.3}, {"dphi", 12.96}, {"dpsi", 0.2}}, 0.005);
 }
 
 inline IdentifyCase slowNoiseCase(double duration) {

@@ -180,60 +180,48 @@ void checkNeutralAndAdvancedModelsAreRecognised() {
       << row("2.2.2", "discrete").type;
 }
 
+// The checks every set of rows passes (each model listed once, the verdicts those of the
+// mechanics, no stable value behind a negative verdict), then `more`, each traced by its name.
+struct NamedCheck {
+  const char* name;
+  void (*check)();
+};
+void checkRows(const std::vector<StabilizabilityRow>& rows, std::size_t n,
+               std::initializer_list<NamedCheck> more) {
+  g_rows = &rows;
+  checkEveryModelIsListedOnce(n);
+  const NamedCheck common[] = {
+      {"VerdictsAreThoseOfTheMechanics", checkVerdictsAreThoseOfTheMechanics},
+      {"NoStableValueBehindANegativeVerdict", checkNoStableValueBehindANegativeVerdict}};
+  for (const NamedCheck& c : common) {
+    SCOPED_TRACE(c.name);
+    c.check();
+  }
+  for (const NamedCheck& c : more) {
+    SCOPED_TRACE(c.name);
+    c.check();
+  }
+}
+
 // Ball on the see-saw (1.x.y), the stick and the reaction wheel: 8 + 2 + 2 rows.
 TEST(Stabilizability, BallStickAndWheelAgreeWithTheMechanics) {
   const auto rows = computeRows({"1.1.1", "1.1.2", "1.2.1", "1.2.2", "1.3.1", "1.3.2", "1.4.1",
                                  "1.4.2", "stick", "reaction-wheel"});
-  g_rows = &rows;
-  checkEveryModelIsListedOnce(12);
-  {
-    SCOPED_TRACE("VerdictsAreThoseOfTheMechanics");
-    checkVerdictsAreThoseOfTheMechanics();
-  }
-  {
-    SCOPED_TRACE("NoStableValueBehindANegativeVerdict");
-    checkNoStableValueBehindANegativeVerdict();
-  }
-  {
-    SCOPED_TRACE("NoDelayProofsBall");
-    checkNoDelayProofsBall();
-  }
-  {
-    SCOPED_TRACE("CriticalDelaysAreTheClosedForms");
-    checkCriticalDelaysAreTheClosedForms();
-  }
+  checkRows(rows, 12,
+            {{"NoDelayProofsBall", checkNoDelayProofsBall},
+             {"CriticalDelaysAreTheClosedForms", checkCriticalDelaysAreTheClosedForms}});
 }
 
 // Pendulum-cart on the see-saw (2.x.y): 8 rows.
 TEST(Stabilizability, PendulumCartAgreesWithTheMechanics) {
   const auto rows =
       computeRows({"2.1.1", "2.1.2", "2.2.1", "2.2.2", "2.3.1", "2.3.2", "2.4.1", "2.4.2"});
-  g_rows = &rows;
-  checkEveryModelIsListedOnce(8);
-  {
-    SCOPED_TRACE("VerdictsAreThoseOfTheMechanics");
-    checkVerdictsAreThoseOfTheMechanics();
-  }
-  {
-    SCOPED_TRACE("NoStableValueBehindANegativeVerdict");
-    checkNoStableValueBehindANegativeVerdict();
-  }
-  {
-    SCOPED_TRACE("NoDelayProofsPendulumCart");
-    checkNoDelayProofsPendulumCart();
-  }
-  {
-    SCOPED_TRACE("CriticalDelay242");
-    checkCriticalDelay242();
-  }
-  {
-    SCOPED_TRACE("Model23IsControllable");
-    checkModel23IsControllable();
-  }
-  {
-    SCOPED_TRACE("NeutralAndAdvancedModelsAreRecognised");
-    checkNeutralAndAdvancedModelsAreRecognised();
-  }
+  checkRows(
+      rows, 8,
+      {{"NoDelayProofsPendulumCart", checkNoDelayProofsPendulumCart},
+       {"CriticalDelay242", checkCriticalDelay242},
+       {"Model23IsControllable", checkModel23IsControllable},
+       {"NeutralAndAdvancedModelsAreRecognised", checkNeutralAndAdvancedModelsAreRecognised}});
 }
 
 // The rows without a numerical search (proofs without delay, closed-form critical delays, the
@@ -242,28 +230,10 @@ TEST(Stabilizability, PendulumCartAgreesWithTheMechanics) {
 TEST(Stabilizability, ProofsAndClosedFormsAgreeWithTheMechanics) {
   const auto rows = computeRows({"1.1.1", "1.1.2", "1.2.1", "1.3.1", "1.4.1", "1.4.2", "2.1.1",
                                  "2.2.1", "2.3.1", "2.4.1", "stick", "reaction-wheel"});
-  g_rows = &rows;
-  checkEveryModelIsListedOnce(14);
-  {
-    SCOPED_TRACE("VerdictsAreThoseOfTheMechanics");
-    checkVerdictsAreThoseOfTheMechanics();
-  }
-  {
-    SCOPED_TRACE("NoStableValueBehindANegativeVerdict");
-    checkNoStableValueBehindANegativeVerdict();
-  }
-  {
-    SCOPED_TRACE("NoDelayProofsBall");
-    checkNoDelayProofsBall();
-  }
-  {
-    SCOPED_TRACE("NoDelayProofsPendulumCart");
-    checkNoDelayProofsPendulumCart();
-  }
-  {
-    SCOPED_TRACE("CriticalDelaysAreTheClosedForms");
-    checkCriticalDelaysAreTheClosedForms();
-  }
+  checkRows(rows, 14,
+            {{"NoDelayProofsBall", checkNoDelayProofsBall},
+             {"NoDelayProofsPendulumCart", checkNoDelayProofsPendulumCart},
+             {"CriticalDelaysAreTheClosedForms", checkCriticalDelaysAreTheClosedForms}});
 }
 
 }  // namespace BALANCE_UNITY_ID

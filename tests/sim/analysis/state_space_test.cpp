@@ -19,33 +19,43 @@ namespace balance::sim {
 namespace {
 namespace BALANCE_UNITY_ID {
 
+// For gains set in turn to a few values: det(lambda I - A - B K) of `ss` (plant and scheme
+// `a`, under `servo`) is Delta at tau = 0 of the characteristic function with the same servo,
+// up to its leading coefficient.
+void expectLoopIsTheCharacteristic(const Plant& plant, PlantKind kind, Actuation a,
+                                   const StateSpace& ss,
+                                   const ServoSpec& servo = ServoSpec{ServoKind::Ideal,
+                                                                      kHandServoWn}) {
+  const std::vector<double> values{0.7, -0.4, 1.3, 0.25, -0.9, 0.6};
+  std::vector<std::pair<std::string, double>> named;
+  std::size_t i = 0;
+  for (const auto& info : gainTable(plant, a)) {
+    if (!info.alias) named.emplace_back(info.name, values[i++ % values.size()]);
+  }
+  const Gains k = makeGains(plant, a, named);
+  const Eigen::RowVectorXd K = feedbackRow(ss, plant, k);
+  const Polynomial ours = characteristicPolynomial(ss.A + ss.B * K);
+  const auto ch = characteristic(plant, a, servo);
+  const Polynomial delta = ch.P0 + ch.delayedPolynomial(k);
+  ASSERT_EQ(ours.degree(), delta.degree()) << plantName(kind) << " " << actuationName(kind, a);
+  const double lead = delta[delta.degree()];
+  for (int j = 0; j <= ours.degree(); ++j) {
+    EXPECT_NEAR(ours[j], delta[j] / lead, 1e-8 * (1 + std::abs(delta[j] / lead)))
+        << plantName(kind) << " " << actuationName(kind, a) << " lambda^" << j;
+  }
+}
+
 // Where the analogue loop has a state-space form (no jump: effort, acceleration, or no mass
 // coupling to the driven coordinate), det(lambda I - A - B K) is Delta at tau = 0 (E = 1) up
 // to a constant.
 TEST(StateSpace, ClosedLoopPolynomialIsTheCharacteristicFunction) {
-  const std::vector<double> values{0.7, -0.4, 1.3, 0.25, -0.9, 0.6};
   int checked = 0;
   for (PlantKind kind : allPlants()) {
     const auto plant = makePlant(kind);
     for (Actuation a : supportedActuations(kind)) {
       const StateSpace ss = stateSpace(*plant, a);
       if (ss.jumps()) continue;
-      std::vector<std::pair<std::string, double>> named;
-      std::size_t i = 0;
-      for (const auto& info : gainTable(*plant, a)) {
-        if (!info.alias) named.emplace_back(info.name, values[i++ % values.size()]);
-      }
-      const Gains k = makeGains(*plant, a, named);
-      const Eigen::RowVectorXd K = feedbackRow(ss, *plant, k);
-      const Polynomial ours = characteristicPolynomial(ss.A + ss.B * K);
-      const auto ch = characteristic(*plant, a);
-      const Polynomial delta = ch.P0 + ch.delayedPolynomial(k);
-      ASSERT_EQ(ours.degree(), delta.degree()) << plantName(kind) << " " << actuationName(kind, a);
-      const double lead = delta[delta.degree()];
-      for (int j = 0; j <= ours.degree(); ++j) {
-        EXPECT_NEAR(ours[j], delta[j] / lead, 1e-8 * (1 + std::abs(delta[j] / lead)))
-            << plantName(kind) << " " << actuationName(kind, a) << " lambda^" << j;
-      }
+      expectLoopIsTheCharacteristic(*plant, kind, a, ss);
       ++checked;
     }
   }
@@ -60,7 +70,6 @@ TEST(StateSpace, ClosedLoopPolynomialIsTheCharacteristicFunction) {
 // neutral or advanced), and it agrees with the characteristic function with the servo, built
 // independently from the polynomial matrices.
 TEST(StateSpace, HandServoLoopIsTheCharacteristicFunctionWithTheServo) {
-  const std::vector<double> values{0.7, -0.4, 1.3, 0.25, -0.9, 0.6};
   const ServoSpec servo{ServoKind::Hand, 60.0};
   int checked = 0;
   for (PlantKind kind : allPlants()) {
@@ -71,22 +80,7 @@ TEST(StateSpace, HandServoLoopIsTheCharacteristicFunctionWithTheServo) {
       const StateSpace ss = stateSpace(*plant, a, servo);
       EXPECT_FALSE(ss.jumps());
       EXPECT_EQ(ss.size(), 2 * plant->dof());
-      std::vector<std::pair<std::string, double>> named;
-      std::size_t i = 0;
-      for (const auto& info : gainTable(*plant, a)) {
-        if (!info.alias) named.emplace_back(info.name, values[i++ % values.size()]);
-      }
-      const Gains k = makeGains(*plant, a, named);
-      const Eigen::RowVectorXd K = feedbackRow(ss, *plant, k);
-      const Polynomial ours = characteristicPolynomial(ss.A + ss.B * K);
-      const auto ch = characteristic(*plant, a, servo);
-      const Polynomial delta = ch.P0 + ch.delayedPolynomial(k);
-      ASSERT_EQ(ours.degree(), delta.degree()) << plantName(kind) << " " << actuationName(kind, a);
-      const double lead = delta[delta.degree()];
-      for (int j = 0; j <= ours.degree(); ++j) {
-        EXPECT_NEAR(ours[j], delta[j] / lead, 1e-8 * (1 + std::abs(delta[j] / lead)))
-            << plantName(kind) << " " << actuationName(kind, a) << " lambda^" << j;
-      }
+      expectLoopIsTheCharacteristic(*plant, kind, a, ss, servo);
       ++checked;
     }
   }
