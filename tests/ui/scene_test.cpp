@@ -29,6 +29,13 @@ sim::State state(std::initializer_list<double> q, int n) {
   return s;
 }
 
+// The scene of the default `kind` plant at coordinates q (velocities 0), drawn into d.
+View drawnAt(sim::PlantKind kind, std::initializer_list<double> q, DrawList& d) {
+  const auto plant = sim::makePlant(kind);
+  const Scene scene(*plant, kW, kH);
+  return scene.build(state(q, plant->dof()), {}, {}, d);
+}
+
 const Circle& circleOf(const DrawList& d, const char* tag) {
   const Shape* s = d.find(tag);
   EXPECT_NE(s, nullptr) << tag;
@@ -81,11 +88,9 @@ TEST(BallBeamScene, MovingTheBallMovesItsPixelsByScaleTimesDistance) {
 }
 
 TEST(PendulumCartBeamScene, PendulumTiltsByPsiPlusPhi) {
-  const auto plant = sim::makePlant(sim::PlantKind::PendulumCartBeam);  // l1 = 2, l3 = 1
-  const Scene scene(*plant, kW, kH);
   DrawList d;
   const double x = -0.3, psi = -0.08, phi = 0.2;
-  (void)scene.build(state({x, psi, phi}, 3), {}, {}, d);
+  (void)drawnAt(sim::PlantKind::PendulumCartBeam, {x, psi, phi}, d);  // l1 = 2, l3 = 1
   const double l1 = 2.0, l3 = 1.0, lift = (0.015 + 0.05) * l1;  // half thickness + cart height
   const Segment& rod = segmentOf(d, "pendulum");
   EXPECT_NEAR(rod.a.x, x * std::cos(psi) - lift * std::sin(psi), 1e-12);
@@ -97,11 +102,9 @@ TEST(PendulumCartBeamScene, PendulumTiltsByPsiPlusPhi) {
 }
 
 TEST(StickCartScene, StickLeansTowardsPlusXForPositivePhi) {
-  const auto plant = sim::makePlant(sim::PlantKind::StickCart);  // l = 0.3 m
-  const Scene scene(*plant, kW, kH);
   DrawList d;
   const double x = 0.15, phi = 0.25;
-  const View v = scene.build(state({x, phi}, 2), {}, {}, d);
+  const View v = drawnAt(sim::PlantKind::StickCart, {x, phi}, d);  // l = 0.3 m
   const Segment& stick = segmentOf(d, "stick");
   EXPECT_NEAR(stick.a.x, x, 1e-12);
   EXPECT_NEAR(stick.a.y, 0.0, 1e-12);
@@ -209,11 +212,9 @@ TEST(StickCartScene, AShortTrackIsShownWholeBetweenItsWalls) {
 }
 
 TEST(ReactionWheelScene, WheelAtLAlongTheBodyAndMarkerTurnsWithPsi) {
-  const auto plant = sim::makePlant(sim::PlantKind::ReactionWheel);
-  const Scene scene(*plant, kW, kH);
   DrawList d;
   const double phi = 0.15, psi = 1.0, l = 0.3;
-  (void)scene.build(state({phi, psi}, 2), {}, {}, d);
+  (void)drawnAt(sim::PlantKind::ReactionWheel, {phi, psi}, d);
   const double r = std::sqrt(0.0044546 / 0.23);  // ring of mass m_d and inertia J_d
   const Circle& wheel = circleOf(d, "wheel");
   EXPECT_NEAR(wheel.centre.x, -l * std::sin(phi), 1e-12);
