@@ -61,6 +61,26 @@ void IdentifyWorker::wait() const {
   cv_.wait(l, [&] { return queue_.empty() && !busy_; });
 }
 
+void IdentifyWorker::trialRunning(bool running) {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    trial_running_ = running;
+  }
+  cv_.notify_all();
+}
+
+void IdentifyWorker::checkpoint() const {
+  std::unique_lock<std::mutex> l(m_);
+  giving_way_ = trial_running_ && !stop_;
+  cv_.wait(l, [&] { return stop_ || !trial_running_; });
+  giving_way_ = false;
+}
+
+bool IdentifyWorker::givingWay() const {
+  std::lock_guard<std::mutex> l(m_);
+  return giving_way_;
+}
+
 void IdentifyWorker::publish(const ui::StabilityChartView& v) {
   std::lock_guard<std::mutex> l(m_);
   view_ = v;
@@ -80,7 +100,7 @@ void IdentifyWorker::run() {
     CapturedTrial t;
     {
       std::unique_lock<std::mutex> l(m_);
-      cv_.wait(l, [&] { return stop_ || !queue_.empty(); });
+      cv_.wait(l, [&] { return stop_ || (!queue_.empty() && !trial_running_); });
       if (stop_) return;
       t = std::move(queue_.front());
       queue_.pop_front();
@@ -119,6 +139,7 @@ void IdentifyWorker::identifyOne(const CapturedTrial& t) {
     o.gains = opt_.gains;
     o.seed = opt_.seed + static_cast<std::uint64_t>(t.index);  // logged: the session's seed
     o.threads = 1;
+    o.checkpoint = [this] { checkpoint(); };
     const sim::IdentifyResult res = sim::identify(s, o);
     if (res.quality != sim::IdentifyQuality::Ok) {
       v.status = which + ": " + std::string(sim::qualityName(res.quality)) + ": " + res.reason;
@@ -151,8 +172,8 @@ void IdentifyWorker::identifyOne(const CapturedTrial& t) {
       }
     }
     const sim::IdentifiedLoop loop = sim::IdentifiedLoop::of(s, res);
-    const sim::ChartResult chart =
-        sim::identifiedChart(loop, res, 0, 1, xl, xh, yl, yh, opt_.chart_points, 1);
+    const sim::ChartResult chart = sim::identifiedChart(
+        loop, res, 0, 1, xl, xh, yl, yh, opt_.chart_points, 1, [this] { checkpoint(); });
     v.title = t.condition + ": " + which + ", tau_s " + fmt(res.tau_s) + " s";
     v.status = "";
     v.x_label = gx.name + " [" + gx.unit + "]";
@@ -182,6 +203,7 @@ std::int64_t CaptureSink::beginTrial(const protocols::TrialInfo& t) {
     trial_.displayed.reserve(static_cast<std::size_t>(steps) * sim::kMaxState);
   }
   capturing_ = true;
+  worker_.trialRunning(true);
   return inner_.beginTrial(t);
 }
 
@@ -200,6 +222,7 @@ void CaptureSink::endTrial(const protocols::TrialResult& r) {
   capturing_ = false;
   if (r.outcome == "fell") trial_.fall_time = r.survival_s;
   if (r.outcome != "aborted") worker_.submit(std::move(trial_));
+  worker_.trialRunning(false);
 }
 
 }  // namespace balance::lab

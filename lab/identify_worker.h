@@ -52,17 +52,27 @@ class IdentifyWorker {
   bool latest(ui::StabilityChartView& out, std::uint64_t& generation) const;
   // Blocks until every submitted trial is done (tests).
   void wait() const;
+  // While a trial runs the worker gives way: it stops at its next checkpoint (before each
+  // bootstrap replicate and each chart row, a few ms of work apart) and goes on when the
+  // trial has ended, so the identification takes only the rests between trials and never
+  // competes with a running trial's frames (issue 12). Called by CaptureSink.
+  void trialRunning(bool running);
+  // Whether the worker is stopped at a checkpoint now, giving way to a trial (tests).
+  bool givingWay() const;
 
  private:
   void run();
   void identifyOne(const CapturedTrial& t);
   void publish(const ui::StabilityChartView& v);
+  void checkpoint() const;  // blocks while a trial runs (and the worker is not stopping)
 
   IdentifyWorkerOptions opt_;
   mutable std::mutex m_;
   mutable std::condition_variable cv_;
   std::deque<CapturedTrial> queue_;
   bool busy_ = false, stop_ = false;
+  bool trial_running_ = false;
+  mutable bool giving_way_ = false;
   ui::StabilityChartView view_;
   std::uint64_t generation_ = 0;
   // The worker thread's own: every condition's points so far.

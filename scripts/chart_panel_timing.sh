@@ -2,8 +2,8 @@
 # Frame timing of a real-time session with and without the console's stability-chart panel
 # (issue 12: identification must never delay a frame). The same seeded session, four 20 s
 # trials of a model subject (scripts/chart_panel_timing/protocol.toml), runs in a window under
-# Xvfb twice: with the panel (every trial identified on the worker thread while the next one
-# runs) and with --no-chart-panel. From each database's frames table: frames, dropped frames
+# Xvfb twice: with the panel (every trial identified on the worker thread, which gives way
+# while a trial runs) and with --no-chart-panel. From each database's frames table: frames, dropped frames
 # (an interval over 1.5 periods) and the 50th/99th percentiles of the frame interval.
 #
 #   scripts/chart_panel_timing.sh [BALANCELAB]      (default build/rel/app/balancelab)

@@ -131,6 +131,7 @@ BootstrapDraws bootstrap(const TrialSamples& trial, const std::vector<Term>& ter
   std::atomic<int> next{0};
   const auto work = [&] {
     for (int r = next++; r < R; r = next++) {
+      if (o.checkpoint) o.checkpoint();
       const TrialSamples rep = simulateReplicate(trial, terms, s, fit, o.seed, r);
       FitSetup rs = s;
       rs.window.k1 = rep.steps();

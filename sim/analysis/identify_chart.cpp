@@ -324,7 +324,7 @@ std::string criticalDelayKey(const Characteristic& reduced, const CriticalDelayS
 
 ChartResult identifiedChart(const IdentifiedLoop& loop, const IdentifyResult& r, int x_gain,
                             int y_gain, double x_lo, double x_hi, double y_lo, double y_hi,
-                            int points, int threads) {
+                            int points, int threads, const std::function<void()>& checkpoint) {
   const int n = static_cast<int>(r.gains.size());
   if (x_gain < 0 || x_gain >= n || y_gain < 0 || y_gain >= n || x_gain == y_gain) {
     throw SpecError("the chart needs two different estimated gains as its axes");
@@ -338,6 +338,7 @@ ChartResult identifiedChart(const IdentifiedLoop& loop, const IdentifyResult& r,
   c.cells.resize(static_cast<std::size_t>(points) * static_cast<std::size_t>(points));
   const std::vector<double> v = values(r);
   parallelFor(points, threadCount(threads), [&](int j) {
+    if (checkpoint) checkpoint();
     for (int i = 0; i < points; ++i) {
       std::vector<double> w = v;
       w[static_cast<std::size_t>(x_gain)] = x_lo + (x_hi - x_lo) * i / (points - 1);

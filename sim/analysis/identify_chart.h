@@ -122,8 +122,9 @@ ChartPlacement placeOnChart(const TrialSamples& trial, const IdentifyResult& r,
 // The chart over two of the estimates (by index into r.gains), the others at their fitted
 // values, at the fitted delay: every cell's unstable-root count and rightmost root, for the
 // figure (figures/stability_figures.h). Axis ranges lo..hi in the estimates' units.
+// `checkpoint`, if set, is called before each row (as IdentifyOptions::checkpoint).
 ChartResult identifiedChart(const IdentifiedLoop& loop, const IdentifyResult& r, int x_gain,
                             int y_gain, double x_lo, double x_hi, double y_lo, double y_hi,
-                            int points, int threads);
+                            int points, int threads, const std::function<void()>& checkpoint = {});
 
 }  // namespace balance::sim

@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "sim/simulation.h"
 #include "tests/sim/analysis/identify_cases.h"
@@ -118,6 +120,48 @@ TEST(IdentifyWorker, PlacesEachTrialsIdentifiedGainsOnItsConditionsChart) {
   ASSERT_TRUE(worker.latest(v, generation));
   EXPECT_EQ(v.status.rfind("trial 4: too_short", 0), 0u) << v.status;
   EXPECT_EQ(v.points.size(), 1u);
+}
+
+// While a trial runs the worker gives way (issue 12: the identification must not compete with
+// a running trial's frames): the trial before it is identified only once this one has ended.
+TEST(IdentifyWorker, GivesWayWhileATrialRunsAndGoesOnAfterIt) {
+  CountingSink store;
+  IdentifyWorkerOptions o;
+  o.bootstrap = 10;
+  o.chart_points = 20;
+  o.gains = {"P", "D"};
+  IdentifyWorker worker(o);
+  CaptureSink sink(store, worker);
+  sim::TrialConfig c = sim::testing::stickTrial(20.0);
+  c.seed = 3;
+  play(sink, 1, "stick", c);
+  // Trial 2 starts at once: the worker stops at its next checkpoint (the first bootstrap
+  // replicate, after the point fit) and stays there.
+  protocols::TrialInfo info;
+  info.index = 2;
+  info.block_name = "stick";
+  info.config = c;
+  sink.beginTrial(info);
+  for (int i = 0; i < 600 && !worker.givingWay(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(worker.givingWay()) << "the worker did not give way within 30 s";
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_TRUE(worker.givingWay());
+  ui::StabilityChartView v;
+  std::uint64_t generation = 0;
+  ASSERT_TRUE(worker.latest(v, generation));
+  EXPECT_EQ(v.status, "identifying trial 1 ...") << "trial 1 finished during trial 2";
+  EXPECT_TRUE(v.points.empty());
+  // Trial 2 runs and ends: both are identified.
+  const sim::ResolvedTrial r = sim::resolve(c);
+  sim::Simulation s(r.plant, r.spec);
+  for (long k = 0; k < 20000; ++k) sink.sample(s.stepModel());
+  sink.endTrial({"timed_out", c.duration, "", ""});
+  worker.wait();
+  EXPECT_FALSE(worker.givingWay());
+  ASSERT_TRUE(worker.latest(v, generation));
+  EXPECT_EQ(v.points.size(), 2u) << v.status;
 }
 
 }  // namespace BALANCE_UNITY_ID
