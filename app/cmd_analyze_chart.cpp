@@ -25,12 +25,15 @@ struct ChartArgs {
   std::string out;
   FigureFiles pictures;
   std::string threads = "0";
+  std::string method = "continuation";
   bool json = false;
   bool no_dcurves = false;
 };
 
 int runChart(const ChartArgs& a) {
   a.pictures.check();
+  if (a.method != "continuation" && a.method != "scratch")
+    throw UsageError("--method", "'" + a.method + "' is not a method; use continuation or scratch");
   TrialOptions t = a.trial;
   t.gains.insert(t.gains.end(), a.fixed.begin(), a.fixed.end());
   const AnalysisModel m = buildAnalysisModel(t);
@@ -60,6 +63,7 @@ int runChart(const ChartArgs& a) {
   s.delay = m.delay;
   s.sampling = m.sampling;
   s.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
+  s.method = a.method == "scratch" ? sim::ChartMethod::Scratch : sim::ChartMethod::Continuation;
   if (!m.sampling) {
     const sim::DelayType type = sim::closedLoop(m.characteristic, m.gains, m.delay).type();
     (void)type;  // each point reports its own type
@@ -123,6 +127,8 @@ int runChart(const ChartArgs& a) {
   j["removed_zero_roots"] = r.removed_zero_roots;
   j["dcurve_branches"] = curves.size();
   j["threads"] = s.threads;
+  j["method"] = a.method;
+  j["continued_points"] = r.continued;
   if (!a.out.empty()) j["csv"] = a.out;
   a.pictures.describe(j);
   if (a.json) {
@@ -156,6 +162,10 @@ void addAnalyzeChart(CLI::App& analyze, int& exit_code) {
   args->pictures.addOptions(*cmd);
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();
   cmd->add_flag("--no-dcurves", args->no_dcurves, "do not draw the D-curves");
+  cmd->add_option("--method", args->method,
+                  "continuation (each row's points from the previous one's roots, certified) or "
+                  "scratch (every point from scratch, the reference)")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = runChart(*args); });
 }

@@ -28,6 +28,8 @@ add_library(balance_sim STATIC
   analysis/quasi_polynomial.cpp
   analysis/spectrum.cpp
   analysis/argument_count.cpp
+  analysis/line_count.cpp
+  analysis/continued_spectrum.cpp
   analysis/state_space.cpp
   analysis/sampled_map.cpp
   analysis/gain_axis.cpp

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/analysis/continued_spectrum.h"
+#include "sim/analysis/line_count.h"
 #include "sim/analysis/sampled_map.h"
 #include "sim/analysis/state_space.h"
 #include "sim/parallel.h"
@@ -24,13 +26,26 @@ std::vector<std::string> activeGains(const Plant& plant, Actuation a, const Gain
 
 namespace {
 
-void analogueCell(const ChartSpec& s, const Characteristic& ch, ChartCell& c) {
+using C = std::complex<double>;
+
+// Seeds the next point of the row takes from a from-scratch spectrum: its rightmost roots
+// in the upper half-plane (the from-scratch path lists every root of its resolved disk; the
+// few rightmost are the ones a certificate needs).
+constexpr int kSeeds = 4;
+
+QuasiPolynomial cellFunction(const ChartSpec& s, const Characteristic& ch, double x, double y) {
   Gains g = s.fixed;
-  gainRef(g, s.x.gain) = s.x.gain.scale * c.x;
-  gainRef(g, s.y.gain) = s.y.gain.scale * c.y;
+  gainRef(g, s.x.gain) = s.x.gain.scale * x;
+  gainRef(g, s.y.gain) = s.y.gain.scale * y;
+  return closedLoop(ch, g, s.delay);
+}
+
+// The from-scratch analysis of one point; returns the seeds for the next one (none if the
+// spectrum is not certified or not retarded).
+std::vector<C> analogueCell(const ChartSpec& s, const QuasiPolynomial& f, ChartCell& c) {
   SpectrumOptions o = s.spectrum;
   o.clusters = false;
-  const Spectrum sp = rightmostRoots(closedLoop(ch, g, s.delay), o);
+  const Spectrum sp = rightmostRoots(f, o);
   c.type = sp.type;
   c.abscissa = sp.abscissa;
   c.unstable = sp.unstable;
@@ -38,6 +53,47 @@ void analogueCell(const ChartSpec& s, const Characteristic& ch, ChartCell& c) {
   c.on_boundary = sp.on_axis;
   c.rejected = sp.rejected;
   if (!sp.roots.empty()) c.rightmost = sp.roots.front().lambda;
+  std::vector<C> seeds;
+  if (!sp.certified || sp.type != DelayType::Retarded || sp.unstable < 0) return seeds;
+  for (const auto& r : sp.roots) {
+    if (r.lambda.imag() < 0.0) continue;
+    seeds.push_back(r.lambda);
+    if (static_cast<int>(seeds.size()) == kSeeds) break;
+  }
+  return seeds;
+}
+
+// The certificate's lines, sigma = -c / h (the delay sets the roots' scale), for charts whose
+// corners are retarded quasi-polynomials (then every point shares their Q and h); none
+// otherwise (every point from scratch).
+std::vector<LineCounter> lineLevels(const ChartSpec& s, const Characteristic& ch) {
+  std::vector<QuasiPolynomial> corners;
+  for (double y : {s.y.lo, s.y.hi}) {
+    for (double x : {s.x.lo, s.x.hi}) {
+      corners.push_back(cellFunction(s, ch, x, y));
+      const QuasiPolynomial& f = corners.back();
+      if (f.polynomial() || f.type() != DelayType::Retarded || f.Q.degree() < 1) return {};
+    }
+  }
+  // d R / d x: R of the x gain alone at 1 (axis units); R is linear in the gains.
+  ChartSpec unit = s;
+  unit.fixed = Gains{};
+  const Polynomial dR = cellFunction(unit, ch, 1.0, 0.0).R;
+  std::vector<LineCounter> levels;
+  for (double c : {0.01, 0.025, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0, 1.5}) {
+    levels.emplace_back(corners, -c / corners.front().h, dR);
+  }
+  return levels;
+}
+
+void continuedCell(const ContinuedSpectrum& cs, ChartCell& c) {
+  c.type = DelayType::Retarded;
+  c.abscissa = cs.abscissa;
+  c.unstable = cs.unstable;
+  c.certified = true;
+  c.on_boundary = false;
+  c.rejected = 0;
+  c.rightmost = cs.roots.front().lambda;
 }
 
 struct DigitalSetup {
@@ -83,11 +139,33 @@ ChartResult stabilityChart(const ChartSpec& s) {
     Eigen::RowVectorXd K = feedbackRow(ss, *s.plant, pattern);
     r.removed_zero_roots = dropUnobserved(ss, K);
   }
-  parallelFor(s.y.n, s.threads, [&](int j) {
+  if (s.shards < 1 || s.shard < 0 || s.shard >= s.shards)
+    throw SpecError("chart shard " + std::to_string(s.shard) + " of " + std::to_string(s.shards));
+  std::vector<int> rows;
+  for (int j = s.shard; j < s.y.n; j += s.shards) rows.push_back(j);
+  const std::vector<LineCounter> levels = !r.digital && s.method == ChartMethod::Continuation
+                                              ? lineLevels(s, r.reduced)
+                                              : std::vector<LineCounter>{};
+  std::vector<int> continued(rows.size(), 0);
+  parallelFor(static_cast<int>(rows.size()), s.threads, [&](int row) {
+    const int j = rows[static_cast<std::size_t>(row)];
+    std::vector<C> seeds;
+    std::vector<LineAnchor> anchors;
     for (int i = 0; i < s.x.n; ++i) {
       auto& c = r.cells[static_cast<std::size_t>(j) * s.x.n + i];
       if (!r.digital) {
-        analogueCell(s, r.reduced, c);
+        const QuasiPolynomial f = cellFunction(s, r.reduced, c.x, c.y);
+        if (!levels.empty() && !seeds.empty()) {
+          if (const auto cs =
+                  continueSpectrum(f, c.x, seeds, levels, anchors, s.spectrum.residual_tol)) {
+            continuedCell(*cs, c);
+            seeds.clear();
+            for (const auto& root : cs->roots) seeds.push_back(root.lambda);
+            ++continued[static_cast<std::size_t>(row)];
+            continue;
+          }
+        }
+        seeds = analogueCell(s, f, c);
         continue;
       }
       Gains g = s.fixed;
@@ -109,6 +187,7 @@ ChartResult stabilityChart(const ChartSpec& s) {
       }
     }
   });
+  for (int n : continued) r.continued += n;
   return r;
 }
 

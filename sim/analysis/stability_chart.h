@@ -4,8 +4,12 @@
 // (analogue control: sim/analysis/spectrum.h) or the largest multiplier (digital control:
 // sim/analysis/sampled_map.h), and the number of unstable roots (multipliers).
 //
-// Grid points are independent, so they are shared among threads by an atomic row counter;
-// each point's result depends only on its gains, never on the thread count or the order.
+// Rows are shared among threads by an atomic row counter. Analogue charts are computed by
+// continuation along each row by default (sim/analysis/continued_spectrum.h): a row's first
+// point from scratch, each next one from its left neighbour's roots with the certificate of
+// sim/analysis/line_count.h, or from scratch where that certificate cannot be had. A point's
+// result depends only on its row, never on the thread count, the order or which rows are
+// computed (shards). ChartMethod::Scratch analyses every point from scratch (the reference).
 
 #include <complex>
 #include <optional>
@@ -44,6 +48,11 @@ struct ChartCell {
   int rejected = 0;
 };
 
+enum class ChartMethod {
+  Continuation,  // continued from the row's previous point where certified (analogue only)
+  Scratch,       // every point from scratch (sim/analysis/spectrum.h)
+};
+
 struct ChartSpec {
   Characteristic ch;             // the full characteristic function (characteristic())
   const Plant* plant = nullptr;  // needed for digital control (its state space)
@@ -55,11 +64,16 @@ struct ChartSpec {
   std::optional<Sampling> sampling;
   int threads = 1;
   SpectrumOptions spectrum;  // clusters are never computed in charts
+  ChartMethod method = ChartMethod::Continuation;
+  // Only rows j with j % shards == shard are computed (the others keep x, y and no verdict):
+  // shard `shard` of `shards` of one chart (app: --shard K/N).
+  int shard = 0, shards = 1;
 };
 
 struct ChartResult {
   std::vector<ChartCell> cells;  // row-major: y outer, x inner
   int removed_zero_roots = 0;    // roots at 0 (analogue) / multipliers at 1 (digital) set aside
+  int continued = 0;             // points certified by continuation (the rest from scratch)
   bool digital = false;
   Characteristic reduced;  // the characteristic function the chart analysed
   const ChartCell& at(int i, int j) const { return cells[static_cast<std::size_t>(j) * x_n + i]; }

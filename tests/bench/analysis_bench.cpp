@@ -52,17 +52,64 @@ void BM_BaselineOneStickSpectrum(benchmark::State& st) {
 }
 BENCHMARK(BM_BaselineOneStickSpectrum)->Unit(benchmark::kMicrosecond);
 
-void BM_StickChart(benchmark::State& st) {
-  const ChartSpec s = stickChart(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
+// The three charts of docs/analysis.md's benchmark table, by either method.
+ChartSpec namedChart(int which, int n, int threads, ChartMethod method) {
+  static const auto ball = makePlant(PlantKind::BallBeam);
+  static const auto wheel = makePlant(PlantKind::ReactionWheel);
+  ChartSpec s;
+  if (which == 0) {
+    s = stickChart(n, threads);
+  } else if (which == 1) {  // model 1.4.2, tau = 0.08 s, the quintuple-root design's Ppsi, Dpsi
+    s.plant = ball.get();
+    s.actuation = Actuation::Effort;
+    s.ch = characteristic(*ball, Actuation::Effort);
+    s.fixed = makeGains(*ball, Actuation::Effort, {{"Ppsi", 16.306}, {"Dpsi", 4.420}});
+    s.x = {gainAxis(*ball, Actuation::Effort, "Px"), -30.0, 0.0, n};
+    s.y = {gainAxis(*ball, Actuation::Effort, "Dx"), -10.0, 0.0, n};
+    s.delay = LoopDelay{DelayKernel{}, 0.08, 0.0};
+  } else {  // the reaction wheel, analogue, tau = 0.04 s, dpsi = 0.2 (paper 003 Fig. 5's window)
+    s.plant = wheel.get();
+    s.actuation = Actuation::Effort;
+    s.ch = characteristic(*wheel, Actuation::Effort);
+    s.fixed = makeGains(*wheel, Actuation::Effort, {{"dpsi", 0.2}});
+    s.x = {gainAxis(*wheel, Actuation::Effort, "pphi"), 0.0, 150.0, n};
+    s.y = {gainAxis(*wheel, Actuation::Effort, "dphi"), 0.0, 25.0, n};
+    s.delay = LoopDelay{DelayKernel{}, 0.04, 0.0};
+  }
+  s.threads = threads;
+  s.method = method;
+  return s;
+}
+
+// Args: chart (0 stick, 1 model 1.4.2, 2 reaction wheel), points per axis, threads, method
+// (0 continuation, 1 from scratch).
+void BM_Chart(benchmark::State& st) {
+  const ChartSpec s = namedChart(
+      static_cast<int>(st.range(0)), static_cast<int>(st.range(1)), static_cast<int>(st.range(2)),
+      st.range(3) == 0 ? ChartMethod::Continuation : ChartMethod::Scratch);
+  int continued = 0;
   for (auto _ : st) {
     const ChartResult r = stabilityChart(s);
+    continued = r.continued;
     benchmark::DoNotOptimize(r.cells.data());
   }
-  st.counters["points"] = static_cast<double>(st.range(0) * st.range(0));
+  st.counters["points"] = static_cast<double>(st.range(1) * st.range(1));
+  st.counters["continued"] = continued;
 }
-BENCHMARK(BM_StickChart)
-    ->Args({50, 1})
-    ->Args({200, 2})
+BENCHMARK(BM_Chart)
+    ->ArgNames({"chart", "n", "threads", "scratch"})
+    ->Args({0, 50, 1, 1})
+    ->Args({0, 50, 1, 0})
+    ->Args({0, 200, 2, 1})
+    ->Args({0, 200, 2, 0})
+    ->Args({1, 50, 1, 1})
+    ->Args({1, 50, 1, 0})
+    ->Args({1, 200, 2, 1})
+    ->Args({1, 200, 2, 0})
+    ->Args({2, 50, 1, 1})
+    ->Args({2, 50, 1, 0})
+    ->Args({2, 200, 2, 1})
+    ->Args({2, 200, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

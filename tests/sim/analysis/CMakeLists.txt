@@ -14,6 +14,7 @@ balance_test(sim_analysis_test
     sampled_map_test.cpp
     dcurves_test.cpp
     stability_chart_test.cpp
+    chart_continuation_test.cpp
     critical_delay_test.cpp
     digital_design_test.cpp
     sweep_test.cpp
