@@ -26,6 +26,7 @@ add_library(balance_app STATIC
   figure_options.cpp
   cmd_analyze.cpp
   cmd_analyze_chart.cpp
+  shard_parts.cpp
   cmd_analyze_critical.cpp
   cmd_analyze_dcurves.cpp
   cmd_analyze_design.cpp

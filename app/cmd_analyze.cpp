@@ -8,6 +8,7 @@
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
 #include "app/commands.h"
+#include "app/shard_parts.h"
 
 namespace balance::app {
 
@@ -50,6 +51,7 @@ void addAnalyzeCommand(CLI::App& root, int& exit_code) {
   addAnalyzeDesign(*cmd, exit_code);
   addAnalyzeIdentify(*cmd, exit_code);
   addAnalyzeSubject(*cmd, exit_code);
+  addAnalyzeMerge(*cmd, exit_code);
 }
 
 }  // namespace balance::app

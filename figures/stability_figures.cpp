@@ -151,4 +151,28 @@ Figure sweepFigure(const sim::SweepResult& sweep, const PictureLabels& labels, i
   return f;
 }
 
+Figure criticalDelayFigure(const sim::VolumeResult& volume, const PictureLabels& labels, int width,
+                           int height) {
+  const Grid g = gridOf(volume.cells, volume.x_n, volume.y_n);
+  Figure f = axesFor(g, labels, width, height);
+  HeatMapLayer map;
+  map.grid = g;
+  map.lo = volume.delays.front();
+  map.hi = volume.delays.back() > map.lo ? volume.delays.back() : map.lo + 1.0;
+  map.legend = "critical delay (s)";
+  for (const auto& c : volume.cells) map.values.push_back(c.critical);
+  f.add(std::move(map));
+  // The cells still stable at the last delay: their critical delay is only a lower bound.
+  ScatterLayer beyond;
+  beyond.color = kWhite;
+  beyond.radius = 1.5;
+  beyond.legend = "stable at the last delay (critical delay beyond the range)";
+  for (const auto& c : volume.cells) {
+    if (c.beyond) beyond.points.push_back({c.x, c.y});
+  }
+  if (!beyond.points.empty()) f.add(std::move(beyond));
+  f.setNote("empty: stable at no delay of the grid");
+  return f;
+}
+
 }  // namespace balance::figures

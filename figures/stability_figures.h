@@ -9,6 +9,7 @@
 
 #include "figures/figure.h"
 #include "sim/analysis/dcurves.h"
+#include "sim/analysis/delay_volume.h"
 #include "sim/analysis/stability_chart.h"
 #include "sim/analysis/sweep.h"
 
@@ -32,5 +33,11 @@ Figure stabilityChartFigure(const sim::ChartResult& chart, const std::vector<sim
 // the linear stability boundary (spectral radius 1) in green along the cell edges.
 Figure sweepFigure(const sim::SweepResult& sweep, const PictureLabels& labels,
                    int width = kChartWidth, int height = kChartHeight);
+
+// A delay volume's critical-delay map: each (x, y) cell coloured by its critical delay (s) on
+// the delays' range, cells stable at no delay left empty, cells stable at the last delay
+// outlined as ">= last".
+Figure criticalDelayFigure(const sim::VolumeResult& volume, const PictureLabels& labels,
+                           int width = kChartWidth, int height = kChartHeight);
 
 }  // namespace balance::figures

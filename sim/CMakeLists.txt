@@ -30,6 +30,7 @@ add_library(balance_sim STATIC
   analysis/argument_count.cpp
   analysis/line_count.cpp
   analysis/continued_spectrum.cpp
+  analysis/delay_volume.cpp
   analysis/state_space.cpp
   analysis/sampled_map.cpp
   analysis/gain_axis.cpp
