@@ -16,6 +16,7 @@ packages=(
   # the readers the export tests run (tests/app/export_readers_test.cpp); render --video
   python3-h5py python3-scipy octave r-base-core r-cran-hdf5r ffmpeg
   dpkg-dev file help2man man-db  # the Debian package (CPack), its man pages, their test
+  slurm-wlm munge  # scripts/slurm and its test (tests/app/slurm_cli_test.cpp): a local Slurm
   chromium  # the report's test opens it in a real browser (tests/app/report_cli_test.cpp)
 )
 

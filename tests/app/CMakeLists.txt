@@ -23,6 +23,7 @@ balance_test(app_test
     run_cli_test.cpp
     analyze_cli_test.cpp
     shard_cli_test.cpp
+    slurm_cli_test.cpp
     reliability_cli_test.cpp
     identify_cli_test.cpp
     subject_cli_test.cpp

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Submits a sharded `balancelab analyze chart` to Slurm: an array of N shards
+# (chart_shard.sh) and a merge job that starts when every shard succeeded (merge.sh).
+#   submit_chart.sh N BALANCELAB OUTDIR OUT [analyze chart options...]
+# e.g. submit_chart.sh 8 /opt/balancelab/bin/balancelab /scratch/$USER/chart chart.csv \
+#        --plant stick-cart --actuation force --delay 0.05 --x P:0.75:1.75:2000 --y D:0:0.2:2000
+# Extra sbatch options (partition, time, account) go in SBATCH_EXTRA, e.g.
+# SBATCH_EXTRA="--partition=short --time=00:30:00". Prints the two job ids.
+set -euo pipefail
+if [ $# -lt 4 ]; then
+  echo "usage: submit_chart.sh N BALANCELAB OUTDIR OUT [analyze chart options...]" >&2
+  exit 2
+fi
+n=$1
+bin=$2
+outdir=$3
+out=$4
+shift 4
+here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$outdir"
+rm -f "$outdir"/part-*.csv
+# shellcheck disable=SC2086
+array=$(sbatch --parsable ${SBATCH_EXTRA:-} --array="1-$n" --output="$outdir/shard-%a.log" \
+  "$here/chart_shard.sh" "$bin" "$outdir" "$@")
+array=${array%%;*}
+# shellcheck disable=SC2086
+merge=$(sbatch --parsable ${SBATCH_EXTRA:-} --dependency="afterok:$array" \
+  --output="$outdir/merge.log" "$here/merge.sh" "$bin" "$outdir" "$out")
+merge=${merge%%;*}
+echo "array job $array ($n shards), merge job $merge -> $out"

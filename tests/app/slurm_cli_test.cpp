@@ -1,0 +1,70 @@
+// scripts/slurm: a real single-node Slurm (scripts/slurm/local_cluster.sh: munged, slurmctld,
+// slurmd on localhost, proctrack/linuxproc, task/none) runs a sharded chart as a job array
+// with a dependent merge job (scripts/slurm/submit_chart.sh); the merged file is, bit for bit,
+// the one a single process writes. Skips, saying why, only where Slurm cannot start (not
+// root, slurm-wlm or munge missing, the node not coming up); scripts/deps.sh installs both.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+
+#include "tests/app/run_command.h"
+
+namespace balance {
+namespace {
+namespace BALANCE_UNITY_ID {
+
+using testing::readFile;
+using testing::runShell;
+
+const std::string kScripts = std::string(BALANCE_SOURCE_DIR) + "/scripts/slurm/";
+
+struct LocalSlurm {
+  std::string dir;
+  bool up = false;
+  ~LocalSlurm() {
+    if (up) runShell(kScripts + "local_cluster.sh stop " + dir);
+  }
+};
+
+TEST(SlurmCli, ShardedChartArrayAndMergeGiveTheSingleProcessFile) {
+  LocalSlurm slurm;
+  slurm.dir = ::testing::TempDir() + "balancelab_slurm_" + std::to_string(::getpid());
+  runShell("rm -rf " + slurm.dir);
+  const auto start = runShell(kScripts + "local_cluster.sh start " + slurm.dir);
+  if (start.exit_code == 3) GTEST_SKIP() << "Slurm cannot start here: " << start.err;
+  ASSERT_EQ(start.exit_code, 0) << start.err;
+  slurm.up = true;
+  const std::string env = "SLURM_CONF=" + slurm.dir + "/slurm.conf ";
+  const std::string chart =
+      "--plant stick-cart --actuation force --delay 0.05 --x P:0.75:1.75:10 --y D:0:0.2:9";
+  const std::string merged = slurm.dir + "/merged.csv";
+  const auto submit = runShell(env + kScripts + "submit_chart.sh 3 " + BALANCELAB_BIN + " " +
+                               slurm.dir + "/out " + merged + " " + chart);
+  ASSERT_EQ(submit.exit_code, 0) << submit.err;
+  EXPECT_NE(submit.out.find("3 shards"), std::string::npos) << submit.out;
+  // Wait for the queue to empty (the array, then the merge that depends on it).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  for (;;) {
+    const auto q = runShell(env + "squeue -h");
+    ASSERT_EQ(q.exit_code, 0) << q.err;
+    if (q.out.empty()) break;
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "jobs still queued:\n" << q.out;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  EXPECT_NE(readFile(slurm.dir + "/out/merge.log").find("merged 3 parts"), std::string::npos)
+      << readFile(slurm.dir + "/out/merge.log") << readFile(slurm.dir + "/out/shard-2.log");
+  const std::string whole = slurm.dir + "/whole.csv";
+  const auto w = testing::runBalancelab("analyze chart " + chart + " --out " + whole);
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  const std::string a = readFile(whole), b = readFile(merged);
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "the merged file " << merged << " differs from " << whole;
+}
+
+}  // namespace BALANCE_UNITY_ID
+}  // namespace
+}  // namespace balance
