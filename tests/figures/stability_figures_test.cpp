@@ -94,6 +94,31 @@ TEST(StabilityFigures, SweepClassesAndTheLinearBoundary) {
   EXPECT_TRUE(hasText(r, TextBox::Role::Legend, "transient stabilization"));
 }
 
+// A delay volume's map: each cell in the scale's colour of its critical delay on the delays'
+// range, cells stable at no delay empty (white), the legend naming the scale.
+TEST(StabilityFigures, CriticalDelayMapColoursEachCellByItsDelay) {
+  sim::VolumeResult v;
+  v.delays = {0.02, 0.06, 0.1};
+  v.x_n = 10;
+  v.y_n = 10;
+  for (int j = 0; j < 10; ++j) {
+    for (int i = 0; i < 10; ++i) {
+      sim::VolumeCell c;
+      c.x = i;
+      c.y = j;
+      c.critical = i < 3 ? std::nan("") : (i < 6 ? 0.02 : 0.1);
+      c.beyond = false;
+      v.cells.push_back(c);
+    }
+  }
+  const Rendered r = criticalDelayFigure(v, {"volume", "P [N/rad]", "D [N s/rad]"}).render();
+  const ColorScale scale = ColorScale::viridis();
+  EXPECT_EQ(pixel(r, 1.0, 5.0), kWhite);         // stable at no delay
+  EXPECT_EQ(pixel(r, 4.0, 5.0), scale.at(0.0));  // critical delay 0.02 s: the low end
+  EXPECT_EQ(pixel(r, 8.0, 5.0), scale.at(1.0));  // 0.1 s: the high end
+  EXPECT_TRUE(hasText(r, TextBox::Role::Title, "volume"));
+}
+
 }  // namespace BALANCE_UNITY_ID
 }  // namespace
 }  // namespace balance::figures
