@@ -40,23 +40,10 @@ struct ChartArgs {
 // The job's identity for part files: the command and every option that changes the result
 // (not --threads, --out, --shard or the pictures).
 std::string jobIdentity(const ChartArgs& a) {
-  const TrialOptions& t = a.trial;
-  std::string id = "analyze chart";
+  std::string id = "analyze chart" + modelIdentity(a.trial);
   const auto add = [&](const char* name, const std::string& v) {
     if (!v.empty()) id += std::string(" ") + name + "=" + v;
   };
-  add("--model", t.model);
-  add("--plant", t.plant);
-  add("--actuation", t.actuation);
-  add("--delay", t.delay);
-  add("--visual-delay", t.visual_delay);
-  add("--motor-delay", t.motor_delay);
-  add("--kernel", t.kernel);
-  add("--sampling", t.sampling);
-  add("--servo", t.servo);
-  add("--servo-wn", t.servo_wn);
-  for (const auto& g : t.gains) add("--gains", g);
-  for (const auto& p : t.params) add("--param", p);
   for (const auto& f : a.fixed) add("--fixed", f);
   add("--x", a.x);
   add("--y", a.y);

@@ -12,6 +12,7 @@
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
 #include "app/figure_options.h"
+#include "app/shard_parts.h"
 #include "figures/stability_figures.h"
 #include "sim/actuation.h"
 #include "sim/analysis/sweep.h"
@@ -29,6 +30,7 @@ struct SweepArgs {
   FigureFiles pictures;
   std::string threads = "0";
   std::string transient_after = "10";
+  std::string shard;  // K/N (app/shard_parts.h)
   bool json = false;
 };
 
@@ -71,13 +73,24 @@ int runSweep(const SweepArgs& a) {
   }
   if (s.run.initial.cwiseAbs().maxCoeff() == 0.0)
     throw UsageError("--init", "the initial state is at rest: nothing to classify");
+  Shard shard;
+  if (!a.shard.empty()) {
+    shard = parseShard(a.shard);
+    if (a.out.empty()) throw UsageError("--shard", "a shard writes a part file: give --out");
+    if (a.pictures.any())
+      throw UsageError("--shard", "a shard holds part of the result: draw after merging");
+    s.shard = shard.k - 1;
+    s.shards = shard.n;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const sim::SweepResult r = sim::sweep(s);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::map<std::string, int> counts;
   int linear_stable = 0, survive_unstable = 0, fall_stable = 0;
-  for (const auto& c : r.cells) {
+  for (std::size_t k = 0; k < r.cells.size(); ++k) {
+    if (!shard.has(static_cast<long long>(k) / x.n)) continue;
+    const auto& c = r.cells[k];
     counts[sim::sweepClassName(c.cls)]++;
     const bool ls = c.radius < 1.0;
     const bool survived = c.cls == sim::SweepClass::Rest || c.cls == sim::SweepClass::Bounded;
@@ -88,9 +101,17 @@ int runSweep(const SweepArgs& a) {
   if (!a.out.empty()) {
     FILE* f = std::fopen(a.out.c_str(), "w");
     if (f == nullptr) throw UsageError("--out", "cannot write '" + a.out + "'");
+    if (shard.given) {
+      std::string id = "analyze sweep" + modelIdentity(a.trial);
+      for (const auto& g : a.fixed) id += " --fixed=" + g;
+      id += " --x=" + a.x + " --y=" + a.y + " --transient-after=" + a.transient_after;
+      writePartHeader(f, {id, y.n, x.n}, shard);
+    }
     std::fprintf(f, "%s,%s,class,fall_time_s,linear_fall_time_s,final_amplitude,linear_radius\n",
                  x.gain.name.c_str(), y.gain.name.c_str());
-    for (const auto& c : r.cells) {
+    for (std::size_t k = 0; k < r.cells.size(); ++k) {
+      if (!shard.has(static_cast<long long>(k) / x.n)) continue;
+      const auto& c = r.cells[k];
       std::fprintf(f, "%.17g,%.17g,%s,%.17g,%.17g,%.17g,%.17g\n", c.x, c.y,
                    sim::sweepClassName(c.cls).c_str(), c.fall_time, c.linear_fall_time,
                    c.final_amplitude, c.radius);
@@ -120,7 +141,10 @@ int runSweep(const SweepArgs& a) {
   j["saturation"] = std::isinf(s.run.saturation) ? nlohmann::ordered_json()
                                                  : nlohmann::ordered_json(s.run.saturation);
   j["duration_s"] = s.run.duration;
-  j["points"] = points;
+  j["points"] = shard.given
+                    ? counts["rest"] + counts["bounded"] + counts["transient"] + counts["falls"]
+                    : points;
+  if (shard.given) j["shard"] = std::to_string(shard.k) + "/" + std::to_string(shard.n);
   for (const char* k : {"rest", "bounded", "transient", "falls"}) j[k] = counts[k];
   j["linear_stable"] = linear_stable;
   j["survive_but_linearly_unstable"] = survive_unstable;
@@ -162,6 +186,9 @@ void addAnalyzeSweep(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--out", args->out, "CSV, one row per grid point");
   args->pictures.addOptions(*cmd);
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();
+  cmd->add_option("--shard", args->shard,
+                  "K/N: simulate shard K of N (rows j with j mod N = K-1) into a part file "
+                  "(--out); join the parts with `analyze merge`");
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = runSweep(*args); });
 }

@@ -149,6 +149,36 @@ Shard parseShard(const std::string& text, const std::string& option) {
   return s;
 }
 
+std::string modelIdentity(const TrialOptions& t) {
+  std::string id;
+  const auto add = [&](const char* name, const std::string& v) {
+    if (!v.empty()) id += std::string(" ") + name + "=" + v;
+  };
+  add("--model", t.model);
+  add("--plant", t.plant);
+  add("--actuation", t.actuation);
+  add("--delay", t.delay);
+  add("--visual-delay", t.visual_delay);
+  add("--motor-delay", t.motor_delay);
+  add("--kernel", t.kernel);
+  add("--sampling", t.sampling);
+  add("--quantum", t.quantum);
+  add("--saturation", t.saturation);
+  add("--duration", t.duration);
+  add("--dt", t.dt);
+  add("--seed", t.seed);
+  add("--noise", t.noise);
+  add("--noise-period", t.noise_period);
+  add("--noise-interpolation", t.noise_interpolation);
+  add("--servo", t.servo);
+  add("--servo-wn", t.servo_wn);
+  for (const auto& g : t.gains) add("--gains", g);
+  for (const auto& p : t.params) add("--param", p);
+  for (const auto& i : t.init) add("--init", i);
+  for (const auto& th : t.thresholds) add("--threshold", th);
+  return id;
+}
+
 void writePartHeader(std::FILE* f, const PartJob& job, const Shard& shard) {
   std::fprintf(f, "%s\n# job: %s\n# identity: %s\n# shard: %d/%d\n# units: %lld\n", kMagic,
                data::sha256Hex(job.identity).c_str(), job.identity.c_str(), shard.k, shard.n,

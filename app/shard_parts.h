@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "app/trial_options.h"
+
 namespace CLI {
 class App;
 }
@@ -33,6 +35,10 @@ struct PartJob {
   long long units = 0;
   int lines_per_unit = 0;
 };
+
+// " --name=value" for every model option of `t` (app/trial_options.h) that is set: the part
+// of a job's identity the model makes (a command adds its own options after it).
+std::string modelIdentity(const TrialOptions& t);
 
 // The part file's '#' lines (the caller then writes the CSV header and its units' lines).
 void writePartHeader(std::FILE* f, const PartJob& job, const Shard& shard);

@@ -137,11 +137,21 @@ SweepResult sweep(const SweepSpec& s) {
   r.x_n = s.x.n;
   r.y_n = s.y.n;
   r.cells.resize(static_cast<std::size_t>(s.x.n) * s.y.n);
-  parallelFor(s.y.n, s.threads, [&](int j) {
+  if (s.shards < 1 || s.shard < 0 || s.shard >= s.shards)
+    throw SpecError("sweep shard " + std::to_string(s.shard) + " of " + std::to_string(s.shards));
+  for (int j = 0; j < s.y.n; ++j) {
     for (int i = 0; i < s.x.n; ++i) {
       SweepCell& c = r.cells[static_cast<std::size_t>(j) * s.x.n + i];
       c.x = s.x.value(i);
       c.y = s.y.value(j);
+    }
+  }
+  std::vector<int> rows;
+  for (int j = s.shard; j < s.y.n; j += s.shards) rows.push_back(j);
+  parallelFor(static_cast<int>(rows.size()), s.threads, [&](int row) {
+    const int j = rows[static_cast<std::size_t>(row)];
+    for (int i = 0; i < s.x.n; ++i) {
+      SweepCell& c = r.cells[static_cast<std::size_t>(j) * s.x.n + i];
       Gains g = s.fixed;
       gainRef(g, s.x.gain) = s.x.gain.scale * c.x;
       gainRef(g, s.y.gain) = s.y.gain.scale * c.y;

@@ -68,6 +68,9 @@ struct SweepSpec {
   ChartAxis x, y;
   SampledRunSpec run;
   int threads = 1;
+  // Only rows j with j % shards == shard are simulated (the others keep x, y only): shard
+  // `shard` of `shards` (app: --shard K/N). A point's result depends only on its gains.
+  int shard = 0, shards = 1;
 };
 
 struct SweepCell {

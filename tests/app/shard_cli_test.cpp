@@ -82,6 +82,14 @@ TEST(ShardCli, MergedDigitalChartPartsAreTheSingleProcessFileBitForBit) {
       3, "digital");
 }
 
+// A sweep (paper 003 Fig. 8's quantized, saturated wheel, 20 s per point) shards the same way.
+TEST(ShardCli, MergedSweepPartsAreTheSingleProcessFileBitForBit) {
+  expectMergeIsTheWhole(
+      "analyze sweep --plant reaction-wheel --sampling 0.04 --delay 0.04 --x pphi:40:140:6 "
+      "--y dphi:4:24:5 --fixed dpsi=0.2 --quantum 0.000537 --saturation 0.0537 --duration 20",
+      2, "sweep");
+}
+
 TEST(ShardCli, MergedVolumePartsAreTheSingleProcessFileBitForBit) {
   expectMergeIsTheWhole(
       "analyze chart " + kStick + " --x P:0.9:1.5:8 --y D:0.02:0.2:7 --z delay:0.03:0.09:3", 2,
