@@ -43,7 +43,7 @@ LineCounter::LineCounter(const std::vector<QuasiPolynomial>& corners, double sig
   // so no point of the rectangle has a larger one.
   std::vector<double> env;
   for (const auto& f : corners) {
-    if (f.type() != DelayType::Retarded || f.polynomial() || f.h != h_ ||
+    if (f.h == 0.0 || f.R.degree() >= f.Q.degree() || f.h != h_ ||
         f.Q.coefficients() != Q_.coefficients())
       throw SpecError("line counter: the corners must be retarded and share Q and h");
     const QuasiPolynomial s = f.shifted(sigma);

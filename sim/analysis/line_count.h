@@ -38,7 +38,8 @@ struct LineCount {
 
 class LineCounter {
  public:
-  // `corners`: the chart's corner functions (same Q and h, retarded); sigma: the line; `dR`:
+  // `corners`: the chart's corner functions (same Q and h > 0, deg R < deg Q; R may be zero at
+  // a corner); sigma: the line; `dR`:
   // d R / d x along a row (x in axis units).
   LineCounter(const std::vector<QuasiPolynomial>& corners, double sigma, Polynomial dR);
 

@@ -72,7 +72,8 @@ std::vector<LineCounter> lineLevels(const ChartSpec& s, const Characteristic& ch
     for (double x : {s.x.lo, s.x.hi}) {
       corners.push_back(cellFunction(s, ch, x, y));
       const QuasiPolynomial& f = corners.back();
-      if (f.polynomial() || f.type() != DelayType::Retarded || f.Q.degree() < 1) return {};
+      // A corner without delayed terms (all gains zero there) still bounds the envelope.
+      if (f.h == 0.0 || f.Q.degree() < 1 || f.R.degree() >= f.Q.degree()) return {};
     }
   }
   // d R / d x: R of the x gain alone at 1 (axis units); R is linear in the gains.

@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "sim/analysis/delay_volume.h"
 #include "sim/analysis/spectrum.h"
 #include "sim/analysis/stability_chart.h"
 #include "sim/analysis/sweep.h"
@@ -112,6 +113,36 @@ BENCHMARK(BM_Chart)
     ->Args({2, 200, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Sharding's cost in compute: the 200 x 200 stick chart as N shards run one after another on
+// one thread (each shard's rows start from scratch, as the whole chart's do), against N = 1.
+void BM_StickChartShards(benchmark::State& st) {
+  ChartSpec s = namedChart(0, 200, 1, ChartMethod::Continuation);
+  s.shards = static_cast<int>(st.range(0));
+  for (auto _ : st) {
+    for (s.shard = 0; s.shard < s.shards; ++s.shard) {
+      const ChartResult r = stabilityChart(s);
+      benchmark::DoNotOptimize(r.cells.data());
+    }
+  }
+}
+BENCHMARK(BM_StickChartShards)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A delay volume: the 50 x 50 stick chart at 9 delays 0.02..0.1 s, critical delays bisected to
+// 1e-4 s, both cores.
+void BM_StickVolume(benchmark::State& st) {
+  VolumeSpec v;
+  v.chart = namedChart(0, 50, 2, ChartMethod::Continuation);
+  v.lo = 0.02;
+  v.hi = 0.1;
+  v.n = 9;
+  for (auto _ : st) {
+    const VolumeResult r = delayVolume(v);
+    benchmark::DoNotOptimize(r.cells.data());
+  }
+  st.counters["points"] = 50.0 * 50 * 9;
+}
+BENCHMARK(BM_StickVolume)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 void BM_Fig8Sweep(benchmark::State& st) {
   static const auto wheel = makePlant(PlantKind::ReactionWheel);

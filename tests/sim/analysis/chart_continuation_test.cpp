@@ -96,6 +96,15 @@ TEST(ChartContinuation, GammaKernelAndLongerDelayVerdictsEqualTheFromScratchPath
   expectSameVerdicts(s, 400, 10);
 }
 
+// A chart from P = D = 0 (a corner without delayed terms: analysed from scratch) continues
+// the other points.
+TEST(ChartContinuation, ChartFromZeroGainsVerdictsEqualTheFromScratchPath) {
+  const auto p = makePlant(PlantKind::StickCart);
+  ChartSpec s = namedChart(*p, 0, 20);
+  s.x.lo = 0.0;
+  expectSameVerdicts(s, 300, 10);
+}
+
 // Shards compute their rows exactly as one process does (a row depends only on itself).
 TEST(ChartContinuation, ShardsGiveTheSingleProcessRowsBitForBit) {
   const auto p = makePlant(PlantKind::StickCart);
