@@ -28,6 +28,9 @@ add_library(balance_sim STATIC
   analysis/quasi_polynomial.cpp
   analysis/spectrum.cpp
   analysis/argument_count.cpp
+  analysis/line_count.cpp
+  analysis/continued_spectrum.cpp
+  analysis/delay_volume.cpp
   analysis/state_space.cpp
   analysis/sampled_map.cpp
   analysis/gain_axis.cpp

@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "sim/analysis/delay_volume.h"
 #include "sim/analysis/spectrum.h"
 #include "sim/analysis/stability_chart.h"
 #include "sim/analysis/sweep.h"
@@ -52,19 +53,96 @@ void BM_BaselineOneStickSpectrum(benchmark::State& st) {
 }
 BENCHMARK(BM_BaselineOneStickSpectrum)->Unit(benchmark::kMicrosecond);
 
-void BM_StickChart(benchmark::State& st) {
-  const ChartSpec s = stickChart(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
+// The three charts of docs/analysis.md's benchmark table, by either method.
+ChartSpec namedChart(int which, int n, int threads, ChartMethod method) {
+  static const auto ball = makePlant(PlantKind::BallBeam);
+  static const auto wheel = makePlant(PlantKind::ReactionWheel);
+  ChartSpec s;
+  if (which == 0) {
+    s = stickChart(n, threads);
+  } else if (which == 1) {  // model 1.4.2, tau = 0.08 s, the quintuple-root design's Ppsi, Dpsi
+    s.plant = ball.get();
+    s.actuation = Actuation::Effort;
+    s.ch = characteristic(*ball, Actuation::Effort);
+    s.fixed = makeGains(*ball, Actuation::Effort, {{"Ppsi", 16.306}, {"Dpsi", 4.420}});
+    s.x = {gainAxis(*ball, Actuation::Effort, "Px"), -30.0, 0.0, n};
+    s.y = {gainAxis(*ball, Actuation::Effort, "Dx"), -10.0, 0.0, n};
+    s.delay = LoopDelay{DelayKernel{}, 0.08, 0.0};
+  } else {  // the reaction wheel, analogue, tau = 0.04 s, dpsi = 0.2 (paper 003 Fig. 5's window)
+    s.plant = wheel.get();
+    s.actuation = Actuation::Effort;
+    s.ch = characteristic(*wheel, Actuation::Effort);
+    s.fixed = makeGains(*wheel, Actuation::Effort, {{"dpsi", 0.2}});
+    s.x = {gainAxis(*wheel, Actuation::Effort, "pphi"), 0.0, 150.0, n};
+    s.y = {gainAxis(*wheel, Actuation::Effort, "dphi"), 0.0, 25.0, n};
+    s.delay = LoopDelay{DelayKernel{}, 0.04, 0.0};
+  }
+  s.threads = threads;
+  s.method = method;
+  return s;
+}
+
+// Args: chart (0 stick, 1 model 1.4.2, 2 reaction wheel), points per axis, threads, method
+// (0 continuation, 1 from scratch).
+void BM_Chart(benchmark::State& st) {
+  const ChartSpec s = namedChart(
+      static_cast<int>(st.range(0)), static_cast<int>(st.range(1)), static_cast<int>(st.range(2)),
+      st.range(3) == 0 ? ChartMethod::Continuation : ChartMethod::Scratch);
+  int continued = 0;
   for (auto _ : st) {
     const ChartResult r = stabilityChart(s);
+    continued = r.continued;
     benchmark::DoNotOptimize(r.cells.data());
   }
-  st.counters["points"] = static_cast<double>(st.range(0) * st.range(0));
+  st.counters["points"] = static_cast<double>(st.range(1) * st.range(1));
+  st.counters["continued"] = continued;
 }
-BENCHMARK(BM_StickChart)
-    ->Args({50, 1})
-    ->Args({200, 2})
+BENCHMARK(BM_Chart)
+    ->ArgNames({"chart", "n", "threads", "scratch"})
+    ->Args({0, 50, 1, 1})
+    ->Args({0, 50, 1, 0})
+    ->Args({0, 200, 2, 1})
+    ->Args({0, 200, 2, 0})
+    ->Args({1, 50, 1, 1})
+    ->Args({1, 50, 1, 0})
+    ->Args({1, 200, 2, 1})
+    ->Args({1, 200, 2, 0})
+    ->Args({2, 50, 1, 1})
+    ->Args({2, 50, 1, 0})
+    ->Args({2, 200, 2, 1})
+    ->Args({2, 200, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Sharding's cost in compute: the 200 x 200 stick chart as N shards run one after another on
+// one thread (each shard's rows start from scratch, as the whole chart's do), against N = 1.
+void BM_StickChartShards(benchmark::State& st) {
+  ChartSpec s = namedChart(0, 200, 1, ChartMethod::Continuation);
+  s.shards = static_cast<int>(st.range(0));
+  for (auto _ : st) {
+    for (s.shard = 0; s.shard < s.shards; ++s.shard) {
+      const ChartResult r = stabilityChart(s);
+      benchmark::DoNotOptimize(r.cells.data());
+    }
+  }
+}
+BENCHMARK(BM_StickChartShards)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A delay volume: the 50 x 50 stick chart at 9 delays 0.02..0.1 s, critical delays bisected to
+// 1e-4 s, both cores.
+void BM_StickVolume(benchmark::State& st) {
+  VolumeSpec v;
+  v.chart = namedChart(0, 50, 2, ChartMethod::Continuation);
+  v.lo = 0.02;
+  v.hi = 0.1;
+  v.n = 9;
+  for (auto _ : st) {
+    const VolumeResult r = delayVolume(v);
+    benchmark::DoNotOptimize(r.cells.data());
+  }
+  st.counters["points"] = 50.0 * 50 * 9;
+}
+BENCHMARK(BM_StickVolume)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 void BM_Fig8Sweep(benchmark::State& st) {
   static const auto wheel = makePlant(PlantKind::ReactionWheel);
