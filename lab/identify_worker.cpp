@@ -1,7 +1,5 @@
 #include "lab/identify_worker.h"
 
-#include <pthread.h>
-#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -88,14 +86,12 @@ void IdentifyWorker::publish(const ui::StabilityChartView& v) {
 }
 
 void IdentifyWorker::run() {
-  // Below everything: SCHED_IDLE runs the identification only on a core nothing else wants
-  // (the loop's thread, llvmpipe's rendering threads and Xvfb preempt it). It still costs
-  // frames on a loaded two-core machine (docs/lab.md "Measured": the panel's row); nice 10
-  // measured the same. If the policy is refused, nice 19.
-  sched_param idle{};
-  if (pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle) != 0) {
-    setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19);
-  }
+  // Below the loop, but not SCHED_IDLE: an idle-class thread gets no CPU at all while
+  // anything else wants it, and a clean-clone test run at load 8 saw the worker's test time
+  // out after 600 s. The worker gives way while a trial runs (trialRunning), so its priority
+  // matters only between trials; nice 10 measured the same dropped frames as SCHED_IDLE
+  // (docs/lab.md "Measured").
+  setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 10);
   for (;;) {
     CapturedTrial t;
     {

@@ -3,7 +3,11 @@
 // getting input wrong. Every answer is one line and an exit code: never a crash, a hang, an
 // uncaught exception or a silent fallback.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sqlite3.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -253,25 +257,76 @@ TEST(ReliabilityCli, SimulateStoresOnlyASubjectCode) {
 
 // ---- 8: SIGTERM and SIGHUP end a session as SIGINT does ----
 
+// `command` (through sh, which execs it: same pid, default signal dispositions) with stdout
+// to /dev/null, sent `sig` once `db` holds a row of `table` plus 0.3 s: the session has begun.
+// (A fixed delay failed under the sanitizers on a loaded machine, where the process had not
+// opened its database after 2 s.) Returns its exit code, 128 + n for a death by signal n.
+int signalOnceStored(const std::string& command, const std::string& db, const std::string& table,
+                     int sig) {
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, s);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
+  const std::string line = "exec " + command;
+  char* argv[] = {const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(line.c_str()),
+                  nullptr};
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", &files, &attr, argv, environ), 0);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attr);
+  const auto stored = [&] {
+    if (!std::filesystem::exists(db)) return false;
+    sqlite3* h = nullptr;
+    bool yes = false;
+    if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+      sqlite3_stmt* q = nullptr;
+      if (sqlite3_prepare_v2(h, ("SELECT count(*) FROM " + table).c_str(), -1, &q, nullptr) ==
+              SQLITE_OK &&
+          sqlite3_step(q) == SQLITE_ROW) {
+        yes = sqlite3_column_int(q, 0) > 0;
+      }
+      sqlite3_finalize(q);
+    }
+    sqlite3_close(h);
+    return yes;
+  };
+  for (int i = 0; i < 1200 && !stored(); ++i) usleep(100'000);
+  EXPECT_TRUE(stored()) << command << ": no row in " << table << " after 120 s";
+  usleep(300'000);
+  kill(pid, sig);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 TEST(ReliabilityCli, ShutdownSignalsAbortTheSessionAndMarkIt) {
   struct Case {
     std::string signal;
+    int sig;
     int code;
   };
-  for (const Case& c : {Case{"TERM", 143}, Case{"HUP", 129}, Case{"INT", 130}}) {
+  for (const Case& c :
+       {Case{"TERM", SIGTERM, 143}, Case{"HUP", SIGHUP, 129}, Case{"INT", SIGINT, 130}}) {
     SCOPED_TRACE(c.signal);
     const std::string db = temp("signal_" + c.signal + ".db");
-    auto r = runShell("timeout --preserve-status -s " + c.signal + " 2 " + kBin + " run " + kQuick +
-                      " --subject S01 --seed 1 --realtime --quiet --db " + db);
-    EXPECT_EQ(r.exit_code, c.code) << r.err;
+    EXPECT_EQ(signalOnceStored(
+                  kBin + " run " + kQuick + " --subject S01 --seed 1 --realtime --quiet --db " + db,
+                  db, "sessions", c.sig),
+              c.code);
     auto j = check(db);
     EXPECT_EQ(j["sessions_by_status"]["aborted"], 1) << j.dump();
     EXPECT_EQ(j["trials_by_status"]["running"], nullptr) << j.dump();
     // simulate --db as fast as possible, stopped mid-trial.
     const std::string sdb = temp("signal_sim_" + c.signal + ".db");
-    r = runShell("timeout --preserve-status -s " + c.signal + " 1.5 " + kBin + " " + kBall +
-                 " --duration 5000 --db " + sdb + " >/dev/null");
-    EXPECT_EQ(r.exit_code, c.code) << r.err;
+    EXPECT_EQ(
+        signalOnceStored(kBin + " " + kBall + " --duration 5000 --db " + sdb, sdb, "trials", c.sig),
+        c.code);
     j = check(sdb);
     EXPECT_EQ(j["sessions_by_status"]["aborted"], 1) << j.dump();
     EXPECT_EQ(j["trials_by_status"]["ended"], 1) << j.dump();
