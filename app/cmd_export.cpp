@@ -139,6 +139,7 @@ int runExport(const ExportArgs& a) {
     j["events"] = r.events;
     j["frames"] = r.frames;
     j["identifications"] = r.identifications;
+    j["reaction_trials"] = r.reaction_trials;
     j["files"] = r.files;
     std::cout << j.dump(2) << '\n';
   } else {

@@ -161,10 +161,11 @@ int runSimulate(const SimulateArgs& a) {
   const bool stopped = StopSignals::requested();
   if (store) {
     if (stopped) {
-      store->endTrial({"aborted", survived, "stopped by a signal", ""});
+      store->endTrial({"aborted", survived, "stopped by a signal", "", std::nullopt});
       store->endSession("aborted");
     } else {
-      store->endTrial({fell ? "fell" : "timed_out", survived, fell ? s.failure() : "", ""});
+      store->endTrial(
+          {fell ? "fell" : "timed_out", survived, fell ? s.failure() : "", "", std::nullopt});
       store->endSession("completed");
     }
   }

@@ -13,8 +13,9 @@ find_package(ZLIB REQUIRED)
 # data/schema.sql is compiled in as a string (re-run CMake when it changes).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema.sql BALANCE_SCHEMA_SQL)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema_identifications.sql BALANCE_IDENTIFICATIONS_SQL)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/schema_reaction.sql BALANCE_REACTION_SQL)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS schema.sql
-             schema_identifications.sql)
+             schema_identifications.sql schema_reaction.sql)
 configure_file(schema_sql.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/data/schema_sql.h @ONLY)
 
 add_library(balance_data STATIC
@@ -31,6 +32,7 @@ add_library(balance_data STATIC
   hdf5_export.cpp
   mat_export.cpp
   merge.cpp
+  reaction_trials.cpp
   recovery.cpp
   replay.cpp
   sample_columns.cpp

@@ -2,6 +2,7 @@
 
 #include "data/database.h"
 #include "data/identifications.h"
+#include "data/reaction_trials.h"
 
 namespace balance::data {
 
@@ -23,6 +24,10 @@ CheckReport checkDatabase(const std::string& path) {
   for (const char* table : {"studies", "subjects", "sessions", "trials", "trial_params", "samples",
                             "frames", "events"}) {
     r.counts[table] = db.queryInt(std::string("SELECT count(*) FROM ") + table, "counting rows");
+  }
+  if (hasReactionTrials(db)) {  // schema version 3
+    r.counts["reaction_trials"] =
+        db.queryInt("SELECT count(*) FROM reaction_trials", "counting rows");
   }
   if (hasIdentifications(db)) {  // schema version 2
     r.counts["identifications"] =

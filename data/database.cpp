@@ -68,6 +68,7 @@ void migrate(Db& db) {
                            std::to_string(kSchemaVersion);
   Transaction tx(db);
   if (from < 2) db.exec(kIdentificationsSql, what);
+  if (from < 3) db.exec(kReactionSql, what);
   db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), what);
   tx.commit(what);
 }

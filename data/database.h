@@ -21,7 +21,7 @@
 
 namespace balance::data {
 
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 inline constexpr std::int32_t kApplicationId = 0x424C6162;  // "BLab"
 
 enum class OpenMode {

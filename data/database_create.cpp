@@ -26,6 +26,7 @@ void createSchema(Db& db) {
   Transaction tx(db);
   db.exec(kSchemaSql, "creating the schema");
   db.exec(kIdentificationsSql, "creating the schema");
+  db.exec(kReactionSql, "creating the schema");
   db.exec("PRAGMA application_id = " + std::to_string(kApplicationId), "creating the schema");
   db.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion), "creating the schema");
   Statement info(db, "INSERT INTO store_info (key, value) VALUES ('created_utc', ?1)");

@@ -216,6 +216,7 @@ ExportReport exportDatabase(TrialReader& reader, const std::string& db_path,
   report.events = n.events;
   report.frames = n.frames;
   report.identifications = n.identifications;
+  report.reaction_trials = n.reaction_trials;
   for (const std::string& f : tables.files()) report.files.push_back(f);
 
   Json meta;

@@ -8,6 +8,8 @@
 //   events.csv, frames.csv   one row per event / displayed frame
 //   identifications.csv      one row per stored identification of an exported trial
 //                            (data/identifications.h; header only when there is none)
+//   reaction_trials.csv      one row per exported reaction-time trial (data/reaction_trials.h:
+//                            stimulus, onset, response, RT, flags; header only when none)
 //   sessions.json            provenance of every exported session
 // With TableFormat::Jsonl the tables are .jsonl files instead (one JSON object per line).
 // One file holding all of it: data/hdf5_export.h, data/mat_export.h.
@@ -56,6 +58,7 @@ struct ExportReport {
   std::int64_t events = 0;
   std::int64_t frames = 0;
   std::int64_t identifications = 0;
+  std::int64_t reaction_trials = 0;
   std::vector<std::string> files;
 };
 

@@ -1,5 +1,6 @@
 #include "data/export_tables.h"
 #include "data/identifications.h"
+#include "data/reaction_trials.h"
 
 #include <algorithm>
 #include <cmath>
@@ -231,6 +232,14 @@ TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
     ++n.identifications;
   }
   dest.close("identifications");
+  // The reaction-time trials' own columns (protocols/reaction.h; none before version 3).
+  TableSink& rt = dest.open("reaction_trials", exportedNames(reactionTrialColumns()));
+  for (const ReactionTrialRow& r :
+       reader.reactionTrials(std::vector<std::int64_t>(trial_ids.begin(), trial_ids.end()))) {
+    writeRow(rt, reactionTrialColumns(), r);
+    ++n.reaction_trials;
+  }
+  dest.close("reaction_trials");
 
   if (sessions_table) {
     TableSink& st = dest.open("sessions", sessionTableColumns());

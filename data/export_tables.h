@@ -35,10 +35,10 @@ void writeIdentity(TableSink& w, const SessionRecord& s, const TrialRecord& t,
 void writeCondition(TableSink& w, const TrialRecord& t, const std::vector<std::string>& params);
 
 struct TablesWritten {
-  std::int64_t events = 0, frames = 0, identifications = 0;
+  std::int64_t events = 0, frames = 0, identifications = 0, reaction_trials = 0;
 };
 // Writes "trials" (summaries[i] belongs to plan.trials[i]), "events", "frames",
-// "identifications", and with
+// "identifications", "reaction_trials", and with
 // `sessions_table` "sessions", in that order.
 TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
                           const std::vector<TrialSummary>& summaries, TableDestination& dest,

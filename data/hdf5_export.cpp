@@ -460,6 +460,7 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
   report.events = n.events;
   report.frames = n.frames;
   report.identifications = n.identifications;
+  report.reaction_trials = n.reaction_trials;
   if (o.progress) o.progress(done, plan.planned_samples);
   return report;
 }

@@ -1,9 +1,7 @@
 #include "data/identifications.h"
 
-#include <type_traits>
-#include <variant>
-
 #include "data/database.h"
+#include "data/row_insert.h"
 
 namespace balance::data {
 
@@ -69,47 +67,7 @@ bool hasIdentifications(Db& db) {
 
 std::int64_t insertIdentification(Db& db, IdentificationRow& row) {
   if (row.created_utc.empty()) row.created_utc = utcNow();
-  std::string names, params;
-  int n = 0;
-  for (const auto& c : identificationColumns()) {
-    if (!c.exported) continue;  // the row id: SQLite assigns it
-    names += (n ? ", " : "") + std::string(c.name);
-    params += (n ? ", ?" : "?") + std::to_string(n + 1);
-    ++n;
-  }
-  Statement q(db, "INSERT INTO identifications (" + names + ") VALUES (" + params + ")");
-  int i = 1;
-  for (const auto& c : identificationColumns()) {
-    if (!c.exported) continue;
-    std::visit(
-        [&](auto field) {
-          const auto& v = row.*field;
-          using T = std::remove_cvref_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
-            if (v) {
-              q.bind(i, *v);
-            } else {
-              q.bindNull(i);
-            }
-          } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-            if (v) {
-              q.bind(i, std::string_view(*v));
-            } else {
-              q.bindNull(i);
-            }
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            q.bind(i, std::string_view(v));
-          } else if constexpr (std::is_same_v<T, bool>) {
-            q.bind(i, static_cast<std::int64_t>(v ? 1 : 0));
-          } else {
-            q.bind(i, v);
-          }
-        },
-        c.field);
-    ++i;
-  }
-  q.run(kInserting);
-  row.id = db.queryInt("SELECT last_insert_rowid()", kInserting);
+  row.id = insertRow(db, "identifications", identificationColumns(), row, kInserting);
   return row.id;
 }
 

@@ -53,6 +53,12 @@ class Merger {
             "SELECT count(*) FROM src.sqlite_schema WHERE type = 'table' AND name = "
             "'identifications'",
             "looking for " + source_ + "'s identifications") > 0;
+    // Reaction trials: schema version 3 (data/schema_reaction.sql).
+    src_reaction_trials_ =
+        db_.queryInt(
+            "SELECT count(*) FROM src.sqlite_schema WHERE type = 'table' AND name = "
+            "'reaction_trials'",
+            "looking for " + source_ + "'s reaction trials") > 0;
     std::vector<SourceSession> sessions;
     {
       Statement q(db_,
@@ -186,6 +192,16 @@ class Merger {
                            id_col);
       q.bind(1, session_id).bind(2, s.id).run(std::string("merging ") + table);
     }
+    if (src_reaction_trials_) {
+      // A reaction trial's row follows its trial to its new id.
+      const std::string c = columnsOf(db_, "reaction_trials", {"trial_id"});
+      const std::string cr = columnsOf(db_, "reaction_trials", {"trial_id"}, "r.");
+      Statement q(db_, "INSERT INTO main.reaction_trials (trial_id, " + c + ") SELECT m.new, " +
+                           cr +
+                           " FROM src.reaction_trials r JOIN temp.merge_trial_map m ON m.old = "
+                           "r.trial_id ORDER BY r.trial_id");
+      q.run("merging reaction trials");
+    }
     if (src_identifications_) {
       // A trial's identifications follow it, in their order, to its new id.
       const std::string c = columnsOf(db_, "identifications", {"identification_id", "trial_id"});
@@ -213,6 +229,7 @@ class Merger {
   std::string source_;
   MergeReport& report_;
   bool src_identifications_ = false;
+  bool src_reaction_trials_ = false;
 };
 
 }  // namespace

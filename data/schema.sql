@@ -1,6 +1,7 @@
--- balancelab trial database, schema version 2 (PRAGMA user_version = 2,
+-- balancelab trial database, schema version 3 (PRAGMA user_version = 3,
 -- PRAGMA application_id = 0x424C6162, "BLab"): this file is version 1's tables, unchanged;
--- data/schema_identifications.sql holds what version 2 adds and runs after it.
+-- data/schema_identifications.sql holds what version 2 adds and runs after it,
+-- data/schema_reaction.sql what version 3 adds, after that.
 --
 -- Compiled into balance_data (data/CMakeLists.txt embeds this file), run in one transaction
 -- when a database is created. Units: SI throughout; times "_utc" are ISO 8601 UTC text

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "data/reaction_trials.h"
+
 namespace balance::data {
 
 namespace {
@@ -277,6 +279,7 @@ void StoreWriter::endTrial(const protocols::TrialResult& r) {
               "ended_utc = ?4, end_t = ?5, n_samples = ?6 WHERE trial_id = ?7");
   q.bind(1, r.outcome).bind(2, r.survival_s).bind(3, r.reason).bind(4, r.ended_utc);
   q.bind(5, trial_last_t_).bind(6, trial_samples_).bind(7, trial_id_).run("ending the trial");
+  if (r.reaction) insertReactionTrial(db_, reactionTrialRow(trial_id_, *r.reaction));
   trial_id_ = 0;
 }
 

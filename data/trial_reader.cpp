@@ -292,6 +292,20 @@ std::vector<IdentificationRow> TrialReader::identifications(
   return out;
 }
 
+std::vector<ReactionTrialRow> TrialReader::reactionTrials(
+    const std::vector<std::int64_t>& trial_ids) {
+  std::vector<ReactionTrialRow> out;
+  if (!hasReactionTrials(db())) return out;
+  for (const std::int64_t id : trial_ids) {
+    for (auto& r :
+         readRows(db(), reactionTrialColumns(), "FROM reaction_trials WHERE trial_id = ?1", id,
+                  "reading reaction trials")) {
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
 std::vector<FrameRow> TrialReader::frames(std::int64_t session_id) {
   return readRows(db(), frameColumns(), "FROM frames WHERE session_id = ?1 ORDER BY frame_id",
                   session_id, "reading frames");

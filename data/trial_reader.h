@@ -17,6 +17,7 @@
 
 #include "data/database.h"
 #include "data/identifications.h"
+#include "data/reaction_trials.h"
 #include "data/row_columns.h"
 #include "data/trial_row.h"
 
@@ -127,6 +128,9 @@ class TrialReader {
   // The stored identifications of these trials (data/identifications.h), oldest first; none
   // in a version-1 file, which has no such table.
   std::vector<IdentificationRow> identifications(const std::vector<std::int64_t>& trial_ids);
+  // The reaction-trial rows of these trials (data/reaction_trials.h), in the order given;
+  // trials without one (balancing trials, a version-1 or -2 file) have none.
+  std::vector<ReactionTrialRow> reactionTrials(const std::vector<std::int64_t>& trial_ids);
   std::vector<FrameRow> frames(std::int64_t session_id);
 
   // A consistent snapshot for a sequence of reads (a read transaction), while a live writer

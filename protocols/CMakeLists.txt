@@ -12,6 +12,7 @@ add_library(balance_protocols STATIC
   protocol_reader.cpp
   schedule.cpp
   script_input.cpp
+  reaction.cpp
   session.cpp
   staircase.cpp
   text_file.cpp

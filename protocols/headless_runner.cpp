@@ -55,6 +55,49 @@ void runHeadless(Session& s, const HeadlessOptions& o) {
         s.advance(sessionTime());
         break;
       }
+      case SessionWait::Response: {
+        const ReactionState& r = *s.reaction();
+        const double start = r.running_start;
+        const auto waitTo = [&](double t) {
+          if (o.clock != nullptr) {
+            o.clock->sleepUntil(origin + t);
+          } else {
+            now = std::max(now, t);
+          }
+        };
+        double onset = kNoTime;
+        std::int64_t frame = -1;
+        if (!r.plan.catch_trial) {
+          frame = static_cast<std::int64_t>(std::ceil(r.plan.foreperiod * kHeadlessFrameHz - 1e-9));
+          onset = static_cast<double>(frame) / kHeadlessFrameHz;
+        }
+        double response = kNoTime;
+        int direction = 0;
+        if (o.script != nullptr) {
+          if (const auto c = o.script->firstResponse()) {
+            response = c->t;
+            direction = r.spec.kind == ReactionSpec::Kind::Choice ? c->direction : 0;
+          }
+        } else if (!r.plan.catch_trial) {
+          response = onset + r.plan.model_rt;
+          direction = r.plan.model_direction;
+        }
+        const double end = reactionWindowEnd(r.spec, r.plan, onset);
+        const bool responds = !std::isnan(response) && response < end;
+        // Events in time order: a response before the onset frame ends the trial without it.
+        if (!std::isnan(onset) && !(responds && response < onset)) {
+          waitTo(start + onset);
+          s.reactionFrame(frame, start + onset, true);
+        }
+        if (responds) {
+          waitTo(start + response);
+          s.respond(start + response, direction);
+        } else {
+          waitTo(start + end);
+        }
+        s.advance(sessionTime());
+        break;
+      }
       case SessionWait::Steps: {
         const sim::Simulation& sim = *s.simulation();
         const double start = s.trial()->phaseStart();  // session time the running phase began

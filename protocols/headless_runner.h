@@ -30,6 +30,14 @@ struct HeadlessOptions {
   std::function<bool()> stop_requested;
 };
 
+// Reaction trials (protocols/reaction.h): the stimulus appears on the first frame of a
+// kHeadlessFrameHz frame clock (frame k at k / kHeadlessFrameHz s after the running phase's
+// start) at or after the foreperiod's end, and that frame's time is the onset; the response is
+// the model's (onset + its seeded ex-Gaussian RT, its direction with the model's error rate;
+// none in catch trials) or the script's (InputScript::firstResponse), at its own time, so the
+// RT is not quantized to frames.
+inline constexpr double kHeadlessFrameHz = 60.0;
+
 // Drives `s` (not yet begun) to Finished. Instructions and "ready" are acknowledged at once
 // and a pause is resumed at once (nobody is there to press a key).
 void runHeadless(Session& s, const HeadlessOptions& o);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "protocols/diagnostics.h"
+#include "protocols/reaction.h"
 #include "protocols/staircase.h"
 #include "protocols/trial_spec.h"
 
@@ -44,6 +45,9 @@ struct Block {
   bool repeat_aborted = true;         // an aborted trial is run again at the end of its block
   std::vector<Condition> conditions;  // a staircase block has exactly one
   std::optional<StaircaseSpec> staircase;
+  // task = "reaction": the block runs reaction-time trials (protocols/reaction.h), not
+  // balancing; its conditions' physics is recorded but never simulated.
+  std::optional<ReactionSpec> reaction;
   SourcePos pos;
 };
 

@@ -31,8 +31,13 @@ const std::vector<std::string_view> kTopKeys = {"study", "subject", "defaults", 
 const std::vector<std::string_view> kStudyKeys = {"name", "version", "description", "citation"};
 const std::vector<std::string_view> kSubjectKeys = {"fields"};
 const std::vector<std::string_view> kBlockKeys = {
-    "name",  "practice",       "repetitions", "order",      "instructions",
-    "break", "repeat_aborted", "defaults",    "conditions", "staircase"};
+    "name",           "practice", "repetitions", "order",     "instructions", "break",
+    "repeat_aborted", "defaults", "conditions",  "staircase", "task",         "reaction"};
+const std::vector<std::string_view> kReactionKeys = {"kind",         "foreperiod", "catch_fraction",
+                                                     "anticipation", "miss",       "repeat_invalid",
+                                                     "feedback",     "model"};
+const std::vector<std::string_view> kForeperiodKeys = {"distribution", "min", "max", "mean"};
+const std::vector<std::string_view> kReactionModelKeys = {"mu", "sigma", "tau", "errors"};
 const std::vector<std::string_view> kStaircaseKeys = {
     "parameter", "start", "steps",          "rule",       "harder",
     "min",       "max",   "stop_reversals", "max_trials", "estimate_last"};
@@ -215,12 +220,131 @@ std::optional<StaircaseSpec> parseStaircase(Parser& p, const toml::table& t, con
   return s;
 }
 
+// A number key of `t` in [lo, hi] (lo excluded when lo_open). False if given and refused.
+bool numberIn(Parser& p, const toml::table& t, std::string_view key, double lo, double hi,
+              bool lo_open, const char* unit, double& into) {
+  const auto v = p.getNumber(t, key);
+  if (!v) return !t.contains(key);
+  if ((lo_open ? *v <= lo : *v < lo) || *v > hi) {
+    std::ostringstream m;
+    m << key << " = " << *v << unit << " is out of range: it must be in " << (lo_open ? "(" : "[")
+      << lo << ", " << hi << "]" << unit;
+    p.error(*t.get(key), m.str());
+    return false;
+  }
+  into = *v;
+  return true;
+}
+
+std::optional<ReactionSpec> parseReaction(Parser& p, const toml::table& block,
+                                          const std::string& where) {
+  ReactionSpec r;
+  const toml::node* n = block.get("reaction");
+  if (n == nullptr) return r;  // every key has a default
+  const auto* t = n->as_table();
+  if (t == nullptr) {
+    p.error(*n, "reaction must be a table ([blocks.reaction])");
+    return std::nullopt;
+  }
+  const std::string rwhere = "reaction of " + where;
+  p.checkKeys(*t, kReactionKeys, rwhere);
+  const SourcePos at = posOf(t->source());
+  bool ok = true;
+  if (auto v = p.getString(*t, "kind", rwhere, false, at)) {
+    if (*v == "simple") {
+      r.kind = ReactionSpec::Kind::Simple;
+    } else if (*v == "choice") {
+      r.kind = ReactionSpec::Kind::Choice;
+    } else {
+      p.error(*t->get("kind"), "kind = '" + *v + "' is not accepted; accepted: simple, choice");
+      ok = false;
+    }
+  } else if (t->contains("kind")) {
+    ok = false;
+  }
+  ok &= numberIn(p, *t, "catch_fraction", 0.0, 0.9, false, "", r.catch_fraction);
+  ok &= numberIn(p, *t, "anticipation", 0.0, 1.0, false, " s", r.anticipation);
+  ok &= numberIn(p, *t, "miss", 0.0, 10.0, true, " s", r.miss);
+  if (auto v = p.getBool(*t, "repeat_invalid")) r.repeat_invalid = *v;
+  if (auto v = p.getBool(*t, "feedback")) r.feedback = *v;
+  if (ok && r.miss <= r.anticipation) {
+    p.error(t->contains("miss") ? posOf(t->get("miss")->source()) : at,
+            "miss = " + std::to_string(r.miss) + " s must be greater than anticipation = " +
+                std::to_string(r.anticipation) + " s (no response could count)");
+    ok = false;
+  }
+  if (const toml::node* fn = t->get("foreperiod")) {
+    const auto* f = fn->as_table();
+    if (f == nullptr) {
+      p.error(*fn,
+              "foreperiod must be a table, e.g. foreperiod = { distribution = \"uniform\", "
+              "min = 1.0, max = 3.0 }");
+      return std::nullopt;
+    }
+    const std::string fwhere = "foreperiod of " + where;
+    p.checkKeys(*f, kForeperiodKeys, fwhere);
+    const SourcePos fat = posOf(f->source());
+    ForeperiodSpec& fp = r.foreperiod;
+    const auto dist = p.getString(*f, "distribution", fwhere, true, fat);
+    if (!dist) return std::nullopt;
+    if (*dist == "uniform") {
+      fp.distribution = ForeperiodSpec::Distribution::Uniform;
+      if (f->contains("mean")) {
+        p.error(*f->get("mean"), "mean applies to distribution = \"exponential\" only");
+        ok = false;
+      }
+      for (const char* k : {"min", "max"}) {
+        if (!f->contains(k)) {
+          p.error(fat, fwhere + " needs " + k + " (s) for distribution = \"uniform\"");
+          ok = false;
+        }
+      }
+    } else if (*dist == "exponential") {
+      fp.distribution = ForeperiodSpec::Distribution::Exponential;
+      fp.min = 0.0;
+      for (const char* k : {"mean", "max"}) {
+        if (!f->contains(k)) {
+          p.error(fat, fwhere + " needs " + k +
+                           " (s) for distribution = \"exponential\" (max truncates it)");
+          ok = false;
+        }
+      }
+    } else {
+      p.error(*f->get("distribution"),
+              "distribution = '" + *dist + "' is not accepted; accepted: uniform, exponential");
+      return std::nullopt;
+    }
+    ok &= numberIn(p, *f, "min", 0.0, 60.0, false, " s", fp.min);
+    ok &= numberIn(p, *f, "max", 0.0, 60.0, true, " s", fp.max);
+    ok &= numberIn(p, *f, "mean", 0.0, 60.0, true, " s", fp.mean);
+    if (ok && fp.max <= fp.min) {
+      p.error(f->contains("max") ? posOf(f->get("max")->source()) : fat,
+              "foreperiod max must be greater than min");
+      ok = false;
+    }
+  }
+  if (const toml::node* mn = t->get("model")) {
+    const auto* m = mn->as_table();
+    if (m == nullptr) {
+      p.error(*mn, "model must be a table, e.g. model = { mu = 0.25, sigma = 0.03, tau = 0.08 }");
+      return std::nullopt;
+    }
+    p.checkKeys(*m, kReactionModelKeys, "model of the reaction of " + where);
+    ok &= numberIn(p, *m, "mu", 0.0, 5.0, true, " s", r.model.mu);
+    ok &= numberIn(p, *m, "sigma", 0.0, 1.0, true, " s", r.model.sigma);
+    ok &= numberIn(p, *m, "tau", 0.0, 2.0, true, " s", r.model.tau);
+    ok &= numberIn(p, *m, "errors", 0.0, 1.0, false, "", r.model.errors);
+  }
+  if (!ok) return std::nullopt;
+  return r;
+}
+
 // The condition's spec: defaults + its table, checked as a whole.
 std::optional<Condition> parseCondition(
     Parser& p, const toml::table* t, SourcePos at, const TrialSpec& defaults,
     const Origins& default_origins, const nlohmann::ordered_json& block_overrides,
     const std::string& block_name, int index,
-    std::set<std::pair<std::pair<int, int>, std::string>>& reported) {
+    std::set<std::pair<std::pair<int, int>, std::string>>& reported, bool needs_plant) {
   Condition c;
   c.pos = at;
   c.spec = defaults;
@@ -237,10 +361,17 @@ std::optional<Condition> parseCondition(
   } else {
     c.overrides_json = block_overrides.dump();
   }
-  if (origins.count("plant") == 0 && origins.count("model_code") == 0) {
+  // A reaction block simulates nothing: its trials record the (default) physics only.
+  if (needs_plant && origins.count("plant") == 0 && origins.count("model_code") == 0) {
     p.error(at, "no plant for condition '" + c.name + "' of block '" + block_name +
                     "': set plant (or model_code) in [defaults] or in the condition");
     return std::nullopt;
+  }
+  // A reaction block without a plant: its trials' rows record the default stick-cart, force
+  // actuation (physics that is never run), so every stored trial has a resolvable config.
+  if (!needs_plant && origins.count("plant") == 0 && origins.count("model_code") == 0 &&
+      origins.count("actuation") == 0) {
+    c.spec.actuation = "force";
   }
   const auto problems = finalizeTrialSpec(c.spec);
   p.reportProblems(problems, origins, at,
@@ -290,6 +421,29 @@ std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index,
     }
   }
 
+  bool is_reaction = false;
+  if (auto v = p.getString(t, "task", where, false, b.pos)) {
+    if (*v == "reaction") {
+      is_reaction = true;
+    } else if (*v != "balance") {
+      p.error(*t.get("task"), "task = '" + *v + "' is not accepted; accepted: balance, reaction");
+      ok = false;
+    }
+  } else if (t.contains("task")) {
+    ok = false;
+  }
+  if (is_reaction) {
+    b.reaction = parseReaction(p, t, where);
+    if (!b.reaction) ok = false;
+    if (const toml::node* st = t.get("staircase")) {
+      p.error(*st, "a reaction block (task = \"reaction\") has no staircase");
+      return std::nullopt;
+    }
+  } else if (const toml::node* rn = t.get("reaction")) {
+    p.error(*rn, "reaction applies to a block with task = \"reaction\" only");
+    ok = false;
+  }
+
   // The block's own defaults, on top of the protocol's, for all its conditions.
   TrialSpec block_defaults = defaults;
   Origins block_origins = default_origins;
@@ -319,8 +473,9 @@ std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index,
   if (tables.empty()) tables.emplace_back(nullptr, b.pos);
   std::set<std::string> names;
   for (std::size_t i = 0; i < tables.size(); ++i) {
-    auto c = parseCondition(p, tables[i].first, tables[i].second, block_defaults, block_origins,
-                            block_overrides, b.name, static_cast<int>(i) + 1, reported);
+    auto c =
+        parseCondition(p, tables[i].first, tables[i].second, block_defaults, block_origins,
+                       block_overrides, b.name, static_cast<int>(i) + 1, reported, !is_reaction);
     if (!c) {
       ok = false;
       continue;

@@ -95,6 +95,13 @@ InputScript InputScript::load(const std::string& path) {
   return parse(f.text, path);
 }
 
+std::optional<InputScript::Response> InputScript::firstResponse() const {
+  for (std::size_t i = 0; i < t_.size(); ++i) {
+    if (std::abs(u_[i]) >= 0.5) return Response{t_[i], u_[i] < 0 ? -1 : 1};
+  }
+  return std::nullopt;
+}
+
 double InputScript::at(double t) const {
   // The first sample later than t (beyond the tolerance); the one before it holds.
   const auto it = std::upper_bound(t_.begin(), t_.end(), t + kTimeTolerance);

@@ -14,8 +14,11 @@
 // Interpolation = hold: at physics step k (t_k = k dt) the input is the latest sample with
 // t_i <= t_k (to 1e-9 s, so a sample at 0.1 s counts at step 100 of 1 ms); 0 before the first
 // sample; the last value is held after the last sample.
+// In a reaction-time block the script's response is the first sample with |u| >= 0.5
+// (firstResponse), at its t from the start of the trial's running phase.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +37,14 @@ class InputScript {
   static InputScript load(const std::string& path);
 
   double at(double t) const;
+  // A reaction trial's response (protocols/reaction.h): the first sample with |u| >= 0.5, as
+  // (t, sign of u); nullopt if there is none. Every reaction trial gets the same response
+  // time (trial time: s from the start of its running phase, the foreperiod's start).
+  struct Response {
+    double t = 0.0;
+    int direction = 0;  // -1 or +1
+  };
+  std::optional<Response> firstResponse() const;
   std::size_t size() const { return t_.size(); }
   double lastTime() const { return t_.empty() ? 0.0 : t_.back(); }
 

@@ -43,6 +43,7 @@ struct Session::Active {
   std::optional<TrialEnding> ending;  // decided by the physics, not yet moved to feedback
   std::string abort_reason;
   double abort_t = 0.0;
+  std::optional<ReactionState> reaction;  // reaction trials
 
   Active(TrialInfo i, TrialSpec s, Pending p)
       : info(std::move(i)), spec(std::move(s)), machine(spec.timing), pending(p) {}
@@ -55,6 +56,7 @@ Session::Session(const Protocol& protocol, SessionInfo info, TrialSink& sink,
     throw SessionError(SessionError::Cause::Protocol, "the protocol has no blocks");
   if (options_.model_subject) {
     for (const auto& b : protocol_.blocks) {
+      if (b.reaction) continue;  // the reaction model has defaults (protocols/reaction.h)
       for (const auto& c : b.conditions) {
         if (!c.spec.model_declared) {
           throw SessionError(SessionError::Cause::ModelSubject,
@@ -210,7 +212,15 @@ void Session::nextTrial(double now) {
   info.condition_name = cond.name;
   info.condition_json = cj.dump();
   info.config = trialConfigFor(spec, next.trial.seed, options_.model_subject);
+  std::optional<ReactionState> reaction;
+  if (blk.reaction) {
+    reaction.emplace();
+    reaction->spec = *blk.reaction;
+    reaction->plan = planReaction(*blk.reaction, next.trial.seed);
+    if (!blk.reaction->feedback) spec.timing.feedback = 0.0;
+  }
   active_ = std::make_unique<Active>(std::move(info), std::move(spec), next);
+  active_->reaction = std::move(reaction);
   active_->staircase = is_staircase;
   active_->level = level;
   phase_ = SessionPhase::Trial;
@@ -228,9 +238,11 @@ void Session::startTrial(double now) {
   a.info.started_utc = stamp();
   // Resolve before anything is written, so a trial that cannot be built leaves no row.
   const sim::ResolvedTrial r = sim::resolve(a.info.config);
-  a.sim = std::make_unique<sim::Simulation>(r.plant, r.spec);
-  a.run.emplace(*a.sim, sim::durationSteps(a.info.config.duration, a.sim->dt()));
-  a.criteria.emplace(a.spec, a.sim->plant(), a.sim->dt());
+  if (!a.reaction) {  // a reaction trial records its physics but runs none
+    a.sim = std::make_unique<sim::Simulation>(r.plant, r.spec);
+    a.run.emplace(*a.sim, sim::durationSteps(a.info.config.duration, a.sim->dt()));
+    a.criteria.emplace(a.spec, a.sim->plant(), a.sim->dt());
+  }
   sink_.beginTrial(a.info);
   a.sink_open = true;
   a.machine.start(now);
@@ -247,7 +259,18 @@ void Session::handleTransitions() {
         event(0.0, "countdown", json({{"duration_s", a.spec.timing.countdown}}));
         break;
       case TrialPhase::Running:
-        onRunning();
+        if (a.reaction) {
+          a.reaction->running_start = t.at;
+          const ReactionPlan& p = a.reaction->plan;
+          event(0.0, "start",
+                json({{"trial", a.info.index},
+                      {"seed", a.info.config.seed},
+                      {"task", reactionKindName(a.reaction->spec.kind)},
+                      {"foreperiod_s", p.foreperiod},
+                      {"catch", p.catch_trial}}));
+        } else {
+          onRunning();
+        }
         break;
       case TrialPhase::Feedback:
         onOutcome(t.at);
@@ -279,9 +302,15 @@ void Session::onOutcome(double now) {
   if (o == TrialOutcome::Aborted) {
     r.survival_s = a.abort_t;
     r.reason = a.abort_reason;
-  } else {
+  } else if (a.ending) {
     r.survival_s = a.ending->t;
     r.reason = a.ending->reason;
+  }
+  if (a.reaction) {
+    r.reaction = reactionRecord();
+    if (o != TrialOutcome::Aborted) r.outcome = r.reaction->outcome;
+    r.survival_s = o == TrialOutcome::Aborted ? a.abort_t : a.reaction->decided_at;
+    r.reason = o == TrialOutcome::Aborted ? a.abort_reason : "";
   }
   r.ended_utc = stamp();
   sink_.endTrial(r);
@@ -310,8 +339,18 @@ void Session::onOutcome(double now) {
     s.parameter = blk.staircase->parameter;
     s.level = a.level;
   }
+  if (a.reaction) {
+    s.reaction = true;
+    s.rt = r.reaction->rt;
+  }
 
-  if (o == TrialOutcome::Aborted) {
+  const bool invalid = a.reaction && a.reaction->outcome && reactionInvalid(*a.reaction->outcome);
+  if (invalid && a.reaction->spec.repeat_invalid) {
+    Pending again = a.pending;
+    ++again.attempt;
+    again.trial.seed = trialSeed(info_.seed, again.trial.block, again.trial.slot, again.attempt);
+    queue_.push_back(again);
+  } else if (o == TrialOutcome::Aborted) {
     if (!a.staircase && blk.repeat_aborted) {
       Pending again = a.pending;
       ++again.attempt;
@@ -356,7 +395,16 @@ void Session::advance(double now) {
         continue;
       case SessionPhase::Trial: {
         Active& a = *active_;
-        if (a.machine.phase() == TrialPhase::Running && a.ending) {
+        if (a.reaction && a.machine.phase() == TrialPhase::Running) {
+          if (!a.reaction->outcome) decideReaction(now - a.reaction->running_start);
+          if (a.reaction->outcome) {
+            // Feedback starts when the outcome was decided (the response, or the window's
+            // end), not at the call that notices: a jump-to-deadline caller sees the same.
+            a.machine.finish(TrialOutcome::Responded,
+                             a.reaction->running_start + a.reaction->decided_at);
+            a.machine.update(now);
+          }
+        } else if (a.machine.phase() == TrialPhase::Running && a.ending) {
           a.machine.finish(a.ending->outcome, now);
         } else {
           a.machine.update(now);
@@ -421,6 +469,7 @@ bool Session::abortTrial(double now, const std::string& reason) {
   if ((p != TrialPhase::Countdown && p != TrialPhase::Running) || a.ending) return false;
   a.abort_reason = reason;
   a.abort_t = a.sim && p == TrialPhase::Running ? a.sim->time() : 0.0;
+  if (a.reaction && p == TrialPhase::Running) a.abort_t = now - a.reaction->running_start;
   event(a.abort_t, "abort", json({{"reason", reason}, {"phase", phaseName(p)}}));
   a.machine.abort(now);
   handleTransitions();
@@ -436,7 +485,9 @@ void Session::abortSession(double now, const std::string& reason) {
   }
   if (active_ && active_->sink_open) {
     Active& a = *active_;
-    if (a.ending) {
+    if (a.reaction && a.reaction->outcome && a.machine.phase() == TrialPhase::Running) {
+      a.machine.finish(TrialOutcome::Responded, now);  // it did finish: keep its outcome
+    } else if (a.ending) {
       a.machine.finish(a.ending->outcome, now);  // it did finish: keep its real outcome
     } else {
       a.abort_reason = "session aborted: " + reason;
@@ -455,6 +506,10 @@ void Session::note(double now, const std::string& text) {
 
 double Session::eventTime(double now) const {
   const bool in_trial = active_ && active_->sink_open;
+  if (in_trial && active_->reaction) {
+    const double start = active_->reaction->running_start;
+    return std::isnan(start) ? 0.0 : std::max(0.0, std::max(now, last_now_) - start);
+  }
   if (in_trial) return active_->sim ? active_->sim->time() : 0.0;
   return std::max(now, last_now_);
 }
@@ -476,6 +531,8 @@ SessionWait Session::waitingFor() const {
   }
   const TrialPhase p = active_->machine.phase();
   if (p == TrialPhase::Ready) return SessionWait::Acknowledge;
+  if (p == TrialPhase::Running && active_->reaction)
+    return active_->reaction->outcome ? SessionWait::Deadline : SessionWait::Response;
   if (p == TrialPhase::Running) return active_->ending ? SessionWait::Deadline : SessionWait::Steps;
   return SessionWait::Deadline;
 }
@@ -483,6 +540,11 @@ SessionWait Session::waitingFor() const {
 double Session::nextDeadline() const {
   if (phase_ == SessionPhase::Break) return break_end_;
   if (phase_ != SessionPhase::Trial || !active_) return kInf;
+  if (active_->machine.phase() == TrialPhase::Running && active_->reaction) {
+    const ReactionState& r = *active_->reaction;
+    return r.outcome ? std::max(last_now_, r.running_start + r.decided_at)
+                     : r.running_start + r.windowEnd();
+  }
   if (active_->machine.phase() == TrialPhase::Running) return active_->ending ? last_now_ : kInf;
   return active_->machine.deadline();
 }
@@ -517,6 +579,85 @@ void Session::afterStep(const sim::StepRecord& rec) {
                                                                : "timeout";
     event(e->t, kind, json({{"reason", e->reason}}));
   }
+}
+
+const ReactionState* Session::reaction() const {
+  if (phase_ != SessionPhase::Trial || !active_ || !active_->reaction) return nullptr;
+  if (active_->machine.phase() != TrialPhase::Running) return nullptr;
+  return &*active_->reaction;
+}
+
+bool Session::stimulusDue(double t) const {
+  const ReactionState* r = reaction();
+  if (r == nullptr || r->plan.catch_trial || r->outcome) return false;
+  return !std::isnan(r->onset) || t >= r->running_start + r->plan.foreperiod;
+}
+
+void Session::reactionFrame(std::int64_t index, double flip, bool stimulus_drawn) {
+  if (reaction() == nullptr || !stimulus_drawn) return;
+  ReactionState& r = *active_->reaction;
+  if (!std::isnan(r.onset) || r.outcome) return;
+  r.onset = flip - r.running_start;
+  r.onset_frame = index;
+  event(r.onset, "stimulus",
+        json({{"frame", index},
+              {"onset_s", r.onset},
+              {"stimulus", r.plan.stimulus == 0  ? "disc"
+                           : r.plan.stimulus < 0 ? "left"
+                                                 : "right"},
+              {"late_s", r.onset - r.plan.foreperiod}}));
+}
+
+void Session::respond(double t, int direction) {
+  if (reaction() == nullptr) return;
+  ReactionState& r = *active_->reaction;
+  if (r.outcome || !std::isnan(r.response)) return;
+  r.response = t - r.running_start;
+  r.direction = direction;
+  event(r.response, "response", json({{"t", r.response}, {"direction", direction}}));
+  decideReaction(std::max(r.response, last_now_ - r.running_start));
+}
+
+void Session::decideReaction(double trial_now) {
+  ReactionState& r = *active_->reaction;
+  const auto o = classifyReaction(r.spec, r.plan, r.onset, r.response, r.direction, trial_now);
+  if (!o) return;
+  r.outcome = o;
+  const bool responded = *o != ReactionOutcome::Miss && *o != ReactionOutcome::CorrectRejection;
+  r.decided_at = responded ? r.response : r.windowEnd();
+  nlohmann::ordered_json j{{"outcome", reactionOutcomeName(*o)}};
+  const ReactionRecord rec = reactionRecord();
+  j["rt_s"] = std::isnan(rec.rt) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(rec.rt);
+  event(r.decided_at, "reaction", json(j));
+}
+
+ReactionRecord Session::reactionRecord() const {
+  const ReactionState& r = *active_->reaction;
+  ReactionRecord rec;
+  rec.task = reactionKindName(r.spec.kind);
+  rec.catch_trial = r.plan.catch_trial;
+  rec.stimulus = r.plan.catch_trial     ? "none"
+                 : r.plan.stimulus == 0 ? "disc"
+                 : r.plan.stimulus < 0  ? "left"
+                                        : "right";
+  rec.foreperiod = r.plan.foreperiod;
+  rec.onset_t = r.onset;
+  rec.onset_frame = r.onset_frame;
+  rec.response_t = r.response;
+  if (!std::isnan(r.response)) {
+    rec.response = r.direction == 0 ? "button" : r.direction < 0 ? "left" : "right";
+  }
+  if (!std::isnan(r.response) && !std::isnan(r.onset)) rec.rt = r.response - r.onset;
+  if (r.outcome) {
+    rec.outcome = reactionOutcomeName(*r.outcome);
+    rec.correct =
+        *r.outcome == ReactionOutcome::Correct || *r.outcome == ReactionOutcome::CorrectRejection;
+    rec.anticipation = *r.outcome == ReactionOutcome::Anticipation;
+    rec.miss = *r.outcome == ReactionOutcome::Miss;
+  } else {
+    rec.outcome = "aborted";
+  }
+  return rec;
 }
 
 const sim::Simulation* Session::simulation() const {

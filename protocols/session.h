@@ -36,6 +36,7 @@
 // when the block says repeat_aborted (a staircase simply does not count it). Abort of the
 // session: the open trial is ended as aborted, everything written so far is kept.
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -45,6 +46,7 @@
 #include <vector>
 
 #include "protocols/protocol.h"
+#include "protocols/reaction.h"
 #include "protocols/schedule.h"
 #include "protocols/staircase.h"
 #include "protocols/trial_criteria.h"
@@ -82,6 +84,26 @@ struct TrialSummary {
   bool staircase = false;
   std::string parameter;  // staircase only: the parameter and its level in this trial
   double level = 0;
+  bool reaction = false;     // a reaction trial: outcome is its ReactionOutcome's name
+  double rt = std::nan("");  // s, reaction trials with a response after the onset
+};
+
+// A reaction trial in progress (protocols/reaction.h), for the caller that shows the
+// stimulus and delivers the response. Trial times: s since the running phase began.
+struct ReactionState {
+  ReactionSpec spec;
+  ReactionPlan plan;
+  double running_start = std::nan("");  // session time the running phase began (NaN before)
+  double onset = kNoTime;               // trial time of the stimulus frame's presentation
+  std::int64_t onset_frame = -1;
+  double response = kNoTime;  // trial time of the response
+  int direction = 0;          // -1 left, +1 right, 0 button
+  std::optional<ReactionOutcome> outcome;
+  double decided_at = kNoTime;  // trial time at which the outcome was decided
+  // Whether the stimulus is on screen: from its first frame until the outcome is known.
+  bool stimulusShown() const { return !std::isnan(onset) && !outcome; }
+  // Trial time where the response window ends (+inf while the onset is not known).
+  double windowEnd() const { return reactionWindowEnd(spec, plan, onset); }
 };
 
 struct StaircaseSummary {
@@ -110,7 +132,9 @@ enum class SessionPhase { NotStarted, Instructions, Trial, Break, Paused, Finish
 std::string sessionPhaseName(SessionPhase p);
 
 // What the session waits for, for a caller that jumps time (headless) or shows a prompt.
-enum class SessionWait { Begin, Acknowledge, Steps, Deadline, Resume, Nothing };
+// Response: a reaction trial's running phase, waiting for its stimulus frame (reactionFrame)
+// and the response (respond) or the end of the response window (advance).
+enum class SessionWait { Begin, Acknowledge, Steps, Deadline, Resume, Nothing, Response };
 
 class Session {
  public:
@@ -147,6 +171,19 @@ class Session {
   const sim::StepRecord& stepModel();
   const sim::Simulation* simulation() const;
 
+  // The reaction trial in its running phase (null otherwise, and for balancing trials).
+  const ReactionState* reaction() const;
+  // Whether a frame presented at session time `t` must show the stimulus: a running reaction
+  // trial, not a catch trial, t at or after the foreperiod's end, no outcome yet.
+  bool stimulusDue(double t) const;
+  // A frame was presented (flipped) at session time `flip` showing the stimulus or not; the
+  // first one showing it is the onset (its time and index are logged).
+  void reactionFrame(std::int64_t index, double flip, bool stimulus_drawn);
+  // The subject responded at session time `t` (the input event's own time, which may be
+  // earlier than the last advance): direction -1 left, +1 right, 0 a button. The first
+  // response of a running reaction trial counts; others are ignored.
+  void respond(double t, int direction);
+
   // The current trial (phase Trial, or Paused before a trial): its machine, record, spec.
   const TrialStateMachine* trial() const;
   const TrialInfo* trialInfo() const;
@@ -181,6 +218,8 @@ class Session {
   void onOutcome(double now);
   void finishSession(double now, const std::string& status, const std::string& reason);
   void afterStep(const sim::StepRecord& rec);
+  void decideReaction(double trial_now);
+  ReactionRecord reactionRecord() const;
 
   Protocol protocol_;  // a copy: the session does not depend on the caller keeping it
   SessionInfo info_;

@@ -11,8 +11,8 @@ std::string phaseName(TrialPhase p) {
 }
 
 std::string outcomeName(TrialOutcome o) {
-  static constexpr std::string_view kOutcomeNames[] = {"", "fell", "succeeded", "timed_out",
-                                                       "aborted"};
+  static constexpr std::string_view kOutcomeNames[] = {"",          "fell",    "succeeded",
+                                                       "timed_out", "aborted", "responded"};
   return std::string(sim::enumName(o, kOutcomeNames));
 }
 
@@ -67,7 +67,7 @@ void TrialStateMachine::update(double now) {
 bool TrialStateMachine::finish(TrialOutcome outcome, double now) {
   if (phase_ != TrialPhase::Running) return false;
   if (outcome != TrialOutcome::Fell && outcome != TrialOutcome::Succeeded &&
-      outcome != TrialOutcome::TimedOut) {
+      outcome != TrialOutcome::TimedOut && outcome != TrialOutcome::Responded) {
     return false;
   }
   outcome_ = outcome;

@@ -20,7 +20,8 @@
 namespace balance::protocols {
 
 enum class TrialPhase { Ready, Countdown, Running, Feedback, Rest, Done };
-enum class TrialOutcome { None, Fell, Succeeded, TimedOut, Aborted };
+// Responded: a reaction trial's running phase ended (its outcome is the ReactionRecord's).
+enum class TrialOutcome { None, Fell, Succeeded, TimedOut, Aborted, Responded };
 
 std::string phaseName(TrialPhase p);      // "ready", "countdown", ...
 std::string outcomeName(TrialOutcome o);  // "", "fell", "succeeded", "timed_out", "aborted"

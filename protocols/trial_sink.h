@@ -8,7 +8,9 @@
 // Implementations must not block the caller on disk: the real-time loop calls sample()
 // every physics step.
 
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,12 +58,32 @@ struct TrialInfo {
   std::string started_utc;
 };
 
+// A reaction trial's record (protocols/reaction.h), part of its TrialResult. Times are trial
+// times: s since the trial's running phase began (the foreperiod's start); NaN when absent.
+struct ReactionRecord {
+  std::string task;      // simple, choice
+  std::string stimulus;  // disc, left, right; none for a catch trial
+  bool catch_trial = false;
+  double foreperiod = 0.0;           // s, from the running phase's start to the due onset
+  double onset_t = std::nan("");     // s, presentation (flip) of the first stimulus frame
+  std::int64_t onset_frame = -1;     // that frame's index (the frames table's frame_index)
+  double response_t = std::nan("");  // s, the input event's time
+  std::string response;              // left, right, button; "" for none
+  double rt = std::nan("");          // s, response_t - onset_t
+  bool correct = false;              // correct (the right direction) or a correct rejection
+  bool anticipation = false;
+  bool miss = false;
+  std::string outcome;  // correct, wrong, anticipation, miss, correct_rejection, false_alarm
+};
+
 // How a trial ended.
 struct TrialResult {
-  std::string outcome;      // "fell", "succeeded", "timed_out", "aborted"
+  std::string outcome;      // "fell", "succeeded", "timed_out", "aborted"; a reaction trial's
+                            // ReactionRecord::outcome (or aborted)
   double survival_s = 0.0;  // sim time until the fall, or the trial's length
   std::string reason;       // e.g. "ball left the beam", "aborted by experimenter"
   std::string ended_utc;
+  std::optional<ReactionRecord> reaction;  // reaction trials only (aborted ones too)
 };
 
 // One displayed frame (GUI and off-screen rendering).

@@ -201,11 +201,11 @@ TEST(ExportCli, ANewerSchema) {
   const std::string db = temp("newer.db");
   ASSERT_EQ(runBalancelab(kBall + " --duration 0.1 --db " + db).exit_code, 0);
   ASSERT_EQ(std::system((std::string(BALANCE_PYTHON3) + " -c \"import sqlite3; sqlite3.connect('" +
-                         db + "').execute('PRAGMA user_version = 3')\"")
+                         db + "').execute('PRAGMA user_version = 4')\"")
                             .c_str()),
             0);
   expectOneLine(runBalancelab("export " + db + " --out " + temp("y")), 3,
-                "written by a newer balancelab (schema version 3");
+                "written by a newer balancelab (schema version 4");
   expectOneLine(runBalancelab(kBall + " --duration 0.1 --db " + db), 3, "upgrade balancelab");
 }
 

@@ -85,9 +85,13 @@ TEST_P(BundledProtocol, RunsHeadlessWithTheModelSubject) {
     EXPECT_EQ(*t.outcome, trials[i]["outcome"].get<std::string>());
     EXPECT_TRUE(t.model_subject);
     ASSERT_TRUE(t.n_samples.has_value());
-    // One sample per physics step up to the end of the trial.
-    EXPECT_EQ(*t.n_samples, std::llround(trials[i]["survival_s"].get<double>() / t.dt))
-        << "trial " << i + 1;
+    if (!reader.reactionTrials({t.id}).empty()) {
+      EXPECT_EQ(*t.n_samples, 0);  // a reaction trial runs no physics
+    } else {
+      // One sample per physics step up to the end of the trial.
+      EXPECT_EQ(*t.n_samples, std::llround(trials[i]["survival_s"].get<double>() / t.dt))
+          << "trial " << i + 1;
+    }
     EXPECT_EQ(t.seed, std::to_string(trials[i]["seed"].get<std::uint64_t>()));
   }
   removeDb(db);
@@ -96,7 +100,7 @@ TEST_P(BundledProtocol, RunsHeadlessWithTheModelSubject) {
 INSTANTIATE_TEST_SUITE_P(Library, BundledProtocol,
                          ::testing::Values("quickstart", "seesaw-ball", "seesaw-pendulum-cart",
                                            "stick-critical-delay", "stick-length",
-                                           "reaction-wheel-digital"),
+                                           "reaction-wheel-digital", "reaction-time"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n) {

@@ -21,7 +21,7 @@ std::string oneSession(const std::string& name, long steps) {
   store->beginSession(testing::sessionInfo());
   store->beginTrial(testing::trialInfo(testing::ballTorqueConfig(60)));
   testing::runModel(testing::ballTorqueConfig(60), *store, steps);
-  store->endTrial({"timed_out", steps * 1e-3, "", ""});
+  store->endTrial({"timed_out", steps * 1e-3, "", "", std::nullopt});
   store->endSession("completed");
   return path;
 }

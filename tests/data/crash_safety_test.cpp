@@ -416,7 +416,7 @@ Timing timeProducer(const std::string& path, std::chrono::milliseconds commit_de
     store->sample(rec);
     out.call_s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
   }
-  store->endTrial({"timed_out", steps * 1e-3, "", ""});
+  store->endTrial({"timed_out", steps * 1e-3, "", "", std::nullopt});
   store->endSession("completed");
   out.stats = store->stats();
   return out;
@@ -473,7 +473,7 @@ TEST(CrashSafety, AFullQueueDropsSamplesAndSaysSo) {
       if (k % 1000 == 999) store->event({s.time(), "note", "{}"});  // events are never dropped
       if (k % 100 == 99) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    store->endTrial({"timed_out", kSteps * 1e-3, "", ""});
+    store->endTrial({"timed_out", kSteps * 1e-3, "", "", std::nullopt});
     store->endSession("completed");
     stats = store->stats();
   }
@@ -524,7 +524,8 @@ TEST(CrashSafety, AFullDiskStopsTheSessionWithAClearErrorAndKeepsWhatWasCommitte
     } catch (const DatabaseError& e) {
       error = e.what();
     }
-    EXPECT_THROW(store->endTrial({"timed_out", 0, "", ""}), DatabaseError);  // still failed
+    EXPECT_THROW(store->endTrial({"timed_out", 0, "", "", std::nullopt}),
+                 DatabaseError);  // still failed
   }
   ASSERT_FALSE(error.empty()) << "the disk never filled";
   EXPECT_NE(error.find(path + ": the disk is full"), std::string::npos) << error;
@@ -573,7 +574,7 @@ TEST(CrashSafety, ADiskThatFillsAtTheTrialsEndStillMarksTheTrial) {
     store->beginTrial(testing::trialInfo(c));
     try {
       testing::runModel(c, *store, 3000);  // queued in a few ms: one batch with the end
-      store->endTrial({"timed_out", 3.0, "", ""});
+      store->endTrial({"timed_out", 3.0, "", "", std::nullopt});
       store->endSession("completed");
     } catch (const DatabaseError& e) {
       error = e.what();

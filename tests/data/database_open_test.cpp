@@ -48,7 +48,7 @@ std::string fileLeftByAKill(const std::string& name) {
     store->beginSession(testing::sessionInfo());
     store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
     testing::runModel(testing::ballTorqueConfig(), *store, 300);
-    store->endTrial({"timed_out", 0.3, "", ""});
+    store->endTrial({"timed_out", 0.3, "", "", std::nullopt});
     store->endSession("completed");
   }
   sqlite3* db = nullptr;
@@ -179,7 +179,7 @@ TEST(Damage, AWriterRefusesADamagedFileAndWritesNothing) {
     store->beginSession(testing::sessionInfo());
     store->beginTrial(testing::trialInfo(testing::ballTorqueConfig(60)));
     testing::runModel(testing::ballTorqueConfig(60), *store, 20000);
-    store->endTrial({"timed_out", 20, "", ""});
+    store->endTrial({"timed_out", 20, "", "", std::nullopt});
     store->endSession("completed");
   }
   struct stat st {};
@@ -238,7 +238,7 @@ TEST(ReadOnly, AFolderThatCannotBeWrittenIsReadImmutable) {
     store->beginSession(testing::sessionInfo());
     store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
     testing::runModel(testing::ballTorqueConfig(), *store, 200);
-    store->endTrial({"timed_out", 0.2, "", ""});
+    store->endTrial({"timed_out", 0.2, "", "", std::nullopt});
     store->endSession("completed");
   }
   ASSERT_EQ(::chmod(dir.c_str(), 0555), 0);  // as an archive or a share mounted read-only

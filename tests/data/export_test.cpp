@@ -52,13 +52,13 @@ Logged writeSession(const std::string& name) {
   l.trials.push_back(testing::runModel(testing::ballTorqueConfig(0.8), *store, 800));
   store->frame({0, 0.0167, 0.0, 0.0167, false});
   store->event({0.8, "note", "{\"text\":\"line one\\nline two\"}"});
-  store->endTrial({"timed_out", 0.8, "", ""});
+  store->endTrial({"timed_out", 0.8, "", "", std::nullopt});
   auto stick = testing::trialInfo(stickConfig(), 2);
   stick.block = 2;
   stick.condition_name = "long stick";
   store->beginTrial(stick);
   l.trials.push_back(testing::runModel(stickConfig(), *store, 600));
-  store->endTrial({"fell", 0.6, "", ""});
+  store->endTrial({"fell", 0.6, "", "", std::nullopt});
   store->endSession("completed");
   return l;
 }

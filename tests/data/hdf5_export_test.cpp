@@ -82,7 +82,7 @@ TEST(Hdf5Export, ColumnsComeBackBitForBitAndEqualColumnsAreStoredOnce) {
       fed.push_back(rec);
       store->sample(rec);
     }
-    store->endTrial({"timed_out", 150.0, "", ""});
+    store->endTrial({"timed_out", 150.0, "", "", std::nullopt});
     store->endSession("completed");
   }
   // Compressed by HDF5's own filters (0) and by two worker threads, whose chunks

@@ -36,7 +36,7 @@ TEST(MatExport, FramesAreColumnsEventsAStructArrayAndTheTrialAStruct) {
       store->frame(frames.back());
     }
     store->event({0.25, "note", "{\"text\":\"caf\xc3\xa9\"}"});  // UTF-8 e-acute: UTF-16 chars
-    store->endTrial({"timed_out", 0.5, "", ""});
+    store->endTrial({"timed_out", 0.5, "", "", std::nullopt});
     store->endSession("completed");
   }
   const std::string out =

@@ -31,7 +31,7 @@ std::string machine(const std::string& name, const std::string& subject, int fir
     testing::runModel(testing::ballTorqueConfig(), *store, steps);
     store->frame({0, 0.0167, 0, 0.0167, false});
     store->event({0.5, "note", "{\"n\":" + std::to_string(n) + "}"});
-    store->endTrial({"timed_out", steps * 1e-3, "", ""});
+    store->endTrial({"timed_out", steps * 1e-3, "", "", std::nullopt});
     store->endSession("completed");
   }
   return path;

@@ -65,7 +65,7 @@ std::string logTrial(const std::string& name, const sim::TrialConfig& c, long st
     store->sample(device ? s.step(u) : s.stepModel());
   }
   store->endTrial({s.failure() ? "fell" : "timed_out", s.failure() ? s.failureTime() : s.time(),
-                   s.failure() ? s.failure() : "", ""});
+                   s.failure() ? s.failure() : "", "", std::nullopt});
   store->endSession("completed");
   return path;
 }

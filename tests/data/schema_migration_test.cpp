@@ -1,4 +1,6 @@
-// Schema version 2 (data/database.h): a new file has the identifications table; a version-1
+// Schema versions 2 and 3 (data/database.h): a new file has the identifications and
+// reaction_trials tables; a version-2 file (without reaction_trials, user_version 2) is
+// migrated by a writer to the new file's table. Version 2: a version-1
 // file (version 2's file without it, and user_version 1: exactly what version 1 created, as
 // data/schema.sql is version 1's tables unchanged) is read as it is by every reader, never
 // written, and migrated only when opened for writing, to the same table a new file has; the
@@ -27,7 +29,7 @@ std::string oneTrialFile(const std::string& name) {
   store->beginSession(testing::sessionInfo());
   store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
   testing::runModel(testing::ballTorqueConfig(), *store, 300);
-  store->endTrial({"timed_out", 0.3, "", ""});
+  store->endTrial({"timed_out", 0.3, "", "", std::nullopt});
   store->endSession("completed");
   return path;
 }
@@ -43,16 +45,24 @@ void exec(const std::string& path, const std::string& sql) {
 std::string versionOneFile(const std::string& name) {
   const std::string path = oneTrialFile(name);
   exec(path,
-       "DROP INDEX identifications_by_trial; DROP TABLE identifications; "
-       "PRAGMA user_version = 1; PRAGMA wal_checkpoint(TRUNCATE)");
+       "DROP INDEX identifications_by_trial; DROP TABLE identifications; DROP TABLE "
+       "reaction_trials; PRAGMA user_version = 1; PRAGMA wal_checkpoint(TRUNCATE)");
   return path;
 }
 
-std::string ddl(const std::string& path) {
+// What version 2 wrote: the file without version 3's table, marked version 2.
+std::string versionTwoFile(const std::string& name) {
+  const std::string path = oneTrialFile(name);
+  exec(path,
+       "DROP TABLE reaction_trials; PRAGMA user_version = 2; PRAGMA wal_checkpoint(TRUNCATE)");
+  return path;
+}
+
+std::string ddl(const std::string& path, const std::string& table = "identifications") {
   testing::RawDb db(path);
   std::string s;
-  for (const auto& r : db.rows("SELECT type, name, sql FROM sqlite_schema WHERE tbl_name = "
-                               "'identifications' ORDER BY name"))
+  for (const auto& r : db.rows("SELECT type, name, sql FROM sqlite_schema WHERE tbl_name = '" +
+                               table + "' ORDER BY name"))
     s += r[0] + " " + r[1] + ": " + r[2] + "\n";
   return s;
 }
@@ -65,9 +75,28 @@ std::string digestOf(const std::string& path) {
 TEST(SchemaVersion2, ANewFileHasTheIdentificationsTable) {
   const std::string path = oneTrialFile("schema_new");
   testing::RawDb db(path);
-  EXPECT_EQ(db.integer("PRAGMA user_version"), 2);
-  EXPECT_EQ(kSchemaVersion, 2);
+  EXPECT_EQ(db.integer("PRAGMA user_version"), 3);
+  EXPECT_EQ(kSchemaVersion, 3);
   EXPECT_EQ(db.integer("SELECT count(*) FROM sqlite_schema WHERE name = 'identifications'"), 1);
+  EXPECT_EQ(db.integer("SELECT count(*) FROM sqlite_schema WHERE name = 'reaction_trials'"), 1);
+}
+
+TEST(SchemaVersion3, AWriterMigratesAVersion2FileToTheNewFilesTable) {
+  const std::string fresh = oneTrialFile("schema3_fresh");
+  const std::string old = versionTwoFile("schema_v2_write");
+  EXPECT_EQ(ddl(old, "reaction_trials"), "");
+  {
+    TrialReader reader(old, OpenMode::Inspect);  // a reader: read as it is, no rows
+    EXPECT_TRUE(reader.reactionTrials({reader.trials().at(0).id}).empty());
+  }
+  openDatabase(old, OpenMode::Write);
+  testing::RawDb db(old);
+  EXPECT_EQ(db.integer("PRAGMA user_version"), 3);
+  EXPECT_EQ(db.text("PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(db.integer("SELECT count(*) FROM trials"), 1);
+  EXPECT_NE(ddl(fresh, "reaction_trials"), "");
+  EXPECT_EQ(ddl(old, "reaction_trials"), ddl(fresh, "reaction_trials"));
+  EXPECT_EQ(ddl(old), ddl(fresh));  // version 2's table untouched
 }
 
 TEST(SchemaVersion2, AVersion1FileIsReadAsItIsAndNeverWrittenByAReader) {
@@ -105,7 +134,7 @@ TEST(SchemaVersion2, AWriterMigratesAVersion1FileToTheNewFilesTable) {
   EXPECT_EQ(ddl(old), "");
   openDatabase(old, OpenMode::Write);
   testing::RawDb db(old);
-  EXPECT_EQ(db.integer("PRAGMA user_version"), 2);
+  EXPECT_EQ(db.integer("PRAGMA user_version"), 3);
   EXPECT_EQ(db.text("PRAGMA integrity_check"), "ok");
   EXPECT_EQ(db.integer("SELECT count(*) FROM trials"), 1);  // the old rows stay
   EXPECT_NE(ddl(fresh), "");

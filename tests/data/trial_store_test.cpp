@@ -38,7 +38,7 @@ TEST(TrialStore, WritesASessionExactly) {
     fed = testing::runModel(c, *store, 2000);
     store->frame({0, 0.016, 0.0, 0.016, false});
     store->frame({1, 0.050, 0.033, 0.034, true});
-    store->endTrial({"timed_out", 2.0, "", ""});
+    store->endTrial({"timed_out", 2.0, "", "", std::nullopt});
     store->endSession("completed");
     EXPECT_EQ(store->stats().samples_committed, 2000);
     EXPECT_EQ(store->stats().samples_dropped, 0);
@@ -140,7 +140,7 @@ TEST(TrialStore, NegativeZeroAndNaNSurvive) {
     r.mv = std::nan("");
     r.displayed[3] = -std::numeric_limits<double>::denorm_min();
     store->sample(r);
-    store->endTrial({"aborted", 0, "", ""});
+    store->endTrial({"aborted", 0, "", "", std::nullopt});
     store->endSession("aborted");
   }
   TrialReader reader(path);
@@ -205,7 +205,7 @@ TEST(TrialStore, ReopeningAppendsSessions) {
     store->beginSession(testing::sessionInfo("S01", n));
     store->beginTrial(testing::trialInfo(testing::ballTorqueConfig()));
     testing::runModel(testing::ballTorqueConfig(), *store, 10);
-    store->endTrial({"timed_out", 0.01, "", ""});
+    store->endTrial({"timed_out", 0.01, "", "", std::nullopt});
     store->endSession("completed");
   }
   RawDb db(path);
@@ -230,7 +230,7 @@ TEST(TrialStore, CallsOutOfOrderAreRefused) {
   store->sample(r);
   EXPECT_THROW(store->sample(r), std::logic_error);                // the same step twice
   EXPECT_THROW(store->endSession("completed"), std::logic_error);  // trial still open
-  store->endTrial({"aborted", 0.005, "test", ""});
+  store->endTrial({"aborted", 0.005, "test", "", std::nullopt});
   EXPECT_THROW(store->endSession("finished"), std::invalid_argument);
   store->endSession("aborted");
 }

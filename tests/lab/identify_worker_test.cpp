@@ -45,7 +45,7 @@ void play(protocols::TrialSink& sink, int index, const std::string& block,
   sim::Simulation s(r.plant, r.spec);
   const long steps = std::lround(c.duration / c.dt);
   for (long k = 0; k < steps; ++k) sink.sample(s.stepModel());
-  sink.endTrial({"timed_out", c.duration, "", ""});
+  sink.endTrial({"timed_out", c.duration, "", "", std::nullopt});
 }
 
 const ui::ChartPointView* pointOf(const ui::StabilityChartView& v, int trial) {

@@ -17,6 +17,7 @@ balance_test(protocols_test
     session_test.cpp
     staircase_convergence_test.cpp
     session_db_test.cpp
+    reaction_test.cpp
   LIBS
     balance_protocols
     balance_data

@@ -35,6 +35,7 @@ TEST(ProtocolLibrary, EveryBundledProtocolIsValidAndCitesItsPaper) {
     EXPECT_FALSE(r.protocol->study.citation.empty()) << e.path();
     EXPECT_EQ(r.protocol->study.name, e.path().stem().string()) << "name the file after its study";
     for (const auto& b : r.protocol->blocks) {
+      if (b.reaction) continue;  // the reaction model has defaults (protocols/reaction.h)
       for (const auto& c : b.conditions) {
         EXPECT_TRUE(c.spec.model_declared) << e.path()
                                            << ": every bundled condition can be run "
@@ -42,7 +43,7 @@ TEST(ProtocolLibrary, EveryBundledProtocolIsValidAndCitesItsPaper) {
       }
     }
   }
-  EXPECT_EQ(n, 6);  // the six of issue 5
+  EXPECT_EQ(n, 7);  // the six of issue 5 and issue 13's reaction-time.toml
 }
 
 TEST(ProtocolLibrary, EveryKeyIsDocumented) {
@@ -66,6 +67,24 @@ TEST(ProtocolLibrary, EveryKeyIsDocumented) {
                         "blocks.defaults",
                         "blocks.conditions",
                         "blocks.staircase",
+                        "blocks.task",
+                        "blocks.reaction",
+                        "reaction.kind",
+                        "reaction.foreperiod",
+                        "foreperiod.distribution",
+                        "foreperiod.min",
+                        "foreperiod.max",
+                        "foreperiod.mean",
+                        "reaction.catch_fraction",
+                        "reaction.anticipation",
+                        "reaction.miss",
+                        "reaction.repeat_invalid",
+                        "reaction.feedback",
+                        "reaction.model",
+                        "model.mu",
+                        "model.sigma",
+                        "model.tau",
+                        "model.errors",
                         "staircase.parameter",
                         "staircase.start",
                         "staircase.steps",
