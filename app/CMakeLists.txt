@@ -33,6 +33,7 @@ add_library(balance_app STATIC
   identify_record.cpp
   identify_samples.cpp
   subject_trials.cpp
+  subject_rt.cpp
   subject_fit.cpp
   cmd_analyze_subject.cpp
   cmd_analyze_roots.cpp

@@ -17,6 +17,7 @@
 #include "app/analyze_commands.h"
 #include "app/cli_util.h"
 #include "app/subject_fit.h"
+#include "app/subject_rt.h"
 #include "app/subject_trials.h"
 #include "data/trial_config_json.h"
 #include "figures/psychometric_figure.h"
@@ -182,10 +183,15 @@ int runSubject(const SubjectArgs& a) {
 
   SubjectData d;
   SubjectOwnDelay own;
+  std::vector<std::pair<std::string, SubjectRt>> rts;  // the tasks with trials
   {
     data::TrialReader reader(a.db);
     d = loadSubjectData(reader, a.db, a.subject, session, a.parameter);
     own = subjectOwnDelay(reader, d);
+    for (const char* task : kRtTasks) {
+      SubjectRt rt = loadSubjectRt(reader, d.sessions, task);
+      if (rt.trials + rt.practice > 0) rts.emplace_back(task, std::move(rt));
+    }
   }
   const SubjectFit sf = fitSubject(d, o, a.direction, b);
   o = sf.options;
@@ -269,7 +275,36 @@ int runSubject(const SubjectArgs& a) {
                  {"verdict", th.verdict},
                  {"tau_crit", subjectOrNull(th.tau_crit)},
                  {"note", th.note}};
-  j["reaction_time"] = {{"trials", 0}, {"note", "no reaction-time trials"}};
+  int rt_trials = 0;
+  for (const auto& [task, rt] : rts) rt_trials += rt.trials;
+  if (rt_trials == 0) {
+    j["reaction_time"] = {{"trials", 0}, {"note", "no reaction-time trials"}};
+  } else {
+    nlohmann::ordered_json rj{{"trials", rt_trials}};
+    for (const auto& [task, rt] : rts) {
+      const sim::RtSummary& s = rt.summary;
+      const auto orNull = [](bool ok, double v) {
+        return ok ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+      };
+      rj[task] = {{"trials", rt.trials},
+                  {"valid", rt.valid},
+                  {"wrong", rt.wrong},
+                  {"anticipations", rt.anticipations},
+                  {"misses", rt.misses},
+                  {"false_alarms", rt.false_alarms},
+                  {"correct_rejections", rt.correct_rejections},
+                  {"median_s", orNull(s.n > 0, s.median)},
+                  {"mean_s", orNull(s.n > 0, s.mean)},
+                  {"sd_s", orNull(s.n > 1, s.sd)},
+                  {"ex_gaussian",
+                   s.fit.ok ? nlohmann::ordered_json{{"mu_s", s.fit.mu},
+                                                     {"sigma_s", s.fit.sigma},
+                                                     {"tau_s", s.fit.tau},
+                                                     {"log_likelihood", s.fit.log_likelihood}}
+                            : nlohmann::ordered_json()}};
+    }
+    j["reaction_time"] = rj;
+  }
   if (!a.png.empty()) j["png"] = a.png;
   if (a.json) {
     std::cout << j.dump(2) << '\n';
@@ -358,7 +393,23 @@ int runSubject(const SubjectArgs& a) {
       out << th.verdict << '\n';
     }
   }
-  out << "reaction time: no reaction-time trials\n";
+  if (rt_trials == 0) out << "reaction time: no reaction-time trials\n";
+  for (const auto& [task, rt] : rts) {
+    if (rt.trials == 0) continue;
+    const sim::RtSummary& s = rt.summary;
+    out << "reaction time (" << task << "): " << rt.valid << " valid of " << rt.trials
+        << " trials (" << rt.anticipations << " anticipations, " << rt.misses << " misses, "
+        << rt.wrong << " wrong, " << rt.false_alarms << " false alarms)";
+    if (s.n > 0) {
+      out << "; median " << subjectNum(s.median) << " s, mean " << subjectNum(s.mean) << " s, SD "
+          << subjectNum(s.sd) << " s";
+    }
+    if (s.fit.ok) {
+      out << "; ex-Gaussian mu " << subjectNum(s.fit.mu) << " s, sigma " << subjectNum(s.fit.sigma)
+          << " s, tau " << subjectNum(s.fit.tau) << " s";
+    }
+    out << '\n';
+  }
   if (!a.png.empty()) out << "picture: " << a.png << '\n';
   return 0;
 }

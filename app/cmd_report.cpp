@@ -20,7 +20,9 @@
 #include "app/commands.h"
 #include "app/html_report.h"
 #include "app/subject_fit.h"
+#include "app/subject_rt.h"
 #include "data/table_writer.h"
+#include "figures/rt_figure.h"
 #include "figures/session_figures.h"
 
 namespace balance::app {
@@ -262,7 +264,41 @@ int runReport(const ReportArgs& a) {
         "analyze identify DB --trial ID --png FILE.");
   }
   page.heading("Reaction time");
-  page.paragraph("No reaction-time trials.");
+  {
+    std::vector<std::int64_t> sids;
+    for (const auto& s : sessions) sids.push_back(s.id);
+    bool any = false;
+    for (const char* task : kRtTasks) {
+      const SubjectRt rt = loadSubjectRt(reader, sids, task);
+      if (rt.trials == 0) continue;
+      any = true;
+      page.heading(std::string(task) + " reaction time", 3);
+      const sim::RtSummary& s = rt.summary;
+      const auto num = [](bool ok, double v) { return ok ? reportNum(v) : std::string("-"); };
+      page.facts({{"trials (not practice)", std::to_string(rt.trials)},
+                  {"valid (correct)", std::to_string(rt.valid)},
+                  {"anticipations / misses",
+                   std::to_string(rt.anticipations) + " / " + std::to_string(rt.misses)},
+                  {"wrong direction / false alarms",
+                   std::to_string(rt.wrong) + " / " + std::to_string(rt.false_alarms)},
+                  {"median [s]", num(s.n > 0, s.median)},
+                  {"mean [s]", num(s.n > 0, s.mean)},
+                  {"SD [s]", num(s.n > 1, s.sd)},
+                  {"ex-Gaussian mu, sigma, tau [s] (ML)",
+                   s.fit.ok ? reportNum(s.fit.mu) + ", " + reportNum(s.fit.sigma) + ", " +
+                                  reportNum(s.fit.tau)
+                            : std::string("not fitted (fewer than 3 valid RTs)")}});
+      if (s.n > 0) {
+        page.image(
+            save(figures::rtHistogramFigure(
+                     {std::string(task) + " reaction times, subject " + subject, rt.rts, s, 0.02}),
+                 std::string("reaction_time_") + task + ".png"),
+            "Histogram of the valid reaction times with the fitted ex-Gaussian density "
+            "and the median");
+      }
+    }
+    if (!any) page.paragraph("No reaction-time trials.");
+  }
 
   {
     std::ofstream f(a.out);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "app/cli_util.h"
 #include "protocols/protocol_parser.h"
@@ -167,8 +168,17 @@ SubjectData loadSubjectData(data::TrialReader& reader, const std::string& db,
   for (const std::int64_t sid : d.sessions) {
     data::TrialSelection sel;
     sel.session = sid;
-    for (const data::TrialRecord& t : reader.trials(sel)) {
+    const std::vector<data::TrialRecord> trials = reader.trials(sel);
+    // Reaction-time trials are no psychometric data (app/subject_rt.h summarizes them).
+    std::set<std::int64_t> reaction;
+    {
+      std::vector<std::int64_t> ids;
+      for (const data::TrialRecord& t : trials) ids.push_back(t.id);
+      for (const auto& r : reader.reactionTrials(ids)) reaction.insert(r.trial_id);
+    }
+    for (const data::TrialRecord& t : trials) {
       d.all_trial_ids.push_back(t.id);
+      if (reaction.count(t.id) != 0) continue;
       const std::string outcome = t.outcome.value_or("");
       const bool finished = outcome == "succeeded" || outcome == "fell" || outcome == "timed_out";
       if (!finished) {

@@ -11,6 +11,7 @@ add_library(balance_figures STATIC
   grid_regions.cpp
   identify_figure.cpp
   psychometric_figure.cpp
+  rt_figure.cpp
   session_figures.cpp
   time_series.cpp
   layers.cpp

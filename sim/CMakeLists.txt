@@ -48,6 +48,7 @@ add_library(balance_sim STATIC
   analysis/identify_bootstrap.cpp
   analysis/identify_fit.cpp
   analysis/identify_terms.cpp
+  analysis/ex_gaussian.cpp
   analysis/psychometric.cpp
   analysis/psychometric_bootstrap.cpp
 )

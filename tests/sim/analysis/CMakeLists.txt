@@ -21,6 +21,7 @@ balance_test(sim_analysis_test
     identify_test.cpp
     identify_chart_test.cpp
     psychometric_test.cpp
+    ex_gaussian_test.cpp
   LIBS
     balance_sim
     balance_app  # app/paper_claims: the papers' claims beside the table
