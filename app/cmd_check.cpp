@@ -25,7 +25,9 @@ struct ProtocolCheckArgs {
 };
 
 // What a valid protocol amounts to: trials scheduled, and the longest a session can take
-// (every trial to its full duration; a staircase to its max_trials, if it has one).
+// (every trial to its full duration; a staircase to its max_trials, if it has one; a
+// reaction trial to its longest foreperiod and response window, without the repeats of
+// invalid trials, which have no bound).
 struct Extent {
   int trials = 0;
   int staircase_blocks = 0;
@@ -37,8 +39,12 @@ Extent extentOf(const protocols::Protocol& p) {
   Extent e;
   for (std::size_t i = 0; i < p.blocks.size(); ++i) {
     const auto& b = p.blocks[i];
-    const auto trialLength = [](const protocols::TrialSpec& s) {
-      return s.timing.countdown + s.config.duration + s.timing.feedback + s.timing.rest;
+    const auto trialLength = [&b](const protocols::TrialSpec& s) {
+      // A reaction trial runs its longest foreperiod and response window, not the physics.
+      const double running =
+          b.reaction ? b.reaction->foreperiod.max + b.reaction->miss : s.config.duration;
+      const double feedback = b.reaction && !b.reaction->feedback ? 0.0 : s.timing.feedback;
+      return s.timing.countdown + running + feedback + s.timing.rest;
     };
     if (b.staircase) {
       ++e.staircase_blocks;

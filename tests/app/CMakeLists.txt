@@ -25,6 +25,7 @@ balance_test(app_test
     reliability_cli_test.cpp
     identify_cli_test.cpp
     subject_cli_test.cpp
+    reaction_cli_test.cpp
     report_cli_test.cpp
     html_report_test.cpp
   LIBS

@@ -33,7 +33,7 @@ TEST(CheckCli, BundledProtocolsPass) {
   for (std::size_t p = r.out.find(": ok: "); p != std::string::npos;
        p = r.out.find(": ok: ", p + 1))
     ++ok;
-  EXPECT_EQ(ok, 6) << r.out;
+  EXPECT_EQ(ok, 7) << r.out;  // issue 5's six and reaction-time.toml
 }
 
 TEST(CheckCli, ReportsEveryProblemWithItsPosition) {
