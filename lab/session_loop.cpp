@@ -37,6 +37,16 @@ SessionLoop::SessionLoop(const protocols::Protocol& protocol, protocols::Session
   if (opt_.input == "script" && opt_.script == nullptr) {
     throw std::runtime_error("input 'script' needs the script");
   }
+  // This loop draws no reaction-time stimulus and takes no timed response yet: a reaction
+  // trial would wait forever (`run --window` refuses such a protocol first, with exit 2).
+  for (const auto& b : protocol.blocks) {
+    if (b.reaction) {
+      throw protocols::SessionError(protocols::SessionError::Cause::Protocol,
+                                    "block '" + b.name +
+                                        "' is a reaction-time block, which the windowed "
+                                        "session does not run yet: run the protocol headless");
+    }
+  }
   facts_.protocol_path = info.protocol_path;
   facts_.study = protocol.study.name + " v" + protocol.study.version;
   facts_.one_trial = opt_.one_trial_console;
