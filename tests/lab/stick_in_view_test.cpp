@@ -104,6 +104,9 @@ void expectEveryFrameShowsTheStick(const Session& c) {
   ASSERT_GE(trials.size(), 5u);
   int long_trials = 0;
   for (std::size_t i = 0; i < trials.size(); ++i) {
+    // stick-critical-delay.toml starts with reaction-time trials, which show no stick.
+    const std::string outcome = trials[i]["outcome"].get<std::string>();
+    if (outcome != "succeeded" && outcome != "fell" && outcome != "timed_out") continue;
     const std::string id = std::to_string(i + 1);
     const std::string out = base + "_trial" + id;
     const auto r =
