@@ -42,6 +42,16 @@ const std::vector<std::string_view> kStaircaseKeys = {
     "parameter", "start", "steps",          "rule",       "harder",
     "min",       "max",   "stop_reversals", "max_trials", "estimate_last"};
 
+// A string value as a message shows it: on one line (a TOML string may hold a newline), at
+// most 40 characters.
+std::string shown(const std::string& v) {
+  std::string s = v.size() > 40 ? v.substr(0, 40) + "..." : v;
+  for (char& c : s) {
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  }
+  return s;
+}
+
 bool isIdentifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
   return std::all_of(s.begin(), s.end(), [](char c) {
@@ -164,7 +174,7 @@ std::optional<StaircaseSpec> parseStaircase(Parser& p, const toml::table& t, con
   }
   if (auto v = p.getString(t, "rule", where, false, at)) {
     if (!parseStaircaseRule(*v, s.down, s.up)) {
-      p.error(*t.get("rule"), "rule '" + *v +
+      p.error(*t.get("rule"), "rule '" + shown(*v) +
                                   "' is not of the form \"N-down/M-up\" with N, M in "
                                   "1..10 (e.g. \"1-up/1-down\", \"2-down/1-up\")");
       ok = false;
@@ -175,7 +185,7 @@ std::optional<StaircaseSpec> parseStaircase(Parser& p, const toml::table& t, con
       s.harder_increases = *v == "increase";
     } else {
       p.error(*t.get("harder"),
-              "harder = '" + *v + "' is not accepted; accepted: increase, decrease");
+              "harder = '" + shown(*v) + "' is not accepted; accepted: increase, decrease");
       ok = false;
     }
   }
@@ -256,7 +266,8 @@ std::optional<ReactionSpec> parseReaction(Parser& p, const toml::table& block,
     } else if (*v == "choice") {
       r.kind = ReactionSpec::Kind::Choice;
     } else {
-      p.error(*t->get("kind"), "kind = '" + *v + "' is not accepted; accepted: simple, choice");
+      p.error(*t->get("kind"),
+              "kind = '" + shown(*v) + "' is not accepted; accepted: simple, choice");
       ok = false;
     }
   } else if (t->contains("kind")) {
@@ -310,8 +321,8 @@ std::optional<ReactionSpec> parseReaction(Parser& p, const toml::table& block,
         }
       }
     } else {
-      p.error(*f->get("distribution"),
-              "distribution = '" + *dist + "' is not accepted; accepted: uniform, exponential");
+      p.error(*f->get("distribution"), "distribution = '" + shown(*dist) +
+                                           "' is not accepted; accepted: uniform, exponential");
       return std::nullopt;
     }
     ok &= numberIn(p, *f, "min", 0.0, 60.0, false, " s", fp.min);
@@ -415,8 +426,8 @@ std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index,
     else if (*v == "latin_square")
       b.order = BlockOrder::LatinSquare;
     else {
-      p.error(*t.get("order"),
-              "order = '" + *v + "' is not accepted; accepted: fixed, shuffled, latin_square");
+      p.error(*t.get("order"), "order = '" + shown(*v) +
+                                   "' is not accepted; accepted: fixed, shuffled, latin_square");
       ok = false;
     }
   }
@@ -426,7 +437,8 @@ std::optional<Block> parseBlock(Parser& p, const toml::table& t, int index,
     if (*v == "reaction") {
       is_reaction = true;
     } else if (*v != "balance") {
-      p.error(*t.get("task"), "task = '" + *v + "' is not accepted; accepted: balance, reaction");
+      p.error(*t.get("task"),
+              "task = '" + shown(*v) + "' is not accepted; accepted: balance, reaction");
       ok = false;
     }
   } else if (t.contains("task")) {
@@ -523,7 +535,13 @@ ProtocolLoad parseProtocol(std::string_view text, const std::string& path) {
   try {
     root = toml::parse(text, std::string_view(path));
   } catch (const toml::parse_error& e) {
-    r.diagnostics.push_back({posOf(e.source()), "TOML syntax: " + std::string(e.description())});
+    // The TOML parser's text may quote a newline it saw ("saw 't\n'"): one line, as every
+    // diagnostic.
+    std::string what(e.description());
+    for (char& c : what) {
+      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+    }
+    r.diagnostics.push_back({posOf(e.source()), "TOML syntax: " + what});
     return r;
   }
   Parser p(r.diagnostics);

@@ -151,7 +151,7 @@ void checkOne(const std::string& text, std::uint64_t seed, int i) {
     EXPECT_FALSE(d.message.empty());
     EXPECT_GE(d.pos.line, 0);
     EXPECT_LE(d.pos.line, lines) << "seed " << seed << " case " << i << ": " << d.message;
-    EXPECT_EQ(d.message.find('\n'), std::string::npos) << "one line per message";
+    EXPECT_EQ(d.message.find('\n'), std::string::npos) << "one line per message: " << d.message;
   }
 }
 
