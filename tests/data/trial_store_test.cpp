@@ -289,7 +289,8 @@ TEST(TrialStoreErrors, ANewerSchemaVersion) {
   sqlite3_exec(db, "PRAGMA user_version = 7", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   const std::string e = openError(path);
-  EXPECT_NE(e.find("newer balancelab (schema version 7; this balancelab reads up to 2)"),
+  EXPECT_NE(e.find("newer balancelab (schema version 7; this balancelab reads up to " +
+                   std::to_string(kSchemaVersion) + ")"),
             std::string::npos)
       << e;
 }
