@@ -254,14 +254,15 @@ TEST(IdentifyCli, BadInputIsOneLine) {
   for (const auto& f : {db, text, short_db}) std::remove(f.c_str());
 }
 
-// Storing migrates a version-1 file (schema 2 adds the table); --no-store leaves it as it was;
+// Storing migrates a version-1 file (schemas 2 and 3 add their tables); --no-store leaves it
+// as it was;
 // each run stores its own row.
 TEST(IdentifyCli, StoringMigratesAVersion1FileAndNoStoreLeavesIt) {
   const std::string db = temp("v1.db");
   ASSERT_EQ(runBalancelab(kStick + " --duration 6 --seed 3 --db " + db).exit_code, 0);
   python("import sqlite3; c = sqlite3.connect('" + db +
          "'); c.executescript('DROP INDEX identifications_by_trial; DROP TABLE identifications; "
-         "PRAGMA user_version = 1')");
+         "DROP TABLE reaction_trials; PRAGMA user_version = 1')");
   const auto version = [&] {
     data::TrialReader reader(db, data::OpenMode::Inspect);
     return data::schemaVersion(reader.db());
@@ -276,7 +277,7 @@ TEST(IdentifyCli, StoringMigratesAVersion1FileAndNoStoreLeavesIt) {
                                " --trial 1 --gains P,D --bootstrap 0 --no-critical-delay");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("stored as identification 1"), std::string::npos) << r.out;
-  EXPECT_EQ(version(), 2);
+  EXPECT_EQ(version(), data::kSchemaVersion);  // every later version's tables added
   // Identified again, with other options: another row, beside the first.
   ASSERT_EQ(runBalancelab("analyze identify " + db +
                           " --trial 1 --gains P,D --bootstrap 0 --no-critical-delay --tau-max 0.3")
