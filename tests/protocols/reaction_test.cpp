@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "data/export.h"
+#include "data/merge.h"
 #include "data/trial_reader.h"
 #include "data/trial_store.h"
 #include "protocols/headless_runner.h"
@@ -396,6 +397,30 @@ TEST(ReactionSession, StoredAndExported) {
       EXPECT_NE(body.find("\"outcome\":"), std::string::npos);
     }
   }
+}
+
+// A merged database keeps each reaction trial's row, under the trial's new id.
+TEST(ReactionSession, MergeCarriesTheReactionRows) {
+  const Protocol p = parsed(text("kind = \"simple\"\n"));
+  const std::string a = dbPath("merge_a.db"), target = dbPath("merge_target.db");
+  for (const auto& [path, seed] : {std::pair{a, 1}, std::pair{target, 2}}) {
+    auto store = data::openTrialStore(path);
+    Session s(p, info(static_cast<std::uint64_t>(seed)), *store, modelOptions());
+    runHeadless(s, {});
+    store->flush();
+  }
+  data::mergeDatabases({a}, target);
+  data::TrialReader merged(target);
+  const auto trials = merged.trials();
+  std::vector<std::int64_t> ids;
+  for (const auto& t : trials) ids.push_back(t.id);
+  const auto rows = merged.reactionTrials(ids);
+  ASSERT_EQ(rows.size(), trials.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].trial_id, trials[i].id);
+    EXPECT_EQ(rows[i].outcome, trials[i].outcome.value_or(""));
+  }
+  EXPECT_EQ(merged.sessions().size(), 2u);
 }
 
 }  // namespace BALANCE_UNITY_ID
