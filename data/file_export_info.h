@@ -30,6 +30,7 @@ inline void countExported(ExportReport& report, const std::string& path, const E
   report.events = n.events;
   report.frames = n.frames;
   report.identifications = n.identifications;
+  report.reaction_trials = n.reaction_trials;
 }
 
 }  // namespace balance::data

@@ -168,7 +168,7 @@ TEST(Damage, AWriterRefusesADamagedFileAndWritesNothing) {
     store->beginSession(testing::sessionInfo());
     store->beginTrial(testing::trialInfo(testing::ballTorqueConfig(60)));
     testing::runModel(testing::ballTorqueConfig(60), *store, 20000);
-    store->endTrial({"timed_out", 20, "", ""});
+    store->endTrial({"timed_out", 20, "", "", std::nullopt});
     store->endSession("completed");
   }
   struct stat st {};

@@ -154,7 +154,7 @@ inline std::unique_ptr<data::TrialStore> storeInATrial(const std::string& path, 
 inline void storeOneFinishedTrial(const std::string& path, long steps,
                                   const std::string& subject = "S01", int number = 1) {
   auto store = storeInATrial(path, steps, subject, number);
-  store->endTrial({"timed_out", static_cast<double>(steps) / 1000.0, "", ""});
+  store->endTrial({"timed_out", static_cast<double>(steps) / 1000.0, "", "", std::nullopt});
   store->endSession("completed");
 }
 

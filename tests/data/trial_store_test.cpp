@@ -38,7 +38,7 @@ TEST(TrialStore, WritesASessionExactly) {
     fed = testing::runModel(c, *store, 2000);
     store->frame({0, 0.016, 0.0, 0.016, false});
     store->frame({1, 0.050, 0.033, 0.034, true});
-    store->endTrial({"timed_out", 2.0, "", ""});
+    store->endTrial({"timed_out", 2.0, "", "", std::nullopt});
     store->endSession("completed");
     EXPECT_EQ(store->stats().samples_committed, 2000);
     EXPECT_EQ(store->stats().samples_dropped, 0);
@@ -140,7 +140,7 @@ TEST(TrialStore, NegativeZeroAndNaNSurvive) {
     r.mv = std::nan("");
     r.displayed[3] = -std::numeric_limits<double>::denorm_min();
     store->sample(r);
-    store->endTrial({"aborted", 0, "", ""});
+    store->endTrial({"aborted", 0, "", "", std::nullopt});
     store->endSession("aborted");
   }
   TrialReader reader(path);
@@ -217,7 +217,7 @@ TEST(TrialStore, CallsOutOfOrderAreRefused) {
   store->sample(r);
   EXPECT_THROW(store->sample(r), std::logic_error);                // the same step twice
   EXPECT_THROW(store->endSession("completed"), std::logic_error);  // trial still open
-  store->endTrial({"aborted", 0.005, "test", ""});
+  store->endTrial({"aborted", 0.005, "test", "", std::nullopt});
   EXPECT_THROW(store->endSession("finished"), std::invalid_argument);
   store->endSession("aborted");
 }
@@ -271,7 +271,8 @@ TEST(TrialStoreErrors, ANewerSchemaVersion) {
   sqlite3_exec(db, "PRAGMA user_version = 7", nullptr, nullptr, nullptr);
   sqlite3_close(db);
   const std::string e = openError(path);
-  EXPECT_NE(e.find("newer balancelab (schema version 7; this balancelab reads up to 2)"),
+  EXPECT_NE(e.find("newer balancelab (schema version 7; this balancelab reads up to " +
+                   std::to_string(kSchemaVersion) + ")"),
             std::string::npos)
       << e;
 }
