@@ -46,15 +46,21 @@ class PlotCli : public testing::SuiteDatabase<PlotCli> {
         *db_);
     ASSERT_EQ(f.exit_code, 0) << f.err;
   }
+
+  // Runs `plot DB <what> --out <name>` (a PNG 1000 px wide) and reads the figure into *img.
+  void plotPng(const std::string& what, const std::string& name, image::Image* img) const {
+    const std::string out = temp(name);
+    const auto r = runBalancelab("plot " + db() + " " + what + " --out " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    *img = image::readPng(out);
+    EXPECT_EQ(img->width, 1000);
+  }
 };
 
 TEST_F(PlotCli, ATrialPngHasEveryPanelTheLinesAndTheLimits) {
-  const std::string out = temp("trial.png");
-  const auto r = runBalancelab("plot " + db() + " --trial 6 --out " + out);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const image::Image img = image::readPng(out);
+  image::Image img;
+  ASSERT_NO_FATAL_FAILURE(plotPng("--trial 6", "trial.png", &img));
   // ball-beam: x, psi, input, mv panels of 260 px, the title's and the legend's 30 px
-  EXPECT_EQ(img.width, 1000);
   EXPECT_EQ(img.height, 4 * 260 + 60);
   const int total = img.width * img.height;
   const int white = count(img, 255, 255, 255, 3);
@@ -79,11 +85,8 @@ TEST_F(PlotCli, SvgAndPdfAreWrittenToo) {
 }
 
 TEST_F(PlotCli, ASessionPageShowsEveryCondition) {
-  const std::string out = temp("session.png");
-  const auto r = runBalancelab("plot " + db() + " --session 1 --out " + out);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const image::Image img = image::readPng(out);
-  EXPECT_EQ(img.width, 1000);
+  image::Image img;
+  ASSERT_NO_FATAL_FAILURE(plotPng("--session 1", "session.png", &img));
   // the five conditions' marker colours of the quickstart session
   for (const auto& c : std::vector<std::array<int, 3>>{
            {0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {230, 159, 0}}) {

@@ -52,6 +52,20 @@ sim::State sampleState(const sim::Plant& p) {
   return s;
 }
 
+// A plant's scene built once at its sample state: what the tessellator and the renderer take.
+struct BuiltScene {
+  DrawList d;
+  View v;
+};
+
+BuiltScene builtScene(sim::PlantKind kind) {
+  const auto plant = sim::makePlant(kind);
+  const Scene scene(*plant, kW, kH);
+  BuiltScene b;
+  b.v = scene.build(sampleState(*plant), {}, {}, b.d);
+  return b;
+}
+
 void BM_Baseline(benchmark::State& st) {
   std::vector<std::uint8_t> a(std::size_t(kW) * kH * 4, 1), b(a.size());
   for (auto _ : st) {
@@ -77,27 +91,21 @@ void BM_BuildScene(benchmark::State& st) {
 BENCHMARK(BM_BuildScene);
 
 void BM_Tessellate(benchmark::State& st) {
-  const auto plant = sim::makePlant(sim::PlantKind::ReactionWheel);
-  const Scene scene(*plant, kW, kH);
-  DrawList d;
-  const View v = scene.build(sampleState(*plant), {}, {}, d);
+  const BuiltScene b = builtScene(sim::PlantKind::ReactionWheel);
   Mesh m;
   for (auto _ : st) {
     m.clear();
-    tessellate(d, v, m);
+    tessellate(b.d, b.v, m);
     benchmark::DoNotOptimize(m.world.data());
   }
 }
 BENCHMARK(BM_Tessellate);
 
 void BM_Render(benchmark::State& st) {
-  const auto plant = sim::makePlant(sim::PlantKind::PendulumCartBeam);
-  const Scene scene(*plant, kW, kH);
-  DrawList d;
-  const View v = scene.build(sampleState(*plant), {}, {}, d);
+  const BuiltScene b = builtScene(sim::PlantKind::PendulumCartBeam);
   GlRenderer& r = fixture().get(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    r.render(d, v);
+    r.render(b.d, b.v);
     r.finish();
   }
 }

@@ -70,6 +70,11 @@ std::string logTrial(const std::string& name, const sim::TrialConfig& c, long st
   return path;
 }
 
+// The SQL that replaces `from` by `to` in every logged trial's config JSON.
+std::string configEdit(const std::string& from, const std::string& to) {
+  return "UPDATE trials SET config_json = replace(config_json, '" + from + "', '" + to + "')";
+}
+
 void tamper(const std::string& path, const std::string& sql) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
@@ -87,6 +92,22 @@ void expectReplayFindsTheChange(const std::string& path, const std::string& sql,
   const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
   EXPECT_FALSE(rc.bit_identical);
   EXPECT_GT(rc.*diff, 0.0);
+}
+
+// Logs `c` as trial 1 of a new database `name` for 3000 steps, checks that at least
+// `min_samples` were logged (else the test covers less) and that its model replay compares
+// every step bit for bit; *path is the database.
+void expectModelReplayBitForBit(const std::string& name, const sim::TrialConfig& c,
+                                long min_samples, std::string* path) {
+  *path = logTrial(name, c, 3000, false);
+  TrialReader reader(*path);
+  ASSERT_GE(reader.trial(1)->n_samples.value_or(0), min_samples)
+      << "the plant fell: the test covers less";
+  const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
+  EXPECT_EQ(r.steps_compared, r.steps_logged);
+  EXPECT_TRUE(r.bit_identical);
+  EXPECT_EQ(r.max_state_diff, 0.0);
+  EXPECT_EQ(r.max_mv_cmd_diff, 0.0);
 }
 
 TEST(Replay, AModelTrialReplaysBitForBit) {
@@ -113,18 +134,10 @@ TEST(Replay, ColouredNoiseAndOutputLagReplayBitForBit) {
   sim::TrialConfig c = everythingModel();
   c.noise_tau = 0.03;
   c.output_lag = 0.02;
-  const std::string path = logTrial("replay_coloured", c, 3000, false);
-  TrialReader reader(path);
-  ASSERT_GT(reader.trial(1)->n_samples.value_or(0), 1000) << "the stick fell: the test covers less";
-  const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
-  EXPECT_EQ(r.steps_compared, r.steps_logged);
-  EXPECT_TRUE(r.bit_identical);
-  EXPECT_EQ(r.max_mv_cmd_diff, 0.0);
-  expectReplayFindsTheChange(
-      path,
-      "UPDATE trials SET config_json = replace(config_json, '\"noise_tau\":0.03', "
-      "'\"noise_tau\":0.06')",
-      &ReplayReport::max_mv_cmd_diff);
+  std::string path;
+  ASSERT_NO_FATAL_FAILURE(expectModelReplayBitForBit("replay_coloured", c, 1001, &path));
+  expectReplayFindsTheChange(path, configEdit("\"noise_tau\":0.03", "\"noise_tau\":0.06"),
+                             &ReplayReport::max_mv_cmd_diff);
 }
 
 // The hand servo (sim/servo.h) and the interpolated motor noise come back from the config
@@ -141,17 +154,10 @@ TEST(Replay, HandServoAndInterpolatedNoiseReplayBitForBit) {
   c.actuator.servo.wn = 70.5;
   c.initial = {{"x", 0.15}};
   c.duration = 3.0;
-  const std::string path = logTrial("replay_servo", c, 3000, false);
-  TrialReader reader(path);
-  ASSERT_EQ(reader.trial(1)->n_samples.value_or(0), 3000) << "the ball fell";
-  const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
-  EXPECT_EQ(r.steps_compared, r.steps_logged);
-  EXPECT_TRUE(r.bit_identical);
-  expectReplayFindsTheChange(
-      path,
-      "UPDATE trials SET config_json = replace(config_json, '\"servo_wn\":70.5', "
-      "'\"servo_wn\":80.5')",
-      &ReplayReport::max_state_diff);
+  std::string path;
+  ASSERT_NO_FATAL_FAILURE(expectModelReplayBitForBit("replay_servo", c, 3000, &path));
+  expectReplayFindsTheChange(path, configEdit("\"servo_wn\":70.5", "\"servo_wn\":80.5"),
+                             &ReplayReport::max_state_diff);
 }
 
 TEST(Replay, ADeviceTrialReplaysFromItsLoggedInput) {
@@ -193,9 +199,7 @@ TEST(Replay, AChangedSampleIsFoundAtItsStep) {
 TEST(Replay, ChangedParametersAreFound) {
   // The typed columns are copies; replay reads the config JSON, which is what matters.
   const std::string path = logTrial("replay_params", everythingModel(), 1000, false);
-  tamper(
-      path,
-      "UPDATE trials SET config_json = replace(config_json, '\"seed\":12345', '\"seed\":12346')");
+  tamper(path, configEdit("\"seed\":12345", "\"seed\":12346"));
   TrialReader reader(path);
   const ReplayReport r = replayTrial(reader, 1);
   EXPECT_FALSE(r.bit_identical);  // another noise sequence

@@ -190,38 +190,37 @@ void expectTickLabels(const Figure& f, const std::string& what) {
   if (f.width() == kChartWidth && f.height() == kChartHeight) expectTickLabelsReadBack(r, what);
 }
 
-sim::ChartResult chart(double x0, double x1, int nx, double y0, double y1, int ny) {
-  sim::ChartResult r;
+// An nx by ny grid of cells over [x0, x1] x [y0, y1], row-major (y outer, x inner);
+// mark(cell, i, j) gives each cell its result.
+template <class Result, class Mark>
+Result gridOf(double x0, double x1, int nx, double y0, double y1, int ny, Mark mark) {
+  Result r;
   r.x_n = nx;
   r.y_n = ny;
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      sim::ChartCell c;
+      typename decltype(r.cells)::value_type c;
       c.x = x0 + (x1 - x0) * i / (nx - 1);
       c.y = y0 + (y1 - y0) * j / (ny - 1);
-      c.unstable = i < nx / 3 ? 1 : (j < ny / 2 ? 0 : 2);
-      c.certified = true;
+      mark(c, i, j);
       r.cells.push_back(c);
     }
   }
   return r;
 }
 
+sim::ChartResult chart(double x0, double x1, int nx, double y0, double y1, int ny) {
+  return gridOf<sim::ChartResult>(x0, x1, nx, y0, y1, ny, [&](sim::ChartCell& c, int i, int j) {
+    c.unstable = i < nx / 3 ? 1 : (j < ny / 2 ? 0 : 2);
+    c.certified = true;
+  });
+}
+
 sim::SweepResult sweepOf(double x0, double x1, int nx, double y0, double y1, int ny) {
-  sim::SweepResult r;
-  r.x_n = nx;
-  r.y_n = ny;
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      sim::SweepCell c;
-      c.x = x0 + (x1 - x0) * i / (nx - 1);
-      c.y = y0 + (y1 - y0) * j / (ny - 1);
-      c.radius = i + j > nx / 2 ? 0.9 : 1.1;
-      c.cls = c.radius < 1.0 ? sim::SweepClass::Rest : sim::SweepClass::Falls;
-      r.cells.push_back(c);
-    }
-  }
-  return r;
+  return gridOf<sim::SweepResult>(x0, x1, nx, y0, y1, ny, [&](sim::SweepCell& c, int i, int j) {
+    c.radius = i + j > nx / 2 ? 0.9 : 1.1;
+    c.cls = c.radius < 1.0 ? sim::SweepClass::Rest : sim::SweepClass::Falls;
+  });
 }
 
 const std::pair<int, int> kSizes[] = {{kChartWidth, kChartHeight}, {600, 480}, {300, 240}};
