@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "data/trial_row.h"
 #include "sim/spec_error.h"
@@ -58,6 +59,24 @@ bool toBool(const Json& j, const std::string& key) {
   if (!j.is_boolean()) throw ConfigJsonError("trial config: '" + key + "' must be true or false");
   return j.get<bool>();
 }
+
+// The config's plain numbers and [name, value] lists by their keys: each is read back with
+// toNumber / toNamedValues.
+constexpr std::pair<const char*, double sim::TrialConfig::*> kNumberFields[] = {
+    {"dt", &sim::TrialConfig::dt},
+    {"duration", &sim::TrialConfig::duration},
+    {"visual_delay", &sim::TrialConfig::visual_delay},
+    {"reaction_delay", &sim::TrialConfig::reaction_delay},
+    {"motor_noise", &sim::TrialConfig::motor_noise},
+    {"noise_period", &sim::TrialConfig::noise_period},
+    {"noise_tau", &sim::TrialConfig::noise_tau},
+    {"output_lag", &sim::TrialConfig::output_lag},
+};
+constexpr std::pair<const char*, sim::NamedValues sim::TrialConfig::*> kNamedValueFields[] = {
+    {"gains", &sim::TrialConfig::gains},
+    {"thresholds", &sim::TrialConfig::thresholds},
+    {"initial", &sim::TrialConfig::initial},
+};
 
 // Calls f(key, value) for each member, rejecting keys not in `known`.
 template <typename F>
@@ -161,23 +180,18 @@ sim::TrialConfig trialConfigFromJson(const std::string& text) {
             try {
               if (k == "params") c.params = toNamedValues(v, k);
               if (k == "actuation") c.actuation = sim::parseActuation(c.plant, toText(v, k));
-              if (k == "dt") c.dt = toNumber(v, k);
-              if (k == "duration") c.duration = toNumber(v, k);
-              if (k == "visual_delay") c.visual_delay = toNumber(v, k);
+              for (const auto& [name, field] : kNumberFields) {
+                if (k == name) c.*field = toNumber(v, k);
+              }
+              for (const auto& [name, field] : kNamedValueFields) {
+                if (k == name) c.*field = toNamedValues(v, k);
+              }
               if (k == "visual_interpolation")
                 c.visual_interpolation = parseInterpolation(toText(v, k));
               if (k == "model_subject") c.model_subject = toBool(v, k);
-              if (k == "gains") c.gains = toNamedValues(v, k);
-              if (k == "reaction_delay") c.reaction_delay = toNumber(v, k);
               if (k == "kernel") c.kernel = sim::parseKernel(toText(v, k));
-              if (k == "thresholds") c.thresholds = toNamedValues(v, k);
-              if (k == "motor_noise") c.motor_noise = toNumber(v, k);
-              if (k == "noise_period") c.noise_period = toNumber(v, k);
               if (k == "noise_interpolation")
                 c.noise_interpolation = parseInterpolation(toText(v, k));
-              if (k == "noise_tau") c.noise_tau = toNumber(v, k);
-              if (k == "output_lag") c.output_lag = toNumber(v, k);
-              if (k == "initial") c.initial = toNamedValues(v, k);
               if (k == "seed") {
                 if (!v.is_number_unsigned()) {
                   throw ConfigJsonError("trial config: 'seed' must be an integer from 0 to 2^64-1");
