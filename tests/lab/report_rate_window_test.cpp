@@ -63,9 +63,9 @@ sim::TrialConfig quickstartBall(sim::ServoKind servo) {
   return t;
 }
 
-// The largest |psi'| over the motion's first kSeconds in the headless simulation, the command
-// reported every `report` s and held (the script's rule).
-double headless(double report, sim::ServoKind servo) {
+// The window's trial (the ball at x = 0.15, angle control through the device mapping) as a
+// headless simulation's spec.
+sim::SimulationSpec headlessSpec(sim::ServoKind servo) {
   sim::SimulationSpec spec;
   spec.actuation = sim::Actuation::Position;
   spec.actuator.servo.kind = servo;
@@ -74,6 +74,13 @@ double headless(double report, sim::ServoKind servo) {
   sim::State x0 = sim::State::Zero(4);
   x0[0] = 0.15;
   spec.initial = x0;
+  return spec;
+}
+
+// The largest |psi'| over the motion's first kSeconds in the headless simulation, the command
+// reported every `report` s and held (the script's rule).
+double headless(double report, sim::ServoKind servo) {
+  const sim::SimulationSpec spec = headlessSpec(servo);
   const auto plant = sim::makePlant(sim::PlantKind::BallBeam, {});
   sim::Simulation s(plant, spec);
   const int psi_dot = plant->stateIndex("psi_dot");
@@ -87,14 +94,7 @@ double headless(double report, sim::ServoKind servo) {
 
 // The largest |psi'| over steps [first, u.size()) of the headless simulation driven by u[k].
 double headlessReplay(const std::vector<double>& u, std::int64_t first, sim::ServoKind servo) {
-  sim::SimulationSpec spec;
-  spec.actuation = sim::Actuation::Position;
-  spec.actuator.servo.kind = servo;
-  spec.mapping.gain = kGain;
-  spec.mapping.dead_zone = kDeadZone;
-  sim::State x0 = sim::State::Zero(4);
-  x0[0] = 0.15;
-  spec.initial = x0;
+  const sim::SimulationSpec spec = headlessSpec(servo);
   const auto plant = sim::makePlant(sim::PlantKind::BallBeam, {});
   sim::Simulation s(plant, spec);
   const int psi_dot = plant->stateIndex("psi_dot");
