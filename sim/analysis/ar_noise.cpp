@@ -82,12 +82,8 @@ Eigen::MatrixXd whiten(const ArNoise& m, const Eigen::MatrixXd& x) {
 }
 
 Eigen::VectorXd whiten(const ArNoise& m, const Eigen::VectorXd& x) {
-  const int p = m.order();
-  Eigen::VectorXd out = x;
-  const long n = x.size();
-  if (p == 0 || n <= p) return out;
-  for (int i = 1; i <= p; ++i) out.tail(n - p) -= m.a[i - 1] * x.segment(p - i, n - p);
-  return out;
+  // The one-column matrix: the same filter, element for element.
+  return whiten(m, Eigen::MatrixXd(x)).col(0);
 }
 
 bool isStationary(const ArNoise& m) {
