@@ -59,10 +59,7 @@ std::span<const RowColumn<IdentificationRow>> identificationColumns() {
 }
 
 bool hasIdentifications(Db& db) {
-  return db.queryInt(
-             "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = "
-             "'identifications'",
-             "looking for the identifications table") > 0;
+  return db.hasTable("identifications");
 }
 
 std::int64_t insertIdentification(Db& db, IdentificationRow& row) {

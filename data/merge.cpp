@@ -48,17 +48,9 @@ class Merger {
 
   void run() {
     // A version-1 source has no identifications; the target, opened to write, has the table.
-    src_identifications_ =
-        db_.queryInt(
-            "SELECT count(*) FROM src.sqlite_schema WHERE type = 'table' AND name = "
-            "'identifications'",
-            "looking for " + source_ + "'s identifications") > 0;
+    src_identifications_ = db_.hasTable("identifications", "src");
     // Reaction trials: schema version 3 (data/schema_reaction.sql).
-    src_reaction_trials_ =
-        db_.queryInt(
-            "SELECT count(*) FROM src.sqlite_schema WHERE type = 'table' AND name = "
-            "'reaction_trials'",
-            "looking for " + source_ + "'s reaction trials") > 0;
+    src_reaction_trials_ = db_.hasTable("reaction_trials", "src");
     std::vector<SourceSession> sessions;
     {
       Statement q(db_,

@@ -57,10 +57,7 @@ ReactionTrialRow reactionTrialRow(std::int64_t trial_id, const protocols::Reacti
 }
 
 bool hasReactionTrials(Db& db) {
-  return db.queryInt(
-             "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = "
-             "'reaction_trials'",
-             "looking for the reaction_trials table") > 0;
+  return db.hasTable("reaction_trials");
 }
 
 void insertReactionTrial(Db& db, const ReactionTrialRow& row) {

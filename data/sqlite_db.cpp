@@ -102,6 +102,13 @@ std::string Db::queryText(const std::string& sql, std::string_view doing) {
   return s.step(doing) ? s.columnText(0) : std::string();
 }
 
+bool Db::hasTable(std::string_view name, std::string_view schema) {
+  Statement s(*this, "SELECT count(*) FROM " + std::string(schema) +
+                         ".sqlite_schema WHERE type = 'table' AND name = ?1");
+  s.bind(1, name);
+  return s.step("looking for the " + std::string(name) + " table") && s.columnInt(0) > 0;
+}
+
 std::int64_t Db::lastInsertId() const {
   return sqlite3_last_insert_rowid(db_);
 }

@@ -35,6 +35,9 @@ class Db {
   // The first column of the first row of a query (0 / "" when there is no row).
   std::int64_t queryInt(const std::string& sql, std::string_view doing);
   std::string queryText(const std::string& sql, std::string_view doing);
+  // Whether the database `schema` ("main", or an attached one's name) has table `name` (a
+  // table of a newer schema version than the file's: identifications, reaction_trials).
+  bool hasTable(std::string_view name, std::string_view schema = "main");
 
   std::int64_t lastInsertId() const;
   // Rows changed by the latest INSERT, UPDATE or DELETE.

@@ -57,20 +57,34 @@ const ui::ChartPointView* pointOf(const ui::StabilityChartView& v, int trial) {
   return nullptr;
 }
 
-TEST(IdentifyWorker, PlacesEachTrialsIdentifiedGainsOnItsConditionsChart) {
+// The worker of both tests, with the stick's 20 s trial (seed 3) played through its sink.
+struct StickWorker {
+  static IdentifyWorkerOptions options() {
+    IdentifyWorkerOptions o;
+    o.bootstrap = 10;  // the fewest that give a 95 % interval: cheap under sanitizers
+    o.chart_points = 20;
+    // The true law has no cart feedback: P and D only, as the validation fits it (with the
+    // cart's gains fitted too, their small estimates leave the cart's mode at +0.06 1/s and
+    // every cell of the (P, D) chart one root unstable: analyze identify says the same).
+    o.gains = {"P", "D"};
+    return o;
+  }
+  StickWorker() : c(sim::testing::stickTrial(20.0)) {
+    c.seed = 3;
+    play(sink, 1, "stick", c);
+  }
   CountingSink store;
-  IdentifyWorkerOptions o;
-  o.bootstrap = 10;  // the fewest that give a 95 % interval: cheap under sanitizers
-  o.chart_points = 20;
-  // The true law has no cart feedback: P and D only, as the validation fits it (with the
-  // cart's gains fitted too, their small estimates leave the cart's mode at +0.06 1/s and
-  // every cell of the (P, D) chart one root unstable: analyze identify says the same).
-  o.gains = {"P", "D"};
-  IdentifyWorker worker(o);
-  CaptureSink sink(store, worker);
-  sim::TrialConfig c = sim::testing::stickTrial(20.0);
-  c.seed = 3;
-  play(sink, 1, "stick", c);
+  IdentifyWorker worker{options()};
+  CaptureSink sink{store, worker};
+  sim::TrialConfig c;
+};
+
+TEST(IdentifyWorker, PlacesEachTrialsIdentifiedGainsOnItsConditionsChart) {
+  StickWorker w;
+  CountingSink& store = w.store;
+  IdentifyWorker& worker = w.worker;
+  CaptureSink& sink = w.sink;
+  sim::TrialConfig& c = w.c;
   EXPECT_EQ(store.samples, 20000) << "every step reaches the store";
   EXPECT_EQ(store.ended, 1);
   worker.wait();
@@ -125,16 +139,10 @@ TEST(IdentifyWorker, PlacesEachTrialsIdentifiedGainsOnItsConditionsChart) {
 // While a trial runs the worker gives way (issue 12: the identification must not compete with
 // a running trial's frames): the trial before it is identified only once this one has ended.
 TEST(IdentifyWorker, GivesWayWhileATrialRunsAndGoesOnAfterIt) {
-  CountingSink store;
-  IdentifyWorkerOptions o;
-  o.bootstrap = 10;
-  o.chart_points = 20;
-  o.gains = {"P", "D"};
-  IdentifyWorker worker(o);
-  CaptureSink sink(store, worker);
-  sim::TrialConfig c = sim::testing::stickTrial(20.0);
-  c.seed = 3;
-  play(sink, 1, "stick", c);
+  StickWorker w;
+  IdentifyWorker& worker = w.worker;
+  CaptureSink& sink = w.sink;
+  const sim::TrialConfig& c = w.c;
   // Trial 2 starts at once: the worker stops at its next checkpoint (the first bootstrap
   // replicate, after the point fit) and stays there.
   protocols::TrialInfo info;
