@@ -211,26 +211,37 @@ DofVec prescribedSolve(const DofMat& M, const DofVec* f, int driven, double pres
 
 }  // namespace
 
-State Simulation::derivative(const State& y, double mv, double driven_accel) const {
-  const DofVec q = y.head(n_);
-  const DofVec qd = y.tail(n_);
+// Written into `dy` with plain loops rather than returned as Eigen expressions: the copies
+// and resizes of the fixed-capacity vectors cost more than the arithmetic at this size (issue
+// 15). The operations, and their order, are those of the expressions they replace
+// (F + b mv, y.head/tail, dy = [qd; qdd]), so every result is the same to the bit.
+void Simulation::derivative(const State& y, double mv, double driven_accel, State& dy) const {
+  const int n = n_;
+  DofVec q(n);
+  DofVec qd(n);
+  for (int i = 0; i < n; ++i) {
+    q[i] = y[i];
+    qd[i] = y[n + i];
+  }
   DofMat M;
   DofVec F;
   plant_->dynamics(q, qd, M, F);
-  DofVec qdd(n_);
+  for (int i = 0; i < n; ++i) dy[i] = qd[i];
   if (order_ < 0) {
-    qdd = solveSpd(M, F + b_ * mv);
-  } else if (servo_) {
+    double rhs[kMaxDof];
+    for (int i = 0; i < n; ++i) rhs[i] = F[i] + b_[i] * mv;
+    solveSpdInto(M, rhs, dy.data() + n);
+    return;
+  }
+  DofVec qdd;
+  if (servo_) {
     const double c_accel =
-        servoAcceleration(spec_.actuator.servo, order_, mv, y[driven_], y[n_ + driven_]);
+        servoAcceleration(spec_.actuator.servo, order_, mv, y[driven_], y[n + driven_]);
     qdd = prescribedSolve(M, &F, driven_, c_accel);
   } else {
     qdd = prescribedSolve(M, &F, driven_, driven_accel);
   }
-  State dy(2 * n_);
-  dy.head(n_) = qd;
-  dy.tail(n_) = qdd;
-  return dy;
+  for (int i = 0; i < n; ++i) dy[n + i] = qdd[i];
 }
 
 void Simulation::integrate(double mv) {
@@ -250,12 +261,20 @@ void Simulation::integrate(double mv) {
       x_[n_ + driven_] = v_new;
     }
   }
-  // Classical RK4 with the mv held over the step.
-  const State k1 = derivative(x_, mv, accel);
-  const State k2 = derivative(x_ + (0.5 * dt) * k1, mv, accel);
-  const State k3 = derivative(x_ + (0.5 * dt) * k2, mv, accel);
-  const State k4 = derivative(x_ + dt * k3, mv, accel);
-  x_ += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  // Classical RK4 with the mv held over the step, element by element in the order of the
+  // Eigen expressions it replaces: x + (h k), and x + (dt / 6) (((k1 + 2 k2) + 2 k3) + k4).
+  const int w = 2 * n_;
+  const double h2 = 0.5 * dt;
+  const double h6 = dt / 6.0;
+  State k1(w), k2(w), k3(w), k4(w), y(w);
+  derivative(x_, mv, accel, k1);
+  for (int i = 0; i < w; ++i) y[i] = x_[i] + h2 * k1[i];
+  derivative(y, mv, accel, k2);
+  for (int i = 0; i < w; ++i) y[i] = x_[i] + h2 * k2[i];
+  derivative(y, mv, accel, k3);
+  for (int i = 0; i < w; ++i) y[i] = x_[i] + dt * k3[i];
+  derivative(y, mv, accel, k4);
+  for (int i = 0; i < w; ++i) x_[i] += h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   if (order_ == 0 && !servo_)
     x_[driven_] = mv;  // the see-saw (or base) has reached the commanded value
 }

@@ -102,7 +102,7 @@ class Simulation {
   const StepRecord& advance(double input, double mv_cmd);
   double modelCommand();
   void integrate(double mv);
-  State derivative(const State& y, double mv, double driven_accel) const;
+  void derivative(const State& y, double mv, double driven_accel, State& dy) const;
 
   std::shared_ptr<const Plant> plant_;
   SimulationSpec spec_;

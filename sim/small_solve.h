@@ -9,7 +9,9 @@
 
 namespace balance::sim {
 
-inline DofVec solveSpd(const DofMat& M, const DofVec& b) {
+// x = M^-1 b into x[0..n-1] (b and x may not alias): the callers on the step's path write the
+// solution where it is used, without a fixed-capacity vector's copy.
+inline void solveSpdInto(const DofMat& M, const double* b, double* x) {
   const int n = static_cast<int>(M.rows());
   double L[kMaxDof][kMaxDof] = {};
   for (int j = 0; j < n; ++j) {
@@ -28,12 +30,16 @@ inline DofVec solveSpd(const DofMat& M, const DofVec& b) {
     for (int k = 0; k < i; ++k) s -= L[i][k] * y[k];
     y[i] = s / L[i][i];
   }
-  DofVec x(n);
   for (int i = n - 1; i >= 0; --i) {
     double s = y[i];
     for (int k = i + 1; k < n; ++k) s -= L[k][i] * x[k];
     x[i] = s / L[i][i];
   }
+}
+
+inline DofVec solveSpd(const DofMat& M, const DofVec& b) {
+  DofVec x(M.rows());
+  solveSpdInto(M, b.data(), x.data());
   return x;
 }
 
