@@ -104,16 +104,6 @@ PreparedRun prepareRun(const RunArgs& a) {
     ui->check(a.window, a.input);
     device = windowed && a.input != "model" && a.input.rfind("script:", 0) != 0;
   }
-  if (windowed) {
-    // The window's session loop does not yet draw a stimulus or take a timed response.
-    for (const auto& b : protocol.blocks) {
-      if (b.reaction) {
-        throw UsageError("--window", "block " + quoteCut(b.name) +
-                                         " is a reaction-time block, which the windowed session "
-                                         "does not run yet: run the protocol headless");
-      }
-    }
-  }
   if (device) {
     // A device plays (the window's input); checked by WindowedRun::check.
   } else if (a.input == "model") {

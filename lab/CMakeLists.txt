@@ -10,6 +10,7 @@ add_library(balance_lab STATIC
   frame_sink.cpp
   identify_worker.cpp
   one_trial_protocol.cpp
+  reaction_view.cpp
   session_loop.cpp
   subject_overlay.cpp
   target_zone.cpp

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "lab/reaction_view.h"
 #include "lab/realtime/clock.h"
 #include "lab/subject_overlay.h"
 #include "lab/target_zone.h"
@@ -36,16 +37,6 @@ SessionLoop::SessionLoop(const protocols::Protocol& protocol, protocols::Session
       period_s_(1.0 / kDefaultPacingHz) {
   if (opt_.input == "script" && opt_.script == nullptr) {
     throw std::runtime_error("input 'script' needs the script");
-  }
-  // This loop draws no reaction-time stimulus and takes no timed response yet: a reaction
-  // trial would wait forever (`run --window` refuses such a protocol first, with exit 2).
-  for (const auto& b : protocol.blocks) {
-    if (b.reaction) {
-      throw protocols::SessionError(protocols::SessionError::Cause::Protocol,
-                                    "block '" + b.name +
-                                        "' is a reaction-time block, which the windowed "
-                                        "session does not run yet: run the protocol headless");
-    }
   }
   facts_.protocol_path = info.protocol_path;
   facts_.study = protocol.study.name + " v" + protocol.study.version;
@@ -349,6 +340,33 @@ void SessionLoop::logSoftwareLatency() {
   sink_.event({sessionTime(), "software_latency", j.dump()});
 }
 
+void SessionLoop::takeReactionResponse() {
+  const protocols::ReactionState* r = session_->reaction();
+  if (r == nullptr || r->outcome || !std::isnan(r->response) || held()) return;
+  const bool choice = r->spec.kind == protocols::ReactionSpec::Kind::Choice;
+  const double now = sessionTime();
+  if (opt_.input == "model") {  // as headless: its RT after the onset, in its direction
+    if (r->plan.catch_trial || std::isnan(r->onset)) return;
+    const double t = r->running_start + r->onset + r->plan.model_rt;
+    if (now >= t) session_->respond(t, r->plan.model_direction);
+    return;
+  }
+  if (opt_.input == "script") {  // as headless: the first sample with |u| >= 0.5, at its t
+    const auto c = opt_.script->firstResponse();
+    const double t = c ? r->running_start + c->t : 0.0;
+    if (c && now >= t) session_->respond(t, choice ? c->direction : 0);
+    return;
+  }
+  // A device: the first input event of the running phase at or past the threshold, at the
+  // event's own time (its SDL stamp on steady_clock, ui/input/event_clock.h), not the frame's.
+  const std::int64_t start_ns = wallNsOf(r->running_start);
+  for (const ui::InputSample& e : timeline_.samples()) {
+    if (e.t_ns < start_ns || std::abs(e.u) < kReactionThreshold) continue;
+    session_->respond(sessionTimeAt(e.t_ns), choice ? (e.u < 0 ? -1 : 1) : 0);
+    return;
+  }
+}
+
 int SessionLoop::stepFrame(std::int64_t now_ns) {
   const sim::Simulation& sim = *session_->simulation();
   const int n = scheduler_.due(now_ns, sim.stepIndex());
@@ -374,6 +392,18 @@ int SessionLoop::stepFrame(std::int64_t now_ns) {
 
 void SessionLoop::runPhysics(std::int64_t now_ns, double now) {
   if (!session_->acceptsSteps()) return;
+  if (const protocols::ReactionState* r = session_->reaction()) {
+    // A reaction trial runs no physics; its frames are logged on the same clock (s since the
+    // running phase began), so its onset is the stimulus frame's present_s.
+    if (session_->trialInfo()->index != reaction_trial_) {
+      reaction_trial_ = session_->trialInfo()->index;
+      trial_start_ns_ = wallNsOf(r->running_start);
+      trial_frames_ = 0;
+      reaction_onset_ns_.reset();
+      scheduled_sim_ = nullptr;
+    }
+    return;
+  }
   const sim::Simulation& sim = *session_->simulation();
   if (scheduled_sim_ != &sim || session_->trialInfo()->index != trial_frames_index_) {
     // A new trial's running phase: sim time 0 is the phase's start in session time.
@@ -469,9 +499,23 @@ ui::View SessionLoop::drawSubjectView(std::int64_t start_ns, bool running) {
     if (latency_check_) latency_check_->draw(textView(), list_);  // screen space: any view
     return view;
   }
-  // Between trials (instructions, the end): the text alone.
+  // Between trials (instructions, the end): the text alone; a reaction trial's countdown and
+  // running phase add the fixation and, from the onset, the stimulus.
   list_.clear(ui::palette::kBackground);
   ui::addOverlayText(overlay_, window_->width(), window_->height(), list_);
+  stimulus_drawn_ = false;
+  const protocols::Block* b = session_->currentBlock();
+  const protocols::TrialStateMachine* m = session_->trial();
+  if (b != nullptr && b->reaction && m != nullptr && !held() &&
+      (m->phase() == protocols::TrialPhase::Countdown ||
+       m->phase() == protocols::TrialPhase::Running)) {
+    const protocols::ReactionState* r = session_->reaction();
+    // Drawn in the frame whose predicted presentation is at or past the foreperiod's end.
+    const std::int64_t predicted = start_ns + static_cast<std::int64_t>(lead_ns_);
+    stimulus_drawn_ = r != nullptr && session_->stimulusDue(sessionTimeAt(predicted));
+    addReactionView(window_->width(), window_->height(), stimulus_drawn_,
+                    r != nullptr ? r->plan.stimulus : 0, list_);
+  }
   if (latency_check_) latency_check_->draw(textView(), list_);
   return textView();
 }
@@ -504,11 +548,20 @@ bool SessionLoop::frame() {
   // 3. The session and the physics up to now.
   const double now = sessionTimeAt(start_ns);
   if (!held() && !session_->finished()) {
+    // A response drained this frame counts before a deadline this frame passes (the miss).
+    takeReactionResponse();
     session_->advance(now);
     if (opt_.auto_start && session_->waitingFor() == protocols::SessionWait::Resume) {
       session_->resume(now);
     }
+    takeReactionResponse();
     runPhysics(start_ns, now);
+  }
+  if (session_->simulation() == nullptr) {
+    // No physics takes the input (between trials, reaction trials): keep what a response or
+    // the next trial's first step still needs.
+    const protocols::ReactionState* r = session_->reaction();
+    timeline_.prune(r != nullptr ? wallNsOf(r->running_start) : start_ns);
   }
 
   // 4. The subject's view, then the console.
@@ -542,7 +595,18 @@ bool SessionLoop::frame() {
   last_.dropped = ft.dropped;
   last_.present_s = static_cast<double>(presented - trial_start_ns_) * 1e-9;
   last_.running = running && session_->acceptsSteps();
-  if (last_.running) {
+  if (last_.running && session_->reaction() != nullptr) {
+    // The flip is the frame's presentation: the first frame with the stimulus is the onset.
+    protocols::FrameRecord f;
+    f.index = trial_frames_++;
+    f.present_s = last_.present_s;
+    f.interval_s = ft.interval_s;
+    f.dropped = ft.dropped;
+    sink_.frame(f);
+    const bool had_onset = !std::isnan(session_->reaction()->onset);
+    session_->reactionFrame(f.index, sessionTimeAt(presented), stimulus_drawn_);
+    if (!had_onset && !std::isnan(session_->reaction()->onset)) reaction_onset_ns_ = presented;
+  } else if (last_.running) {
     shortfalls_ms_.push_back(
         static_cast<float>((last_.wanted_state_t - last_.shown_state_t) * 1e3));
     protocols::FrameRecord f;

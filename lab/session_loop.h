@@ -67,6 +67,10 @@
 
 namespace balance::lab {
 
+// A device's response in a reaction trial: |u| at or past this (half deflection), as the input
+// script's (protocols/script_input.h).
+inline constexpr double kReactionThreshold = 0.5;
+
 struct SessionLoopOptions {
   // Who plays: model | script | joystick | mouse | mouse-relative | keyboard.
   std::string input = "joystick";
@@ -164,6 +168,11 @@ class SessionLoop {
   // nonzero only when the visual delay is shorter than the frame's lead (the future is not
   // known) or the loop stalled past its catch-up budget.
   const std::vector<float>& delayShortfallsMs() const { return shortfalls_ms_; }
+  // The current reaction trial's stimulus frame: its presentation (steady_clock ns, the flip),
+  // once presented; reset when the next reaction trial's running phase begins.
+  std::optional<std::int64_t> stimulusPresentedNs() const { return reaction_onset_ns_; }
+  // The index (in the session) of the reaction trial stimulusPresentedNs() belongs to.
+  int reactionTrialIndex() const { return reaction_trial_; }
   // The console's view model as this frame would draw it.
   const ui::ConsoleModel& consoleModel();
 
@@ -178,6 +187,7 @@ class SessionLoop {
   void endHold(std::int64_t now_ns);
   void handleDeviceEvents(std::int64_t now_ns);
   void runPhysics(std::int64_t now_ns, double now);
+  void takeReactionResponse();
   int stepFrame(std::int64_t now_ns);
   void updateScene();
   ui::View drawSubjectView(std::int64_t start_ns, bool running);
@@ -274,6 +284,11 @@ class SessionLoop {
   bool capture_ = false;
   ui::Image captured_;
   bool quit_ = false;
+  // Reaction trials: the one whose running phase is set up, its onset's flip, whether this
+  // frame drew the stimulus.
+  int reaction_trial_ = -1;
+  std::optional<std::int64_t> reaction_onset_ns_;
+  bool stimulus_drawn_ = false;
 };
 
 // Frames until the window is closed, `max_frames` are done (0: no limit), the session has

@@ -53,6 +53,8 @@ std::string feedback(protocols::TrialOutcome out) {
       return "it fell";
     case protocols::TrialOutcome::TimedOut:
       return "time is up";
+    case protocols::TrialOutcome::Responded:  // a reaction trial's (its outcome is stored)
+      return "done";
     default:
       return "trial stopped";
   }
@@ -71,6 +73,9 @@ void trialPhaseOverlay(const protocols::Session& s, int trials_scheduled, double
     o.message = of_n;
     const double left = m->phaseStart() + m->timing().countdown - now;
     o.countdown = std::to_string(std::max(1, static_cast<int>(std::ceil(left - 1e-9))));
+    // A reaction trial's countdown is the fixation cross (lab/reaction_view.h), no digits.
+    const protocols::Block* b = s.currentBlock();
+    if (b != nullptr && b->reaction) o.countdown.clear();
   } else if (p == TrialPhase::Running) {
     // Nothing over the plant while the subject balances.
   } else if (p == TrialPhase::Feedback) {

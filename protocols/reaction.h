@@ -5,7 +5,7 @@
 // A reaction trial runs through the same trial state machine as a balancing trial
 // (protocols/trial_machine.h): ready -> countdown (the fixation point) -> running -> feedback
 // -> rest -> done. Its running phase is the foreperiod (fixation, a seeded random length),
-// then the stimulus (simple: a disc; choice: a left or right arrow) and the response window.
+// then the stimulus (simple: a disc; choice: a disc left or right) and the response window.
 // All times of a reaction trial are trial times: seconds since the running phase began.
 //
 // Outcomes (classifyReaction):

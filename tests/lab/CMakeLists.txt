@@ -17,6 +17,7 @@ balance_test(lab_test
     identify_worker_test.cpp
     render_video_test.cpp
     report_rate_window_test.cpp
+    reaction_window_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/ui/x11_screen.cpp
   LIBS
     balance_lab

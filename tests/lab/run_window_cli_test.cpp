@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -96,6 +97,83 @@ TEST(RunWindowCli, ScriptedSessionRunsUnattendedInTheWindowUnderXvfb) {
   EXPECT_EQ(sessions[0].display_width, 640);
   EXPECT_EQ(sessions[0].input_source, "script:" + script);
   EXPECT_GT(reader.frames(sessions[0].id).size(), 30u);  // two 1 s trials at 60 Hz: ~120
+}
+
+// Reaction trials in the window (lab/session_loop.h), played by the model subject: it responds
+// its planned RT after the onset in the window as headless, so every trial's outcome and RT
+// equal a headless session's of the same seed, though the onsets differ (the window's flips,
+// headless a 60 Hz frame clock); each onset is its stimulus frame's presentation.
+TEST(RunWindowCli, ReactionTrialsInTheWindowEqualHeadlessOnes) {
+  testing::XvfbServer xvfb;
+  const std::string protocol = testing::writeFile(temp("reaction.toml"), R"(
+[study]
+name = "reaction-window"
+version = "1"
+
+[defaults]
+countdown = 0.2
+rest = 0.1
+
+[[blocks]]
+name = "simple"
+task = "reaction"
+repetitions = 3
+[blocks.reaction]
+kind = "simple"
+foreperiod = { distribution = "uniform", min = 0.3, max = 0.5 }
+catch_fraction = 0.3
+feedback = false
+
+[[blocks]]
+name = "choice"
+task = "reaction"
+repetitions = 3
+[blocks.reaction]
+kind = "choice"
+foreperiod = { distribution = "uniform", min = 0.3, max = 0.5 }
+feedback = false
+model = { mu = 0.3, sigma = 0.03, tau = 0.05, errors = 0.3 }
+)");
+  const std::string win_db = temp("reaction_window.db"), head_db = temp("reaction_headless.db");
+  const std::string common = "run " + protocol + " --subject S01 --seed 11 --quiet --input model";
+  const auto w =
+      runBalancelab(common + " --db " + win_db + " --window --unattended --size 480x270 --json");
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_EQ(nlohmann::json::parse(w.out)["status"], "completed");
+  const auto h = runBalancelab(common + " --db " + head_db + " --json");
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+
+  data::TrialReader wr(win_db), hr(head_db);
+  const auto wt = wr.trials(), ht = hr.trials();
+  ASSERT_EQ(wt.size(), ht.size());
+  ASSERT_GE(wt.size(), 6u);
+  std::vector<std::int64_t> wid, hid;
+  for (const auto& t : wt) wid.push_back(t.id);
+  for (const auto& t : ht) hid.push_back(t.id);
+  const auto wrows = wr.reactionTrials(wid), hrows = hr.reactionTrials(hid);
+  ASSERT_EQ(wrows.size(), wt.size());
+  ASSERT_EQ(hrows.size(), ht.size());
+  const auto frames = wr.frames(wr.sessions().at(0).id);
+  for (std::size_t i = 0; i < wrows.size(); ++i) {
+    const auto& a = wrows[i];
+    const auto& b = hrows[i];
+    EXPECT_EQ(a.outcome, b.outcome) << "trial " << i + 1;
+    EXPECT_EQ(a.stimulus, b.stimulus) << "trial " << i + 1;
+    EXPECT_EQ(a.foreperiod, b.foreperiod) << "trial " << i + 1;
+    EXPECT_EQ(a.rt.has_value(), b.rt.has_value()) << "trial " << i + 1;
+    if (a.rt && b.rt) {
+      EXPECT_NEAR(*a.rt, *b.rt, 1e-9) << "trial " << i + 1;
+    }
+    EXPECT_EQ(a.onset_t.has_value(), !a.catch_trial) << "trial " << i + 1;
+    if (!a.onset_t) continue;
+    // The onset is the flip of the frame the row names, on the frames table's clock.
+    ASSERT_TRUE(a.onset_frame);
+    const auto f = std::find_if(frames.begin(), frames.end(), [&](const data::FrameRow& r) {
+      return r.trial_id == wt[i].id && r.index == *a.onset_frame;
+    });
+    ASSERT_NE(f, frames.end()) << "trial " << i + 1;
+    EXPECT_NEAR(f->present_s, *a.onset_t, 1e-9) << "trial " << i + 1;
+  }
 }
 
 }  // namespace BALANCE_UNITY_ID
