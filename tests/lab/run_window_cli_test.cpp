@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -103,6 +105,7 @@ TEST(RunWindowCli, ScriptedSessionRunsUnattendedInTheWindowUnderXvfb) {
 // its planned RT after the onset in the window as headless, so every trial's outcome and RT
 // equal a headless session's of the same seed, though the onsets differ (the window's flips,
 // headless a 60 Hz frame clock); each onset is its stimulus frame's presentation.
+// Seed 1: a catch trial (correct_rejection) and a wrong direction among the correct ones.
 TEST(RunWindowCli, ReactionTrialsInTheWindowEqualHeadlessOnes) {
   testing::XvfbServer xvfb;
   const std::string protocol = testing::writeFile(temp("reaction.toml"), R"(
@@ -122,6 +125,7 @@ repetitions = 3
 kind = "simple"
 foreperiod = { distribution = "uniform", min = 0.3, max = 0.5 }
 catch_fraction = 0.3
+miss = 0.8
 feedback = false
 
 [[blocks]]
@@ -131,11 +135,12 @@ repetitions = 3
 [blocks.reaction]
 kind = "choice"
 foreperiod = { distribution = "uniform", min = 0.3, max = 0.5 }
+miss = 0.8
 feedback = false
 model = { mu = 0.3, sigma = 0.03, tau = 0.05, errors = 0.3 }
 )");
   const std::string win_db = temp("reaction_window.db"), head_db = temp("reaction_headless.db");
-  const std::string common = "run " + protocol + " --subject S01 --seed 11 --quiet --input model";
+  const std::string common = "run " + protocol + " --subject S01 --seed 1 --quiet --input model";
   const auto w =
       runBalancelab(common + " --db " + win_db + " --window --unattended --size 480x270 --json");
   ASSERT_EQ(w.exit_code, 0) << w.err;
@@ -157,6 +162,8 @@ model = { mu = 0.3, sigma = 0.03, tau = 0.05, errors = 0.3 }
   for (std::size_t i = 0; i < wrows.size(); ++i) {
     const auto& a = wrows[i];
     const auto& b = hrows[i];
+    std::printf("trial %zu: %s, window rt %.6f s, headless rt %.6f s\n", i + 1, a.outcome.c_str(),
+                a.rt.value_or(NAN), b.rt.value_or(NAN));
     EXPECT_EQ(a.outcome, b.outcome) << "trial " << i + 1;
     EXPECT_EQ(a.stimulus, b.stimulus) << "trial " << i + 1;
     EXPECT_EQ(a.foreperiod, b.foreperiod) << "trial " << i + 1;
