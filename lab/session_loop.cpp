@@ -557,11 +557,10 @@ bool SessionLoop::frame() {
     takeReactionResponse();
     runPhysics(start_ns, now);
   }
-  if (session_->simulation() == nullptr) {
-    // No physics takes the input (between trials, reaction trials): keep what a response or
-    // the next trial's first step still needs.
-    const protocols::ReactionState* r = session_->reaction();
-    timeline_.prune(r != nullptr ? wallNsOf(r->running_start) : start_ns);
+  if (const protocols::ReactionState* r = session_->reaction()) {
+    // No physics takes the input in a reaction trial: keep what its response still needs
+    // (balancing trials prune it in stepFrame()).
+    timeline_.prune(wallNsOf(r->running_start));
   }
 
   // 4. The subject's view, then the console.
