@@ -24,6 +24,13 @@
 //      then the console;
 //   5. present, log the frame (TrialSink::frame) while the trial runs, pace without vsync.
 //
+// Reaction trials (protocols/reaction.h) run no physics: the fixation cross during the
+// countdown and the foreperiod, the stimulus from the first frame predicted to be presented at
+// or after the foreperiod's end (lab/reaction_view.h); that frame's flip is the onset
+// (Session::reactionFrame), and the response the first input event of the running phase with
+// |u| >= kReactionThreshold, at the event's own time (Session::respond), taken before and
+// after the frame's advance so that a response drained with the window's end still counts.
+//
 // Latency. With a device, every frame that drained new input adds a sample of the software
 // latency (lab/realtime/input_latency.h); the session's distribution is logged as one
 // `software_latency` event just before the session ends (whatever ends it), so each
