@@ -24,6 +24,13 @@
 //      then the console;
 //   5. present, log the frame (TrialSink::frame) while the trial runs, pace without vsync.
 //
+// Reaction trials (protocols/reaction.h) run no physics: the fixation cross during the
+// countdown and the foreperiod, the stimulus from the first frame predicted to be presented at
+// or after the foreperiod's end (lab/reaction_view.h); that frame's flip is the onset
+// (Session::reactionFrame), and the response the first input event of the running phase with
+// |u| >= kReactionThreshold, at the event's own time (Session::respond), taken before and
+// after the frame's advance so that a response drained with the window's end still counts.
+//
 // Latency. With a device, every frame that drained new input adds a sample of the software
 // latency (lab/realtime/input_latency.h); the session's distribution is logged as one
 // `software_latency` event just before the session ends (whatever ends it), so each
@@ -66,6 +73,10 @@
 #include "ui/sdl_window.h"
 
 namespace balance::lab {
+
+// A device's response in a reaction trial: |u| at or past this (half deflection), as the input
+// script's (protocols/script_input.h).
+inline constexpr double kReactionThreshold = 0.5;
 
 struct SessionLoopOptions {
   // Who plays: model | script | joystick | mouse | mouse-relative | keyboard.
@@ -164,6 +175,11 @@ class SessionLoop {
   // nonzero only when the visual delay is shorter than the frame's lead (the future is not
   // known) or the loop stalled past its catch-up budget.
   const std::vector<float>& delayShortfallsMs() const { return shortfalls_ms_; }
+  // The current reaction trial's stimulus frame: its presentation (steady_clock ns, the flip),
+  // once presented; reset when the next reaction trial's running phase begins.
+  std::optional<std::int64_t> stimulusPresentedNs() const { return reaction_onset_ns_; }
+  // The index (in the session) of the reaction trial stimulusPresentedNs() belongs to.
+  int reactionTrialIndex() const { return reaction_trial_; }
   // The console's view model as this frame would draw it.
   const ui::ConsoleModel& consoleModel();
 
@@ -178,6 +194,7 @@ class SessionLoop {
   void endHold(std::int64_t now_ns);
   void handleDeviceEvents(std::int64_t now_ns);
   void runPhysics(std::int64_t now_ns, double now);
+  void takeReactionResponse();
   int stepFrame(std::int64_t now_ns);
   void updateScene();
   ui::View drawSubjectView(std::int64_t start_ns, bool running);
@@ -274,6 +291,11 @@ class SessionLoop {
   bool capture_ = false;
   ui::Image captured_;
   bool quit_ = false;
+  // Reaction trials: the one whose running phase is set up, its onset's flip, whether this
+  // frame drew the stimulus.
+  int reaction_trial_ = -1;
+  std::optional<std::int64_t> reaction_onset_ns_;
+  bool stimulus_drawn_ = false;
 };
 
 // Frames until the window is closed, `max_frames` are done (0: no limit), the session has
