@@ -23,6 +23,7 @@ add_library(balance_sim STATIC
   trial_budget.cpp
   analysis/characteristic.cpp
   analysis/multiple_root.cpp
+  analysis/eigenvalues.cpp
   analysis/polynomial.cpp
   analysis/root_count.cpp
   analysis/quasi_polynomial.cpp

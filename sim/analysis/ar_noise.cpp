@@ -1,10 +1,12 @@
 #include "sim/analysis/ar_noise.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <vector>
+
+#include "sim/analysis/eigenvalues.h"
 
 namespace balance::sim {
 
@@ -92,7 +94,7 @@ bool isStationary(const ArNoise& m) {
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(p, p);  // companion matrix
   C.row(0) = m.a.transpose();
   for (int i = 1; i < p; ++i) C(i, i - 1) = 1.0;
-  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
+  const Eigen::VectorXcd z = eigenvalues(C);
   return z.cwiseAbs().maxCoeff() < 1.0 - 1e-9;
 }
 

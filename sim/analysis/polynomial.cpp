@@ -1,8 +1,10 @@
 #include "sim/analysis/polynomial.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+
+#include "sim/analysis/eigenvalues.h"
 
 namespace balance::sim {
 
@@ -84,7 +86,7 @@ std::vector<std::complex<double>> Polynomial::roots() const {
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
   for (int i = 1; i < n; ++i) C(i, i - 1) = 1.0;
   for (int i = 0; i < n; ++i) C(i, n - 1) = -c_[i] / c_[n];
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
+  const Eigen::VectorXcd ev = eigenvalues(C);
   return {ev.data(), ev.data() + n};
 }
 

@@ -1,8 +1,10 @@
 #include "sim/analysis/sampled_map.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <algorithm>
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include "sim/analysis/eigenvalues.h"
 
 namespace balance::sim {
 
@@ -47,7 +49,7 @@ SampledMap sampledMap(const StateSpace& ss, const Eigen::RowVectorXd& K, double 
 Multipliers multipliers(const Eigen::MatrixXd& G) {
   Multipliers out;
   if (G.rows() == 0) return out;
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(G, false).eigenvalues();
+  const Eigen::VectorXcd ev = eigenvalues(G);
   for (int i = 0; i < ev.size(); ++i) out.z.push_back(ev[i]);
   std::sort(out.z.begin(), out.z.end(), [](const auto& a, const auto& b) {
     if (std::abs(a) != std::abs(b)) return std::abs(a) > std::abs(b);

@@ -1,10 +1,12 @@
 #include "sim/analysis/spectrum.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+#include "sim/analysis/eigenvalues.h"
 
 namespace balance::sim {
 
@@ -63,7 +65,7 @@ std::vector<C> polynomialRoots(const Polynomial& p) {
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 1.0;
   for (int k = 0; k < n; ++k) A(n - 1, k) = -p[k] * std::pow(s, k - n) / p[n];
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  const Eigen::VectorXcd ev = eigenvalues(A);
   std::vector<C> out;
   for (int i = 0; i < n; ++i) out.push_back(ev[i] * s);
   return out;
@@ -95,7 +97,7 @@ std::vector<C> generatorEigenvalues(const QuasiPolynomial& f, int N) {
       for (int i = 0; i < n; ++i) G(n * j + i, n * k + i) = D(j, k);
     }
   }
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(G, false).eigenvalues();
+  const Eigen::VectorXcd ev = eigenvalues(G);
   std::vector<C> out;
   out.reserve(size);
   for (int i = 0; i < size; ++i) out.push_back(ev[i] * s);

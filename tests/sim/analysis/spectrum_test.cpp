@@ -7,11 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 
 #include "sim/analysis/argument_count.h"
+#include "sim/analysis/eigenvalues.h"
 #include "sim/analysis/multiple_root.h"
 #include "sim/analysis/state_space.h"
 #include "sim/plant_registry.h"
@@ -116,7 +117,7 @@ TEST(Spectrum, GammaKernelRootsAreTheLagChainSystemsEigenvalues) {
     A(ns + j, ns + j) = -rate;
     if (j > 0) A(ns + j, ns + j - 1) = rate;
   }
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  const Eigen::VectorXcd ev = eigenvalues(A);
   ASSERT_EQ(static_cast<int>(sp.roots.size()), size);
   for (int i = 0; i < size; ++i) {
     double best = 1e300;

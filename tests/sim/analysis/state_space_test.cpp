@@ -6,12 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 
 #include "sim/analysis/characteristic.h"
+#include "sim/analysis/eigenvalues.h"
 #include "sim/analysis/sampled_map.h"
 #include "sim/plant_registry.h"
 
@@ -110,7 +111,7 @@ TEST(StateSpace, Model23IsControllableContraryToPaper000) {
   const StateSpace ss = stateSpace(*plant, Actuation::Acceleration);
   ASSERT_EQ(ss.size(), 6);
   EXPECT_EQ(controllabilityRank(ss), 6);
-  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(ss.A, false).eigenvalues();
+  const Eigen::VectorXcd ev = eigenvalues(ss.A);
   for (int i = 0; i < ev.size(); ++i) EXPECT_EQ(pbhRank(ss, ev[i]), 6) << ev[i];
 
   // Eq. 30 as printed: x'''' = a phi'' - g eps, phi'' = b phi - eps, state (x, x', x'', x''',
