@@ -413,12 +413,8 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become ExportError, not stderr text
   AtomicFile out(o.path);
   Writer w(o.path, out.handOverPath());
-  ExportReport report;
-  reader.beginSnapshot();
-  const ExportPlan plan = planExport(reader, o.selection);
-
-  std::vector<TrialSummary> summaries;
-  std::int64_t done = 0;
+  FileExportPass pass(reader, o);
+  const ExportPlan& plan = pass.plan();
   for (const TrialRecord& t : plan.trials) {
     Handle group(
         H5Gcreate2(w.file(), groupName(t.id).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -426,23 +422,13 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
     const hsize_t chunk =
         std::clamp<hsize_t>(static_cast<hsize_t>(t.n_samples.value_or(0)), 1024, kSampleChunk);
     TrialWriter samples(w, group, sampleColumnsOf(t), chunk, std::max(0, o.compress_threads));
-    TrialSummary sum;
-    reader.forEachSample(t.id, [&](const StoredSample& s) {
-      samples.add(s);
-      sum.add(s);
-      if (o.progress && ++done % kProgressEvery == 0) o.progress(done, plan.planned_samples);
-    });
+    pass.readSamples(t, [&](const StoredSample& s) { samples.add(s); });
     samples.finish();
-    summaries.push_back(sum);
-    report.samples += sum.samples;
   }
 
-  ColumnTables tables;
-  const TablesWritten n = writeTables(reader, plan, summaries, tables, true);
-  const std::string exported = utcNow();
-  reader.endSnapshot();
-  for (const ColumnTable& t : tables.tables()) writeTable(w, t);
-  const ColumnTable& trials = tables.at("trials");
+  const std::string exported = pass.writeTables();
+  for (const ColumnTable& t : pass.tables().tables()) writeTable(w, t);
+  const ColumnTable& trials = pass.tables().at("trials");
   for (std::size_t i = 0; i < plan.trials.size(); ++i) {
     Handle group(H5Gopen2(w.file(), groupName(plan.trials[i].id).c_str(), H5P_DEFAULT), H5Gclose,
                  w.fail("opening group"));
@@ -456,9 +442,7 @@ ExportReport exportHdf5(TrialReader& reader, const std::string& db_path,
   w.textAttribute(w.file(), "exported_utc", info.exported_utc);
   w.close();
   out.commit();
-  countExported(report, o.path, plan, n);
-  if (o.progress) o.progress(done, plan.planned_samples);
-  return report;
+  return pass.report();
 }
 
 }  // namespace balance::data

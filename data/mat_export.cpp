@@ -274,14 +274,11 @@ ExportReport exportMat(TrialReader& reader, const std::string& db_path,
   AtomicFile out(o.path);
   const std::string temp = out.handOverPath();
   MatFile mat(o.path, temp);
-  ExportReport report;
-  reader.beginSnapshot();
-  const ExportPlan plan = planExport(reader, o.selection);
+  FileExportPass pass(reader, o);
+  const ExportPlan& plan = pass.plan();
 
   // One trial in memory at a time: its samples, then its struct (with its trials row, its
   // summary then known), written before the next trial is read.
-  std::vector<TrialSummary> summaries;
-  std::int64_t done = 0;
   for (const TrialRecord& t : plan.trials) {
     const double bytes = static_cast<double>(t.n_samples.value_or(0)) * 17 * 8;
     if (bytes > kMaxVariableBytes) {
@@ -292,28 +289,20 @@ ExportReport exportMat(TrialReader& reader, const std::string& db_path,
     TrialColumns d;
     d.columns = sampleColumnsOf(t);
     d.values.resize(d.columns.size());
-    TrialSummary sum;
-    reader.forEachSample(t.id, [&](const StoredSample& s) {
+    const TrialSummary& sum = pass.readSamples(t, [&](const StoredSample& s) {
       d.steps.push_back(s.step);
       for (std::size_t c = 1; c < d.columns.size(); ++c) {
         d.values[c].push_back(sampleValue(s, d.columns[c]));
       }
-      sum.add(s);
-      if (o.progress && ++done % kProgressEvery == 0) o.progress(done, plan.planned_samples);
     });
-    summaries.push_back(sum);
-    report.samples += sum.samples;
     ExportPlan one = plan;
     one.trials = {t};
     ColumnTables row;
     writeTrialsTable(one, {sum}, row);
     mat.write(trialVar("trial_" + std::to_string(t.id), d, row.at("trials"), 0, o.path));
   }
-  ColumnTables tables;
-  const TablesWritten n = writeTables(reader, plan, summaries, tables, true);
-  const std::string exported = utcNow();
-  reader.endSnapshot();
-  for (const ColumnTable& t : tables.tables()) mat.write(tableVar(t, o.path));
+  const std::string exported = pass.writeTables();
+  for (const ColumnTable& t : pass.tables().tables()) mat.write(tableVar(t, o.path));
 
   const char* info_fields[] = {"format",         "format_version", "database",
                                "schema_version", "exported_utc",   nullptr};
@@ -329,9 +318,7 @@ ExportReport exportMat(TrialReader& reader, const std::string& db_path,
   mat.close();
   verifyMat5(temp, o.path, mat.written());
   out.commit();
-  countExported(report, o.path, plan, n);
-  if (o.progress) o.progress(done, plan.planned_samples);
-  return report;
+  return pass.report();
 }
 
 }  // namespace balance::data
