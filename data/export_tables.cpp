@@ -62,27 +62,23 @@ template <typename Row>
 void writeRow(TableSink& w, std::span<const RowColumn<Row>> columns, const Row& row) {
   for (const auto& c : columns) {
     if (!c.exported) continue;
-    std::visit(
-        [&](auto field) {
-          const auto& v = row.*field;
-          using T = std::remove_cvref_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
-            w.integer(v);
-          } else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, int>) {
-            w.integer(static_cast<std::int64_t>(v));
-          } else if constexpr (std::is_same_v<T, double> ||
-                               std::is_same_v<T, std::optional<double>>) {
-            w.number(v);
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            w.text(v);
-          } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-            w.textOrMissing(v);
-          } else {
-            static_assert(std::is_same_v<T, bool>);
-            w.integer(std::int64_t{v ? 1 : 0});
-          }
-        },
-        c.field);
+    visitField(row, c, [&](const auto& v) {
+      using T = std::remove_cvref_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
+        w.integer(v);
+      } else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, int>) {
+        w.integer(static_cast<std::int64_t>(v));
+      } else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>) {
+        w.number(v);
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        w.text(v);
+      } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+        w.textOrMissing(v);
+      } else {
+        static_assert(std::is_same_v<T, bool>);
+        w.integer(std::int64_t{v ? 1 : 0});
+      }
+    });
   }
   w.endRow();
 }

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 
 namespace balance::data {
@@ -22,6 +23,15 @@ struct RowColumn {
       field;
   bool exported = true;  // false: the table's own row id, which the export leaves out
 };
+
+// Calls f(v) with the field `c` names in `row`, as a reference of its own type (one of the
+// variant's: const for a const row). The one dispatch over a field's type that the reader
+// (reading a column into its field), the export (writing a cell) and insertRow (binding a
+// parameter) each give their own f.
+template <typename Row, typename F>
+void visitField(Row& row, const RowColumn<std::remove_const_t<Row>>& c, F&& f) {
+  std::visit([&](auto field) { f(row.*field); }, c.field);
+}
 
 // "a, b, c" for a SELECT.
 template <typename Row>

@@ -8,7 +8,6 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
-#include <variant>
 
 #include "data/row_columns.h"
 #include "data/sqlite_db.h"
@@ -31,34 +30,31 @@ std::int64_t insertRow(Db& db, std::string_view table, std::span<const RowColumn
   int i = 1;
   for (const auto& c : columns) {
     if (!c.exported) continue;
-    std::visit(
-        [&](auto field) {
-          const auto& v = row.*field;
-          using T = std::remove_cvref_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::optional<std::int64_t>> ||
-                        std::is_same_v<T, std::optional<double>>) {
-            if (v) {
-              q.bind(i, *v);
-            } else {
-              q.bindNull(i);
-            }
-          } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-            if (v) {
-              q.bind(i, std::string_view(*v));
-            } else {
-              q.bindNull(i);
-            }
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            q.bind(i, std::string_view(v));
-          } else if constexpr (std::is_same_v<T, bool>) {
-            q.bind(i, static_cast<std::int64_t>(v ? 1 : 0));
-          } else if constexpr (std::is_same_v<T, int>) {
-            q.bind(i, static_cast<std::int64_t>(v));
-          } else {
-            q.bind(i, v);
-          }
-        },
-        c.field);
+    visitField(row, c, [&](const auto& v) {
+      using T = std::remove_cvref_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, std::optional<std::int64_t>> ||
+                    std::is_same_v<T, std::optional<double>>) {
+        if (v) {
+          q.bind(i, *v);
+        } else {
+          q.bindNull(i);
+        }
+      } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+        if (v) {
+          q.bind(i, std::string_view(*v));
+        } else {
+          q.bindNull(i);
+        }
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        q.bind(i, std::string_view(v));
+      } else if constexpr (std::is_same_v<T, bool>) {
+        q.bind(i, static_cast<std::int64_t>(v ? 1 : 0));
+      } else if constexpr (std::is_same_v<T, int>) {
+        q.bind(i, static_cast<std::int64_t>(v));
+      } else {
+        q.bind(i, v);
+      }
+    });
     ++i;
   }
   q.run(what);

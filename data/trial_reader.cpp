@@ -103,29 +103,27 @@ constexpr RowColumn<FrameRow> kFrameColumns[] = {
 // Column i of the current result row into its field (NULL leaves an optional empty).
 template <typename Row>
 void readField(const Statement& q, int i, const RowColumn<Row>& c, Row& row) {
-  std::visit(
-      [&](auto field) {
-        using F = std::remove_reference_t<decltype(row.*field)>;
-        if constexpr (std::is_same_v<F, std::optional<std::int64_t>>) {
-          if (!q.isNull(i)) row.*field = q.columnInt(i);
-        } else if constexpr (std::is_same_v<F, std::int64_t>) {
-          row.*field = q.columnInt(i);
-        } else if constexpr (std::is_same_v<F, int>) {
-          row.*field = static_cast<int>(q.columnInt(i));
-        } else if constexpr (std::is_same_v<F, double>) {
-          row.*field = q.columnDouble(i);
-        } else if constexpr (std::is_same_v<F, std::optional<double>>) {
-          row.*field = q.columnOptDouble(i);
-        } else if constexpr (std::is_same_v<F, std::string>) {
-          row.*field = q.columnText(i);
-        } else if constexpr (std::is_same_v<F, std::optional<std::string>>) {
-          if (!q.isNull(i)) row.*field = q.columnText(i);
-        } else {
-          static_assert(std::is_same_v<F, bool>);
-          row.*field = q.columnInt(i) != 0;
-        }
-      },
-      c.field);
+  visitField(row, c, [&](auto& v) {
+    using F = std::remove_reference_t<decltype(v)>;
+    if constexpr (std::is_same_v<F, std::optional<std::int64_t>>) {
+      if (!q.isNull(i)) v = q.columnInt(i);
+    } else if constexpr (std::is_same_v<F, std::int64_t>) {
+      v = q.columnInt(i);
+    } else if constexpr (std::is_same_v<F, int>) {
+      v = static_cast<int>(q.columnInt(i));
+    } else if constexpr (std::is_same_v<F, double>) {
+      v = q.columnDouble(i);
+    } else if constexpr (std::is_same_v<F, std::optional<double>>) {
+      v = q.columnOptDouble(i);
+    } else if constexpr (std::is_same_v<F, std::string>) {
+      v = q.columnText(i);
+    } else if constexpr (std::is_same_v<F, std::optional<std::string>>) {
+      if (!q.isNull(i)) v = q.columnText(i);
+    } else {
+      static_assert(std::is_same_v<F, bool>);
+      v = q.columnInt(i) != 0;
+    }
+  });
 }
 
 // Columns `first`, `first + 1`, ... into `row`; returns the index after the last.
