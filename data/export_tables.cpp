@@ -13,40 +13,6 @@ namespace balance::data {
 
 namespace {
 
-using S = SessionRecord;
-// The sessions table, as sessions.json names its fields (display_* and input_* flattened).
-constexpr RowColumn<S> kSessionTable[] = {
-    {"session_id", &S::id},
-    {"uuid", &S::uuid},
-    {"study", &S::study},
-    {"study_version", &S::study_version},
-    {"subject", &S::subject},
-    {"subject_fields_json", &S::subject_fields_json},
-    {"session_number", &S::session_number},
-    {"status", &S::status},
-    {"status_reason", &S::status_reason},
-    {"started_utc", &S::started_utc},
-    {"ended_utc", &S::ended_utc},
-    {"last_activity_utc", &S::last_activity_utc},
-    {"app_version", &S::app_version},
-    {"git_revision", &S::git_revision},
-    {"seed", &S::seed},
-    {"host", &S::host},
-    {"mode", &S::mode},
-    {"display_width", &S::display_width},
-    {"display_height", &S::display_height},
-    {"refresh_hz", &S::refresh_hz},
-    {"input_source", &S::input_source},
-    {"input_device_name", &S::input_device_name},
-    {"input_device_id", &S::input_device_id},
-    {"dropped_samples", &S::dropped_samples},
-    {"dropped_frames", &S::dropped_frames},
-    {"protocol_path", &S::protocol_path},
-    {"protocol_sha256", &S::protocol_sha256},
-    {"protocol_text", &S::protocol_text},
-    {"schedule_json", &S::schedule_json},
-};
-
 // The exported columns' names (a table's own row id stays out).
 template <typename Row>
 std::vector<std::string> exportedNames(std::span<const RowColumn<Row>> columns) {
@@ -188,7 +154,7 @@ void writeCondition(TableSink& w, const TrialRecord& t, const std::vector<std::s
 }
 
 std::vector<std::string> sessionTableColumns() {
-  return exportedNames(std::span<const RowColumn<S>>(kSessionTable));
+  return exportedNames(sessionColumns());
 }
 
 TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
@@ -240,7 +206,7 @@ TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
   if (sessions_table) {
     TableSink& st = dest.open("sessions", sessionTableColumns());
     for (const auto& [id, s] : plan.sessions) {
-      writeRow(st, std::span<const RowColumn<S>>(kSessionTable), s);
+      writeRow(st, sessionColumns(), s);
     }
     dest.close("sessions");
   }

@@ -8,39 +8,43 @@ namespace balance::data {
 namespace {
 
 using S = SessionRecord;
+// The sessions table as the reader selects it and sessions.json and the export name its
+// fields (display_* and input_* flattened): one list, read from kSessionsFrom, which gives the
+// study's and the subject's names under these names.
 constexpr RowColumn<S> kSessionColumns[] = {
-    {"s.session_id", &S::id},
-    {"s.uuid", &S::uuid},
-    {"st.name", &S::study},
-    {"st.version", &S::study_version},
-    {"sj.code", &S::subject},
-    {"s.subject_fields_json", &S::subject_fields_json},
-    {"s.session_number", &S::session_number},
-    {"s.protocol_path", &S::protocol_path},
-    {"s.protocol_text", &S::protocol_text},
-    {"s.protocol_sha256", &S::protocol_sha256},
-    {"s.app_version", &S::app_version},
-    {"s.git_revision", &S::git_revision},
-    {"s.seed", &S::seed},
-    {"s.schedule_json", &S::schedule_json},
-    {"s.host", &S::host},
-    {"s.display_width", &S::display_width},
-    {"s.display_height", &S::display_height},
-    {"s.refresh_hz", &S::refresh_hz},
-    {"s.input_source", &S::input_source},
-    {"s.input_device_name", &S::input_device_name},
-    {"s.input_device_id", &S::input_device_id},
-    {"s.mode", &S::mode},
-    {"s.started_utc", &S::started_utc},
-    {"s.ended_utc", &S::ended_utc},
-    {"s.last_activity_utc", &S::last_activity_utc},
-    {"s.status", &S::status},
-    {"s.status_reason", &S::status_reason},
-    {"s.dropped_samples", &S::dropped_samples},
-    {"s.dropped_frames", &S::dropped_frames},
+    {"session_id", &S::id},
+    {"uuid", &S::uuid},
+    {"study", &S::study},
+    {"study_version", &S::study_version},
+    {"subject", &S::subject},
+    {"subject_fields_json", &S::subject_fields_json},
+    {"session_number", &S::session_number},
+    {"status", &S::status},
+    {"status_reason", &S::status_reason},
+    {"started_utc", &S::started_utc},
+    {"ended_utc", &S::ended_utc},
+    {"last_activity_utc", &S::last_activity_utc},
+    {"app_version", &S::app_version},
+    {"git_revision", &S::git_revision},
+    {"seed", &S::seed},
+    {"host", &S::host},
+    {"mode", &S::mode},
+    {"display_width", &S::display_width},
+    {"display_height", &S::display_height},
+    {"refresh_hz", &S::refresh_hz},
+    {"input_source", &S::input_source},
+    {"input_device_name", &S::input_device_name},
+    {"input_device_id", &S::input_device_id},
+    {"dropped_samples", &S::dropped_samples},
+    {"dropped_frames", &S::dropped_frames},
+    {"protocol_path", &S::protocol_path},
+    {"protocol_sha256", &S::protocol_sha256},
+    {"protocol_text", &S::protocol_text},
+    {"schedule_json", &S::schedule_json},
 };
 constexpr const char* kSessionsFrom =
-    "FROM sessions s JOIN studies st USING (study_id) JOIN subjects sj USING (subject_id)";
+    "FROM (SELECT s.*, st.name AS study, st.version AS study_version, sj.code AS subject "
+    "FROM sessions s JOIN studies st USING (study_id) JOIN subjects sj USING (subject_id)) s";
 
 // The trials table around its six gain columns (Px .. Dphi, kGainColumns, read in between).
 using T = TrialRecord;
@@ -150,7 +154,7 @@ std::vector<Row> readRows(Db& db, std::span<const RowColumn<Row>> columns, const
 
 SessionRecord readSession(const Statement& q) {
   SessionRecord s;
-  readFields(q, 0, std::span<const RowColumn<S>>(kSessionColumns), s);
+  readFields(q, 0, sessionColumns(), s);
   return s;
 }
 
@@ -163,8 +167,7 @@ TrialRecord readTrial(const Statement& q) {
 }
 
 std::string sessionsSelect() {
-  return "SELECT " + selectList(std::span<const RowColumn<S>>(kSessionColumns)) + " " +
-         kSessionsFrom;
+  return "SELECT " + selectList(sessionColumns()) + " " + kSessionsFrom;
 }
 
 std::string trialsSelect() {
@@ -175,6 +178,10 @@ std::string trialsSelect() {
 }
 
 }  // namespace
+
+std::span<const RowColumn<SessionRecord>> sessionColumns() {
+  return kSessionColumns;
+}
 
 std::span<const RowColumn<EventRow>> eventColumns() {
   return kEventColumns;

@@ -101,7 +101,9 @@ struct FrameRow {
   bool dropped = false;
 };
 
-// The events and frames tables' columns, in order (data/row_columns.h).
+// The sessions, events and frames tables' columns, in order (data/row_columns.h); the
+// sessions' as the export names them (sessions.csv, its HDF5 and MAT tables).
+std::span<const RowColumn<SessionRecord>> sessionColumns();
 std::span<const RowColumn<EventRow>> eventColumns();
 std::span<const RowColumn<FrameRow>> frameColumns();
 
