@@ -49,6 +49,21 @@ void writeRow(TableSink& w, std::span<const RowColumn<Row>> columns, const Row& 
   w.endRow();
 }
 
+// Opens the table `name` with its columns' header, writes every row `fill` hands to the
+// `write(row)` it is given, and closes it; returns how many rows were written.
+template <typename Row, typename Fill>
+std::int64_t writeTable(TableDestination& dest, const char* name,
+                        std::span<const RowColumn<Row>> columns, const Fill& fill) {
+  TableSink& sink = dest.open(name, exportedNames(columns));
+  std::int64_t n = 0;
+  fill([&](const Row& row) {
+    writeRow(sink, columns, row);
+    ++n;
+  });
+  dest.close(name);
+  return n;
+}
+
 }  // namespace
 
 void writeTrialsTable(const ExportPlan& plan, const std::vector<TrialSummary>& summaries,
@@ -167,48 +182,36 @@ TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
   const auto keep = [&](const std::optional<std::int64_t>& trial) {
     return trial ? trial_ids.count(*trial) > 0 : plan.whole_sessions;
   };
+  const std::vector<std::int64_t> ids(trial_ids.begin(), trial_ids.end());
   TablesWritten n;
-  TableSink& ev = dest.open("events", exportedNames(eventColumns()));
-  for (const auto& [id, s] : plan.sessions) {
-    for (const EventRow& e : reader.events(id)) {
-      if (!keep(e.trial_id)) continue;
-      writeRow(ev, eventColumns(), e);
-      ++n.events;
-    }
-  }
-  dest.close("events");
-  TableSink& fr = dest.open("frames", exportedNames(frameColumns()));
-  for (const auto& [id, s] : plan.sessions) {
-    for (const FrameRow& f : reader.frames(id)) {
-      if (!keep(f.trial_id)) continue;
-      writeRow(fr, frameColumns(), f);
-      ++n.frames;
-    }
-  }
-  dest.close("frames");
-  // The trials' stored identifications (analyze identify; none in a version-1 file).
-  TableSink& idt = dest.open("identifications", exportedNames(identificationColumns()));
-  for (const IdentificationRow& r :
-       reader.identifications(std::vector<std::int64_t>(trial_ids.begin(), trial_ids.end()))) {
-    writeRow(idt, identificationColumns(), r);
-    ++n.identifications;
-  }
-  dest.close("identifications");
-  // The reaction-time trials' own columns (protocols/reaction.h; none before version 3).
-  TableSink& rt = dest.open("reaction_trials", exportedNames(reactionTrialColumns()));
-  for (const ReactionTrialRow& r :
-       reader.reactionTrials(std::vector<std::int64_t>(trial_ids.begin(), trial_ids.end()))) {
-    writeRow(rt, reactionTrialColumns(), r);
-    ++n.reaction_trials;
-  }
-  dest.close("reaction_trials");
-
-  if (sessions_table) {
-    TableSink& st = dest.open("sessions", sessionTableColumns());
+  n.events = writeTable(dest, "events", eventColumns(), [&](const auto& write) {
     for (const auto& [id, s] : plan.sessions) {
-      writeRow(st, sessionColumns(), s);
+      for (const EventRow& e : reader.events(id)) {
+        if (keep(e.trial_id)) write(e);
+      }
     }
-    dest.close("sessions");
+  });
+  n.frames = writeTable(dest, "frames", frameColumns(), [&](const auto& write) {
+    for (const auto& [id, s] : plan.sessions) {
+      for (const FrameRow& f : reader.frames(id)) {
+        if (keep(f.trial_id)) write(f);
+      }
+    }
+  });
+  // The trials' stored identifications (analyze identify; none in a version-1 file).
+  n.identifications =
+      writeTable(dest, "identifications", identificationColumns(), [&](const auto& write) {
+        for (const IdentificationRow& r : reader.identifications(ids)) write(r);
+      });
+  // The reaction-time trials' own columns (protocols/reaction.h; none before version 3).
+  n.reaction_trials =
+      writeTable(dest, "reaction_trials", reactionTrialColumns(), [&](const auto& write) {
+        for (const ReactionTrialRow& r : reader.reactionTrials(ids)) write(r);
+      });
+  if (sessions_table) {
+    writeTable(dest, "sessions", sessionColumns(), [&](const auto& write) {
+      for (const auto& [id, s] : plan.sessions) write(s);
+    });
   }
   return n;
 }
