@@ -58,6 +58,20 @@ TrialKey choice(std::string_view path, std::vector<std::string_view> choices, st
           .get_text = get};
 }
 
+// A `linear` or `hold` choice (sim::Interpolation), stored in the config's member `Field`.
+template <sim::Interpolation sim::TrialConfig::*Field>
+TrialKey interpolation(std::string_view path, std::string_view doc) {
+  return choice(
+      path, {"linear", "hold"}, doc,
+      [](TrialSpec& s, const std::string& t) {
+        s.config.*Field = t == "hold" ? sim::Interpolation::Hold : sim::Interpolation::Linear;
+        return std::string();
+      },
+      [](const TrialSpec& s) {
+        return std::string(s.config.*Field == sim::Interpolation::Hold ? "hold" : "linear");
+      });
+}
+
 TrialKey text(std::string_view path, std::string_view forms, std::string_view doc, TextSetter set,
               TextGetter get = nullptr) {
   return {.path = path,
@@ -138,18 +152,8 @@ const std::vector<TrialKey>& table() {
              [](TrialSpec& s) -> double& { return s.config.dt; }),
       number("visual_delay", "s", closed(0, 10), "imposed delay between the plant and the display",
              [](TrialSpec& s) -> double& { return s.config.visual_delay; }),
-      choice(
-          "visual_interpolation", {"linear", "hold"},
-          "how the delayed state is read between physics steps",
-          [](TrialSpec& s, const std::string& t) {
-            s.config.visual_interpolation =
-                t == "hold" ? sim::Interpolation::Hold : sim::Interpolation::Linear;
-            return std::string();
-          },
-          [](const TrialSpec& s) {
-            return std::string(
-                s.config.visual_interpolation == sim::Interpolation::Hold ? "hold" : "linear");
-          }),
+      interpolation<&sim::TrialConfig::visual_interpolation>(
+          "visual_interpolation", "how the delayed state is read between physics steps"),
       number("countdown", "s", closed(0, 600), "countdown before the plant starts moving",
              [](TrialSpec& s) -> double& { return s.timing.countdown; }),
       number("feedback", "s", closed(0, 600), "outcome shown after the trial",
@@ -260,20 +264,11 @@ const std::vector<TrialKey>& table() {
       number(
           "model.noise_period", "s", leftOpen(0, 10), "the white noise is drawn every period",
           [](TrialSpec& s) -> double& { return s.config.noise_period; }, "a multiple of `dt`"),
-      choice(
-          "model.noise_interpolation", {"linear", "hold"},
+      interpolation<&sim::TrialConfig::noise_interpolation>(
+          "model.noise_interpolation",
           "between the draws every `noise_period`: `linear`, straight lines from one draw to "
           "the next (continuous: no jump for the see-saw to follow), or `hold`, each draw held "
-          "for the period (it jumps; the noise before issue 18)",
-          [](TrialSpec& s, const std::string& t) {
-            s.config.noise_interpolation =
-                t == "hold" ? sim::Interpolation::Hold : sim::Interpolation::Linear;
-            return std::string();
-          },
-          [](const TrialSpec& s) {
-            return std::string(s.config.noise_interpolation == sim::Interpolation::Hold ? "hold"
-                                                                                        : "linear");
-          }),
+          "for the period (it jumps; the noise before issue 18)"),
       number("model.noise_tau", "s", closed(0, 100),
              "coloured motor noise instead of held noise: an Ornstein-Uhlenbeck process (white "
              "noise through a first-order low-pass of this time constant) of standard deviation "
