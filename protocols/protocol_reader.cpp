@@ -1,5 +1,7 @@
 #include "protocols/protocol_reader.h"
 
+#include "sim/enum_names.h"
+
 namespace balance::protocols::detail {
 
 bool followsFromRefusedValue(const std::string& path, const Origins& origins) {
@@ -32,22 +34,11 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 }
 
 std::string typeName(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a number";
-    case toml::node_type::boolean:
-      return "a boolean";
-    default:
-      return "a date/time";
-  }
+  // In toml::node_type's order (none never reaches here: a node always has a type).
+  static constexpr std::string_view kNames[] = {
+      "nothing",  "a table",   "an array",    "a string",    "an integer",
+      "a number", "a boolean", "a date/time", "a date/time", "a date/time"};
+  return std::string(sim::enumName(n.type(), kNames));
 }
 
 }  // namespace balance::protocols::detail
