@@ -1,12 +1,13 @@
 #pragma once
 // Temporary files of a test program, shared by every folder's tests: a fresh path per program
-// and name (with what a previous run left there removed), a file written in one call.
+// and name (with what a previous run left there removed), a file written or read in one call.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace balance::testing {
@@ -31,6 +32,14 @@ struct TempFiles {
   std::string prefix;
   std::string operator()(const std::string& name) const { return tempPath(prefix, name); }
 };
+
+// The bytes of the file at `path` ("" when it cannot be read).
+inline std::string readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
 
 // Writes `text` to `path` (replacing it) and returns the path.
 inline std::string writeFile(const std::string& path, const std::string& text) {

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/temp_files.h"
+
 namespace balance::testing {
 
 struct CommandResult {
@@ -19,13 +21,6 @@ struct CommandResult {
   std::string out;
   std::string err;
 };
-
-inline std::string readFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 // A shell command line (for setpriv, ulimit, timeout), stdout captured and stderr through a
 // file (a pipe for both could block on a full stderr).

@@ -21,6 +21,7 @@
 #include "protocols/trial_sink.h"
 #include "sim/simulation.h"
 #include "sim/trial_config.h"
+#include "tests/temp_files.h"
 
 namespace balance::testing {
 
@@ -32,13 +33,6 @@ inline std::string tempDb(const std::string& name) {
     std::remove((p + suffix).c_str());
   }
   return p;
-}
-
-inline std::string readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // Runs f in a child process as an unprivileged user when the tests run as root (root writes

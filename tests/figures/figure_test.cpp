@@ -13,6 +13,7 @@
 #include <string>
 
 #include "image/png_io.h"
+#include "tests/temp_files.h"
 
 namespace balance::figures {
 namespace {
@@ -23,13 +24,6 @@ const Color kRed = Color::rgb8(200, 30, 30), kBlue = Color::rgb8(30, 60, 200),
 
 std::string temp(const std::string& name) {
   return ::testing::TempDir() + "figure_test_" + name;
-}
-
-std::string bytesOf(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // The pixel at data point (x, y), as 8-bit RGB.
@@ -183,9 +177,9 @@ TEST(Figure, FilesAreWrittenByTheirExtension) {
   f.save(svg);
   f.save(pdf);
   EXPECT_TRUE(image::readPng(png).rgba == f.render().image.rgba);
-  EXPECT_EQ(bytesOf(upper), bytesOf(png));
-  EXPECT_NE(bytesOf(svg).find("<svg"), std::string::npos);
-  EXPECT_EQ(bytesOf(pdf).substr(0, 5), "%PDF-");
+  EXPECT_EQ(testing::readFile(upper), testing::readFile(png));
+  EXPECT_NE(testing::readFile(svg).find("<svg"), std::string::npos);
+  EXPECT_EQ(testing::readFile(pdf).substr(0, 5), "%PDF-");
   for (const auto& p : {png, upper, svg, pdf}) std::remove(p.c_str());
   EXPECT_EQ(formatOf("a.Svg"), FigureFormat::Svg);
   EXPECT_THROW(formatOf("a.jpg"), std::invalid_argument);

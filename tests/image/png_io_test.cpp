@@ -4,6 +4,7 @@
 // file); bad paths and bad files fail naming the file.
 
 #include "image/png_io.h"
+#include "tests/temp_files.h"
 
 #include <gtest/gtest.h>
 
@@ -18,13 +19,6 @@
 namespace balance::image {
 namespace {
 namespace BALANCE_UNITY_ID {
-
-std::string bytesOf(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 std::string temp(const std::string& name) {
   return ::testing::TempDir() + "png_io_test_" + name;
@@ -56,7 +50,7 @@ TEST(PngIo, GoldenImagesReencodeToTheSameBytes) {
     if (e.path().extension() != ".png") continue;
     const std::string path = e.path().string(), again = temp("golden_again.png");
     writePng(again, readPng(path), 9);  // the golden test's level
-    EXPECT_TRUE(bytesOf(again) == bytesOf(path)) << path;
+    EXPECT_TRUE(testing::readFile(again) == testing::readFile(path)) << path;
     std::remove(again.c_str());
     ++checked;
   }

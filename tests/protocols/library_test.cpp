@@ -9,19 +9,13 @@
 
 #include "protocols/protocol_parser.h"
 #include "protocols/trial_keys.h"
+#include "tests/temp_files.h"
 
 namespace balance::protocols {
 namespace {
 namespace BALANCE_UNITY_ID {
 
 const std::string kLibrary = std::string(BALANCE_SOURCE_DIR) + "/protocols/library";
-
-std::string readText(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 TEST(ProtocolLibrary, EveryBundledProtocolIsValidAndCitesItsPaper) {
   int n = 0;
@@ -47,7 +41,8 @@ TEST(ProtocolLibrary, EveryBundledProtocolIsValidAndCitesItsPaper) {
 }
 
 TEST(ProtocolLibrary, EveryKeyIsDocumented) {
-  const std::string doc = readText(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
+  const std::string doc =
+      testing::readFile(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
   ASSERT_FALSE(doc.empty());
   for (const auto& k : trialKeys()) {
     EXPECT_NE(doc.find("`" + std::string(k.path) + "`"), std::string::npos) << k.path;
@@ -103,7 +98,8 @@ TEST(ProtocolLibrary, EveryKeyIsDocumented) {
 // (protocols/trial_key_table.cpp): after changing a key, paste `balancelab check --keys-markdown`
 // between the markers.
 TEST(ProtocolLibrary, TheReadmeKeyTableIsGeneratedFromTheDeclaration) {
-  const std::string doc = readText(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
+  const std::string doc =
+      testing::readFile(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
   const std::string begin = "<!-- trial keys: `balancelab check --keys-markdown` -->\n";
   const std::string end = "<!-- end of trial keys -->";
   const std::size_t b = doc.find(begin);
@@ -114,7 +110,8 @@ TEST(ProtocolLibrary, TheReadmeKeyTableIsGeneratedFromTheDeclaration) {
 }
 
 TEST(ProtocolLibrary, TheEveryKeyExampleOfTheReadmeIsValid) {
-  const std::string doc = readText(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
+  const std::string doc =
+      testing::readFile(std::string(BALANCE_SOURCE_DIR) + "/protocols/README.md");
   const std::size_t marker = doc.find("<!-- every-key example -->");
   ASSERT_NE(marker, std::string::npos);
   const std::size_t begin = doc.find("```toml\n", marker);

@@ -21,6 +21,7 @@
 #include "protocols/memory_sink.h"
 #include "protocols/protocol_parser.h"
 #include "protocols/session.h"
+#include "tests/temp_files.h"
 
 namespace balance::protocols {
 namespace {
@@ -328,13 +329,6 @@ std::string dbPath(const std::string& name) {
   return p;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 // The same session in a real database: one reaction_trials row per trial, equal to what the
 // session produced, exported to reaction_trials.csv and .jsonl with one line per trial.
 TEST(ReactionSession, StoredAndExported) {
@@ -386,7 +380,7 @@ TEST(ReactionSession, StoredAndExported) {
     const std::string file =
         eo.out_dir +
         (format == data::TableFormat::Csv ? "/reaction_trials.csv" : "/reaction_trials.jsonl");
-    const std::string body = slurp(file);
+    const std::string body = testing::readFile(file);
     const auto lines = std::count(body.begin(), body.end(), '\n');
     EXPECT_EQ(lines, static_cast<long>(rows.size()) + (format == data::TableFormat::Csv ? 1 : 0));
     if (format == data::TableFormat::Csv) {
