@@ -16,6 +16,7 @@
 #include "data/digest.h"
 #include "data/trial_reader.h"
 #include "tests/app/run_command.h"
+#include "tests/data/stored_outcomes.h"
 
 namespace balance {
 namespace {
@@ -177,12 +178,8 @@ TEST(RunCli, AnInterruptedSessionIsKeptAndMarkedAborted) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   data::TrialReader reader(db);
-  const auto sessions = reader.sessions();
-  ASSERT_EQ(sessions.size(), 1u);
-  EXPECT_EQ(sessions[0].status, "aborted");
-  const auto trials = reader.trials();
-  ASSERT_EQ(trials.size(), 1u);
-  EXPECT_EQ(trials[0].outcome.value_or(""), "aborted");
+  EXPECT_EQ(testing::statusesOf(reader.sessions()), std::vector<std::string>{"aborted"});
+  EXPECT_EQ(testing::outcomesOf(reader.trials()), std::vector<std::string>{"aborted"});
   removeDb(db);
 }
 

@@ -6,12 +6,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "data/trial_reader.h"
 #include "data/trial_store.h"
 #include "protocols/headless_runner.h"
 #include "protocols/protocol_parser.h"
 #include "protocols/session.h"
+#include "tests/data/stored_outcomes.h"
 
 namespace balance::protocols {
 namespace {
@@ -44,6 +46,25 @@ SessionInfo info() {
   return i;
 }
 
+using Names = std::vector<std::string>;
+using testing::outcomesOf;
+using testing::statusesOf;
+
+// A session of kText with the model subject into a new database at `path`: begun at 0 s, at
+// 1 s in trial 1's countdown, then driven by `drive`; the store is flushed after it.
+void recordSession(const std::string& path, const std::function<void(Session&)>& drive) {
+  const auto p = parseProtocol(kText, "db.toml");
+  ASSERT_TRUE(p.protocol.has_value());
+  auto store = data::openTrialStore(path);
+  SessionOptions o;
+  o.model_subject = true;
+  Session s(*p.protocol, info(), *store, o);
+  s.begin(0.0);
+  s.advance(1.0);
+  drive(s);
+  store->flush();
+}
+
 std::vector<std::string> kinds(const std::vector<data::EventRow>& es,
                                std::optional<std::int64_t> trial) {
   std::vector<std::string> k;
@@ -54,16 +75,8 @@ std::vector<std::string> kinds(const std::vector<data::EventRow>& es,
 }
 
 TEST(SessionWithDatabase, PauseAbortAndRepeatAreRecorded) {
-  const auto p = parseProtocol(kText, "db.toml");
-  ASSERT_TRUE(p.protocol.has_value());
   const std::string path = dbPath("pause.db");
-  {
-    auto store = data::openTrialStore(path);
-    SessionOptions o;
-    o.model_subject = true;
-    Session s(*p.protocol, info(), *store, o);
-    s.begin(0.0);
-    s.advance(1.0);
+  ASSERT_NO_FATAL_FAILURE(recordSession(path, [](Session& s) {
     for (int i = 0; i < 400; ++i) s.stepModel();
     ASSERT_TRUE(s.abortTrial(1.4, "subject looked away"));
     s.requestPause(1.5);  // between trials (in feedback): takes effect after the rest
@@ -74,25 +87,21 @@ TEST(SessionWithDatabase, PauseAbortAndRepeatAreRecorded) {
     ASSERT_TRUE(s.resume(30.0));
     runHeadless(s, {});
     ASSERT_EQ(s.status(), "completed");
-    store->flush();
-  }
+  }));
   data::TrialReader reader(path);
   const auto sessions = reader.sessions();
-  ASSERT_EQ(sessions.size(), 1u);
-  EXPECT_EQ(sessions[0].status, "completed");
+  ASSERT_EQ(statusesOf(sessions), Names{"completed"});
   EXPECT_EQ(sessions[0].study, "db");
   const auto trials = reader.trials();
-  ASSERT_EQ(trials.size(), 3u);  // a (aborted), b, a again
+  // a (aborted), b, a again
+  ASSERT_EQ(outcomesOf(trials), (Names{"aborted", "succeeded", "succeeded"}));
   EXPECT_EQ(trials[0].condition_name, "a");
-  EXPECT_EQ(trials[0].outcome.value_or(""), "aborted");
   EXPECT_EQ(trials[0].reason, "subject looked away");
   EXPECT_DOUBLE_EQ(trials[0].survival_s.value_or(-1), 0.4);
   EXPECT_EQ(trials[0].n_samples.value_or(-1), 400);
   EXPECT_EQ(trials[1].condition_name, "b");
-  EXPECT_EQ(trials[1].outcome.value_or(""), "succeeded");
   EXPECT_EQ(trials[1].n_samples.value_or(-1), 2000);
   EXPECT_EQ(trials[2].condition_name, "a");
-  EXPECT_EQ(trials[2].outcome.value_or(""), "succeeded");
   EXPECT_NE(trials[2].seed, trials[0].seed);  // a repeat has its own seed
   const auto events = reader.events(sessions[0].id);
   EXPECT_EQ(kinds(events, trials[0].id), (std::vector<std::string>{"countdown", "start", "abort"}));
@@ -112,32 +121,19 @@ TEST(SessionWithDatabase, PauseAbortAndRepeatAreRecorded) {
 }
 
 TEST(SessionWithDatabase, AbortedSessionKeepsWhatWasRecorded) {
-  const auto p = parseProtocol(kText, "db.toml");
-  ASSERT_TRUE(p.protocol.has_value());
   const std::string path = dbPath("abort.db");
-  {
-    auto store = data::openTrialStore(path);
-    SessionOptions o;
-    o.model_subject = true;
-    Session s(*p.protocol, info(), *store, o);
-    s.begin(0.0);
-    s.advance(1.0);
+  ASSERT_NO_FATAL_FAILURE(recordSession(path, [](Session& s) {
     while (s.acceptsSteps()) s.stepModel();
     s.advance(3.0);   // trial 1 ends at 3 s (countdown 1 s + 2 s)
     s.advance(4.75);  // feedback, rest, countdown: trial 2 runs
     for (int i = 0; i < 250; ++i) s.stepModel();
     s.abortSession(5.0, "power cut announced");
-    store->flush();
-  }
+  }));
   data::TrialReader reader(path);
-  const auto sessions = reader.sessions();
-  ASSERT_EQ(sessions.size(), 1u);
-  EXPECT_EQ(sessions[0].status, "aborted");
+  EXPECT_EQ(statusesOf(reader.sessions()), Names{"aborted"});
   const auto trials = reader.trials();
-  ASSERT_EQ(trials.size(), 2u);
-  EXPECT_EQ(trials[0].outcome.value_or(""), "succeeded");
+  ASSERT_EQ(outcomesOf(trials), (Names{"succeeded", "aborted"}));
   EXPECT_EQ(trials[0].n_samples.value_or(-1), 2000);
-  EXPECT_EQ(trials[1].outcome.value_or(""), "aborted");
   EXPECT_EQ(trials[1].n_samples.value_or(-1), 250);
   EXPECT_EQ(trials[1].reason, "session aborted: power cut announced");
   for (const char* s : {"", "-wal", "-shm", ".lock"}) std::remove((path + s).c_str());
