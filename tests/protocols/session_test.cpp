@@ -57,6 +57,21 @@ SessionOptions modelOptions() {
   return o;
 }
 
+// A session of `protocol_text`, seed 5, played by the model subject into a MemorySink.
+struct ModelSession {
+  explicit ModelSession(const std::string& protocol_text)
+      : p(parse(protocol_text)), s(p, info(), sink, modelOptions()) {}
+  // Begins it at 0 s and advances to 1 s: trial 1's countdown is over, the plant runs.
+  Session& running() {
+    s.begin(0.0);
+    s.advance(1.0);
+    return s;
+  }
+  const Protocol p;
+  MemorySink sink;
+  Session s;
+};
+
 const EventRecord* findEvent(const std::vector<EventRecord>& es, const std::string& kind,
                              int nth = 0) {
   for (const auto& e : es) {
@@ -163,11 +178,9 @@ TEST(Session, FrameByFrameDrivingRunsTheSameTrials) {
 }
 
 TEST(Session, AbortedTrialIsLoggedAndRepeatedAtTheEndOfItsBlock) {
-  const Protocol p = parse(text());
-  MemorySink sink;
-  Session s(p, info(), sink, modelOptions());
-  s.begin(0.0);
-  s.advance(1.0);  // countdown over
+  ModelSession m(text());
+  MemorySink& sink = m.sink;
+  Session& s = m.running();  // countdown over
   ASSERT_TRUE(s.acceptsSteps());
   for (int i = 0; i < 300; ++i) s.stepModel();
   ASSERT_TRUE(s.abortTrial(1.3, "subject sneezed"));
@@ -211,11 +224,9 @@ TEST(Session, AbortedTrialIsNotRepeatedWhenTheBlockSaysSo) {
 }
 
 TEST(Session, AbortedSessionKeepsEverythingSoFar) {
-  const Protocol p = parse(text());
-  MemorySink sink;
-  Session s(p, info(), sink, modelOptions());
-  s.begin(0.0);
-  s.advance(1.0);
+  ModelSession m(text());
+  MemorySink& sink = m.sink;
+  Session& s = m.running();
   while (s.acceptsSteps()) s.stepModel();
   s.advance(3.0);
   s.advance(4.75);  // trial 2 running
@@ -237,11 +248,9 @@ TEST(Session, AbortedSessionKeepsEverythingSoFar) {
 }
 
 TEST(Session, PauseTakesEffectBetweenTrials) {
-  const Protocol p = parse(text());
-  MemorySink sink;
-  Session s(p, info(), sink, modelOptions());
-  s.begin(0.0);
-  s.advance(1.0);
+  ModelSession m(text());
+  MemorySink& sink = m.sink;
+  Session& s = m.running();
   s.requestPause(1.5);  // during trial 1: pending
   EXPECT_TRUE(s.pausePending());
   while (s.acceptsSteps()) s.stepModel();
