@@ -83,31 +83,29 @@ void tamper(const std::string& path, const std::string& sql) {
   sqlite3_close(db);
 }
 
-// After `sql` changes the logged trial 1 at `path`, its model replay is no longer bit-identical:
-// `diff` grows above 0.
-void expectReplayFindsTheChange(const std::string& path, const std::string& sql,
-                                double ReplayReport::*diff) {
-  tamper(path, sql);
+// Logs `c` as trial 1 of a new database `name` for 3000 steps, checks that at least
+// `min_samples` were logged (else the test covers less) and that its model replay compares
+// every step bit for bit. Then, with `from` replaced by `to` in the logged config JSON, the
+// model replay is no longer bit-identical: `diff` grows above 0.
+void expectModelReplayBitForBitUntilEdited(const std::string& name, const sim::TrialConfig& c,
+                                           long min_samples, const std::string& from,
+                                           const std::string& to, double ReplayReport::*diff) {
+  const std::string path = logTrial(name, c, 3000, false);
+  {
+    TrialReader reader(path);
+    ASSERT_GE(reader.trial(1)->n_samples.value_or(0), min_samples)
+        << "the plant fell: the test covers less";
+    const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
+    EXPECT_EQ(r.steps_compared, r.steps_logged);
+    EXPECT_TRUE(r.bit_identical);
+    EXPECT_EQ(r.max_state_diff, 0.0);
+    EXPECT_EQ(r.max_mv_cmd_diff, 0.0);
+  }
+  ASSERT_NO_FATAL_FAILURE(tamper(path, configEdit(from, to)));
   TrialReader changed(path);
   const ReplayReport rc = replayTrial(changed, 1, ReplayDrive::Model);
   EXPECT_FALSE(rc.bit_identical);
   EXPECT_GT(rc.*diff, 0.0);
-}
-
-// Logs `c` as trial 1 of a new database `name` for 3000 steps, checks that at least
-// `min_samples` were logged (else the test covers less) and that its model replay compares
-// every step bit for bit; *path is the database.
-void expectModelReplayBitForBit(const std::string& name, const sim::TrialConfig& c,
-                                long min_samples, std::string* path) {
-  *path = logTrial(name, c, 3000, false);
-  TrialReader reader(*path);
-  ASSERT_GE(reader.trial(1)->n_samples.value_or(0), min_samples)
-      << "the plant fell: the test covers less";
-  const ReplayReport r = replayTrial(reader, 1, ReplayDrive::Model);
-  EXPECT_EQ(r.steps_compared, r.steps_logged);
-  EXPECT_TRUE(r.bit_identical);
-  EXPECT_EQ(r.max_state_diff, 0.0);
-  EXPECT_EQ(r.max_mv_cmd_diff, 0.0);
 }
 
 TEST(Replay, AModelTrialReplaysBitForBit) {
@@ -134,10 +132,8 @@ TEST(Replay, ColouredNoiseAndOutputLagReplayBitForBit) {
   sim::TrialConfig c = everythingModel();
   c.noise_tau = 0.03;
   c.output_lag = 0.02;
-  std::string path;
-  ASSERT_NO_FATAL_FAILURE(expectModelReplayBitForBit("replay_coloured", c, 1001, &path));
-  expectReplayFindsTheChange(path, configEdit("\"noise_tau\":0.03", "\"noise_tau\":0.06"),
-                             &ReplayReport::max_mv_cmd_diff);
+  expectModelReplayBitForBitUntilEdited("replay_coloured", c, 1001, "\"noise_tau\":0.03",
+                                        "\"noise_tau\":0.06", &ReplayReport::max_mv_cmd_diff);
 }
 
 // The hand servo (sim/servo.h) and the interpolated motor noise come back from the config
@@ -154,10 +150,8 @@ TEST(Replay, HandServoAndInterpolatedNoiseReplayBitForBit) {
   c.actuator.servo.wn = 70.5;
   c.initial = {{"x", 0.15}};
   c.duration = 3.0;
-  std::string path;
-  ASSERT_NO_FATAL_FAILURE(expectModelReplayBitForBit("replay_servo", c, 3000, &path));
-  expectReplayFindsTheChange(path, configEdit("\"servo_wn\":70.5", "\"servo_wn\":80.5"),
-                             &ReplayReport::max_state_diff);
+  expectModelReplayBitForBitUntilEdited("replay_servo", c, 3000, "\"servo_wn\":70.5",
+                                        "\"servo_wn\":80.5", &ReplayReport::max_state_diff);
 }
 
 TEST(Replay, ADeviceTrialReplaysFromItsLoggedInput) {
