@@ -36,6 +36,18 @@ std::vector<bool> outcomes(const std::string& script) {
   return v;
 }
 
+// Records `script`'s outcomes one by one: before each, the staircase is not done and sets the
+// level levels[i] (to kTol).
+void expectLevels(Staircase& st, const std::vector<double>& levels, const std::string& script) {
+  const std::vector<bool> out = outcomes(script);
+  ASSERT_EQ(levels.size(), out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    ASSERT_FALSE(st.done()) << "trial " << i + 1;
+    EXPECT_NEAR(st.level(), levels[i], kTol) << "trial " << i + 1;
+    st.record(out[i]);
+  }
+}
+
 TEST(Staircase, OneUpOneDownMovesExactlyByItsRule) {
   Staircase st(delaySpec());
   // S S S F F S F S F S, traced by hand:
@@ -47,13 +59,8 @@ TEST(Staircase, OneUpOneDownMovesExactlyByItsRule) {
   //         0.08 S -> reversal 2 at 0.08, steps of 0.01 -> 0.09
   //         0.09 F -> reversal 3 at 0.09 -> 0.08
   //         0.08 S -> reversal 4 -> 0.09;  0.09 F -> reversal 5 -> 0.08;  0.08 S -> reversal 6
-  const std::vector<double> levels = {0.0, 0.04, 0.08, 0.12, 0.10, 0.08, 0.09, 0.08, 0.09, 0.08};
-  const std::vector<bool> out = outcomes("SSSFFSFSFS");
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    ASSERT_FALSE(st.done()) << "trial " << i + 1;
-    EXPECT_NEAR(st.level(), levels[i], kTol) << "trial " << i + 1;
-    st.record(out[i]);
-  }
+  ASSERT_NO_FATAL_FAILURE(
+      expectLevels(st, {0.0, 0.04, 0.08, 0.12, 0.10, 0.08, 0.09, 0.08, 0.09, 0.08}, "SSSFFSFSFS"));
   EXPECT_TRUE(st.done());  // 6 reversals
   const std::vector<double> rev = {0.12, 0.08, 0.09, 0.08, 0.09, 0.08};
   ASSERT_EQ(st.reversals().size(), rev.size());
@@ -84,13 +91,8 @@ TEST(Staircase, TwoDownOneUpOnADecreasingParameter) {
   //  1.0 S (1 in a row)  1.0 S -> harder: 0.8   0.8 S   0.8 F -> reversal 1 at 0.8, steps of
   //  0.1: 0.9   0.9 S   0.9 S -> reversal 2 at 0.9: 0.8   0.8 S   0.8 S -> 0.7
   //  0.7 F -> reversal 3 at 0.7: 0.8   0.8 F -> 0.9
-  const std::vector<double> levels = {1.0, 1.0, 0.8, 0.8, 0.9, 0.9, 0.8, 0.8, 0.7, 0.8};
-  const std::vector<bool> out = outcomes("SSSFSSSSFF");
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    ASSERT_FALSE(st.done()) << "trial " << i + 1;
-    EXPECT_NEAR(st.level(), levels[i], kTol) << "trial " << i + 1;
-    st.record(out[i]);
-  }
+  ASSERT_NO_FATAL_FAILURE(
+      expectLevels(st, {1.0, 1.0, 0.8, 0.8, 0.9, 0.9, 0.8, 0.8, 0.7, 0.8}, "SSSFSSSSFF"));
   EXPECT_TRUE(st.done());  // max_trials = 10
   EXPECT_NEAR(st.level(), 0.9, kTol);
   ASSERT_EQ(st.reversals().size(), 3u);
