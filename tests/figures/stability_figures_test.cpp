@@ -27,23 +27,30 @@ bool hasText(const Rendered& r, TextBox::Role role, const std::string& text) {
   return false;
 }
 
+// A result of nx x ny cells, row-major (y outer, as the analysis fills them): cell(i, j) is
+// the cell of column i, row j.
+template <typename Result, typename MakeCell>
+Result grid(int nx, int ny, const MakeCell& cell) {
+  Result r;
+  r.x_n = nx;
+  r.y_n = ny;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) r.cells.push_back(cell(i, j));
+  }
+  return r;
+}
+
 // 20 x 10 points on P in [1, 2], D in [0, 1]: 0 unstable roots for P > 1.5, 1 below, and
 // one uncertified column at the far right.
 sim::ChartResult chart() {
-  sim::ChartResult r;
-  r.x_n = 20;
-  r.y_n = 10;
-  for (int j = 0; j < r.y_n; ++j) {
-    for (int i = 0; i < r.x_n; ++i) {
-      sim::ChartCell c;
-      c.x = 1.0 + i / 19.0;
-      c.y = j / 9.0;
-      c.unstable = c.x > 1.5 ? 0 : 1;
-      c.certified = i != 19;
-      r.cells.push_back(c);
-    }
-  }
-  return r;
+  return grid<sim::ChartResult>(20, 10, [](int i, int j) {
+    sim::ChartCell c;
+    c.x = 1.0 + i / 19.0;
+    c.y = j / 9.0;
+    c.unstable = c.x > 1.5 ? 0 : 1;
+    c.certified = i != 19;
+    return c;
+  });
 }
 
 TEST(StabilityFigures, ChartCellsRegionsAndLegend) {
@@ -71,20 +78,13 @@ TEST(StabilityFigures, ChartCellsRegionsAndLegend) {
 }
 
 TEST(StabilityFigures, SweepClassesAndTheLinearBoundary) {
-  sim::SweepResult s;
-  s.x_n = 10;
-  s.y_n = 10;
-  for (int j = 0; j < 10; ++j) {
-    for (int i = 0; i < 10; ++i) {
-      sim::SweepCell c;
-      c.x = i;
-      c.y = j;
-      c.radius = i < 5 ? 1.2 : 0.8;  // the boundary: the edge x = 4.5
-      c.cls = i < 5 ? sim::SweepClass::Falls
-                    : (j < 5 ? sim::SweepClass::Rest : sim::SweepClass::Bounded);
-      s.cells.push_back(c);
-    }
-  }
+  const auto s = grid<sim::SweepResult>(10, 10, [](int i, int j) {
+    return sim::SweepCell{.x = double(i),
+                          .y = double(j),
+                          .cls = i < 5 ? sim::SweepClass::Falls
+                                       : (j < 5 ? sim::SweepClass::Rest : sim::SweepClass::Bounded),
+                          .radius = i < 5 ? 1.2 : 0.8};  // the boundary: the edge x = 4.5
+  });
   const Rendered r = sweepFigure(s, {"sweep", "pphi [1/s^2]", "dphi [1/s]"}).render();
   EXPECT_EQ(pixel(r, 2.0, 2.0), Color::rgb8(255, 255, 255));  // falls
   EXPECT_EQ(pixel(r, 7.0, 2.0), Color::rgb8(40, 120, 60));    // rest
@@ -97,20 +97,13 @@ TEST(StabilityFigures, SweepClassesAndTheLinearBoundary) {
 // A delay volume's map: each cell in the scale's colour of its critical delay on the delays'
 // range, cells stable at no delay empty (white), the legend naming the scale.
 TEST(StabilityFigures, CriticalDelayMapColoursEachCellByItsDelay) {
-  sim::VolumeResult v;
+  auto v = grid<sim::VolumeResult>(10, 10, [](int i, int j) {
+    return sim::VolumeCell{.x = double(i),
+                           .y = double(j),
+                           .critical = i < 3 ? std::nan("") : (i < 6 ? 0.02 : 0.1),
+                           .beyond = false};
+  });
   v.delays = {0.02, 0.06, 0.1};
-  v.x_n = 10;
-  v.y_n = 10;
-  for (int j = 0; j < 10; ++j) {
-    for (int i = 0; i < 10; ++i) {
-      sim::VolumeCell c;
-      c.x = i;
-      c.y = j;
-      c.critical = i < 3 ? std::nan("") : (i < 6 ? 0.02 : 0.1);
-      c.beyond = false;
-      v.cells.push_back(c);
-    }
-  }
   const Rendered r = criticalDelayFigure(v, {"volume", "P [N/rad]", "D [N s/rad]"}).render();
   const ColorScale scale = ColorScale::viridis();
   EXPECT_EQ(pixel(r, 1.0, 5.0), kWhite);         // stable at no delay
