@@ -32,6 +32,13 @@ testing::CommandResult shell(const std::string& cmd) {
   return r;
 }
 
+// A reader's check, run through the shell: it exits 0 and its output says `says`.
+void expectReaderSays(const std::string& cmd, const std::string& says) {
+  const auto r = shell(cmd);
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find(says), std::string::npos) << r.out;
+}
+
 bool executable(const std::string& path) {
   return !path.empty() && ::access(path.c_str(), X_OK) == 0;
 }
@@ -90,20 +97,17 @@ std::string* ExportReaders::db_ = nullptr;
 
 TEST_F(ExportReaders, Hdf5LoadsInH5pyAndPandasBitIdenticalToTheDatabase) {
   if (const std::string m = missingPython("h5py", "python3-h5py"); !m.empty()) GTEST_SKIP() << m;
-  const auto r = shell(python() + " " + kReaders + "hdf5_check.py " + db() + " " + dir() +
-                       "/lab.h5 " + dir() + "/wide/trials.csv");
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("ok: 6 trials"), std::string::npos) << r.out;
+  expectReaderSays(python() + " " + kReaders + "hdf5_check.py " + db() + " " + dir() + "/lab.h5 " +
+                       dir() + "/wide/trials.csv",
+                   "ok: 6 trials");
 }
 
 TEST_F(ExportReaders, MatLoadsInScipyBitIdenticalToTheDatabase) {
   if (const std::string m = missingPython("scipy.io", "python3-scipy"); !m.empty()) {
     GTEST_SKIP() << m;
   }
-  const auto r =
-      shell(python() + " " + kReaders + "mat_check.py " + db() + " " + dir() + "/lab.mat");
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("ok: 6 trials"), std::string::npos) << r.out;
+  expectReaderSays(python() + " " + kReaders + "mat_check.py " + db() + " " + dir() + "/lab.mat",
+                   "ok: 6 trials");
 }
 
 TEST_F(ExportReaders, MatLoadsInOctaveBitIdenticalToTheDatabase) {
@@ -118,9 +122,8 @@ TEST_F(ExportReaders, MatLoadsInOctaveBitIdenticalToTheDatabase) {
                        "octave_load.m " + dir() + "/lab.mat " + out);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("octave: 6 trials"), std::string::npos) << r.out;
-  const auto c = shell(python() + " " + kReaders + "dump_check.py " + db() + " " + out + " octave");
-  EXPECT_EQ(c.exit_code, 0) << c.out;
-  EXPECT_NE(c.out.find("ok: 6 trials"), std::string::npos) << c.out;
+  expectReaderSays(python() + " " + kReaders + "dump_check.py " + db() + " " + out + " octave",
+                   "ok: 6 trials");
 }
 
 TEST_F(ExportReaders, RLoadsBothCsvLayoutsMergeGivesTheWideTableAndHdf5rReadsTheHdf5File) {
