@@ -11,6 +11,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <utility>
+
 #include "sim/analysis/delay_volume.h"
 #include "sim/analysis/spectrum.h"
 #include "sim/analysis/stability_chart.h"
@@ -99,18 +101,14 @@ void BM_Chart(benchmark::State& st) {
 }
 BENCHMARK(BM_Chart)
     ->ArgNames({"chart", "n", "threads", "scratch"})
-    ->Args({0, 50, 1, 1})
-    ->Args({0, 50, 1, 0})
-    ->Args({0, 200, 2, 1})
-    ->Args({0, 200, 2, 0})
-    ->Args({1, 50, 1, 1})
-    ->Args({1, 50, 1, 0})
-    ->Args({1, 200, 2, 1})
-    ->Args({1, 200, 2, 0})
-    ->Args({2, 50, 1, 1})
-    ->Args({2, 50, 1, 0})
-    ->Args({2, 200, 2, 1})
-    ->Args({2, 200, 2, 0})
+    ->Apply([](benchmark::internal::Benchmark* b) {
+      // Each chart at 50 x 50 on one thread and 200 x 200 on two, from scratch then continued.
+      for (int chart : {0, 1, 2}) {
+        for (auto [n, threads] : {std::pair{50, 1}, std::pair{200, 2}}) {
+          for (int scratch : {1, 0}) b->Args({chart, n, threads, scratch});
+        }
+      }
+    })
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
