@@ -4,14 +4,13 @@
 
 #include <algorithm>
 
+#include "ui/panels/panel_window.h"
 #include "ui/panels/panels.h"
 
 namespace balance::ui {
 
 void drawDevicePanel(const DeviceView& d, float top) {
-  ImGui::SetNextWindowPos(ImVec2(10, top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Device");
+  beginPanel("Device", ImVec2(kPanelMargin, top), ImVec2(340, 0));
   ImGui::Text("%s: %s", d.kind.c_str(), d.name.empty() ? "-" : d.name.c_str());
   if (!d.id.empty()) ImGui::TextDisabled("id %s", d.id.c_str());
   const bool lost = d.state == "lost";

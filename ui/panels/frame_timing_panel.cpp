@@ -4,14 +4,13 @@
 
 #include <algorithm>
 
+#include "ui/panels/panel_window.h"
 #include "ui/panels/panels.h"
 
 namespace balance::ui {
 
 void drawFrameTimingPanel(const TimingView& t, float top) {
-  ImGui::SetNextWindowPos(ImVec2(10, top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Frame timing");
+  beginPanel("Frame timing", ImVec2(kPanelMargin, top), ImVec2(340, 200));
   ImGui::Text("period %.2f ms, %s", t.period_ms, t.vsync ? "vsync" : "no vsync: paced by the app");
   ImGui::Text("frames %lld, dropped %lld (> 1.5 periods)", static_cast<long long>(t.frames),
               static_cast<long long>(t.dropped));

@@ -6,15 +6,13 @@
 #include <algorithm>
 #include <vector>
 
+#include "ui/panels/panel_window.h"
 #include "ui/panels/panels.h"
 
 namespace balance::ui {
 
 void drawLivePlotPanel(const LiveSeries& s) {
-  const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(size.x - 370, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Live plots");
+  beginPanel("Live plots", ImVec2(rightColumnX(360), kPanelMargin), ImVec2(360, 0));
   std::vector<float> pts;
   const float width = std::max(60.0f, ImGui::GetContentRegionAvail().x);
   for (int c = 0; c < s.channels(); ++c) {

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "ui/panels/panel_window.h"
 #include "ui/panels/panels.h"
 
 namespace balance::ui {
@@ -30,9 +31,8 @@ bool button(const char* label, const char* id, bool enabled, float width, Contro
 void drawSessionPanel(const SessionView& s, ConsoleActions& actions, ControlRects& rects,
                       std::span<char> note) {
   // The left column's first panel (the console puts Device and Frame timing below it).
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(kSessionPanelWidth, kSessionPanelHeight), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Session");
+  beginPanel("Session", ImVec2(kPanelMargin, kPanelMargin),
+             ImVec2(kSessionPanelWidth, kSessionPanelHeight));
   ImGui::Text("%s", s.study.c_str());
   ImGui::TextDisabled("%s", s.protocol.c_str());
   ImGui::Text("subject %s   seed %llu", s.subject.c_str(), static_cast<unsigned long long>(s.seed));

@@ -8,15 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/panels/panel_window.h"
 #include "ui/panels/panels.h"
 
 namespace balance::ui {
 
 void drawStabilityChartPanel(const StabilityChartView& v) {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x - 370, 330), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 360), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Stability chart");
+  beginPanel("Stability chart", ImVec2(rightColumnX(360), 330), ImVec2(360, 360));
   if (!v.title.empty()) ImGui::TextUnformatted(v.title.c_str());
   if (!v.status.empty()) ImGui::TextWrapped("%s", v.status.c_str());
   if (v.nx == 0 || v.ny == 0) {

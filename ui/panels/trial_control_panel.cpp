@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "ui/panels/panel_window.h"
 #include "ui/panels/panels.h"
 
 namespace balance::ui {
@@ -16,9 +17,7 @@ void recordRect(ControlRects& rects, const char* id) {
 }  // namespace
 
 void drawTrialControlPanel(const TrialView& t, ConsoleActions& actions, ControlRects& rects) {
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Trial");
+  beginPanel("Trial", ImVec2(kPanelMargin, kPanelMargin), ImVec2(340, 0));
   ImGui::Text("%s, %s control", t.plant.c_str(), t.actuation.c_str());
   ImGui::Text("input: %s   visual delay: %.3f s", t.input_source.c_str(), t.visual_delay_s);
   ImGui::Text("sim time: %.3f s", t.sim_time_s);
