@@ -13,40 +13,6 @@ namespace balance::data {
 
 namespace {
 
-using S = SessionRecord;
-// The sessions table, as sessions.json names its fields (display_* and input_* flattened).
-constexpr RowColumn<S> kSessionTable[] = {
-    {"session_id", &S::id},
-    {"uuid", &S::uuid},
-    {"study", &S::study},
-    {"study_version", &S::study_version},
-    {"subject", &S::subject},
-    {"subject_fields_json", &S::subject_fields_json},
-    {"session_number", &S::session_number},
-    {"status", &S::status},
-    {"status_reason", &S::status_reason},
-    {"started_utc", &S::started_utc},
-    {"ended_utc", &S::ended_utc},
-    {"last_activity_utc", &S::last_activity_utc},
-    {"app_version", &S::app_version},
-    {"git_revision", &S::git_revision},
-    {"seed", &S::seed},
-    {"host", &S::host},
-    {"mode", &S::mode},
-    {"display_width", &S::display_width},
-    {"display_height", &S::display_height},
-    {"refresh_hz", &S::refresh_hz},
-    {"input_source", &S::input_source},
-    {"input_device_name", &S::input_device_name},
-    {"input_device_id", &S::input_device_id},
-    {"dropped_samples", &S::dropped_samples},
-    {"dropped_frames", &S::dropped_frames},
-    {"protocol_path", &S::protocol_path},
-    {"protocol_sha256", &S::protocol_sha256},
-    {"protocol_text", &S::protocol_text},
-    {"schedule_json", &S::schedule_json},
-};
-
 // The exported columns' names (a table's own row id stays out).
 template <typename Row>
 std::vector<std::string> exportedNames(std::span<const RowColumn<Row>> columns) {
@@ -62,29 +28,40 @@ template <typename Row>
 void writeRow(TableSink& w, std::span<const RowColumn<Row>> columns, const Row& row) {
   for (const auto& c : columns) {
     if (!c.exported) continue;
-    std::visit(
-        [&](auto field) {
-          const auto& v = row.*field;
-          using T = std::remove_cvref_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
-            w.integer(v);
-          } else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, int>) {
-            w.integer(static_cast<std::int64_t>(v));
-          } else if constexpr (std::is_same_v<T, double> ||
-                               std::is_same_v<T, std::optional<double>>) {
-            w.number(v);
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            w.text(v);
-          } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-            w.textOrMissing(v);
-          } else {
-            static_assert(std::is_same_v<T, bool>);
-            w.integer(std::int64_t{v ? 1 : 0});
-          }
-        },
-        c.field);
+    visitField(row, c, [&](const auto& v) {
+      using T = std::remove_cvref_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
+        w.integer(v);
+      } else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, int>) {
+        w.integer(static_cast<std::int64_t>(v));
+      } else if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>) {
+        w.number(v);
+      } else if constexpr (std::is_same_v<T, std::string>) {
+        w.text(v);
+      } else if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+        w.textOrMissing(v);
+      } else {
+        static_assert(std::is_same_v<T, bool>);
+        w.integer(std::int64_t{v ? 1 : 0});
+      }
+    });
   }
   w.endRow();
+}
+
+// Opens the table `name` with its columns' header, writes every row `fill` hands to the
+// `write(row)` it is given, and closes it; returns how many rows were written.
+template <typename Row, typename Fill>
+std::int64_t writeTable(TableDestination& dest, const char* name,
+                        std::span<const RowColumn<Row>> columns, const Fill& fill) {
+  TableSink& sink = dest.open(name, exportedNames(columns));
+  std::int64_t n = 0;
+  fill([&](const Row& row) {
+    writeRow(sink, columns, row);
+    ++n;
+  });
+  dest.close(name);
+  return n;
 }
 
 }  // namespace
@@ -192,7 +169,7 @@ void writeCondition(TableSink& w, const TrialRecord& t, const std::vector<std::s
 }
 
 std::vector<std::string> sessionTableColumns() {
-  return exportedNames(std::span<const RowColumn<S>>(kSessionTable));
+  return exportedNames(sessionColumns());
 }
 
 TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
@@ -205,48 +182,36 @@ TablesWritten writeTables(TrialReader& reader, const ExportPlan& plan,
   const auto keep = [&](const std::optional<std::int64_t>& trial) {
     return trial ? trial_ids.count(*trial) > 0 : plan.whole_sessions;
   };
+  const std::vector<std::int64_t> ids(trial_ids.begin(), trial_ids.end());
   TablesWritten n;
-  TableSink& ev = dest.open("events", exportedNames(eventColumns()));
-  for (const auto& [id, s] : plan.sessions) {
-    for (const EventRow& e : reader.events(id)) {
-      if (!keep(e.trial_id)) continue;
-      writeRow(ev, eventColumns(), e);
-      ++n.events;
-    }
-  }
-  dest.close("events");
-  TableSink& fr = dest.open("frames", exportedNames(frameColumns()));
-  for (const auto& [id, s] : plan.sessions) {
-    for (const FrameRow& f : reader.frames(id)) {
-      if (!keep(f.trial_id)) continue;
-      writeRow(fr, frameColumns(), f);
-      ++n.frames;
-    }
-  }
-  dest.close("frames");
-  // The trials' stored identifications (analyze identify; none in a version-1 file).
-  TableSink& idt = dest.open("identifications", exportedNames(identificationColumns()));
-  for (const IdentificationRow& r :
-       reader.identifications(std::vector<std::int64_t>(trial_ids.begin(), trial_ids.end()))) {
-    writeRow(idt, identificationColumns(), r);
-    ++n.identifications;
-  }
-  dest.close("identifications");
-  // The reaction-time trials' own columns (protocols/reaction.h; none before version 3).
-  TableSink& rt = dest.open("reaction_trials", exportedNames(reactionTrialColumns()));
-  for (const ReactionTrialRow& r :
-       reader.reactionTrials(std::vector<std::int64_t>(trial_ids.begin(), trial_ids.end()))) {
-    writeRow(rt, reactionTrialColumns(), r);
-    ++n.reaction_trials;
-  }
-  dest.close("reaction_trials");
-
-  if (sessions_table) {
-    TableSink& st = dest.open("sessions", sessionTableColumns());
+  n.events = writeTable(dest, "events", eventColumns(), [&](const auto& write) {
     for (const auto& [id, s] : plan.sessions) {
-      writeRow(st, std::span<const RowColumn<S>>(kSessionTable), s);
+      for (const EventRow& e : reader.events(id)) {
+        if (keep(e.trial_id)) write(e);
+      }
     }
-    dest.close("sessions");
+  });
+  n.frames = writeTable(dest, "frames", frameColumns(), [&](const auto& write) {
+    for (const auto& [id, s] : plan.sessions) {
+      for (const FrameRow& f : reader.frames(id)) {
+        if (keep(f.trial_id)) write(f);
+      }
+    }
+  });
+  // The trials' stored identifications (analyze identify; none in a version-1 file).
+  n.identifications =
+      writeTable(dest, "identifications", identificationColumns(), [&](const auto& write) {
+        for (const IdentificationRow& r : reader.identifications(ids)) write(r);
+      });
+  // The reaction-time trials' own columns (protocols/reaction.h; none before version 3).
+  n.reaction_trials =
+      writeTable(dest, "reaction_trials", reactionTrialColumns(), [&](const auto& write) {
+        for (const ReactionTrialRow& r : reader.reactionTrials(ids)) write(r);
+      });
+  if (sessions_table) {
+    writeTable(dest, "sessions", sessionColumns(), [&](const auto& write) {
+      for (const auto& [id, s] : plan.sessions) write(s);
+    });
   }
   return n;
 }

@@ -8,39 +8,43 @@ namespace balance::data {
 namespace {
 
 using S = SessionRecord;
+// The sessions table as the reader selects it and sessions.json and the export name its
+// fields (display_* and input_* flattened): one list, read from kSessionsFrom, which gives the
+// study's and the subject's names under these names.
 constexpr RowColumn<S> kSessionColumns[] = {
-    {"s.session_id", &S::id},
-    {"s.uuid", &S::uuid},
-    {"st.name", &S::study},
-    {"st.version", &S::study_version},
-    {"sj.code", &S::subject},
-    {"s.subject_fields_json", &S::subject_fields_json},
-    {"s.session_number", &S::session_number},
-    {"s.protocol_path", &S::protocol_path},
-    {"s.protocol_text", &S::protocol_text},
-    {"s.protocol_sha256", &S::protocol_sha256},
-    {"s.app_version", &S::app_version},
-    {"s.git_revision", &S::git_revision},
-    {"s.seed", &S::seed},
-    {"s.schedule_json", &S::schedule_json},
-    {"s.host", &S::host},
-    {"s.display_width", &S::display_width},
-    {"s.display_height", &S::display_height},
-    {"s.refresh_hz", &S::refresh_hz},
-    {"s.input_source", &S::input_source},
-    {"s.input_device_name", &S::input_device_name},
-    {"s.input_device_id", &S::input_device_id},
-    {"s.mode", &S::mode},
-    {"s.started_utc", &S::started_utc},
-    {"s.ended_utc", &S::ended_utc},
-    {"s.last_activity_utc", &S::last_activity_utc},
-    {"s.status", &S::status},
-    {"s.status_reason", &S::status_reason},
-    {"s.dropped_samples", &S::dropped_samples},
-    {"s.dropped_frames", &S::dropped_frames},
+    {"session_id", &S::id},
+    {"uuid", &S::uuid},
+    {"study", &S::study},
+    {"study_version", &S::study_version},
+    {"subject", &S::subject},
+    {"subject_fields_json", &S::subject_fields_json},
+    {"session_number", &S::session_number},
+    {"status", &S::status},
+    {"status_reason", &S::status_reason},
+    {"started_utc", &S::started_utc},
+    {"ended_utc", &S::ended_utc},
+    {"last_activity_utc", &S::last_activity_utc},
+    {"app_version", &S::app_version},
+    {"git_revision", &S::git_revision},
+    {"seed", &S::seed},
+    {"host", &S::host},
+    {"mode", &S::mode},
+    {"display_width", &S::display_width},
+    {"display_height", &S::display_height},
+    {"refresh_hz", &S::refresh_hz},
+    {"input_source", &S::input_source},
+    {"input_device_name", &S::input_device_name},
+    {"input_device_id", &S::input_device_id},
+    {"dropped_samples", &S::dropped_samples},
+    {"dropped_frames", &S::dropped_frames},
+    {"protocol_path", &S::protocol_path},
+    {"protocol_sha256", &S::protocol_sha256},
+    {"protocol_text", &S::protocol_text},
+    {"schedule_json", &S::schedule_json},
 };
 constexpr const char* kSessionsFrom =
-    "FROM sessions s JOIN studies st USING (study_id) JOIN subjects sj USING (subject_id)";
+    "FROM (SELECT s.*, st.name AS study, st.version AS study_version, sj.code AS subject "
+    "FROM sessions s JOIN studies st USING (study_id) JOIN subjects sj USING (subject_id)) s";
 
 // The trials table around its six gain columns (Px .. Dphi, kGainColumns, read in between).
 using T = TrialRecord;
@@ -103,29 +107,27 @@ constexpr RowColumn<FrameRow> kFrameColumns[] = {
 // Column i of the current result row into its field (NULL leaves an optional empty).
 template <typename Row>
 void readField(const Statement& q, int i, const RowColumn<Row>& c, Row& row) {
-  std::visit(
-      [&](auto field) {
-        using F = std::remove_reference_t<decltype(row.*field)>;
-        if constexpr (std::is_same_v<F, std::optional<std::int64_t>>) {
-          if (!q.isNull(i)) row.*field = q.columnInt(i);
-        } else if constexpr (std::is_same_v<F, std::int64_t>) {
-          row.*field = q.columnInt(i);
-        } else if constexpr (std::is_same_v<F, int>) {
-          row.*field = static_cast<int>(q.columnInt(i));
-        } else if constexpr (std::is_same_v<F, double>) {
-          row.*field = q.columnDouble(i);
-        } else if constexpr (std::is_same_v<F, std::optional<double>>) {
-          row.*field = q.columnOptDouble(i);
-        } else if constexpr (std::is_same_v<F, std::string>) {
-          row.*field = q.columnText(i);
-        } else if constexpr (std::is_same_v<F, std::optional<std::string>>) {
-          if (!q.isNull(i)) row.*field = q.columnText(i);
-        } else {
-          static_assert(std::is_same_v<F, bool>);
-          row.*field = q.columnInt(i) != 0;
-        }
-      },
-      c.field);
+  visitField(row, c, [&](auto& v) {
+    using F = std::remove_reference_t<decltype(v)>;
+    if constexpr (std::is_same_v<F, std::optional<std::int64_t>>) {
+      if (!q.isNull(i)) v = q.columnInt(i);
+    } else if constexpr (std::is_same_v<F, std::int64_t>) {
+      v = q.columnInt(i);
+    } else if constexpr (std::is_same_v<F, int>) {
+      v = static_cast<int>(q.columnInt(i));
+    } else if constexpr (std::is_same_v<F, double>) {
+      v = q.columnDouble(i);
+    } else if constexpr (std::is_same_v<F, std::optional<double>>) {
+      v = q.columnOptDouble(i);
+    } else if constexpr (std::is_same_v<F, std::string>) {
+      v = q.columnText(i);
+    } else if constexpr (std::is_same_v<F, std::optional<std::string>>) {
+      if (!q.isNull(i)) v = q.columnText(i);
+    } else {
+      static_assert(std::is_same_v<F, bool>);
+      v = q.columnInt(i) != 0;
+    }
+  });
 }
 
 // Columns `first`, `first + 1`, ... into `row`; returns the index after the last.
@@ -152,7 +154,7 @@ std::vector<Row> readRows(Db& db, std::span<const RowColumn<Row>> columns, const
 
 SessionRecord readSession(const Statement& q) {
   SessionRecord s;
-  readFields(q, 0, std::span<const RowColumn<S>>(kSessionColumns), s);
+  readFields(q, 0, sessionColumns(), s);
   return s;
 }
 
@@ -165,8 +167,7 @@ TrialRecord readTrial(const Statement& q) {
 }
 
 std::string sessionsSelect() {
-  return "SELECT " + selectList(std::span<const RowColumn<S>>(kSessionColumns)) + " " +
-         kSessionsFrom;
+  return "SELECT " + selectList(sessionColumns()) + " " + kSessionsFrom;
 }
 
 std::string trialsSelect() {
@@ -177,6 +178,10 @@ std::string trialsSelect() {
 }
 
 }  // namespace
+
+std::span<const RowColumn<SessionRecord>> sessionColumns() {
+  return kSessionColumns;
+}
 
 std::span<const RowColumn<EventRow>> eventColumns() {
   return kEventColumns;
