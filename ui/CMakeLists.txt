@@ -31,6 +31,7 @@ add_library(balance_ui STATIC
   input/input_device.cpp
   input/input_timeline.cpp
   input/joystick_poller.cpp
+  input/joystick_stamps.cpp
   input/keyboard_input.cpp
   input/mouse_input.cpp
   gl/gl_renderer.cpp

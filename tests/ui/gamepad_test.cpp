@@ -1,13 +1,18 @@
 // The joystick path with SDL's real virtual joystick (SDL_JoystickAttachVirtual, SDL 2.26):
 // axis events through the GameController API, calibration, the latest-event rule on event
-// timestamps, and device loss and return.
+// timestamps, button presses, the joystick poller's own event times (ui/input/
+// joystick_stamps.h), and device loss and return.
 
 #include <gtest/gtest.h>
 
 #include <SDL.h>
 
+#include <thread>
+
 #include "ui/input/event_pump.h"
 #include "ui/input/gamepad_input.h"
+#include "ui/input/joystick_poller.h"
+#include "ui/input/joystick_stamps.h"
 
 namespace balance::ui {
 namespace {
@@ -100,6 +105,93 @@ TEST_F(VirtualJoystick, EventTimesFollowTheirTimestamps) {
   // 1 ms stamp resolution), and no later than the end of the pump's millisecond.
   EXPECT_EQ(timeline_.valueAt(after + 2'000'000), g.value());
   EXPECT_EQ(timeline_.valueAt(before - 1'000'000), 0.0);
+}
+
+TEST_F(VirtualJoystick, ButtonPressesAreKeptWithTheirTimesReleasesAreNot) {
+  GamepadInput g({});
+  pump(g);
+  std::vector<ButtonPress> presses;
+  g.takePresses(presses);
+  EXPECT_TRUE(presses.empty());
+  const std::int64_t before = nowNs();
+  ASSERT_EQ(SDL_JoystickSetVirtualButton(joy_, 1, 1), 0);
+  pump(g);
+  ASSERT_EQ(SDL_JoystickSetVirtualButton(joy_, 1, 0), 0);
+  ASSERT_EQ(SDL_JoystickSetVirtualButton(joy_, 0, 1), 0);
+  pump(g);
+  const std::int64_t after = nowNs();
+  g.takePresses(presses);
+  ASSERT_EQ(presses.size(), 2u);
+  // The virtual controller's buttons 0, 1 are the controller's a, b.
+  EXPECT_EQ(presses[0].button, SDL_CONTROLLER_BUTTON_B);
+  EXPECT_EQ(presses[1].button, SDL_CONTROLLER_BUTTON_A);
+  EXPECT_LE(presses[0].t_ns, presses[1].t_ns);
+  // By their SDL stamps (no poller here): not before the press, up to the stamp's 1 ms
+  // resolution, and not after the pump that drained them.
+  EXPECT_GE(presses[0].t_ns, before - 1'000'000);
+  EXPECT_LE(presses[1].t_ns, after);
+  presses.clear();
+  g.takePresses(presses);
+  EXPECT_TRUE(presses.empty()) << "taken twice";
+  EXPECT_EQ(g.value(), 0.0) << "a button is not the axis";
+}
+
+// The poller's times: each joystick event the pump drains carries the moment the poller's
+// update queued it, after the move and within a poll period plus the thread's lateness of it.
+TEST_F(VirtualJoystick, ThePollersEventTimesAreAfterTheMoveAndWithinAPollOfIt) {
+  GamepadInput g({});
+  JoystickPoller poller;
+  pump_.useJoystickStamps(&poller.stamps());
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  pump(g);
+  ASSERT_EQ(g.state(), DeviceState::Connected);
+  std::vector<ButtonPress> presses;
+  for (int i = 0; i < 20; ++i) {
+    const std::int64_t before = nowNs();
+    setAxis(i % 2 == 0 ? 20000 : -20000);
+    ASSERT_EQ(SDL_JoystickSetVirtualButton(joy_, 2, i % 2 == 0 ? 1 : 0), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    pump(g);
+    ASSERT_FALSE(timeline_.samples().empty());
+    const std::int64_t t = timeline_.samples().back().t_ns;
+    EXPECT_GT(t, before) << "move " << i << ": placed before it was made";
+    // One period (0.5 ms) and the wake-up; 2 ms leaves room for a loaded machine's normal
+    // priority (no SCHED_FIFO without the privilege), not for a millisecond stamp's 3 ms.
+    EXPECT_LT(t - before, 2'000'000) << "move " << i;
+    g.takePresses(presses);
+  }
+  EXPECT_EQ(presses.size(), 10u);
+  for (const ButtonPress& b : presses) EXPECT_EQ(b.button, SDL_CONTROLLER_BUTTON_X);
+  EXPECT_GE(poller.stamps().matched(), 40);  // controller and joystick event of every move
+  pump_.useJoystickStamps(nullptr);
+}
+
+TEST(JoystickStamps, AnEventIsMatchedByItsContentOlderEntriesAreDropped) {
+  auto axis = [](Uint32 stamp, Sint16 v) {
+    SDL_Event e{};
+    e.type = SDL_CONTROLLERAXISMOTION;
+    e.common.timestamp = stamp;
+    e.caxis.which = 3;
+    e.caxis.value = v;
+    return e;
+  };
+  JoystickStamps s;
+  s.record(axis(10, 100), 1000);
+  s.record(axis(10, 200), 1100);
+  s.record(axis(11, 100), 1200);
+  s.record(axis(11, 100), 1300);  // the same content again: taken in order
+  EXPECT_FALSE(s.take(axis(9, 100)));
+  EXPECT_EQ(s.take(axis(10, 200)), 1100);  // the first entry was never drained (flushed)
+  EXPECT_FALSE(s.take(axis(10, 100))) << "dropped with the match after it";
+  EXPECT_EQ(s.take(axis(11, 100)), 1200);
+  EXPECT_EQ(s.take(axis(11, 100)), 1300);
+  EXPECT_EQ(s.size(), 0u);
+  EXPECT_EQ(s.matched(), 3);
+  EXPECT_EQ(s.unmatched(), 2);
+  EXPECT_TRUE(JoystickStamps::isJoystickEvent(SDL_JOYBUTTONDOWN));
+  EXPECT_TRUE(JoystickStamps::isJoystickEvent(SDL_CONTROLLERDEVICEREMOVED));
+  EXPECT_FALSE(JoystickStamps::isJoystickEvent(SDL_MOUSEMOTION));
+  EXPECT_FALSE(JoystickStamps::isJoystickEvent(SDL_FINGERDOWN));
 }
 
 TEST_F(VirtualJoystick, UnplugReportsLostReplugReportsBack) {

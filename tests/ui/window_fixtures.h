@@ -109,15 +109,18 @@ class VirtualJoystick {
     joy_ = nullptr;
     SDL_JoystickDetachVirtual(index_);
   }
-  // Sets the axis and waits 2 ms: the session loop reads joysticks on a 1 ms thread of its
-  // own (ui/input/joystick_poller.h), so a move is queued by then, as a device's would be,
-  // and the next frame drains it.
+  // Sets the axis and waits 2 ms: the session loop reads joysticks on a thread of its own
+  // every 0.5 ms (ui/input/joystick_poller.h), so a move is queued by then, as a device's
+  // would be, and the next frame drains it.
   void setAxis(Sint16 v) {
     moveAxis(v);
     SDL_Delay(2);
   }
   // Sets the axis, no wait (a reporter thread keeping its own schedule).
   void moveAxis(Sint16 v) { SDL_JoystickSetVirtualAxis(joy_, 0, v); }
+  // Presses (down) or releases joystick button `b`, no wait; SDL's virtual controller maps
+  // its buttons 0, 1, 2, 3, ... to the controller's a, b, x, y, ...
+  void setButton(int b, bool down) { SDL_JoystickSetVirtualButton(joy_, b, down ? 1 : 0); }
 
  private:
   SDL_Joystick* joy_ = nullptr;

@@ -45,7 +45,10 @@ PumpResult EventPump::drain(InputDevice* device, InputTimeline& timeline,
   for (const SDL_Event& ev : batch_) {
     e = ev;
     ++r.events;
-    const std::int64_t t = std::min(clock_.toSteady(e.common.timestamp), drained);
+    std::int64_t t = std::min(clock_.toSteady(e.common.timestamp), drained);
+    if (stamps_ != nullptr && JoystickStamps::isJoystickEvent(e.type)) {
+      if (const auto queued = stamps_->take(e)) t = std::min(*queued, drained);
+    }
     const Uint32 w = eventWindowId(e);
     if (device != nullptr && (device_window == 0 || w == 0 || w == device_window)) {
       device->handle(e, t, timeline, device_events);

@@ -72,9 +72,19 @@ void GamepadInput::handle(const SDL_Event& e, std::int64_t t_ns, InputTimeline& 
         out.push(t_ns, value_);
       }
       break;
+    case SDL_CONTROLLERBUTTONDOWN:
+      if (pad_ != nullptr && e.cbutton.which == instance_) {
+        presses_.push_back({t_ns, e.cbutton.button});
+      }
+      break;
     default:
       break;
   }
+}
+
+void GamepadInput::takePresses(std::vector<ButtonPress>& out) {
+  out.insert(out.end(), presses_.begin(), presses_.end());
+  presses_.clear();
 }
 
 }  // namespace balance::ui

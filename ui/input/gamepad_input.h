@@ -1,6 +1,8 @@
 #pragma once
 // A joystick or gamepad through SDL's GameController API: one axis (by SDL's name: leftx,
-// lefty, rightx, righty, lefttrigger, righttrigger), calibrated (ui/input/axis_calibration.h).
+// lefty, rightx, righty, lefttrigger, righttrigger), calibrated (ui/input/axis_calibration.h),
+// and every button's presses (takePresses: SDL's controller buttons, a = 0, b = 1, ...; a
+// joystick's buttons 0, 1, ... in the order of its mapping, as for SDL's virtual controller).
 //
 // The first controller that appears is used (or the one whose GUID was asked for). When it
 // is unplugged the device reports device_lost; when a controller with the same GUID returns
@@ -36,6 +38,7 @@ class GamepadInput final : public InputDevice {
   void handle(const SDL_Event& e, std::int64_t t_ns, InputTimeline& out,
               std::vector<DeviceEvent>& events) override;
   double value() const override { return value_; }
+  void takePresses(std::vector<ButtonPress>& out) override;
 
   const GamepadConfig& config() const { return config_; }
   void setCalibration(const AxisCalibration& c) { config_.calibration = c; }
@@ -58,6 +61,7 @@ class GamepadInput final : public InputDevice {
   std::string name_;
   std::string guid_;
   double value_ = 0;
+  std::vector<ButtonPress> presses_;
 };
 
 }  // namespace balance::ui

@@ -2,7 +2,8 @@
 // The subject's input device behind one interface: mouse, joystick/gamepad, keyboard.
 // Each turns SDL events (their timestamps already on the steady_clock line) into samples of
 // the normalized input u in [-1, 1] on an InputTimeline, and reports losing and regaining
-// its hardware (device_lost / device_back).
+// its hardware (device_lost / device_back). A device with buttons (the gamepad) also keeps
+// its button presses, a reaction trial's responses (lab/session_loop.h).
 
 #include <SDL.h>
 
@@ -24,6 +25,12 @@ struct DeviceEvent {
   std::string detail;  // device name
 };
 
+// A button pressed, at its event's time.
+struct ButtonPress {
+  std::int64_t t_ns = 0;  // steady_clock time of the event
+  int button = 0;         // SDL_GameControllerButton (0 a, 1 b, 2 x, 3 y, ...)
+};
+
 std::string_view deviceEventName(DeviceEvent::Kind k);  // "device_lost", "device_back", ...
 std::string_view deviceStateName(DeviceState s);        // "waiting", "connected", "lost"
 
@@ -39,6 +46,9 @@ class InputDevice {
                       std::vector<DeviceEvent>& events) = 0;
   // The value of the latest sample this device produced.
   virtual double value() const = 0;
+  // Moves the buttons pressed since the last call, oldest first, to the end of `out` (a
+  // device without buttons has none).
+  virtual void takePresses(std::vector<ButtonPress>& /*out*/) {}
 };
 
 // A device that is always there (the system's mouse, its keyboard): connected, no id, named
