@@ -58,30 +58,31 @@ SessionLoop::SessionLoop(const protocols::Protocol& protocol, protocols::Session
   // drained on the first frame it would become the input at the trial's start.
   SDL_FlushEvent(SDL_JOYAXISMOTION);
   SDL_FlushEvent(SDL_CONTROLLERAXISMOTION);
-  if (opt_.input == "joystick") joystick_poller_ = std::make_unique<ui::JoystickPoller>();
   try {
-    window_ = std::make_unique<ui::SdlWindow>(opt_.window);
-    renderer_ = std::make_unique<ui::GlRenderer>(window_->procAddress());
-    if (opt_.console && opt_.console_window) {
-      ui::WindowConfig c = opt_.console_config;
-      c.vsync = false;
-      if (c.title == ui::WindowConfig{}.title) c.title = opt_.window.title + " (console)";
-      console_window_ = std::make_unique<ui::SdlWindow>(c);
-      console_renderer_ = std::make_unique<ui::GlRenderer>(console_window_->procAddress());
-      console_ = std::make_unique<ui::Console>(*console_window_);
-    } else if (opt_.console) {
-      console_ = std::make_unique<ui::Console>(*window_);
-    }
+    open(protocol, std::move(info), std::move(session_options));
   } catch (...) {
-    console_.reset();
-    console_renderer_.reset();
-    console_window_.reset();
-    renderer_.reset();
-    window_.reset();
-    joystick_poller_.reset();
-    device_.reset();
-    stopSdlInput();
+    closeAll();
     throw;
+  }
+}
+
+void SessionLoop::open(const protocols::Protocol& protocol, protocols::SessionInfo info,
+                       protocols::SessionOptions session_options) {
+  if (opt_.input == "joystick") {
+    joystick_poller_ = std::make_unique<ui::JoystickPoller>();
+    pump_.useJoystickStamps(&joystick_poller_->stamps());
+  }
+  window_ = std::make_unique<ui::SdlWindow>(opt_.window);
+  renderer_ = std::make_unique<ui::GlRenderer>(window_->procAddress());
+  if (opt_.console && opt_.console_window) {
+    ui::WindowConfig c = opt_.console_config;
+    c.vsync = false;
+    if (c.title == ui::WindowConfig{}.title) c.title = opt_.window.title + " (console)";
+    console_window_ = std::make_unique<ui::SdlWindow>(c);
+    console_renderer_ = std::make_unique<ui::GlRenderer>(console_window_->procAddress());
+    console_ = std::make_unique<ui::Console>(*console_window_);
+  } else if (opt_.console) {
+    console_ = std::make_unique<ui::Console>(*window_);
   }
   period_s_ = pacedFramePeriodS(opt_.pacing_hz, *window_);
   pacer_ = FramePacer(static_cast<std::int64_t>(std::llround(period_s_ * 1e9)));
@@ -148,6 +149,13 @@ SessionLoop::~SessionLoop() {
     // The store's error (e.g. disk full) was reported by the call that met it; a destructor
     // must not throw.
   }
+  closeAll();
+}
+
+void SessionLoop::closeAll() {
+  // In this order: the session (its sinks end in the chart panel's worker), the console and
+  // the windows with their GL contexts, the joystick poller (it calls into SDL's joysticks),
+  // the device (it closes its controller before SDL's subsystems go), SDL's input.
   if (SDL_GetRelativeMouseMode()) SDL_SetRelativeMouseMode(SDL_FALSE);
   session_.reset();
   console_.reset();
@@ -155,8 +163,9 @@ SessionLoop::~SessionLoop() {
   console_window_.reset();
   renderer_.reset();
   window_.reset();
+  pump_.useJoystickStamps(nullptr);
   joystick_poller_.reset();
-  device_.reset();  // closes the controller before SDL's subsystems go
+  device_.reset();
   stopSdlInput();
 }
 
@@ -313,14 +322,16 @@ void SessionLoop::logSoftwareLatency() {
   if (latency_logged_ || !device_) return;
   latency_logged_ = true;
   const Distribution d = input_latency_.summary();
+  const std::string poller =
+      !joystick_poller_
+          ? std::string("none: stamped at the frame's pump")
+          : std::to_string(joystick_poller_->period().count()) + " us, " +
+                (joystick_poller_->realtime() ? "real-time priority" : "normal priority");
   nlohmann::json j{{"definition",
-                    "per frame with new input: oldest input event (SDL timestamp) "
+                    "per frame with new input: oldest input event (its event time) "
                     "to that frame's presentation; excludes the visual delay"},
                    {"device", std::string(device_->kind())},
-                   {"joystick_poller",
-                    joystick_poller_ ? (joystick_poller_->realtime() ? "1 ms, real-time priority"
-                                                                     : "1 ms, normal priority")
-                                     : "none: stamped at the frame's pump"},
+                   {"joystick_poller", poller},
                    {"frames_with_input", input_latency_.samples()},
                    {"mean_ms", d.mean},
                    {"p50_ms", d.p50},
@@ -357,14 +368,23 @@ void SessionLoop::takeReactionResponse() {
     if (c && now >= t) session_->respond(t, choice ? c->direction : 0);
     return;
   }
-  // A device: the first input event of the running phase at or past the threshold, at the
-  // event's own time (its SDL stamp on steady_clock, ui/input/event_clock.h), not the frame's.
+  // A device: the first input event of the running phase at or past the threshold, or the
+  // first button press that responds, whichever came first, at the event's own time (the
+  // poller's or the SDL stamp on steady_clock, ui/input/event_pump.h), not the frame's.
   const std::int64_t start_ns = wallNsOf(r->running_start);
+  std::optional<ui::ButtonPress> first;  // button: the response's direction
   for (const ui::InputSample& e : timeline_.samples()) {
     if (e.t_ns < start_ns || std::abs(e.u) < kReactionThreshold) continue;
-    session_->respond(sessionTimeAt(e.t_ns), choice ? (e.u < 0 ? -1 : 1) : 0);
-    return;
+    first = ui::ButtonPress{e.t_ns, choice ? (e.u < 0 ? -1 : 1) : 0};
+    break;
   }
+  for (const ui::ButtonPress& b : presses_) {
+    const int direction = b.button == kLeftButton ? -1 : b.button == kRightButton ? 1 : 0;
+    if (b.t_ns < start_ns || (choice && direction == 0)) continue;
+    if (!first || b.t_ns < first->t_ns) first = ui::ButtonPress{b.t_ns, choice ? direction : 0};
+    break;
+  }
+  if (first) session_->respond(sessionTimeAt(first->t_ns), first->button);
 }
 
 int SessionLoop::stepFrame(std::int64_t now_ns) {
@@ -540,6 +560,7 @@ bool SessionLoop::frame() {
       },
       console_id != 0 ? subject_id : 0);
   if (pumped.quit) quit_ = true;
+  if (device_) device_->takePresses(presses_);
   handleDeviceEvents(start_ns);
   scanInputForLatency();
   // Without the console on screen (--no-console, or F1), Space or Enter is its Start button.
@@ -560,7 +581,11 @@ bool SessionLoop::frame() {
   if (const protocols::ReactionState* r = session_->reaction()) {
     // No physics takes the input in a reaction trial: keep what its response still needs
     // (balancing trials prune it in stepFrame()).
-    timeline_.prune(wallNsOf(r->running_start));
+    const std::int64_t running_ns = wallNsOf(r->running_start);
+    timeline_.prune(running_ns);
+    std::erase_if(presses_, [running_ns](const ui::ButtonPress& b) { return b.t_ns < running_ns; });
+  } else {
+    presses_.clear();  // a press outside a reaction trial's running phase responds to nothing
   }
 
   // 4. The subject's view, then the console.

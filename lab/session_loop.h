@@ -28,8 +28,13 @@
 // countdown and the foreperiod, the stimulus from the first frame predicted to be presented at
 // or after the foreperiod's end (lab/reaction_view.h); that frame's flip is the onset
 // (Session::reactionFrame), and the response the first input event of the running phase with
-// |u| >= kReactionThreshold, at the event's own time (Session::respond), taken before and
-// after the frame's advance so that a response drained with the window's end still counts.
+// |u| >= kReactionThreshold or the first button press (a joystick's; choice trials: the
+// buttons kLeftButton and kRightButton), whichever came first, at the event's own time
+// (Session::respond), taken before and after the frame's advance so that a response drained
+// with the window's end still counts. A joystick's events carry the time the joystick poller
+// queued them (ui/input/joystick_stamps.h, to the microsecond, within 0.5 ms of the device's
+// change); the mouse's and the keyboard's their SDL millisecond stamp (ui/input/event_clock.h:
+// placed at the latest time it allows, up to 3 ms late).
 //
 // Latency. With a device, every frame that drained new input adds a sample of the software
 // latency (lab/realtime/input_latency.h); the session's distribution is logged as one
@@ -77,6 +82,11 @@ namespace balance::lab {
 // A device's response in a reaction trial: |u| at or past this (half deflection), as the input
 // script's (protocols/script_input.h).
 inline constexpr double kReactionThreshold = 0.5;
+// A joystick button's response in a choice reaction trial: the controller's a button (a
+// joystick's button 0, e.g. SDL's virtual controller's) is left, b (button 1) right, and
+// the others are not responses. In a simple trial any button responds.
+inline constexpr int kLeftButton = SDL_CONTROLLER_BUTTON_A;
+inline constexpr int kRightButton = SDL_CONTROLLER_BUTTON_B;
 
 struct SessionLoopOptions {
   // Who plays: model | script | joystick | mouse | mouse-relative | keyboard.
@@ -166,6 +176,8 @@ class SessionLoop {
   const InputLatency& inputLatency() const { return input_latency_; }
   const ui::LatencyCheck* latencyCheck() const { return latency_check_.get(); }
   const ui::InputDevice* device() const { return device_.get(); }
+  // The joystick poller (input "joystick"), else null.
+  const ui::JoystickPoller* joystickPoller() const { return joystick_poller_.get(); }
   double framePeriodS() const { return period_s_; }
   double sessionTime() const;
   const FrameReport& lastFrame() const { return last_; }
@@ -187,6 +199,9 @@ class SessionLoop {
   const ui::Image& captured() const { return captured_; }
 
  private:
+  void open(const protocols::Protocol& protocol, protocols::SessionInfo info,
+            protocols::SessionOptions session_options);
+  void closeAll();
   double sessionTimeAt(std::int64_t wall_ns) const;
   std::int64_t wallNsOf(double session_t) const;
   void warmUp();
@@ -266,6 +281,7 @@ class SessionLoop {
 
   ui::EventPump pump_;
   ui::InputTimeline timeline_;
+  std::vector<ui::ButtonPress> presses_;  // the device's, kept for a reaction trial's response
   std::vector<ui::DeviceEvent> device_events_;
   std::vector<std::string> device_log_;
   StepScheduler scheduler_;

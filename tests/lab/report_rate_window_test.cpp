@@ -11,7 +11,7 @@
 // physics as one step per frame whatever the report rate; under the sanitizers on a loaded
 // machine the largest |psi'| was 3.2-3.8 rad/s at both rates against the hand's 0.94 rad/s
 // (late frames made larger steps). ui/input/joystick_poller.h now reads the joysticks every
-// millisecond. The papers' ideal scheme through the same window still shows what the servo
+// 0.5 ms. The papers' ideal scheme through the same window still shows what the servo
 // removes: at 125 Hz each report becomes a 1 ms burst, several times the hand's speed.
 
 #include <gtest/gtest.h>
@@ -34,7 +34,7 @@
 #include "protocols/memory_sink.h"
 #include "sim/plant_registry.h"
 #include "sim/simulation.h"
-#include "tests/ui/window_fixtures.h"
+#include "tests/lab/loop_fixtures.h"
 
 namespace balance::lab {
 namespace {
@@ -126,24 +126,16 @@ class ReportRateWindow : public ::testing::Test {
 
   // The motion reported every `report_ms` by a thread, from the trial's step 0 on.
   WindowRun run(int report_ms, sim::ServoKind servo) {
-    SessionLoopOptions loop;
-    loop.input = "joystick";
-    loop.window.width = 480;
-    loop.window.height = 270;
+    SessionLoopOptions loop = testing::unattendedLoop("joystick");
     loop.one_trial_console = true;
-    loop.console = false;
-    loop.auto_start = true;
-    protocols::SessionInfo info;
-    info.subject = "-";
-    info.input_source = "joystick";
+    loop.close_at_end = false;
     protocols::MemorySink sink;
     // At rest when the loop opens the controller (not the last run's final value).
     // (The loop itself drops the last run's motion events still queued: found by this test,
     // whose second run began with the first run's last value.)
-    joystick_.setAxis(0);
-    SDL_JoystickUpdate();
-    SessionLoop app(oneTrialProtocol(quickstartBall(servo), "report rate"), info, sink,
-                    protocols::SessionOptions{}, loop);
+    testing::restJoystick(joystick_);
+    SessionLoop app(oneTrialProtocol(quickstartBall(servo), "report rate"),
+                    testing::anonymousSession("joystick"), sink, protocols::SessionOptions{}, loop);
     // The hand starts moving now (at rest before: the ball waits on the level beam).
     const std::int64_t t0 = steadyNowNs();
     std::atomic<bool> stop{false};

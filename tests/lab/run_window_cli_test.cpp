@@ -14,6 +14,7 @@
 
 #include "data/trial_reader.h"
 #include "tests/app/run_command.h"
+#include "tests/lab/loop_fixtures.h"
 #include "tests/ui/fixtures.h"
 #include "tests/ui/xvfb_server.h"
 #include "ui/image.h"
@@ -108,37 +109,21 @@ TEST(RunWindowCli, ScriptedSessionRunsUnattendedInTheWindowUnderXvfb) {
 // Seed 1: a catch trial (correct_rejection) and a wrong direction among the correct ones.
 TEST(RunWindowCli, ReactionTrialsInTheWindowEqualHeadlessOnes) {
   testing::XvfbServer xvfb;
-  const std::string protocol = testing::writeFile(temp("reaction.toml"), R"(
-[study]
+  const std::string protocol = testing::writeFile(
+      temp("reaction.toml"),
+      std::string(R"([study]
 name = "reaction-window"
 version = "1"
 
 [defaults]
 countdown = 0.2
 rest = 0.1
-
-[[blocks]]
-name = "simple"
-task = "reaction"
-repetitions = 3
-[blocks.reaction]
-kind = "simple"
-foreperiod = { distribution = "uniform", min = 0.3, max = 0.5 }
-catch_fraction = 0.3
-miss = 0.8
-feedback = false
-
-[[blocks]]
-name = "choice"
-task = "reaction"
-repetitions = 3
-[blocks.reaction]
-kind = "choice"
-foreperiod = { distribution = "uniform", min = 0.3, max = 0.5 }
-miss = 0.8
-feedback = false
-model = { mu = 0.3, sigma = 0.03, tau = 0.05, errors = 0.3 }
-)");
+)") +
+          testing::reactionBlock("simple", "simple", 3, "0.3", "0.5",
+                                 "catch_fraction = 0.3\nmiss = 0.8\n") +
+          testing::reactionBlock("choice", "choice", 3, "0.3", "0.5",
+                                 "miss = 0.8\nmodel = { mu = 0.3, sigma = 0.03, tau = 0.05, "
+                                 "errors = 0.3 }\n"));
   const std::string win_db = temp("reaction_window.db"), head_db = temp("reaction_headless.db");
   const std::string common = "run " + protocol + " --subject S01 --seed 1 --quiet --input model";
   const auto w =

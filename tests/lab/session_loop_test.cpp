@@ -24,8 +24,8 @@
 #include "data/trial_store.h"
 #include "lab/session_loop.h"
 #include "protocols/protocol_parser.h"
+#include "tests/lab/loop_fixtures.h"
 #include "tests/ui/fixtures.h"
-#include "tests/ui/window_fixtures.h"
 
 namespace balance::lab {
 namespace {
@@ -521,12 +521,8 @@ visual_delay = 0.0
   protocols::SessionInfo i = info();
   i.protocol_text = text;
   i.input_source = "model";
-  SessionLoopOptions o;
-  o.input = "model";
-  o.window.width = 1280;
-  o.window.height = 720;
-  o.auto_start = true;
-  o.close_at_end = true;
+  SessionLoopOptions o = testing::unattendedLoop("model", 1280, 720);
+  o.console = true;
   const auto store = data::openTrialStore(db_);
   SessionLoop win(*load.protocol, i, *store, protocols::SessionOptions{}, o);
   int frames = 0;
