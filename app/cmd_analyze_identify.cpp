@@ -17,9 +17,11 @@
 #include "app/cli_util.h"
 #include "app/figure_options.h"
 #include "app/identify_record.h"
+#include "app/shard_parts.h"
 #include "app/subcommand.h"
 #include "data/database.h"
 #include "data/database_error.h"
+#include "data/digest.h"
 #include "figures/identify_figure.h"
 #include "sim/spec_error.h"
 
@@ -38,6 +40,7 @@ struct IdentifyArgs {
   std::string threads = "0";
   std::string chart_points = "41";
   std::string out, png;
+  std::string shard;  // K/N (app/shard_parts.h)
   bool json = false;
   bool no_store = false;
   bool no_critical_delay = false;
@@ -202,6 +205,129 @@ void store(const std::string& db, std::vector<IdentifiedTrial>& trials) {
   tx.commit("storing the identifications");
 }
 
+// The trials a command names, in the order its table lists them: one for --trial, else every
+// trial of the session or of the subject's sessions.
+struct Listed {
+  std::int64_t id = 0;
+  std::string subject;  // the session's subject code
+};
+
+std::vector<Listed> listTrials(data::TrialReader& reader, const IdentifyArgs& a) {
+  std::vector<Listed> ids;
+  const std::vector<data::SessionRecord> sessions = reader.sessions();
+  if (!a.trial.empty()) {
+    const auto id = static_cast<std::int64_t>(parseCount(a.trial, "--trial"));
+    std::string subject;
+    if (const auto t = reader.trial(id)) {
+      for (const auto& s : sessions) {
+        if (s.id == t->session_id) subject = s.subject;
+      }
+    }
+    ids.push_back({id, subject});
+  } else if (!a.session.empty()) {
+    const auto sid = static_cast<std::int64_t>(parseCount(a.session, "--session"));
+    const auto session = reader.session(sid);
+    if (!session) {
+      throw UsageError("--session", "no session " + a.session + " in " + a.db +
+                                        " (sessions.json of `balancelab export` lists them)");
+    }
+    data::TrialSelection sel;
+    sel.session = sid;
+    for (const auto& t : reader.trials(sel)) ids.push_back({t.id, session->subject});
+  } else {
+    bool found = false;
+    for (const auto& s : sessions) {
+      if (s.subject != a.subject) continue;
+      found = true;
+      data::TrialSelection sel;
+      sel.session = s.id;
+      for (const auto& t : reader.trials(sel)) ids.push_back({t.id, s.subject});
+    }
+    if (!found) throw UsageError("--subject", "no subject " + quoteCut(a.subject) + " in " + a.db);
+  }
+  return ids;
+}
+
+// What the listed trials make of the table before any is identified: its gain columns (the
+// union of every trial's gains, in first-seen order) and, for a shard's part, the job's
+// identity: the command's result-changing options and a digest of the trials (ids and
+// stored configs), so that parts of another database or selection do not merge.
+struct Job {
+  std::vector<std::string> gain_names;
+  std::string identity;
+};
+
+Job describeJob(data::TrialReader& reader, const IdentifyArgs& a, const sim::IdentifyOptions& o,
+                const std::vector<Listed>& ids) {
+  Job job;
+  std::string trials;
+  for (const Listed& l : ids) {
+    const StoredTrialConfig c = loadTrialConfig(reader, a.db, l.id);
+    const std::vector<std::string> names = named("--gains", [&] {
+      return sim::identifiedGainNames(*c.resolved.plant, c.resolved.spec.actuation, o);
+    });
+    for (const std::string& n : names) {
+      if (std::find(job.gain_names.begin(), job.gain_names.end(), n) == job.gain_names.end())
+        job.gain_names.push_back(n);
+    }
+    trials += std::to_string(l.id) + '\n' + c.record.config_json + '\n';
+  }
+  job.identity = "analyze identify " +
+                 (a.session.empty() ? "--subject=" + a.subject : "--session=" + a.session) +
+                 " --model=" + sim::formatControllerModel(o.model) + " --gains=";
+  for (std::size_t i = 0; i < o.gains.size(); ++i) job.identity += (i ? "," : "") + o.gains[i];
+  job.identity += " --bootstrap=" + std::to_string(o.bootstrap) +
+                  " --seed=" + std::to_string(o.seed) + " --tau-max=" + fmt(o.tau_max, 17) +
+                  (a.no_critical_delay ? " --no-critical-delay" : "") +
+                  " trials=" + std::to_string(ids.size()) + " sha256=" + data::sha256Hex(trials);
+  return job;
+}
+
+// Copies the file at `path` to `to`.
+void copyInto(std::FILE* to, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  char buf[8192];
+  std::size_t n = 0;
+  while (f != nullptr && (n = std::fread(buf, 1, sizeof buf, f)) > 0) std::fwrite(buf, 1, n, to);
+  if (f != nullptr) std::fclose(f);
+}
+
+// The table (one row per trial) to `path`, or to stdout when `path` is empty; with `part`, a
+// shard's part file: its header (app/shard_parts.h), then the table.
+void writeTable(const std::string& path, const std::vector<IdentifiedTrial>& done, const Job& job,
+                const Shard& shard, long long units) {
+  const bool direct = !path.empty() && !shard.given;
+  const std::string table =
+      direct ? path : "/tmp/balancelab_identify_" + std::to_string(::getpid()) + ".csv";
+  try {
+    data::TableWriter w(table, data::TableFormat::Csv, identifiedTableColumns(job.gain_names));
+    writeIdentifiedTable(w, done, job.gain_names);
+    w.close();
+  } catch (const std::exception& e) {
+    throw UsageError("--out", e.what());
+  }
+  if (direct) return;
+  if (path.empty()) {
+    std::fflush(stdout);
+    copyInto(stdout, table);  // through a temporary file of the one CSV writer
+  } else {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (f == nullptr) {
+      std::remove(table.c_str());
+      throw UsageError("--out", "cannot write '" + path + "'");
+    }
+    writePartHeader(f, {job.identity, units, 1}, shard);
+    copyInto(f, table);
+    const bool ok = std::fflush(f) == 0 && std::ferror(f) == 0;
+    std::fclose(f);
+    if (!ok) {
+      std::remove(table.c_str());
+      throw UsageError("--out", "writing '" + path + "' failed");
+    }
+  }
+  std::remove(table.c_str());
+}
+
 int runIdentify(const IdentifyArgs& a) {
   const int given = !a.trial.empty() + !a.session.empty() + !a.subject.empty();
   if (given != 1) throw UsageError("--trial", "give exactly one of --trial, --session, --subject");
@@ -224,50 +350,33 @@ int runIdentify(const IdentifyArgs& a) {
   if (!single && !a.png.empty())
     throw UsageError("--png", "draws one trial: give --trial, not --session or --subject");
   if (!a.png.empty()) checkPngFile(a.png, "--png");
+  Shard shard;
+  if (!a.shard.empty()) {
+    shard = parseShard(a.shard);
+    if (single) throw UsageError("--shard", "shards a batch: give --session or --subject");
+    if (a.out.empty()) throw UsageError("--shard", "a shard writes a part file: give --out");
+    if (!a.no_store) {
+      // One writer per database file (data/writer_lock.h): N shards cannot all store.
+      throw UsageError("--shard",
+                       "a shard cannot store its results in the database (one writer per "
+                       "file): add --no-store; the merged CSV holds every trial's results");
+    }
+  }
 
   std::vector<IdentifiedTrial> done;
+  std::vector<Listed> ids;
+  Job job;
   {
     data::TrialReader reader(a.db);
-    std::vector<std::pair<std::int64_t, std::string>> ids;  // trial, subject
-    std::vector<data::SessionRecord> sessions = reader.sessions();
-    const auto subjectOf = [&](std::int64_t session) {
-      for (const auto& s : sessions) {
-        if (s.id == session) return s.subject;
-      }
-      return std::string();
-    };
-    if (single) {
-      ids.emplace_back(static_cast<std::int64_t>(parseCount(a.trial, "--trial")), "");
-    } else if (!a.session.empty()) {
-      const auto sid = static_cast<std::int64_t>(parseCount(a.session, "--session"));
-      if (!reader.session(sid)) {
-        throw UsageError("--session", "no session " + a.session + " in " + a.db +
-                                          " (sessions.json of `balancelab export` lists them)");
-      }
-      data::TrialSelection sel;
-      sel.session = sid;
-      for (const auto& t : reader.trials(sel)) ids.emplace_back(t.id, subjectOf(sid));
-    } else {
-      bool found = false;
-      for (const auto& s : sessions) {
-        if (s.subject != a.subject) continue;
-        found = true;
-        data::TrialSelection sel;
-        sel.session = s.id;
-        for (const auto& t : reader.trials(sel)) ids.emplace_back(t.id, s.subject);
-      }
-      if (!found)
-        throw UsageError("--subject", "no subject " + quoteCut(a.subject) + " in " + a.db);
-    }
+    ids = listTrials(reader, a);
+    if (!single) job = describeJob(reader, a, o, ids);
     std::map<std::string, sim::CriticalDelay> critical;
-    for (const auto& [id, subject] : ids) {
-      IdentifiedTrial t = identifyOne(reader, a, o, id, single, subject, critical);
-      if (single) {
-        const auto sr = reader.session(t.trial.record.session_id);
-        t.subject = sr ? sr->subject : "";
-      }
+    for (std::size_t u = 0; u < ids.size(); ++u) {
+      if (!shard.has(static_cast<long long>(u))) continue;
+      IdentifiedTrial t = identifyOne(reader, a, o, ids[u].id, single, ids[u].subject, critical);
       done.push_back(std::move(t));
     }
+    if (single) job = describeJob(reader, a, o, ids);  // after the trial's own checks
   }
   if (single) {
     const sim::IdentifyResult& r = done[0].result;
@@ -290,29 +399,13 @@ int runIdentify(const IdentifyArgs& a) {
       std::cout << arr.dump(2) << '\n';
       return 0;
     }
-    if (a.out.empty()) {
-      // The table to stdout: through a temporary file of the one CSV writer.
-      const std::string tmp = "/tmp/balancelab_identify_" + std::to_string(::getpid()) + ".csv";
-      {
-        data::TableWriter w(tmp, data::TableFormat::Csv, identifiedTableColumns(done));
-        writeIdentifiedTable(w, done);
-        w.close();
-      }
-      std::FILE* f = std::fopen(tmp.c_str(), "r");
-      char buf[8192];
-      std::size_t n = 0;
-      while (f != nullptr && (n = std::fread(buf, 1, sizeof buf, f)) > 0)
-        std::cout.write(buf, static_cast<std::streamsize>(n));
-      if (f != nullptr) std::fclose(f);
-      std::remove(tmp.c_str());
+    std::cout.flush();
+    writeTable(a.out, done, job, shard, static_cast<long long>(ids.size()));
+    if (a.out.empty()) return 0;
+    if (shard.given) {
+      std::cout << "identified " << done.size() << " of " << ids.size() << " trials of " << a.db
+                << " (shard " << shard.k << "/" << shard.n << "): " << a.out << '\n';
       return 0;
-    }
-    try {
-      data::TableWriter w(a.out, data::TableFormat::Csv, identifiedTableColumns(done));
-      writeIdentifiedTable(w, done);
-      w.close();
-    } catch (const std::exception& e) {
-      throw UsageError("--out", e.what());
     }
     if (!single) {
       std::cout << "identified " << done.size() << " trials of " << a.db << ": " << a.out << '\n';
@@ -358,6 +451,10 @@ void addAnalyzeIdentify(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--png", args->png, "draw the input, the prediction and the chart (one trial)");
   cmd->add_option("--chart-points", args->chart_points, "--png: grid points per chart axis")
       ->capture_default_str();
+  cmd->add_option("--shard", args->shard,
+                  "K/N: identify shard K of N of a --session/--subject batch (the listed trials "
+                  "u, from 0, with u mod N = K-1) into a part file for `analyze merge` (needs "
+                  "--out and --no-store)");
   cmd->add_flag("--json", args->json, "print JSON (an array for --session/--subject)");
   cmd->add_flag("--no-store", args->no_store, "do not store the results in the database");
   cmd->add_flag("--no-critical-delay", args->no_critical_delay,

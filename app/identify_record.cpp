@@ -102,16 +102,6 @@ const char* const kFixed[] = {
     "saturated_fraction",
 };
 
-std::vector<std::string> gainNames(const std::vector<IdentifiedTrial>& trials) {
-  std::vector<std::string> names;
-  for (const auto& t : trials) {
-    for (const auto& g : t.result.gains) {
-      if (std::find(names.begin(), names.end(), g.name) == names.end()) names.push_back(g.name);
-    }
-  }
-  return names;
-}
-
 }  // namespace
 
 Json optionsJson(const sim::IdentifyOptions& o) {
@@ -256,17 +246,17 @@ data::IdentificationRow identificationRow(const IdentifiedTrial& t) {
   return row;
 }
 
-std::vector<std::string> identifiedTableColumns(const std::vector<IdentifiedTrial>& trials) {
+std::vector<std::string> identifiedTableColumns(const std::vector<std::string>& gain_names) {
   std::vector<std::string> c(std::begin(kFixed), std::end(kFixed));
-  for (const std::string& g : gainNames(trials)) {
+  for (const std::string& g : gain_names) {
     for (const char* suffix : {"", "_lo", "_hi", "_margin_down", "_margin_up"})
       c.push_back(g + suffix);
   }
   return c;
 }
 
-void writeIdentifiedTable(data::TableWriter& w, const std::vector<IdentifiedTrial>& trials) {
-  const std::vector<std::string> names = gainNames(trials);
+void writeIdentifiedTable(data::TableWriter& w, const std::vector<IdentifiedTrial>& trials,
+                          const std::vector<std::string>& gain_names) {
   for (const IdentifiedTrial& t : trials) {
     const data::IdentificationRow row = identificationRow(t);
     const data::TrialRecord& rec = t.trial.record;
@@ -308,7 +298,7 @@ void writeIdentifiedTable(data::TableWriter& w, const std::vector<IdentifiedTria
       w.missing();
       w.missing();
     }
-    for (const std::string& name : names) {
+    for (const std::string& name : gain_names) {
       const sim::GainEstimate* g = nullptr;
       for (const auto& e : t.result.gains) {
         if (e.name == name) g = &e;

@@ -29,9 +29,12 @@ nlohmann::ordered_json optionsJson(const sim::IdentifyOptions& o);
 nlohmann::ordered_json identifiedJson(const IdentifiedTrial& t);
 data::IdentificationRow identificationRow(const IdentifiedTrial& t);
 
-// The CSV of many trials: fixed columns, then per gain name (the union over the trials, in
-// first-seen order) its value, interval and margins.
-void writeIdentifiedTable(data::TableWriter& w, const std::vector<IdentifiedTrial>& trials);
-std::vector<std::string> identifiedTableColumns(const std::vector<IdentifiedTrial>& trials);
+// The CSV of many trials: fixed columns, then per gain name its value, interval and margins.
+// The names are the job's (the union over its trials' plants and schemes in first-seen order,
+// sim::identifiedGainNames), not its results': a shard's part has the columns of the whole
+// (app/shard_parts.h), and a trial that could not be identified has its gains' cells empty.
+void writeIdentifiedTable(data::TableWriter& w, const std::vector<IdentifiedTrial>& trials,
+                          const std::vector<std::string>& gain_names);
+std::vector<std::string> identifiedTableColumns(const std::vector<std::string>& gain_names);
 
 }  // namespace balance::app

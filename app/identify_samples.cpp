@@ -26,29 +26,38 @@ std::string percent(double f) {
 
 }  // namespace
 
-StoredTrialSamples loadTrialSamples(data::TrialReader& reader, const std::string& db,
-                                    std::int64_t trial_id, bool require_samples) {
-  StoredTrialSamples out;
+StoredTrialConfig loadTrialConfig(data::TrialReader& reader, const std::string& db,
+                                  std::int64_t trial_id) {
+  StoredTrialConfig out;
   const std::optional<data::TrialRecord> t = reader.trial(trial_id);
   if (!t) {
     throw UsageError("--trial", "no trial " + std::to_string(trial_id) + " in " + db +
                                     " (trials.csv of `balancelab export` lists the trial_id)");
   }
   out.record = *t;
-  sim::TrialConfig c;
   try {
-    c = data::trialConfigFromJson(t->config_json);
+    out.config = data::trialConfigFromJson(t->config_json);
   } catch (const std::exception& e) {
     throw data::DatabaseError(db + ": trial " + std::to_string(trial_id) +
                               " has an unreadable config (" + e.what() + ")");
   }
-  sim::ResolvedTrial resolved;
   try {
-    resolved = sim::resolve(c);
+    out.resolved = sim::resolve(out.config);
   } catch (const sim::SpecError& e) {
     throw data::DatabaseError(db + ": trial " + std::to_string(trial_id) +
                               " has a config this balancelab cannot run (" + e.what() + ")");
   }
+  return out;
+}
+
+StoredTrialSamples loadTrialSamples(data::TrialReader& reader, const std::string& db,
+                                    std::int64_t trial_id, bool require_samples) {
+  StoredTrialSamples out;
+  StoredTrialConfig stored = loadTrialConfig(reader, db, trial_id);
+  out.record = std::move(stored.record);
+  const data::TrialRecord* t = &out.record;
+  const sim::TrialConfig& c = stored.config;
+  const sim::ResolvedTrial& resolved = stored.resolved;
   const sim::Plant& p = *resolved.plant;
   const int width = p.stateSize();
   std::vector<int> column(static_cast<std::size_t>(width), -1);

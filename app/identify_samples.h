@@ -25,6 +25,17 @@ struct StoredTrialSamples {
   std::string note;                 // one line when either is worth a warning, else ""
 };
 
+// A stored trial's record and its config, resolved, without its samples. Throws UsageError
+// (exit 2) for a trial id that does not exist, data::DatabaseError (exit 3) for a config that
+// cannot be read or run.
+struct StoredTrialConfig {
+  data::TrialRecord record;
+  sim::TrialConfig config;
+  sim::ResolvedTrial resolved;
+};
+StoredTrialConfig loadTrialConfig(data::TrialReader& reader, const std::string& db,
+                                  std::int64_t trial_id);
+
 // Throws UsageError (exit 2) for a trial id that does not exist, or (when `require_samples`)
 // a trial with no samples; data::DatabaseError (exit 3) for a config that cannot be read.
 // Without `require_samples` an empty trial comes back empty (identify() calls it too short).

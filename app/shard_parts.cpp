@@ -37,6 +37,29 @@ std::string field(const std::string& path, std::istream& in, const std::string& 
   return line.substr(prefix.size());
 }
 
+// The next CSV record of `in` into `record` (RFC 4180, as data/table_writer.h writes it: a
+// quoted field may hold commas, doubled quotes and line breaks), its commas outside quotes,
+// and whether it ended with a line break outside quotes; `line_no` counts the lines read.
+// False at the end of the file.
+bool readRecord(std::istream& in, std::string& record, int& line_no, long& commas, bool& complete) {
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  record.clear();
+  commas = 0;
+  bool quoted = false;
+  for (;;) {
+    ++line_no;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      commas += c == ',' && !quoted;
+    }
+    record += line;
+    complete = !in.eof() && !quoted;
+    if (!quoted || !std::getline(in, line)) return true;
+    record += '\n';
+  }
+}
+
 Part readPart(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UsageError(path, "cannot read the part file");
@@ -57,12 +80,16 @@ Part readPart(const std::string& path) {
   }
   if (data::sha256Hex(p.identity) != p.job)
     throw UsageError(path, "the job hash does not match its identity line (edited?)");
-  if (!std::getline(in, p.header)) throw UsageError(path, "no CSV header after the part header");
-  const auto commas = std::count(p.header.begin(), p.header.end(), ',');
-  while (std::getline(in, line)) {
-    // A shard killed while writing leaves a line cut short, or no newline after the last.
-    if (in.eof() || std::count(line.begin(), line.end(), ',') != commas) {
-      throw UsageError(path, "line " + std::to_string(7 + p.lines.size() + 1) +
+  int line_no = 6;
+  long commas = 0;
+  bool complete = false;
+  if (!readRecord(in, p.header, line_no, commas, complete))
+    throw UsageError(path, "no CSV header after the part header");
+  const long header_commas = commas;
+  while (readRecord(in, line, line_no, commas, complete)) {
+    // A shard killed while writing leaves a record cut short, or no newline after the last.
+    if (!complete || commas != header_commas) {
+      throw UsageError(path, "line " + std::to_string(line_no) +
                                  " is cut short (the shard did not finish?); run it again");
     }
     p.lines.push_back(line);

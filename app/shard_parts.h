@@ -2,12 +2,13 @@
 // Work split into shards (--shard K/N) and joined again (`balancelab analyze merge`).
 //
 // A job's output is a CSV header line and U units of L lines each (a chart's rows: one unit
-// per y value, one line per x value). Shard K of N computes the units u with u % N == K - 1
-// and writes a part file: six '#' lines naming the job (a SHA-256 of its identity, the
-// identity itself: the command and every option that changes the result), the shard, U and L,
-// then the CSV header and its units' lines in order. Merging checks that the parts are one
-// job's N distinct shards, each complete, and writes the header and every unit in order: the
-// file one process writes, bit for bit.
+// per y value, one line per x value; a batch identification's trials: one unit and one line
+// each). A "line" is a CSV record: a quoted field may hold commas and line breaks. Shard K of N
+// computes the units u with u % N == K - 1 and writes a part file: six '#' lines naming the job (a
+// SHA-256 of its identity, the identity itself: the command and every option that changes the
+// result), the shard, U and L, then the CSV header and its units' lines in order. Merging checks
+// that the parts are one job's N distinct shards, each complete, and writes the header and every
+// unit in order: the file one process writes, bit for bit.
 
 #include <cstdio>
 #include <string>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The merge job after a sharded chart (submit_chart.sh makes it depend on the array):
+# The merge job after a sharded analyze command (submit.sh makes it depend on the array):
 # joins OUTDIR/part-*.csv into OUT, the file one process writes.
 #   sbatch --dependency=afterok:ARRAY_JOB merge.sh BALANCELAB OUTDIR OUT
 #SBATCH --job-name=balancelab-merge

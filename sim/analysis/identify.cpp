@@ -111,6 +111,13 @@ TrialSamples recordModelTrial(const ResolvedTrial& trial, double duration) {
   return out;
 }
 
+std::vector<std::string> identifiedGainNames(const Plant& plant, Actuation actuation,
+                                             const IdentifyOptions& o) {
+  std::vector<std::string> names;
+  for (const Term& t : identify_detail::resolveTerms(plant, actuation, o)) names.push_back(t.name);
+  return names;
+}
+
 IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
   checkOptions(o);
   if (!trial.plant) throw SpecError("identification needs the trial's plant");

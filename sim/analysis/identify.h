@@ -188,4 +188,10 @@ struct IdentifyResult {
 // gain name, bad range). A trial that cannot be identified is a quality, not an exception.
 IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& options);
 
+// The names of the gains identify() fits on this plant and scheme with these options, in the
+// order of IdentifyResult::gains, without fitting (a table's columns before its rows are
+// computed); throws SpecError as identify() does for a gain name the plant lacks.
+std::vector<std::string> identifiedGainNames(const Plant& plant, Actuation actuation,
+                                             const IdentifyOptions& options);
+
 }  // namespace balance::sim

@@ -1,9 +1,9 @@
 // `analyze chart --shard K/N` and `analyze merge`: the merged parts are, bit for bit, the file
-// one process writes (chart and delay volume); bad shards and bad sets of parts end with one
-// line naming them and exit code 2. And `analyze chart --z delay:...`: the critical-delay map
-// against the argument principle (sim/analysis/argument_count.h, independent of the spectral
-// method) and against `analyze critical-delay`'s tau_crit of the stick, sqrt(l / 3g)
-// (AnalyzeCli.CriticalDelayOfTheStickIsTheClosedForm checks the command gives it).
+// one process writes (chart, delay volume, sweep and the batch identification); bad shards and bad
+// sets of parts end with one line naming them and exit code 2. And `analyze chart --z delay:...`:
+// the critical-delay map against the argument principle (sim/analysis/argument_count.h, independent
+// of the spectral method) and against `analyze critical-delay`'s tau_crit of the stick, sqrt(l /
+// 3g) (AnalyzeCli.CriticalDelayOfTheStickIsTheClosedForm checks the command gives it).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -142,6 +142,90 @@ TEST(ShardCli, BadSetsOfPartsAreRefused) {
   }
   expectUsageError(runBalancelab("analyze merge " + a[0] + " " + cut + " " + a[2] + m),
                    cut + ": line ");
+}
+
+// A database of one subject's short model trials for `analyze identify`'s batches: session 1
+// a protocol's four trials (6 s at three visual delays, and a 3 s one that is too short to
+// identify), session 2 a stick that falls (its row's reason holds a comma, which the part
+// files quote). Written once for the identification tests below.
+const std::string& identifyDatabase() {
+  static const std::string* db = [] {
+    auto* path = new std::string(tempPath("identify.db"));
+    const std::string protocol = tempPath("identify.toml");
+    std::ofstream(protocol)
+        << "[study]\nname = \"shards\"\nversion = \"1\"\n"
+           "[defaults]\nplant = \"stick-cart\"\nactuation = \"force\"\n"
+           "params = { l = 1.0 }\nduration = 6.0\n"
+           "countdown = 0\nfeedback = 0\nrest = 0\n"
+           "[defaults.model]\ngains = { P = 1.5, D = 0.22 }\n"
+           "reaction_delay = 0.06\nnoise = 0.02\nnoise_tau = 0.1\n"
+           "[[blocks]]\nname = \"b\"\n"
+           "[[blocks.conditions]]\nname = \"no delay\"\nvisual_delay = 0.0\n"
+           "[[blocks.conditions]]\nname = \"short\"\nduration = 3.0\n"
+           "[[blocks.conditions]]\nname = \"delay 0.02\"\nvisual_delay = 0.02\n"
+           "[[blocks.conditions]]\nname = \"delay 0.04\"\nvisual_delay = 0.04\n";
+    const auto r =
+        runBalancelab("run " + protocol + " --subject S01 --seed 5 --quiet --db " + *path);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto f = runBalancelab(
+        "simulate --plant stick-cart --actuation force --param l=1 --gains P=0.5,D=0.1 "
+        "--delay 0.06 --init phi=0.05 --duration 6 --subject S01 --session 2 --db " +
+        *path);
+    EXPECT_EQ(f.exit_code, 0) << f.err;
+    std::remove(protocol.c_str());
+    return path;
+  }();
+  return *db;
+}
+
+// The batch identification sharded: every trial's bootstrap is seeded by --seed and its
+// replicate number alone (sim/analysis/identify_bootstrap.cpp), never by the shard or the
+// thread count, and the columns are the job's (every listed trial's gains), so 1, 2 and 3
+// merged parts are the single process's CSV byte for byte.
+TEST(ShardCli, MergedIdentifyPartsAreTheSingleProcessFileBitForBit) {
+  const std::string session = "analyze identify " + identifyDatabase() +
+                              " --session 1 --gains P,D --bootstrap 4 --no-store";
+  for (int n = 1; n <= 3; ++n) expectMergeIsTheWhole(session, n, "identify" + std::to_string(n));
+  const std::string subject = "analyze identify " + identifyDatabase() +
+                              " --subject S01 --bootstrap 3 --no-store --no-critical-delay";
+  expectMergeIsTheWhole(subject, 2, "identify_subject");
+  const auto csv = testing::parseCsv(readFile(tempPath("identify_subject_merged.csv")));
+  ASSERT_EQ(csv.rows.size(), 5u);
+  EXPECT_EQ(csv.at(0, "quality"), "ok");
+  EXPECT_EQ(csv.at(1, "quality"), "too_short");
+  EXPECT_EQ(csv.at(4, "quality"), "fell_early");
+  EXPECT_NE(csv.at(4, "reason").find(", before"), std::string::npos) << csv.at(4, "reason");
+}
+
+TEST(ShardCli, BadIdentifyShardsAndPartsAreRefused) {
+  const std::string job = "analyze identify " + identifyDatabase() +
+                          " --session 1 --gains P,D --bootstrap 0 --no-critical-delay";
+  const std::string out = tempPath("identify_bad.csv");
+  for (const char* bad : {"0/3", "3/2", "1/0", "x"}) {
+    expectUsageError(runBalancelab(job + " --no-store --shard " + bad + " --out " + out),
+                     "--shard");
+  }
+  expectUsageError(runBalancelab(job + " --no-store --shard 1/2"), "--out");
+  expectUsageError(runBalancelab(job + " --shard 1/2 --out " + out), "--no-store");
+  expectUsageError(runBalancelab("analyze identify " + identifyDatabase() +
+                                 " --trial 1 --no-store --shard 1/2 --out " + out),
+                   "--session or --subject");
+  // Parts of two jobs (another seed), and a missing part.
+  std::vector<std::string> a;
+  for (int k = 1; k <= 3; ++k) {
+    a.push_back(tempPath("identify_a" + std::to_string(k) + ".csv"));
+    ASSERT_EQ(
+        runBalancelab(job + " --no-store --shard " + std::to_string(k) + "/3 --out " + a.back())
+            .exit_code,
+        0);
+  }
+  const std::string b = tempPath("identify_b2.csv");
+  ASSERT_EQ(runBalancelab(job + " --seed 2 --no-store --shard 2/3 --out " + b).exit_code, 0);
+  const std::string m = " --out " + tempPath("identify_merged.csv");
+  expectUsageError(runBalancelab("analyze merge " + a[0] + " " + b + " " + a[2] + m),
+                   b + ": is a part of another job");
+  expectUsageError(runBalancelab("analyze merge " + a[0] + " " + a[2] + m), "shard 2/3");
+  ASSERT_EQ(runBalancelab("analyze merge " + a[2] + " " + a[0] + " " + a[1] + m).exit_code, 0);
 }
 
 // The stick's fixed-gain critical delays: at each point with a finite critical delay, the
