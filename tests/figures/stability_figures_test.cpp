@@ -100,6 +100,7 @@ TEST(StabilityFigures, CriticalDelayMapColoursEachCellByItsDelay) {
   auto v = grid<sim::VolumeResult>(10, 10, [](int i, int j) {
     return sim::VolumeCell{.x = double(i),
                            .y = double(j),
+                           .mask = {},
                            .critical = i < 3 ? std::nan("") : (i < 6 ? 0.02 : 0.1),
                            .beyond = false};
   });
