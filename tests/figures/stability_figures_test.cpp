@@ -79,11 +79,13 @@ TEST(StabilityFigures, ChartCellsRegionsAndLegend) {
 
 TEST(StabilityFigures, SweepClassesAndTheLinearBoundary) {
   const auto s = grid<sim::SweepResult>(10, 10, [](int i, int j) {
-    return sim::SweepCell{.x = double(i),
-                          .y = double(j),
-                          .cls = i < 5 ? sim::SweepClass::Falls
-                                       : (j < 5 ? sim::SweepClass::Rest : sim::SweepClass::Bounded),
-                          .radius = i < 5 ? 1.2 : 0.8};  // the boundary: the edge x = 4.5
+    sim::SweepCell c;
+    c.x = i;
+    c.y = j;
+    c.radius = i < 5 ? 1.2 : 0.8;  // the boundary: the edge x = 4.5
+    c.cls =
+        i < 5 ? sim::SweepClass::Falls : (j < 5 ? sim::SweepClass::Rest : sim::SweepClass::Bounded);
+    return c;
   });
   const Rendered r = sweepFigure(s, {"sweep", "pphi [1/s^2]", "dphi [1/s]"}).render();
   EXPECT_EQ(pixel(r, 2.0, 2.0), Color::rgb8(255, 255, 255));  // falls
@@ -98,10 +100,12 @@ TEST(StabilityFigures, SweepClassesAndTheLinearBoundary) {
 // range, cells stable at no delay empty (white), the legend naming the scale.
 TEST(StabilityFigures, CriticalDelayMapColoursEachCellByItsDelay) {
   auto v = grid<sim::VolumeResult>(10, 10, [](int i, int j) {
-    return sim::VolumeCell{.x = double(i),
-                           .y = double(j),
-                           .critical = i < 3 ? std::nan("") : (i < 6 ? 0.02 : 0.1),
-                           .beyond = false};
+    sim::VolumeCell c;
+    c.x = i;
+    c.y = j;
+    c.critical = i < 3 ? std::nan("") : (i < 6 ? 0.02 : 0.1);
+    c.beyond = false;
+    return c;
   });
   v.delays = {0.02, 0.06, 0.1};
   const Rendered r = criticalDelayFigure(v, {"volume", "P [N/rad]", "D [N s/rad]"}).render();
