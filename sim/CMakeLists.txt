@@ -54,6 +54,7 @@ add_library(balance_sim STATIC
   analysis/ex_gaussian.cpp
   analysis/psychometric.cpp
   analysis/psychometric_bootstrap.cpp
+  analysis/psychometric_posterior.cpp
 )
 target_include_directories(balance_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(balance_sim PUBLIC Eigen3::Eigen Threads::Threads)

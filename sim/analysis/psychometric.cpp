@@ -25,9 +25,6 @@ constexpr double kProbabilityFloor = 1e-12;
 constexpr double kAlphaBeyond = 0.5;
 constexpr double kSteepestSpacings = 1.0;
 constexpr double kShallowestRanges = 3.0;
-// The Weibull's shape beta: 0.5 (shallower than an exponential) to 50 (a step); its width
-// is bounded as the logistic's (a shape outside is refused by the objective).
-constexpr double kWeibullBetaLo = 0.5, kWeibullBetaHi = 50.0;
 // Grid of starts before Nelder-Mead.
 constexpr int kGridAlpha = 15, kGridBeta = 9;
 constexpr int kSearchEvaluations = 2000;
@@ -153,13 +150,13 @@ double devianceOf(const std::vector<StimulusLevel>& data, const PsychometricShap
   return 2.0 * d;
 }
 
-PsychometricFit fitPsychometric(const std::vector<StimulusLevel>& data,
-                                const PsychometricOptions& o) {
+LevelSpan checkLevels(const std::vector<StimulusLevel>& data, const PsychometricOptions& o) {
   checkRate(o.guess, "guess");
   checkRate(o.lapse, "lapse");
   if (o.guess.hi + o.lapse.hi >= 1.0) throw SpecError("guess + lapse must stay below 1");
-  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
-  int trials = 0;
+  LevelSpan span;
+  span.xmin = std::numeric_limits<double>::infinity();
+  span.xmax = -span.xmin;
   for (const StimulusLevel& l : data) {
     if (!std::isfinite(l.x)) throw SpecError("a stimulus level is not finite");
     if (l.n < 1 || l.k < 0 || l.k > l.n) {
@@ -170,22 +167,30 @@ PsychometricFit fitPsychometric(const std::vector<StimulusLevel>& data,
       throw SpecError("the Weibull needs x >= 0 (level x = " + std::to_string(l.x) +
                       "): fit the logistic");
     }
-    xmin = std::min(xmin, l.x);
-    xmax = std::max(xmax, l.x);
-    trials += l.n;
+    span.xmin = std::min(span.xmin, l.x);
+    span.xmax = std::max(span.xmax, l.x);
+    span.trials += l.n;
   }
-  if (!(xmax > xmin)) {
+  if (!(span.xmax > span.xmin)) {
     throw SpecError("the parameter never varied (" + std::to_string(data.size()) +
                     " level(s)): a psychometric function needs at least two levels");
   }
-  const double range = xmax - xmin;
   std::vector<double> xs;
   for (const StimulusLevel& l : data) xs.push_back(l.x);
   std::sort(xs.begin(), xs.end());
-  double spacing = range;
+  span.spacing = span.xmax - span.xmin;
   for (std::size_t i = 1; i < xs.size(); ++i) {
-    if (xs[i] > xs[i - 1]) spacing = std::min(spacing, xs[i] - xs[i - 1]);
+    if (xs[i] > xs[i - 1]) span.spacing = std::min(span.spacing, xs[i] - xs[i - 1]);
   }
+  return span;
+}
+
+PsychometricFit fitPsychometric(const std::vector<StimulusLevel>& data,
+                                const PsychometricOptions& o) {
+  const LevelSpan span = checkLevels(data, o);
+  const double xmin = span.xmin, xmax = span.xmax, spacing = span.spacing;
+  const int trials = span.trials;
+  const double range = xmax - xmin;
   const Bounded width{kSteepestSpacings * spacing, kShallowestRanges * range};
   // ln 19 * 2: the logistic's width per unit beta.
   const double logistic_width = 2.0 * std::log(19.0);

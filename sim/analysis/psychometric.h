@@ -48,6 +48,10 @@ enum class PsychometricModel { Logistic, Weibull };
 std::string_view psychometricModelName(PsychometricModel m);
 PsychometricModel parsePsychometricModel(std::string_view text);
 
+// The Weibull's shape beta: 0.5 (shallower than an exponential) to 50 (a step); its width is
+// bounded as the logistic's (the fit refuses a shape outside, the posterior gives it no mass).
+inline constexpr double kWeibullBetaLo = 0.5, kWeibullBetaHi = 50.0;
+
 // One stimulus level: k successes in n trials at x.
 struct StimulusLevel {
   double x = 0.0;  // the parameter's unit
@@ -114,6 +118,14 @@ double logLikelihood(const std::vector<StimulusLevel>& data, const PsychometricS
                      double guess, double lapse);
 double devianceOf(const std::vector<StimulusLevel>& data, const PsychometricShape& s, double guess,
                   double lapse);
+
+// The levels' extent: the extreme levels, the smallest spacing of two levels, the trials.
+// Throws SpecError as fitPsychometric does.
+struct LevelSpan {
+  double xmin = 0.0, xmax = 0.0, spacing = 0.0;
+  int trials = 0;
+};
+LevelSpan checkLevels(const std::vector<StimulusLevel>& data, const PsychometricOptions& o);
 
 // Throws SpecError for data that cannot be fitted (fewer than two distinct levels, a level
 // with n < 1 or k outside 0..n, a negative x for the Weibull, bad bounds), naming the problem.

@@ -1,6 +1,9 @@
 // The validation table of the psychometric fits (issue 13): seeded simulated observers whose
 // psychometric function is known, each fitted as `balancelab analyze subject` fits (logistic,
-// guess 0, lapse fitted in [0, 0.1], 95 % parametric-bootstrap percentile intervals), and the
+// guess 0, lapse fitted in [0, 0.1]) with both interval methods: the 95 % parametric-bootstrap
+// percentile intervals around the maximum-likelihood fit (and the basic intervals of the same
+// replicates), and the 95 % credible intervals of the grid posterior with psignifit 4's priors
+// (sim/analysis/psychometric_posterior.h) around its marginal medians (and its grid MAP), and the
 // figures the goals are stated in: the bias of the 50 % threshold relative to the function's
 // spread (its 5-95 % width; goal < 5 %) and the coverage of the 95 % intervals of the 50 % and
 // 75 % thresholds (goal 93-97 %). Two designs:
@@ -16,7 +19,10 @@
 // CPU-heavy: run it in the Release build.
 //
 //   psychometric_validation [--observers 500] [--replicates 1000] [--threads 2] [--seed 1]
-//                           [--designs constant,staircase]
+//                           [--designs constant,staircase] [--intervals bootstrap,bayes]
+//                           [--stop-reversals N]
+// --stop-reversals replaces the bundled staircase's stop rule (12 reversals; its 60-trial cap
+// stays), to measure what a longer staircase buys.
 //
 // Observers are shared among threads (each observer's bootstrap on one thread); every
 // observer and replicate is seeded, so the table does not depend on the thread count.
@@ -35,6 +41,7 @@
 #include "protocols/staircase.h"
 #include "sim/analysis/psychometric.h"
 #include "sim/analysis/psychometric_bootstrap.h"
+#include "sim/analysis/psychometric_posterior.h"
 #include "sim/analysis/quantile.h"
 #include "sim/rng.h"
 
@@ -51,8 +58,14 @@ struct Design {
 struct Outcome {
   PsychometricFit fit;
   PsychometricBootstrap boot;
+  PsychometricPosterior post;
   double staircase_estimate = NAN;
   int trials = 0;
+};
+
+// Which intervals a run computes.
+struct Methods {
+  bool bootstrap = true, bayes = true;
 };
 
 double mean(const std::vector<double>& x) {
@@ -99,8 +112,51 @@ std::vector<StimulusLevel> observe(const Design& d, const protocols::StaircaseSp
   return poolLevels(trials);
 }
 
+// One row of the table: a point estimate and its 95 % intervals for every observer.
+struct Row {
+  const char* method;
+  std::vector<double> t50, t75;                // points
+  std::vector<PsychometricInterval> i50, i75;  // intervals
+};
+
+void printRow(const Design& d, const Row& r, const std::vector<Outcome>& out) {
+  const double t50 = thresholdOf(d.truth, 0.5), t75 = thresholdOf(d.truth, 0.75);
+  const double width = widthOf(d.truth);
+  std::vector<double> e50, e75, w50, st, trials;
+  int c50 = 0, c75 = 0, bound = 0, below = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    e50.push_back(r.t50[i] - t50);
+    e75.push_back(r.t75[i] - t75);
+    w50.push_back(r.i50[i].hi - r.i50[i].lo);
+    c50 += covers(r.i50[i], t50);
+    c75 += covers(r.i75[i], t75);
+    below += r.i50[i].hi < t50;  // the interval entirely below the truth
+    bound += out[i].fit.at_bound;
+    trials.push_back(out[i].trials);
+    if (std::isfinite(out[i].staircase_estimate)) st.push_back(out[i].staircase_estimate - t50);
+  }
+  const double n = static_cast<double>(out.size());
+  std::printf(
+      "| %s | %s | %zu | %.1f | %.4f s | %.4f s | %+.1f %% | %.1f %% | %.1f %% | %.1f %% | %.4f s "
+      "| %.1f %% |",
+      d.name.c_str(), r.method, out.size(), mean(trials), t50, width, 100 * mean(e50) / width,
+      100 * sd(e50) / width, 100 * c50 / n, 100 * c75 / n, quantile(w50, 0.5), 100 * bound / n);
+  if (!st.empty()) {
+    std::printf(" %+.1f %% (SD %.1f %%) |", 100 * mean(st) / width, 100 * sd(st) / width);
+  } else {
+    std::printf(" - |");
+  }
+  std::printf("\n");
+  std::fprintf(stderr,
+               "%s, %s: coverage Monte Carlo SE %.1f %%; threshold75 bias %+.1f %% of width; "
+               "50 %% interval below the truth %.1f %%, above %.1f %%\n",
+               d.name.c_str(), r.method, 100 * std::sqrt(0.95 * 0.05 / n), 100 * mean(e75) / width,
+               100 * below / n, 100 * (n - c50 - below) / n);
+  std::fflush(stdout);
+}
+
 void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observers, int replicates,
-               int threads, std::uint64_t seed0) {
+               int threads, std::uint64_t seed0, Methods m) {
   std::vector<Outcome> out(static_cast<std::size_t>(observers));
   std::atomic<int> next{0};
   PsychometricOptions o;  // analyze subject's defaults
@@ -112,10 +168,13 @@ void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observ
           observe(d, spec, seed0 + static_cast<std::uint64_t>(i), &x.staircase_estimate);
       for (const auto& l : data) x.trials += l.n;
       x.fit = fitPsychometric(data, o);
-      PsychometricBootstrapOptions b;
-      b.replicates = replicates;
-      b.seed = 1000 + static_cast<std::uint64_t>(i);
-      x.boot = bootstrapPsychometric(data, o, x.fit, b);
+      if (m.bootstrap) {
+        PsychometricBootstrapOptions b;
+        b.replicates = replicates;
+        b.seed = 1000 + static_cast<std::uint64_t>(i);
+        x.boot = bootstrapPsychometric(data, o, x.fit, b);
+      }
+      if (m.bayes) x.post = posteriorPsychometric(data, o);
     }
   };
   std::vector<std::thread> pool;
@@ -123,48 +182,49 @@ void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observ
   work();
   for (auto& t : pool) t.join();
 
-  const double t50 = thresholdOf(d.truth, 0.5), t75 = thresholdOf(d.truth, 0.75);
-  const double width = widthOf(d.truth);
-  std::vector<double> e50, e75, w50, st, trials;
-  int c50 = 0, c75 = 0, bound = 0, basic50 = 0;
-  for (const Outcome& x : out) {
-    e50.push_back(x.fit.threshold50 - t50);
-    e75.push_back(x.fit.threshold75 - t75);
-    w50.push_back(x.boot.threshold50.hi - x.boot.threshold50.lo);
-    c50 += covers(x.boot.threshold50, t50);
-    c75 += covers(x.boot.threshold75, t75);
-    // The basic interval from the same replicates (2 theta^ - q_97.5, 2 theta^ - q_2.5).
-    const double q_lo = quantile(x.boot.threshold50_draws, 0.025);
-    const double q_hi = quantile(x.boot.threshold50_draws, 0.975);
-    basic50 += covers({2 * x.fit.threshold50 - q_hi, 2 * x.fit.threshold50 - q_lo}, t50);
-    bound += x.fit.at_bound;
-    trials.push_back(x.trials);
-    if (std::isfinite(x.staircase_estimate)) st.push_back(x.staircase_estimate - t50);
+  if (m.bootstrap) {
+    Row r{"bootstrap (ML point)", {}, {}, {}, {}};
+    Row basic{"basic bootstrap (ML point)", {}, {}, {}, {}};
+    for (const Outcome& x : out) {
+      r.t50.push_back(x.fit.threshold50);
+      r.t75.push_back(x.fit.threshold75);
+      r.i50.push_back(x.boot.threshold50);
+      r.i75.push_back(x.boot.threshold75);
+      // The basic interval (2 theta^ - q_97.5, 2 theta^ - q_2.5) of the same replicates.
+      basic.t50.push_back(x.fit.threshold50);
+      basic.t75.push_back(x.fit.threshold75);
+      basic.i50.push_back({2 * x.fit.threshold50 - x.boot.threshold50.hi,
+                           2 * x.fit.threshold50 - x.boot.threshold50.lo});
+      basic.i75.push_back({2 * x.fit.threshold75 - x.boot.threshold75.hi,
+                           2 * x.fit.threshold75 - x.boot.threshold75.lo});
+    }
+    printRow(d, r, out);
+    printRow(d, basic, out);
   }
-  const double n = observers;
-  const double se_cov = 100 * std::sqrt(0.95 * 0.05 / n);
-  std::printf(
-      "| %s | %d | %.0f | %.4f s | %.4f s | %+.1f %% | %.1f %% | %.1f %% | %.1f %% | %.4f s | %.1f "
-      "%% |",
-      d.name.c_str(), observers, mean(trials), t50, width, 100 * mean(e50) / width,
-      100 * sd(e50) / width, 100 * c50 / n, 100 * c75 / n, quantile(w50, 0.5), 100 * bound / n);
-  if (!st.empty()) {
-    std::printf(" %+.1f %% (SD %.1f %%) |", 100 * mean(st) / width, 100 * sd(st) / width);
-  } else {
-    std::printf(" - |");
+  if (m.bayes) {
+    Row r{"bayes (posterior median)", {}, {}, {}, {}};
+    Row map{"bayes (grid MAP point)", {}, {}, {}, {}};
+    for (const Outcome& x : out) {
+      r.t50.push_back(x.post.threshold50);
+      r.t75.push_back(x.post.threshold75);
+      r.i50.push_back(x.post.threshold50_ci);
+      r.i75.push_back(x.post.threshold75_ci);
+      map.t50.push_back(x.post.map_threshold50);
+      map.t75.push_back(x.post.map_threshold75);
+      map.i50.push_back(x.post.threshold50_ci);
+      map.i75.push_back(x.post.threshold75_ci);
+    }
+    printRow(d, r, out);
+    printRow(d, map, out);
   }
-  std::printf("\n");
-  std::fprintf(stderr,
-               "%s: coverage Monte Carlo SE %.1f %%; threshold75 bias %+.1f %% of width; basic "
-               "bootstrap interval's coverage of the 50 %% threshold %.1f %%\n",
-               d.name.c_str(), se_cov, 100 * mean(e75) / width, 100 * basic50 / n);
-  std::fflush(stdout);
 }
 
 int run(int argc, char** argv) {
   int observers = 500, replicates = 1000, threads = 2;
   std::uint64_t seed = 1;
   std::string designs = "constant,staircase";
+  std::string intervals = "bootstrap,bayes";
+  int stop_reversals = 0;  // 0: the bundled protocol's
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--observers")
@@ -177,6 +237,10 @@ int run(int argc, char** argv) {
       seed = std::strtoull(v.c_str(), nullptr, 10);
     else if (k == "--designs")
       designs = v;
+    else if (k == "--intervals")
+      intervals = v;
+    else if (k == "--stop-reversals")
+      stop_reversals = std::atoi(v.c_str());
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -188,22 +252,28 @@ int run(int argc, char** argv) {
   for (const auto& b : bundled.blocks) {
     if (b.staircase) spec = *b.staircase;
   }
-  std::printf("seed %llu, %d bootstrap replicates per observer (percentile intervals)\n\n",
-              static_cast<unsigned long long>(seed), replicates);
+  if (stop_reversals > 0) spec.stop_reversals = stop_reversals;
+  Methods m;
+  m.bootstrap = intervals.find("bootstrap") != std::string::npos;
+  m.bayes = intervals.find("bayes") != std::string::npos;
   std::printf(
-      "| design | observers | trials (mean) | true 50 %% threshold | width (5-95 %%) | "
+      "seed %llu, %d bootstrap replicates per observer (percentile intervals); staircase stops "
+      "after %d reversals or %d trials\n\n",
+      static_cast<unsigned long long>(seed), replicates, spec.stop_reversals, spec.max_trials);
+  std::printf(
+      "| design | interval | observers | trials (mean) | true 50 %% threshold | width (5-95 %%) | "
       "bias of the 50 %% threshold / width | SD / width | coverage 50 %% | coverage 75 %% "
-      "| median 95 %% interval (50 %%) | fits at a bound | staircase estimate - threshold, / width "
-      "|\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "| median 95 %% interval (50 %%) | ML fits at a bound | staircase estimate - threshold, / "
+      "width |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Design constant{"constant", {}, 0.02, false};
   constant.truth = {PsychometricModel::Logistic, true, 0.15, 0.02};
   Design stair{"staircase", {}, 0.02, true};
   stair.truth = {PsychometricModel::Logistic, true, 0.04, 0.01};
   if (designs.find("constant") != std::string::npos)
-    runDesign(constant, spec, observers, replicates, threads, seed);
+    runDesign(constant, spec, observers, replicates, threads, seed, m);
   if (designs.find("staircase") != std::string::npos)
-    runDesign(stair, spec, observers, replicates, threads, seed + 100000);
+    runDesign(stair, spec, observers, replicates, threads, seed + 100000, m);
   return 0;
 }
 
