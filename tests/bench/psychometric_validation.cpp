@@ -112,25 +112,32 @@ std::vector<StimulusLevel> observe(const Design& d, const protocols::StaircaseSp
   return poolLevels(trials);
 }
 
-// One row of the table: a point estimate and its 95 % intervals for every observer.
-struct Row {
-  const char* method;
-  std::vector<double> t50, t75;                // points
-  std::vector<PsychometricInterval> i50, i75;  // intervals
+// One observer's point estimates of the 50 % and 75 % thresholds and their 95 % intervals.
+struct Estimate {
+  double t50, t75;
+  PsychometricInterval i50, i75;
 };
 
-void printRow(const Design& d, const Row& r, const std::vector<Outcome>& out) {
+// The basic interval (2 theta^ - q_97.5, 2 theta^ - q_2.5) from a percentile interval.
+PsychometricInterval basicOf(double point, const PsychometricInterval& i) {
+  return {2 * point - i.hi, 2 * point - i.lo};
+}
+
+// One row of the table: a method's estimates of every observer, `pick(outcome)`.
+template <class Pick>
+void printRow(const Design& d, const char* method, const std::vector<Outcome>& out, Pick pick) {
   const double t50 = thresholdOf(d.truth, 0.5), t75 = thresholdOf(d.truth, 0.75);
   const double width = widthOf(d.truth);
   std::vector<double> e50, e75, w50, st, trials;
   int c50 = 0, c75 = 0, bound = 0, below = 0;
   for (std::size_t i = 0; i < out.size(); ++i) {
-    e50.push_back(r.t50[i] - t50);
-    e75.push_back(r.t75[i] - t75);
-    w50.push_back(r.i50[i].hi - r.i50[i].lo);
-    c50 += covers(r.i50[i], t50);
-    c75 += covers(r.i75[i], t75);
-    below += r.i50[i].hi < t50;  // the interval entirely below the truth
+    const Estimate r = pick(out[i]);
+    e50.push_back(r.t50 - t50);
+    e75.push_back(r.t75 - t75);
+    w50.push_back(r.i50.hi - r.i50.lo);
+    c50 += covers(r.i50, t50);
+    c75 += covers(r.i75, t75);
+    below += r.i50.hi < t50;  // the interval entirely below the truth
     bound += out[i].fit.at_bound;
     trials.push_back(out[i].trials);
     if (std::isfinite(out[i].staircase_estimate)) st.push_back(out[i].staircase_estimate - t50);
@@ -139,7 +146,7 @@ void printRow(const Design& d, const Row& r, const std::vector<Outcome>& out) {
   std::printf(
       "| %s | %s | %zu | %.1f | %.4f s | %.4f s | %+.1f %% | %.1f %% | %.1f %% | %.1f %% | %.4f s "
       "| %.1f %% |",
-      d.name.c_str(), r.method, out.size(), mean(trials), t50, width, 100 * mean(e50) / width,
+      d.name.c_str(), method, out.size(), mean(trials), t50, width, 100 * mean(e50) / width,
       100 * sd(e50) / width, 100 * c50 / n, 100 * c75 / n, quantile(w50, 0.5), 100 * bound / n);
   if (!st.empty()) {
     std::printf(" %+.1f %% (SD %.1f %%) |", 100 * mean(st) / width, 100 * sd(st) / width);
@@ -150,7 +157,7 @@ void printRow(const Design& d, const Row& r, const std::vector<Outcome>& out) {
   std::fprintf(stderr,
                "%s, %s: coverage Monte Carlo SE %.1f %%; threshold75 bias %+.1f %% of width; "
                "50 %% interval below the truth %.1f %%, above %.1f %%\n",
-               d.name.c_str(), r.method, 100 * std::sqrt(0.95 * 0.05 / n), 100 * mean(e75) / width,
+               d.name.c_str(), method, 100 * std::sqrt(0.95 * 0.05 / n), 100 * mean(e75) / width,
                100 * below / n, 100 * (n - c50 - below) / n);
   std::fflush(stdout);
 }
@@ -183,39 +190,24 @@ void runDesign(const Design& d, const protocols::StaircaseSpec& spec, int observ
   for (auto& t : pool) t.join();
 
   if (m.bootstrap) {
-    Row r{"bootstrap (ML point)", {}, {}, {}, {}};
-    Row basic{"basic bootstrap (ML point)", {}, {}, {}, {}};
-    for (const Outcome& x : out) {
-      r.t50.push_back(x.fit.threshold50);
-      r.t75.push_back(x.fit.threshold75);
-      r.i50.push_back(x.boot.threshold50);
-      r.i75.push_back(x.boot.threshold75);
-      // The basic interval (2 theta^ - q_97.5, 2 theta^ - q_2.5) of the same replicates.
-      basic.t50.push_back(x.fit.threshold50);
-      basic.t75.push_back(x.fit.threshold75);
-      basic.i50.push_back({2 * x.fit.threshold50 - x.boot.threshold50.hi,
-                           2 * x.fit.threshold50 - x.boot.threshold50.lo});
-      basic.i75.push_back({2 * x.fit.threshold75 - x.boot.threshold75.hi,
-                           2 * x.fit.threshold75 - x.boot.threshold75.lo});
-    }
-    printRow(d, r, out);
-    printRow(d, basic, out);
+    printRow(d, "bootstrap (ML point)", out, [](const Outcome& x) {
+      return Estimate{x.fit.threshold50, x.fit.threshold75, x.boot.threshold50, x.boot.threshold75};
+    });
+    printRow(d, "basic bootstrap (ML point)", out, [](const Outcome& x) {
+      return Estimate{x.fit.threshold50, x.fit.threshold75,
+                      basicOf(x.fit.threshold50, x.boot.threshold50),
+                      basicOf(x.fit.threshold75, x.boot.threshold75)};
+    });
   }
   if (m.bayes) {
-    Row r{"bayes (posterior median)", {}, {}, {}, {}};
-    Row map{"bayes (grid MAP point)", {}, {}, {}, {}};
-    for (const Outcome& x : out) {
-      r.t50.push_back(x.post.threshold50);
-      r.t75.push_back(x.post.threshold75);
-      r.i50.push_back(x.post.threshold50_ci);
-      r.i75.push_back(x.post.threshold75_ci);
-      map.t50.push_back(x.post.map_threshold50);
-      map.t75.push_back(x.post.map_threshold75);
-      map.i50.push_back(x.post.threshold50_ci);
-      map.i75.push_back(x.post.threshold75_ci);
-    }
-    printRow(d, r, out);
-    printRow(d, map, out);
+    printRow(d, "bayes (posterior median)", out, [](const Outcome& x) {
+      return Estimate{x.post.threshold50, x.post.threshold75, x.post.threshold50_ci,
+                      x.post.threshold75_ci};
+    });
+    printRow(d, "bayes (grid MAP point)", out, [](const Outcome& x) {
+      return Estimate{x.post.map_threshold50, x.post.map_threshold75, x.post.threshold50_ci,
+                      x.post.threshold75_ci};
+    });
   }
 }
 

@@ -2,7 +2,9 @@
 // their inverses by their formulas, exact answers on constructed data (symmetric data put the
 // threshold at the centre; data equal to a function give it back with zero deviance),
 // recovery of seeded simulated observers within 4 standard deviations from the Fisher
-// information, the bootstrap's SD against the Fisher SD, and bad data refused.
+// information, the bootstrap's SD against the Fisher SD, and bad data refused. The grid
+// posterior (psychometric_posterior.h): its priors by their formulas, its credible intervals
+// against a brute-force posterior on a tiny case, symmetry, and coverage on seeded observers.
 
 #include "sim/analysis/psychometric.h"
 
@@ -10,8 +12,10 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <numbers>
 
 #include "sim/analysis/psychometric_bootstrap.h"
+#include "sim/analysis/psychometric_posterior.h"
 #include "sim/spec_error.h"
 
 namespace balance::sim {
@@ -103,14 +107,23 @@ TEST(Psychometric, FunctionsAndTheirInversesFollowTheirFormulas) {
   EXPECT_NEAR(successProbability(lg, 0.1, 0.05, 0.2), 0.1 + 0.85 * 0.5, 1e-15);
 }
 
-TEST(Psychometric, SymmetricDataPutTheThresholdAtTheCentre) {
-  // k(c + d) + k(c - d) = n at every distance d from c = 0.15: the logistic's likelihood is
-  // symmetric about c, so its maximum is there (guess = lapse = 0 fixed keep the symmetry).
-  const std::vector<StimulusLevel> d{
-      {0.05, 20, 19}, {0.10, 20, 14}, {0.15, 20, 10}, {0.20, 20, 6}, {0.25, 20, 1}};
+// Successes k(c + d) + k(c - d) = n at every distance d from c = 0.15 s.
+std::vector<StimulusLevel> symmetricData() {
+  return {{0.05, 20, 19}, {0.10, 20, 14}, {0.15, 20, 10}, {0.20, 20, 6}, {0.25, 20, 1}};
+}
+
+PsychometricOptions decreasingNoLapse() {
   PsychometricOptions o;
   o.decreasing = true;
   o.lapse = {0.0, 0.0};
+  return o;
+}
+
+TEST(Psychometric, SymmetricDataPutTheThresholdAtTheCentre) {
+  // k(c + d) + k(c - d) = n at every distance d from c = 0.15: the logistic's likelihood is
+  // symmetric about c, so its maximum is there (guess = lapse = 0 fixed keep the symmetry).
+  const std::vector<StimulusLevel> d = symmetricData();
+  PsychometricOptions o = decreasingNoLapse();
   const PsychometricFit f = fitPsychometric(d, o);
   EXPECT_NEAR(f.threshold50, 0.15, 1e-7);
   EXPECT_FALSE(f.at_bound) << f.bound_note;
@@ -237,6 +250,193 @@ TEST(Psychometric, DataThatCannotBeFittedAreRefused) {
   EXPECT_EQ(pooled[0].k, 2);
   EXPECT_EQ(pooled[1].n, 2);
   EXPECT_EQ(pooled[1].k, 1);
+}
+
+TEST(PsychometricPosterior, PriorsFollowPsignifitsDefaults) {
+  // Threshold: flat over the levels [0.1, 0.3], raised-cosine flanks over half the range
+  // (0.1): half way down the flank (0.05 beyond) it is (1 + cos(pi / 2)) / 2 = 0.5.
+  EXPECT_EQ(thresholdPrior(0.2, 0.1, 0.3), 1.0);
+  EXPECT_EQ(thresholdPrior(0.1, 0.1, 0.3), 1.0);
+  EXPECT_NEAR(thresholdPrior(0.05, 0.1, 0.3), 0.5, 1e-15);
+  EXPECT_NEAR(thresholdPrior(0.35, 0.1, 0.3), 0.5, 1e-15);
+  EXPECT_NEAR(thresholdPrior(0.1 - 0.025, 0.1, 0.3), (1 + std::cos(std::numbers::pi / 4)) / 2,
+              1e-15);
+  EXPECT_EQ(thresholdPrior(-0.001, 0.1, 0.3), 0.0);
+  EXPECT_EQ(thresholdPrior(0.401, 0.1, 0.3), 0.0);
+  // Width, spacing 0.02 and range 0.2: 0 below 0.02, rising to 1 at 0.04 (0.5 at 0.03), flat
+  // to 0.2, falling to 0 at 0.6 (0.5 at 0.4).
+  EXPECT_EQ(widthPrior(0.019, 0.02, 0.2), 0.0);
+  EXPECT_NEAR(widthPrior(0.03, 0.02, 0.2), 0.5, 1e-15);
+  EXPECT_EQ(widthPrior(0.1, 0.02, 0.2), 1.0);
+  EXPECT_NEAR(widthPrior(0.4, 0.02, 0.2), 0.5, 1e-15);
+  EXPECT_NEAR(widthPrior(0.6, 0.02, 0.2), 0.0, 1e-15);
+  EXPECT_EQ(widthPrior(0.61, 0.02, 0.2), 0.0);
+  // Lapse and guess: Beta(1, 10), density 10 (1 - x)^9, up to its constant.
+  EXPECT_EQ(ratePrior(0.0), 1.0);
+  EXPECT_NEAR(ratePrior(0.1), std::pow(0.9, 9), 1e-15);
+}
+
+TEST(PsychometricPosterior, ThresholdAndWidthGiveTheShapeBack) {
+  for (PsychometricModel m : {PsychometricModel::Logistic, PsychometricModel::Weibull}) {
+    for (bool dec : {false, true}) {
+      for (double w : {0.03, 0.1, 0.3}) {
+        bool ok = false;
+        const PsychometricShape s = shapeOfThresholdWidth(m, dec, 0.2, w, &ok);
+        EXPECT_TRUE(ok);
+        EXPECT_NEAR(thresholdOf(s, 0.5), 0.2, 1e-12) << psychometricModelName(m) << " " << w;
+        EXPECT_NEAR(widthOf(s), w, 1e-9 * w) << psychometricModelName(m) << " " << w;
+      }
+    }
+  }
+  // A Weibull width beyond its shape's bounds [0.5, 50] is flagged.
+  bool ok = true;
+  shapeOfThresholdWidth(PsychometricModel::Weibull, false, 0.2, 1e-4, &ok);
+  EXPECT_FALSE(ok);
+}
+
+// The q-quantile of a marginal given as masses on equally spaced points (trapezoid weights
+// already applied), linear within each interval between points.
+double bruteQuantile(const std::vector<double>& x, const std::vector<double>& mass, double q) {
+  double total = 0;
+  for (double m : mass) total += m;
+  double cum = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double next = cum + mass[i] / total;
+    if (next >= q) {
+      if (i == 0) return x[0];
+      return x[i - 1] + (x[i] - x[i - 1]) * (q - cum) / (next - cum);
+    }
+    cum = next;
+  }
+  return x.back();
+}
+
+TEST(PsychometricPosterior, CredibleIntervalsAgreeWithABruteForcePosterior) {
+  // Three levels, 10 trials each, a decreasing logistic, lapse in [0, 0.1]: the posterior by
+  // the same priors on a brute-force grid (uniform in threshold, width and lapse; 0.05 % of
+  // the threshold's support per step) computed here from the formulas, independently of the
+  // library's two-stage grid. The library's fine grid has 60 cells over at most the whole
+  // threshold support (0.4 s): its midpoint rule and in-cell interpolation err by a small
+  // fraction of a cell, so 0.25 of a cell (0.0017 s) bounds the quantiles' error; the width's
+  // 97.5 % point lies on a long tail (fine cells of up to 1/50 of a log range): 3 %.
+  const std::vector<StimulusLevel> d{{0.0, 10, 9}, {0.1, 10, 5}, {0.2, 10, 1}};
+  PsychometricOptions o;
+  o.decreasing = true;
+  const PsychometricPosterior p = posteriorPsychometric(d, o);
+
+  const int nt = 801, nw = 401, nl = 21;
+  const double t0 = -0.1, t1 = 0.3, w0 = 0.1, w1 = 0.6, l1 = 0.1;
+  std::vector<double> ts(nt), ws(nw), mt(nt, 0.0), mw(nw, 0.0);
+  std::vector<std::pair<double, double>> t75;  // (value, mass) per (t, w)
+  const auto trap = [](int i, int n) { return i == 0 || i == n - 1 ? 0.5 : 1.0; };
+  std::vector<double> logp;
+  double best = -1e300;
+  for (int i = 0; i < nt; ++i) ts[i] = t0 + (t1 - t0) * i / (nt - 1);
+  for (int j = 0; j < nw; ++j) ws[j] = w0 + (w1 - w0) * j / (nw - 1);
+  for (int i = 0; i < nt; ++i) {
+    for (int j = 0; j < nw; ++j) {
+      for (int k = 0; k < nl; ++k) {
+        const double lapse = l1 * k / (nl - 1);
+        const double prior =
+            thresholdPrior(ts[i], 0.0, 0.2) * widthPrior(ws[j], 0.1, 0.2) * std::pow(1 - lapse, 9);
+        double ll = prior > 0 ? std::log(prior) : -1e300;
+        const double beta = ws[j] / (2 * std::log(19.0));
+        for (const auto& l : d) {
+          const double f = 1 / (1 + std::exp((l.x - ts[i]) / beta));  // decreasing
+          const double q = std::clamp((1 - lapse) * f, 1e-12, 1 - 1e-12);
+          ll += l.k * std::log(q) + (l.n - l.k) * std::log(1 - q);
+        }
+        logp.push_back(ll);
+        best = std::max(best, ll);
+      }
+    }
+  }
+  std::size_t c = 0;
+  for (int i = 0; i < nt; ++i) {
+    for (int j = 0; j < nw; ++j) {
+      double m = 0;
+      for (int k = 0; k < nl; ++k) m += std::exp(logp[c++] - best) * trap(k, nl);
+      m *= trap(i, nt) * trap(j, nw);
+      mt[i] += m;
+      mw[j] += m;
+      t75.emplace_back(ts[i] - ws[j] / (2 * std::log(19.0)) * std::log(3.0), m);
+    }
+  }
+  std::sort(t75.begin(), t75.end());
+  std::vector<double> x75, m75;
+  for (const auto& [v, m] : t75) {
+    x75.push_back(v);
+    m75.push_back(m);
+  }
+  const double cell = 0.4 / 60;
+  EXPECT_NEAR(p.threshold50_ci.lo, bruteQuantile(ts, mt, 0.025), 0.25 * cell);
+  EXPECT_NEAR(p.threshold50_ci.hi, bruteQuantile(ts, mt, 0.975), 0.25 * cell);
+  EXPECT_NEAR(p.threshold50, bruteQuantile(ts, mt, 0.5), 0.25 * cell);
+  EXPECT_NEAR(p.threshold75_ci.lo, bruteQuantile(x75, m75, 0.025), 0.25 * cell);
+  EXPECT_NEAR(p.threshold75_ci.hi, bruteQuantile(x75, m75, 0.975), 0.25 * cell);
+  EXPECT_NEAR(p.threshold75, bruteQuantile(x75, m75, 0.5), 0.25 * cell);
+  const double w_hi = bruteQuantile(ws, mw, 0.975);
+  EXPECT_NEAR(p.width_ci.hi, w_hi, 0.03 * w_hi);
+  EXPECT_NEAR(p.width, bruteQuantile(ws, mw, 0.5), 0.03 * bruteQuantile(ws, mw, 0.5));
+  EXPECT_GE(p.lapse_ci.lo, 0.0);
+  EXPECT_LE(p.lapse_ci.hi, 0.1);
+  // The grid's most probable cell has the threshold inside its interval.
+  EXPECT_GT(p.map_threshold50, p.threshold50_ci.lo);
+  EXPECT_LT(p.map_threshold50, p.threshold50_ci.hi);
+}
+
+TEST(PsychometricPosterior, SymmetricDataGiveASymmetricThresholdPosterior) {
+  // The data of SymmetricDataPutTheThresholdAtTheCentre: the likelihood and the threshold
+  // prior are symmetric about 0.15 s (guess = lapse = 0 fixed), so is the threshold's
+  // marginal: its median is 0.15 s and its interval symmetric about it (to rounding in the
+  // grid's edges).
+  const std::vector<StimulusLevel> d = symmetricData();
+  const PsychometricOptions o = decreasingNoLapse();
+  const PsychometricPosterior p = posteriorPsychometric(d, o);
+  EXPECT_NEAR(p.threshold50, 0.15, 1e-9);
+  EXPECT_NEAR(p.threshold50_ci.lo + p.threshold50_ci.hi, 0.3, 1e-9);
+  EXPECT_LT(p.threshold50_ci.lo, 0.14);
+  EXPECT_EQ(p.lapse, 0.0);
+  EXPECT_EQ(p.lapse_ci.hi, 0.0);
+  // Deterministic: nothing random.
+  const PsychometricPosterior q = posteriorPsychometric(d, o);
+  EXPECT_EQ(q.threshold50_ci.lo, p.threshold50_ci.lo);
+  EXPECT_EQ(q.threshold75_ci.hi, p.threshold75_ci.hi);
+}
+
+TEST(PsychometricPosterior, CredibleIntervalsCoverSeededObservers) {
+  // 100 seeded observers, a decreasing logistic (threshold 0.15 s, beta 0.02 s, lapse 0.02) at
+  // 7 levels x 10 trials, and a Weibull one: how many 95 % intervals of the 50 % threshold
+  // hold the truth. For intervals with the nominal coverage that count is Binomial(100,
+  // 0.95): mean 95, SD 2.2; at least 88 is 3.2 SD below the mean (a correct method falls
+  // below it with probability < 0.2 %), and intervals as short as the bootstrap's on a
+  // staircase (79 %) would fall below it almost surely (P(X >= 88 | 0.79) < 0.5 %).
+  const std::vector<double> xs{0.05, 0.083, 0.117, 0.15, 0.183, 0.217, 0.25};
+  for (const PsychometricShape& truth : {shape(PsychometricModel::Logistic, true, 0.15, 0.02),
+                                         shape(PsychometricModel::Weibull, true, 0.16, 4.0)}) {
+    PsychometricOptions o;
+    o.model = truth.model;
+    o.decreasing = true;
+    int covered50 = 0, covered75 = 0;
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+      const PsychometricPosterior p =
+          posteriorPsychometric(observe(truth, 0.0, 0.02, xs, 10, seed), o);
+      covered50 += p.threshold50_ci.lo <= thresholdOf(truth, 0.5) &&
+                   thresholdOf(truth, 0.5) <= p.threshold50_ci.hi;
+      covered75 += p.threshold75_ci.lo <= thresholdOf(truth, 0.75) &&
+                   thresholdOf(truth, 0.75) <= p.threshold75_ci.hi;
+    }
+    EXPECT_GE(covered50, 88) << psychometricModelName(truth.model);
+    EXPECT_GE(covered75, 88) << psychometricModelName(truth.model);
+  }
+}
+
+TEST(PsychometricPosterior, DataThatCannotBeFittedAreRefused) {
+  PsychometricOptions o;
+  EXPECT_THROW(posteriorPsychometric({{0.1, 10, 5}, {0.1, 4, 2}}, o), SpecError);
+  EXPECT_THROW(posteriorPsychometric({}, o), SpecError);
+  o.model = PsychometricModel::Weibull;
+  EXPECT_THROW(posteriorPsychometric({{-0.1, 10, 5}, {0.2, 4, 2}}, o), SpecError);
 }
 
 }  // namespace BALANCE_UNITY_ID
