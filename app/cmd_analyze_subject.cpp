@@ -1,8 +1,9 @@
 // balancelab analyze subject: a subject's probability of success against an imposed parameter
 // (default the visual delay), fitted by maximum likelihood (sim/analysis/psychometric.h) from
-// their constant-stimuli and staircase trials alike (app/subject_trials.h), with 95 %
-// parametric-bootstrap intervals of the 50 % and 75 % thresholds; beside it the staircases' own
-// reversal estimates, the subject's identified own delay (`analyze identify`, stored in the
+// their constant-stimuli and staircase trials alike (app/subject_trials.h), with 95 % intervals
+// of the 50 % and 75 % thresholds (--interval: the grid posterior's credible intervals or the
+// parametric bootstrap's; auto picks the posterior for staircase data); beside it the staircases'
+// own reversal estimates, the subject's identified own delay (`analyze identify`, stored in the
 // identifications table), the plant's critical delay tau_crit, and the reaction-time summary
 // (none yet: balancelab has no reaction-time task). --png draws the fit.
 
@@ -36,6 +37,7 @@ struct SubjectArgs {
   std::string guess = "0";
   std::string lapse = "0:0.1";
   std::string bootstrap = "1000";
+  std::string interval = "auto";
   std::string seed = "1";
   std::string threads = "0";
   std::string png;
@@ -168,6 +170,7 @@ int runSubject(const SubjectArgs& a) {
   if (b.replicates > 100000) throw UsageError("--bootstrap", "at most 100000 replicates");
   b.seed = parseCount(a.seed, "--seed");
   b.threads = threadCount(static_cast<int>(parseCount(a.threads, "--threads")));
+  const SubjectInterval interval = parseSubjectInterval(a.interval);
   std::optional<std::int64_t> session;
   if (!a.session.empty()) session = static_cast<std::int64_t>(parseCount(a.session, "--session"));
   if (!a.png.empty()) {
@@ -193,7 +196,7 @@ int runSubject(const SubjectArgs& a) {
       if (rt.trials + rt.practice > 0) rts.emplace_back(task, std::move(rt));
     }
   }
-  const SubjectFit sf = fitSubject(d, o, a.direction, b);
+  const SubjectFit sf = fitSubject(d, o, a.direction, b, interval);
   o = sf.options;
   const std::vector<sim::StimulusLevel>& levels = sf.levels;
   const sim::PsychometricFit& fit = sf.fit;
@@ -236,19 +239,39 @@ int runSubject(const SubjectArgs& a) {
   f["lapse_bounds"] = {o.lapse.lo, o.lapse.hi};
   f["threshold_convention"] = "x where F = p (of F, not of P)";
   f["threshold50"] = fit.threshold50;
-  f["threshold50_ci"] = subjectIntervalJson(boot.threshold50);
+  f["threshold50_ci"] = subjectIntervalJson(sf.threshold50_ci);
   f["threshold75"] = fit.threshold75;
-  f["threshold75_ci"] = subjectIntervalJson(boot.threshold75);
+  f["threshold75_ci"] = subjectIntervalJson(sf.threshold75_ci);
   f["width"] = fit.width;
-  f["width_ci"] = subjectIntervalJson(boot.width);
+  f["width_ci"] = subjectIntervalJson(sf.width_ci);
   f["log_likelihood"] = fit.log_likelihood;
   f["deviance"] = fit.deviance;
   f["deviance_p"] = subjectOrNull(boot.deviance_p);
   f["at_bound"] = fit.bound_note;
+  const bool bayes = sf.interval == SubjectInterval::Bayes;
+  f["interval"] = {{"method", bayes ? "bayes" : "bootstrap"},
+                   {"chosen", sf.interval_chosen ? "by the data (auto)" : "given"},
+                   {"note", sf.interval_note}};
   f["bootstrap"] = {{"replicates", boot.replicates},
                     {"seed", std::to_string(b.seed)},
                     {"at_bound", boot.at_bound},
-                    {"threshold50_sd", subjectOrNull(boot.threshold50_sd)}};
+                    {"threshold50_sd", subjectOrNull(boot.threshold50_sd)},
+                    {"threshold50_ci", subjectIntervalJson(boot.threshold50)},
+                    {"threshold75_ci", subjectIntervalJson(boot.threshold75)}};
+  if (bayes) {
+    const sim::PsychometricPosterior& p = sf.posterior;
+    f["posterior"] = {{"threshold50_median", p.threshold50},
+                      {"threshold50_ci", subjectIntervalJson(p.threshold50_ci)},
+                      {"threshold75_median", p.threshold75},
+                      {"threshold75_ci", subjectIntervalJson(p.threshold75_ci)},
+                      {"width_median", p.width},
+                      {"width_ci", subjectIntervalJson(p.width_ci)},
+                      {"lapse_median", p.lapse},
+                      {"lapse_ci", subjectIntervalJson(p.lapse_ci)},
+                      {"map_threshold50", p.map_threshold50},
+                      {"map_threshold75", p.map_threshold75},
+                      {"grid_cells", p.cells}};
+  }
   j["fit"] = f;
   nlohmann::ordered_json st = nlohmann::ordered_json::array();
   for (const auto& s : d.staircases) {
@@ -335,17 +358,22 @@ int runSubject(const SubjectArgs& a) {
     return std::isfinite(i.lo) ? " [" + subjectNum(i.lo) + ", " + subjectNum(i.hi) + "]"
                                : std::string();
   };
-  out << "  threshold 50 % (of F) " << subjectNum(fit.threshold50) << u << ci(boot.threshold50)
+  out << "  threshold 50 % (of F) " << subjectNum(fit.threshold50) << u << ci(sf.threshold50_ci)
       << '\n';
-  out << "  threshold 75 % (of F) " << subjectNum(fit.threshold75) << u << ci(boot.threshold75)
+  out << "  threshold 75 % (of F) " << subjectNum(fit.threshold75) << u << ci(sf.threshold75_ci)
       << '\n';
-  out << "  width (F from 5 to 95 %) " << subjectNum(fit.width) << u << ci(boot.width) << '\n';
+  out << "  width (F from 5 to 95 %) " << subjectNum(fit.width) << u << ci(sf.width_ci) << '\n';
   out << "  deviance " << subjectNum(fit.deviance) << " on " << fit.levels << " levels";
   if (boot.replicates > 0) out << ", bootstrap p = " << subjectNum(boot.deviance_p, 3);
   out << '\n';
+  out << "  intervals: " << sf.interval_note << '\n';
+  if (bayes) {
+    out << "  posterior medians: threshold 50 % " << subjectNum(sf.posterior.threshold50) << u
+        << ", threshold 75 % " << subjectNum(sf.posterior.threshold75) << u << '\n';
+  }
   if (boot.replicates > 0) {
-    out << "  95 % intervals: parametric bootstrap, " << boot.replicates << " replicates, seed "
-        << b.seed;
+    out << "  " << (bayes ? "deviance p: " : "") << "parametric bootstrap, " << boot.replicates
+        << " replicates, seed " << b.seed;
     if (boot.at_bound > 0) out << " (" << boot.at_bound << " ended at a bound)";
     out << '\n';
   }
@@ -421,7 +449,8 @@ void addAnalyzeSubject(CLI::App& analyze, int& exit_code) {
   CLI::App* cmd = analyze.add_subcommand(
       "subject",
       "A subject's probability of success against a condition parameter: psychometric fit "
-      "with 95 % bootstrap intervals of the thresholds, the staircase estimates, the "
+      "with 95 % intervals of the thresholds (posterior or bootstrap), the staircase estimates, "
+      "the "
       "identified own delay and the plant's critical delay");
   cmd->add_option("DB", args->db, "the database")->required();
   cmd->add_option("--subject", args->subject, "the subject code")->required();
@@ -439,6 +468,10 @@ void addAnalyzeSubject(CLI::App& analyze, int& exit_code) {
   cmd->add_option("--lapse", args->lapse, "lapse rate: fixed V or fitted LO:HI")
       ->capture_default_str();
   cmd->add_option("--bootstrap", args->bootstrap, "parametric bootstrap replicates (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--interval", args->interval,
+                  "95 % intervals: bayes (grid posterior, psignifit 4's priors), bootstrap, or "
+                  "auto (bayes for data with staircase trials, else bootstrap)")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seeds the bootstrap")->capture_default_str();
   cmd->add_option("--threads", args->threads, "threads (0 = both cores)")->capture_default_str();

@@ -212,20 +212,17 @@ int runReport(const ReportArgs& a) {
                          (f.options.decreasing ? "decreasing" : "increasing") +
                          " (the more likely direction), guess 0, lapse fitted in [0, 0.1]"},
            {"trials, levels", std::to_string(f.fit.trials) + ", " + std::to_string(f.fit.levels)},
-           {"threshold 50 % (of F)",
-            reportNum(f.fit.threshold50) + u + " " + ci(f.boot.threshold50)},
-           {"threshold 75 % (of F)",
-            reportNum(f.fit.threshold75) + u + " " + ci(f.boot.threshold75)},
-           {"width (5-95 %)", reportNum(f.fit.width) + u + " " + ci(f.boot.width)},
+           {"threshold 50 % (of F)", reportNum(f.fit.threshold50) + u + " " + ci(f.threshold50_ci)},
+           {"threshold 75 % (of F)", reportNum(f.fit.threshold75) + u + " " + ci(f.threshold75_ci)},
+           {"width (5-95 %)", reportNum(f.fit.width) + u + " " + ci(f.width_ci)},
            {"lapse", reportNum(f.fit.lapse, 3)},
            {"deviance",
             reportNum(f.fit.deviance) + ", bootstrap p = " + reportNum(f.boot.deviance_p, 3)},
-           {"intervals", "95 % parametric bootstrap, " + std::to_string(f.boot.replicates) +
-                             " replicates, seed " + std::to_string(b.seed)},
+           {"intervals", f.interval_note},
            {"note", f.fit.bound_note}});
       page.image(save(figures::psychometricFigure(subjectPicture(d, f)), "psychometric.png"),
                  "Proportion of successes at each level (95 % Wilson intervals), the fitted "
-                 "function, the 50 % threshold and its 95 % bootstrap interval");
+                 "function, the 50 % threshold and its 95 % interval");
     } catch (const UsageError& e) {
       page.paragraph(std::string("Not fitted: ") + e.what());
     }

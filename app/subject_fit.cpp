@@ -5,8 +5,16 @@
 
 namespace balance::app {
 
+SubjectInterval parseSubjectInterval(const std::string& text) {
+  if (text == "auto") return SubjectInterval::Auto;
+  if (text == "bayes") return SubjectInterval::Bayes;
+  if (text == "bootstrap") return SubjectInterval::Bootstrap;
+  throw UsageError("--interval", quoteCut(text) + ": give auto, bayes or bootstrap");
+}
+
 SubjectFit fitSubject(const SubjectData& d, sim::PsychometricOptions o,
-                      const std::string& direction, const sim::PsychometricBootstrapOptions& b) {
+                      const std::string& direction, const sim::PsychometricBootstrapOptions& b,
+                      SubjectInterval interval) {
   SubjectFit out;
   out.levels = sim::poolLevels(binaryTrials(d));
   const std::vector<sim::StimulusLevel>& levels = out.levels;
@@ -35,6 +43,28 @@ SubjectFit fitSubject(const SubjectData& d, sim::PsychometricOptions o,
   }
   out.options = o;
   out.boot = sim::bootstrapPsychometric(levels, o, out.fit, b);
+  out.interval_chosen = interval == SubjectInterval::Auto;
+  if (out.interval_chosen)
+    interval = d.staircase_trials > 0 ? SubjectInterval::Bayes : SubjectInterval::Bootstrap;
+  out.interval = interval;
+  const std::string why =
+      out.interval_chosen
+          ? (d.staircase_trials > 0 ? " (chosen: staircase data)" : " (chosen: no staircase data)")
+          : "";
+  if (interval == SubjectInterval::Bayes) {
+    out.posterior = sim::posteriorPsychometric(levels, o);
+    out.threshold50_ci = out.posterior.threshold50_ci;
+    out.threshold75_ci = out.posterior.threshold75_ci;
+    out.width_ci = out.posterior.width_ci;
+    out.interval_note =
+        "95 % credible intervals of the grid posterior, psignifit 4's default priors" + why;
+  } else {
+    out.threshold50_ci = out.boot.threshold50;
+    out.threshold75_ci = out.boot.threshold75;
+    out.width_ci = out.boot.width;
+    out.interval_note = "95 % parametric bootstrap, " + std::to_string(out.boot.replicates) +
+                        " replicates, seed " + std::to_string(out.boot.seed) + why;
+  }
   return out;
 }
 
@@ -46,13 +76,16 @@ figures::PsychometricPicture subjectPicture(const SubjectData& d, const SubjectF
   p.x_label = d.parameter + (d.unit.empty() ? "" : " [" + d.unit + "]");
   p.levels = f.levels;
   p.fit = f.fit;
-  p.threshold50 = f.boot.threshold50;
+  p.threshold50 = f.threshold50_ci;
   for (const auto& s : d.staircases) {
     if (s.estimate) p.staircase_estimates.push_back(*s.estimate);
   }
   p.note = std::to_string(f.fit.trials) + " trials at " + std::to_string(f.fit.levels) +
-           " levels; interval: " + std::to_string(f.boot.replicates) +
-           " bootstrap replicates, seed " + std::to_string(f.boot.seed);
+           " levels; interval: " +
+           (f.interval == SubjectInterval::Bayes
+                ? std::string("95 % posterior credible interval")
+                : std::to_string(f.boot.replicates) + " bootstrap replicates, seed " +
+                      std::to_string(f.boot.seed));
   return p;
 }
 
