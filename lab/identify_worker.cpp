@@ -79,6 +79,11 @@ bool IdentifyWorker::givingWay() const {
   return giving_way_;
 }
 
+bool IdentifyWorker::busy() const {
+  std::lock_guard<std::mutex> l(m_);
+  return busy_;
+}
+
 void IdentifyWorker::publish(const ui::StabilityChartView& v) {
   std::lock_guard<std::mutex> l(m_);
   view_ = v;

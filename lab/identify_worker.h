@@ -53,12 +53,15 @@ class IdentifyWorker {
   // Blocks until every submitted trial is done (tests).
   void wait() const;
   // While a trial runs the worker gives way: it stops at its next checkpoint (before each
-  // bootstrap replicate and each chart row, a few ms of work apart) and goes on when the
+  // phase of the point estimate, each bootstrap replicate and each chart row, one fit of work
+  // apart at the most) and goes on when the
   // trial has ended, so the identification takes only the rests between trials and never
   // competes with a running trial's frames (issue 12). Called by CaptureSink.
   void trialRunning(bool running);
   // Whether the worker is stopped at a checkpoint now, giving way to a trial (tests).
   bool givingWay() const;
+  // Whether the worker has taken a trial from its queue and not finished it (tests).
+  bool busy() const;
 
  private:
   void run();

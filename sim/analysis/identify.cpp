@@ -174,6 +174,12 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
     }
   }
 
+  // A caller that must give way (the console's worker while a trial runs) may wait at each
+  // phase: the point fit, the held-out refit, the delay profile, each bootstrap replicate.
+  const auto checkpoint = [&o] {
+    if (o.checkpoint) o.checkpoint();
+  };
+  checkpoint();
   const Fit fit = identify_detail::fitController(s, S, mv, nullptr, 0.0);
   if (!fit.ok) {
     return notIdentified(r, IdentifyQuality::NoExcitation,
@@ -214,6 +220,7 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
   r.aic = 2.0 * r.parameters - 2.0 * r.log_likelihood;
   r.bic = r.parameters * std::log(static_cast<double>(L)) - 2.0 * r.log_likelihood;
 
+  checkpoint();
   FitSetup head = s;
   head.window.k1 = n - static_cast<long>(std::llround(o.holdout * static_cast<double>(n)));
   if (head.window.length() >= kMinWindow) {
@@ -240,6 +247,7 @@ IdentifyResult identify(const TrialSamples& trial, const IdentifyOptions& o) {
                                 "] s: widen the range, or the trial is not a delayed law");
   }
 
+  checkpoint();
   r.tau_profile = identify_detail::delayProfile(s, S, mv, fit);
   if (o.bootstrap > 0) {
     const identify_detail::BootstrapDraws d = identify_detail::bootstrap(trial, terms, s, fit, o);

@@ -112,8 +112,10 @@ struct IdentifyOptions {
   int bootstrap = 200;        // replicates (0: no intervals)
   std::uint64_t seed = 1;     // seeds the bootstrap
   int threads = 0;            // 0: every core
-  // Called before each bootstrap replicate, on the thread that runs it: a caller that must
-  // give way (the console's worker while a trial runs, lab/identify_worker.h) blocks in it.
+  // Called before each phase of the point estimate (the fit, the held-out refit, the delay
+  // profile) on the caller's thread, and before each bootstrap replicate on the thread that
+  // runs it: a caller that must give way (the console's worker while a trial runs,
+  // lab/identify_worker.h) blocks in it.
   // It does not change what is computed.
   std::function<void()> checkpoint;
 };

@@ -143,8 +143,14 @@ TEST(IdentifyWorker, GivesWayWhileATrialRunsAndGoesOnAfterIt) {
   IdentifyWorker& worker = w.worker;
   CaptureSink& sink = w.sink;
   const sim::TrialConfig& c = w.c;
-  // Trial 2 starts at once: the worker stops at its next checkpoint (the first bootstrap
-  // replicate, after the point fit) and stays there.
+  // The worker takes trial 1 only between trials: wait until it has, or trial 2's start
+  // would simply leave trial 1 in the queue (a race this test lost at times before stop 14).
+  for (int i = 0; i < 600 && !worker.busy(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(worker.busy()) << "the worker did not take trial 1 within 30 s";
+  // Trial 2 starts: the worker stops at its next checkpoint (before the next phase of trial
+  // 1's point estimate, or before a bootstrap replicate) and stays there.
   protocols::TrialInfo info;
   info.index = 2;
   info.block_name = "stick";
