@@ -372,19 +372,23 @@ void SessionLoop::takeReactionResponse() {
   // first button press that responds, whichever came first, at the event's own time (the
   // poller's or the SDL stamp on steady_clock, ui/input/event_pump.h), not the frame's.
   const std::int64_t start_ns = wallNsOf(r->running_start);
-  std::optional<ui::ButtonPress> first;  // button: the response's direction
+  struct Response {
+    std::int64_t t_ns;
+    int direction;  // -1 left, +1 right (choice), 0 simple
+  };
+  std::optional<Response> first;
   for (const ui::InputSample& e : timeline_.samples()) {
     if (e.t_ns < start_ns || std::abs(e.u) < kReactionThreshold) continue;
-    first = ui::ButtonPress{e.t_ns, choice ? (e.u < 0 ? -1 : 1) : 0};
+    first = Response{e.t_ns, choice ? (e.u < 0 ? -1 : 1) : 0};
     break;
   }
   for (const ui::ButtonPress& b : presses_) {
     const int direction = b.button == kLeftButton ? -1 : b.button == kRightButton ? 1 : 0;
     if (b.t_ns < start_ns || (choice && direction == 0)) continue;
-    if (!first || b.t_ns < first->t_ns) first = ui::ButtonPress{b.t_ns, choice ? direction : 0};
+    if (!first || b.t_ns < first->t_ns) first = Response{b.t_ns, choice ? direction : 0};
     break;
   }
-  if (first) session_->respond(sessionTimeAt(first->t_ns), first->button);
+  if (first) session_->respond(sessionTimeAt(first->t_ns), first->direction);
 }
 
 int SessionLoop::stepFrame(std::int64_t now_ns) {
